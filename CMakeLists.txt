@@ -1,0 +1,53 @@
+# Tangible: a tangible controller for rigged glTF characters.
+# Modules (one-way dependencies): core <- io, render, hw <- app. See docs/architecture.md.
+cmake_minimum_required(VERSION 3.25)
+project(Tangible VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set_property(GLOBAL PROPERTY USE_FOLDERS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(TANGIBLE_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(TANGIBLE_BUILD_APP "Build the tangible application" ON)
+option(TANGIBLE_BUILD_BENCH "Build the benchmarks" ON)
+option(TANGIBLE_BUILD_FIRMWARE "Cross-build the STM32F051 firmware (needs arm-none-eabi-gcc)" ON)
+option(TANGIBLE_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_C_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+add_compile_options(-Wall -Wextra)
+if(TANGIBLE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# CTest must come before CGAL (CGAL otherwise forces BUILD_TESTING=OFF).
+include(CTest)
+
+find_package(PkgConfig REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(CGAL REQUIRED)
+pkg_check_modules(CBC REQUIRED IMPORTED_TARGET cbc)
+find_package(Threads REQUIRED)
+
+add_subdirectory(core)
+add_subdirectory(io)
+add_subdirectory(hw)
+add_subdirectory(render)
+add_subdirectory(firmware)
+if(TANGIBLE_BUILD_APP)
+  add_subdirectory(app)
+endif()
+add_subdirectory(assets)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,60 @@
+// tangible: entry point. With a subcommand, runs it; without one, opens the window on a character (the
+// demo dragon by default), or runs the headless main job when there is no display.
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+
+#include "app/command.h"
+#include "app/main_job.h"
+
+namespace tangible::app {
+
+std::vector<CommandSpec>& command_registry() {
+  static std::vector<CommandSpec> registry;
+  return registry;
+}
+
+std::string assets_dir() {
+  if (const char* env = std::getenv("TANGIBLE_ASSETS")) return env;
+  std::error_code ec;
+  const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const auto beside = exe.parent_path() / "assets";
+    if (std::filesystem::exists(beside / "dragon.glb")) return beside.string();
+  }
+  return TANGIBLE_ASSETS_DIR;
+}
+
+std::string demo_character_path() { return assets_dir() + "/dragon.glb"; }
+
+}  // namespace tangible::app
+
+int main(int argc, char** argv) {
+  using namespace tangible::app;
+  CLI::App cli{"Tangible: animate a rigged glTF character with a small modular physical controller.\n"
+               "Without a command, opens the window on FILE (default: the bundled demo dragon)."};
+  cli.set_version_flag("--version", "tangible 0.1.0");
+  MainJobOptions main_opts;
+  cli.add_option("file", main_opts.file, "Character (.glb/.gltf) or project (.tangible.json) to open");
+  cli.add_option("--screenshot", main_opts.screenshot, "Save the window as PNG after --frames frames, then exit");
+  cli.add_option("--frames", main_opts.frames, "Frames to run before --screenshot (default 30)");
+  cli.add_option("--bench-frames", main_opts.bench_frames, "Render N frames and print the median frame time");
+  cli.add_flag("--headless", main_opts.headless, "Run the headless main job even when a display exists");
+  cli.add_option("--out", main_opts.out_dir, "Output folder of the headless main job (default ./tangible-out)");
+
+  std::map<const CLI::App*, Runner> runners;
+  for (const CommandSpec& spec : command_registry()) {
+    CLI::App* sub = cli.add_subcommand(spec.name, spec.help);
+    runners[sub] = spec.setup(*sub);
+  }
+  cli.require_subcommand(0, 1);
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return cli.exit(e);
+  }
+  for (const CLI::App* sub : cli.get_subcommands())
+    if (auto it = runners.find(sub); it != runners.end()) return it->second();
+  return run_main_job(main_opts);
+}

@@ -1,0 +1,20 @@
+// The main job: what `tangible` does without a subcommand.
+#pragma once
+
+#include <string>
+
+namespace tangible::app {
+
+struct MainJobOptions {
+  std::string file;        // character or project; empty = demo dragon
+  std::string screenshot;  // PNG path: save the window after `frames` frames and exit
+  int frames = 30;
+  int bench_frames = 0;    // > 0: render this many frames, print the median frame time, exit
+  bool headless = false;   // force the headless pipeline
+  std::string out_dir = "tangible-out";
+};
+
+// Opens the window when a display exists (and `headless` is false), else runs the headless pipeline.
+int run_main_job(const MainJobOptions& options);
+
+}  // namespace tangible::app

@@ -1,0 +1,1 @@
+# assets: the bundled demo characters and the kits; the generator that makes the characters.

@@ -1,0 +1,61 @@
+#!/usr/bin/env bash
+# Tangible set-up: install what is missing (Debian 12 / Ubuntu), build, and run.
+#   ./build.sh demo   install, build (Release), run the main job on the bundled demo dragon
+#   ./build.sh test   install, build, run all tests (plus an AddressSanitizer/UBSan build of the tests)
+# Both are idempotent: a second run installs nothing and rebuilds only what changed.
+set -euo pipefail
+cd "$(dirname "$0")"
+mode=${1:-}
+case "$mode" in demo|test) ;; *) echo "usage: $0 demo|test" >&2; exit 2 ;; esac
+
+# Packages: build tools, libraries, offscreen GL, firmware toolchain and emulator, test tools.
+PACKAGES=(
+  build-essential cmake ninja-build pkg-config ccache git
+  libeigen3-dev libcgal-dev coinor-libcbc-dev
+  libtinygltf-dev nlohmann-json3-dev libglm-dev libstb-dev
+  libglfw3-dev libimgui-dev libgl-dev libegl-dev libegl-mesa0 libgl1-mesa-dri
+  libserialport-dev libcli11-dev catch2 libbenchmark-dev
+  clang libclang-rt-14-dev
+  gcc-arm-none-eabi libnewlib-arm-none-eabi binutils-arm-none-eabi qemu-system-arm
+  xvfb xauth python3 python3-numpy nodejs npm
+)
+missing=()
+for p in "${PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "== installing: ${missing[*]}"
+  SUDO=""; [ "$(id -u)" -eq 0 ] || SUDO=sudo
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y --no-install-recommends "${missing[@]}"
+fi
+
+jobs=$(nproc)
+configure() {  # configure <dir> <extra cmake args...>
+  local dir=$1; shift
+  cmake -S . -B "$dir" -G Ninja "$@" >/dev/null
+}
+
+if [ "$mode" = demo ]; then
+  configure build -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=OFF -DTANGIBLE_BUILD_BENCH=OFF
+  cmake --build build -j "$jobs" --target tangible
+  exec ./build/app/tangible
+fi
+
+# test: the Khronos glTF-Validator goes into a project-local folder (tests/validator/node_modules).
+if [ -f tests/validator/package.json ] && [ ! -d tests/validator/node_modules/gltf-validator ]; then
+  (cd tests/validator && npm install --no-audit --no-fund --loglevel=error)
+fi
+echo "== Release build and tests"
+configure build -DCMAKE_BUILD_TYPE=Release
+cmake --build build -j "$jobs"
+(cd build && ctest -j "$jobs" --output-on-failure --timeout 600)
+
+echo "== AddressSanitizer + UndefinedBehaviorSanitizer build and tests"
+configure build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
+  -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g" -DTANGIBLE_SANITIZE=ON -DTANGIBLE_BUILD_BENCH=OFF \
+  -DTANGIBLE_BUILD_FIRMWARE=OFF
+cmake --build build-asan -j "$jobs"
+(cd build-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+   ctest -j "$jobs" --output-on-failure --timeout 900 -LE nosan)
+echo "== all tests passed"

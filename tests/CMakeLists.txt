@@ -1,0 +1,54 @@
+# Tests mirror the modules: tests/<module>/*.cpp build one Catch2 executable per module.
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+set(TANGIBLE_CORPUS_DIR "${PROJECT_SOURCE_DIR}/../shared/corpus" CACHE PATH "Third-party test corpus")
+get_filename_component(TANGIBLE_CORPUS_DIR "${TANGIBLE_CORPUS_DIR}" ABSOLUTE)
+set(TANGIBLE_SHARED_TOOLS_DIR "${PROJECT_SOURCE_DIR}/../shared/tools")
+get_filename_component(TANGIBLE_SHARED_TOOLS_DIR "${TANGIBLE_SHARED_TOOLS_DIR}" ABSOLUTE)
+if(EXISTS "${TANGIBLE_CORPUS_DIR}/README.md")
+  set(TANGIBLE_HAVE_CORPUS ON)
+else()
+  set(TANGIBLE_HAVE_CORPUS OFF)
+  message(STATUS "Corpus ${TANGIBLE_CORPUS_DIR} absent: tests tagged [corpus] are skipped")
+  add_test(NAME corpus_tests_skipped
+           COMMAND ${CMAKE_COMMAND} -E echo "SKIPPED: ${TANGIBLE_CORPUS_DIR} is absent, [corpus] tests not run")
+  set_tests_properties(corpus_tests_skipped PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED")
+endif()
+
+add_library(tangible_test_main STATIC catch_main.cpp)
+target_link_libraries(tangible_test_main PUBLIC Catch2::Catch2)
+target_include_directories(tangible_test_main PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(tangible_test_main PUBLIC
+  TANGIBLE_CORPUS_DIR="${TANGIBLE_CORPUS_DIR}"
+  TANGIBLE_SHARED_TOOLS_DIR="${TANGIBLE_SHARED_TOOLS_DIR}"
+  TANGIBLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  TANGIBLE_BINARY_DIR="${PROJECT_BINARY_DIR}")
+
+# tangible_add_test_module(<module> <libraries...>): one executable from tests/<module>/*.cpp.
+function(tangible_add_test_module module)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(test_${module} ${sources})
+  target_link_libraries(test_${module} PRIVATE tangible_test_main ${ARGN})
+  set(extra)
+  if(NOT TANGIBLE_HAVE_CORPUS)
+    set(extra TEST_SPEC "~[corpus]")
+  endif()
+  catch_discover_tests(test_${module} TEST_PREFIX "${module}/" ${extra}
+                       PROPERTIES ENVIRONMENT "TANGIBLE_TEST_TMP=${CMAKE_CURRENT_BINARY_DIR}/tmp")
+endfunction()
+
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
+tangible_add_test_module(core tangible_core)
+tangible_add_test_module(io tangible_io)
+tangible_add_test_module(hw tangible_hw)
+tangible_add_test_module(render tangible_render tangible_io)
+if(TANGIBLE_BUILD_APP)
+  tangible_add_test_module(app tangible_io)
+endif()
+if(TANGIBLE_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,65 @@
+// take_journal: the recorder's crash journal. An append-only binary file of RecorderEvents (core/recorder.h),
+// so that takes survive a crash: the app appends the drained events at least once per second, and on restart
+// reads the journal back and replays it.
+//
+// Format (little-endian; docs in this header only):
+//   header  "TGJ1" u32 version(=1) u32 joint_count u32 root_count
+//   record  u32 payload_bytes  u32 crc32(payload)  payload
+//   payload u8 kind  i32 take  u8 mode  i32 key  u32 name_bytes name  u32 key_count
+//           key_count x ( f64 time  #J x f32[4] quaternion xyzw  #roots x f32[3] translation )
+// Every append is written with one write() and fsync()ed, so a crash leaves whole records plus at most one
+// partial record at the tail; the reader stops at the first record that is truncated or fails its CRC and
+// reports how many tail bytes it dropped.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/recorder.h"
+#include "core/result.h"
+
+namespace tangible::io {
+
+struct TakeJournalContents {
+  int joint_count = 0;
+  int root_count = 0;
+  std::vector<RecorderEvent> events;  // in file order
+  size_t valid_bytes = 0;             // header + whole records
+  size_t dropped_tail_bytes = 0;      // bytes after the last whole record (a crash mid-write)
+};
+
+// Parses journal bytes (`name` is used in messages). Fails only when the header is missing or wrong; a
+// damaged tail is dropped and counted. Safe on any input (fuzzed).
+Result<TakeJournalContents> parse_take_journal(const uint8_t* data, size_t size, const std::string& name);
+Result<TakeJournalContents> read_take_journal(const std::string& path);
+
+// Serialises events as journal records (no header), for tests and the writer.
+std::vector<uint8_t> encode_journal_records(const std::vector<RecorderEvent>& events);
+
+class TakeJournalWriter {
+ public:
+  // Starts a fresh journal at `path` holding `initial` events (e.g. Recorder::snapshot() after a recovery):
+  // written to path + ".tmp", fsynced and renamed over `path`, so the old journal is replaced atomically.
+  static Result<TakeJournalWriter> create(const std::string& path, int joint_count, int root_count,
+                                          const std::vector<RecorderEvent>& initial = {});
+  TakeJournalWriter(TakeJournalWriter&& other) noexcept;
+  TakeJournalWriter& operator=(TakeJournalWriter&& other) noexcept;
+  TakeJournalWriter(const TakeJournalWriter&) = delete;
+  TakeJournalWriter& operator=(const TakeJournalWriter&) = delete;
+  ~TakeJournalWriter();
+
+  // Appends the events as one write and fsyncs. No-op for an empty list.
+  Status append(const std::vector<RecorderEvent>& events);
+  const std::string& path() const { return path_; }
+  size_t bytes_written() const { return bytes_; }
+
+ private:
+  TakeJournalWriter(std::string path, int fd, size_t bytes) : path_(std::move(path)), fd_(fd), bytes_(bytes) {}
+  std::string path_;
+  int fd_ = -1;
+  size_t bytes_ = 0;
+};
+
+}  // namespace tangible::io

@@ -1,0 +1,93 @@
+#include "core/rotation_blend.h"
+
+#include <cassert>
+
+namespace tangible {
+
+Result<RotationBlend> make_rotation_blend(const PoseSpaceSamples& samples) {
+  if (Status s = validate(samples); !s) return Error{s.error()};
+  RotationBlend b;
+  b.joint_count = samples.joint_count;
+  b.controlled = samples.controlled;
+  b.rest.resize(samples.joint_count);
+  for (int j = 0; j < samples.joint_count; ++j) b.rest[j] = samples.rest[j].normalized();
+  std::vector<uint8_t> is_controlled(samples.joint_count, 0);
+  for (int c : samples.controlled) is_controlled[c] = 1;
+  for (int j = 0; j < samples.joint_count; ++j)
+    if (!is_controlled[j]) b.filled.push_back(j);
+  const int S = samples.sample_count();
+  b.sample_count = S;
+  b.values.resize(4, static_cast<Eigen::Index>(b.filled.size()) * S);
+  for (size_t u = 0; u < b.filled.size(); ++u) {
+    const int j = b.filled[u];
+    // Align to the first sample, then to the normalised mean of those (a reference inside the cluster).
+    Eigen::Vector4d mean = Eigen::Vector4d::Zero();
+    for (int s = 0; s < S; ++s) {
+      const Eigen::Vector4d q = samples.values[s][j].normalized().coeffs();
+      mean += q.dot(samples.values[0][j].coeffs()) < 0 ? Eigen::Vector4d(-q) : q;
+    }
+    if (mean.norm() < 1e-12) mean = samples.values.empty() ? Eigen::Vector4d(0, 0, 0, 1) : samples.values[0][j].coeffs();
+    for (int s = 0; s < S; ++s) {
+      const Eigen::Vector4d q = samples.values[s][j].normalized().coeffs();
+      b.values.col(static_cast<Eigen::Index>(u) * S + s) = q.dot(mean) < 0 ? Eigen::Vector4d(-q) : q;
+    }
+  }
+  return b;
+}
+
+namespace {
+
+void finish(const RotationBlend& b, int u, const Eigen::Vector4d& sum, std::span<Eigen::Quaterniond> out) {
+  const double n = sum.norm();
+  const int j = b.filled[u];
+  out[j] = n > 1e-12 ? Eigen::Quaterniond(Eigen::Vector4d(sum / n)) : b.rest[j];
+}
+
+void copy_controlled(const RotationBlend& b, std::span<const Eigen::Quaterniond> controlled,
+                     std::span<Eigen::Quaterniond> out) {
+  assert(controlled.size() == b.controlled.size());
+  assert(static_cast<int>(out.size()) == b.joint_count);
+  for (size_t k = 0; k < b.controlled.size(); ++k) out[b.controlled[k]] = controlled[k];
+}
+
+}  // namespace
+
+void blend_rotations(const RotationBlend& b, std::span<const double> weights,
+                     std::span<const Eigen::Quaterniond> controlled, std::span<Eigen::Quaterniond> out) {
+  copy_controlled(b, controlled, out);
+  const int S = b.sample_count;
+  assert(static_cast<int>(weights.size()) == S);
+  if (S == 0) {
+    for (int j : b.filled) out[j] = b.rest[j];
+    return;
+  }
+  const Eigen::Map<const Eigen::VectorXd> w(weights.data(), S);
+  for (int u = 0; u < static_cast<int>(b.filled.size()); ++u) {
+    const Eigen::Vector4d sum = b.values.middleCols(static_cast<Eigen::Index>(u) * S, S) * w;
+    finish(b, u, sum, out);
+  }
+}
+
+void blend_rotations_sparse(const RotationBlend& b, std::span<const int> samples, std::span<const double> weights,
+                            std::span<const Eigen::Quaterniond> controlled, std::span<Eigen::Quaterniond> out) {
+  copy_controlled(b, controlled, out);
+  assert(samples.size() == weights.size());
+  const int S = b.sample_count;
+  for (int u = 0; u < static_cast<int>(b.filled.size()); ++u) {
+    Eigen::Vector4d sum = Eigen::Vector4d::Zero();
+    for (size_t k = 0; k < samples.size(); ++k) sum += weights[k] * b.values.col(static_cast<Eigen::Index>(u) * S + samples[k]);
+    finish(b, u, sum, out);
+  }
+}
+
+double rotation_distance2(std::span<const Eigen::Quaterniond> a, std::span<const Eigen::Quaterniond> b) {
+  assert(a.size() == b.size());
+  double d = 0;
+  for (size_t k = 0; k < a.size(); ++k) {
+    const double c = a[k].coeffs().dot(b[k].coeffs());
+    d += 1.0 - c * c;
+  }
+  return d < 0 ? 0 : d;
+}
+
+}  // namespace tangible

@@ -49,6 +49,13 @@ struct PlanSample {
   std::vector<Eigen::Quaterniond> local_rotations;   // #J: device-reached local rotation of every joint
 };
 
+// A root joint outside the device tree ("satellite", e.g. feet hung off the armature) that follows a
+// device-tree joint rigidly, keeping its bind offset (docs/reduction.md).
+struct PlanAttachment {
+  int joint = -1;   // skeleton joint (a root)
+  int anchor = -1;  // skeleton joint it follows
+};
+
 struct PlanTimings {
   double joints_seconds = 0, splitters_seconds = 0, local_search_seconds = 0, total_seconds = 0;
 };
@@ -64,6 +71,10 @@ struct Plan {
   double position_error_total = 0.0;  // RMS over samples of position_error
   double position_error_rigid = 0.0;
   double local_search_gain = 0.0;     // error_total before local search minus after
+  std::vector<PlanAttachment> attachments;      // satellite roots and their anchors
+  double position_error_attached_total = 0.0;   // position_error_total with satellites on their anchors
+  double position_error_attached_rigid = 0.0;
+  int samples_available = 0;                    // sample poses of the rig (samples holds the ones used)
   PlanTimings timings;
 
   int joint_part_count() const;

@@ -1,0 +1,68 @@
+// CharacterScene: a rig on screen. Owns the draw passes for one character (ground grid, GPU-skinned mesh,
+// skeleton overlay), poses them together and adds them to a SceneRenderer:
+//   "grid" -> "mesh" -> "skeleton"   (later features insert their passes between or after these).
+// Needs a current GL 3.3 core context for its whole life.
+#pragma once
+
+#include <memory>
+
+#include <glm/glm.hpp>
+
+#include "core/forward_kinematics.h"
+#include "core/plan.h"
+#include "core/pose.h"
+#include "core/result.h"
+#include "core/rig.h"
+#include "render/ground_grid.h"
+#include "render/orbit_camera.h"
+#include "render/scene_renderer.h"
+#include "render/skeleton_overlay.h"
+#include "render/skinned_mesh_renderer.h"
+
+namespace tangible::render {
+
+class MeshPass : public DrawPass {
+ public:
+  const char* name() const override { return "mesh"; }
+  void draw(const FrameContext& frame) override;
+  SkinnedMeshRenderer mesh;
+  float opacity = 1.0f;
+};
+
+class CharacterScene {
+ public:
+  // The rig must outlive the scene. A rig without triangles shows only its skeleton.
+  static Result<std::unique_ptr<CharacterScene>> create(const Rig& rig);
+
+  void add_to(SceneRenderer& renderer) const;  // adds "grid", "mesh", "skeleton"
+  void remove_from(SceneRenderer& renderer) const;
+
+  // Poses mesh and skeleton (#J local transforms). Invalid sizes leave the pose unchanged.
+  Status set_pose(const Pose& pose);
+  void set_marks(const BoneMarks& marks);  // from bone_marks_from_plan, or {} to clear
+  void clear_marks() { set_marks({}); }
+
+  // World bounds of the bind pose (mesh vertices and joints) and a camera framed on them.
+  glm::vec3 bounds_min() const { return bounds_min_; }
+  glm::vec3 bounds_max() const { return bounds_max_; }
+  void frame_camera(OrbitCamera& camera) const;
+
+  const Matrix4dVector& world() const { return world_; }  // #J world matrices of the current pose
+  const Matrix4dVector& skin() const { return skin_; }    // #J skinning matrices of the current pose
+  MeshPass& mesh_pass() { return *mesh_; }
+  SkeletonOverlay& skeleton_pass() { return *skeleton_; }
+  GroundGrid& grid_pass() { return *grid_; }
+
+ private:
+  CharacterScene() = default;
+  const Rig* rig_ = nullptr;
+  std::shared_ptr<MeshPass> mesh_;
+  std::shared_ptr<SkeletonOverlay> skeleton_;
+  std::shared_ptr<GroundGrid> grid_;
+  Matrix4dVector bind_world_, world_, skin_;
+  BoneMarks marks_;
+  glm::vec3 bounds_min_{-1.0f}, bounds_max_{1.0f};
+  float bone_scale_ = 0.01f;
+};
+
+}  // namespace tangible::render

@@ -1,0 +1,88 @@
+// DeviceRenderer: draws an assembled (or half-built) device from its DeviceLayout with the procedural
+// part meshes: one distinct colour per part, part states (hidden, faded, shown, highlighted), an outlet
+// marker, screen-space labels (J1, S1, ...) and link lines (e.g. from parts to the bones they drive).
+// DevicePass wraps it as a SceneRenderer pass, so it draws beside or over a CharacterScene.
+// Needs a current GL 3.3 core context for its whole life.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "core/device_layout.h"
+#include "core/plan.h"
+#include "core/result.h"
+#include "render/color_batch.h"
+#include "render/gl_program.h"
+#include "render/part_meshes.h"
+#include "render/scene_renderer.h"
+
+namespace tangible::render {
+
+enum class PartState : uint8_t { kHidden, kFaded, kShown, kHighlighted };
+
+struct DeviceLink {  // a line between two world points, e.g. a joint part and its bone
+  glm::vec3 from{0.0f}, to{0.0f};
+  glm::vec4 color{1.0f};
+};
+
+struct DeviceView {
+  const DeviceLayout* layout = nullptr;  // must cover the renderer's plan
+  std::vector<PartState> states;         // #parts; empty = all shown
+  glm::mat4 model{1.0f};                 // device millimetres -> world
+  // Highlighted parts are drawn moved by this much (device mm), "exploded" out of their outlet.
+  glm::vec3 highlight_offset{0.0f};
+  int marked_part = -1, marked_outlet = -1;  // outlet to mark (0-based), or -1
+  bool labels = true;                        // part labels for visible parts
+  float label_scale = 2.0f;                  // stb_easy_font pixels are scaled by this (x pixel_scale)
+  std::vector<DeviceLink> links;             // world lines, drawn over everything
+};
+
+class DeviceRenderer {
+ public:
+  // Uploads one mesh per part kind of `plan`'s kit. The plan is copied (labels, kinds).
+  static Result<std::unique_ptr<DeviceRenderer>> create(const Plan& plan, const PartDimensions& dims = {});
+  ~DeviceRenderer();
+  DeviceRenderer(const DeviceRenderer&) = delete;
+  DeviceRenderer& operator=(const DeviceRenderer&) = delete;
+
+  // Draws into the bound framebuffer with depth test (meshes), then labels and links on top.
+  void draw(const FrameContext& frame, const DeviceView& view);
+
+  glm::vec3 part_color(int part) const;  // distinct per physical part (phantoms grey)
+  const Plan& plan() const { return plan_; }
+
+ private:
+  DeviceRenderer() = default;
+  struct GpuMesh {
+    GLuint vao = 0, vbo = 0, ibo = 0;
+    GLsizei index_count = 0;
+  };
+  Result<GpuMesh> upload(const PartMesh& mesh);
+  void draw_mesh(const GpuMesh& mesh, const glm::mat4& model, const glm::vec3& color, PartState state) const;
+
+  Plan plan_;
+  GlProgram program_;
+  GpuMesh joint_in_, joint_cross_, joint_out_, marker_;
+  std::vector<GpuMesh> splitters_;  // one per kit splitter type
+  std::vector<glm::vec3> colors_;
+  ColorBatch overlay_;
+};
+
+class DevicePass : public DrawPass {
+ public:
+  explicit DevicePass(std::shared_ptr<DeviceRenderer> renderer) : renderer(std::move(renderer)) {}
+  const char* name() const override { return "device"; }
+  void draw(const FrameContext& frame) override;
+  std::shared_ptr<DeviceRenderer> renderer;
+  DeviceView view;
+};
+
+// Appends stb_easy_font text as triangles to `batch`, in pixels (x right, y down from the top-left),
+// `scale` times the font's 7-pixel cap height. Returns the width in pixels.
+float text_pixels(ColorBatch& batch, const std::string& text, float x, float y, float scale, const glm::vec4& color);
+float text_width(const std::string& text, float scale);
+
+}  // namespace tangible::render

@@ -1,0 +1,116 @@
+#include "tg_part.h"
+
+#include <string.h>
+
+/* Wraparound-safe "a is at or after b" on the 32-bit millisecond clock. */
+static int reached(uint32_t now, uint32_t when) { return (int32_t)(now - when) >= 0; }
+
+static void send_frame(tg_part* p, uint8_t port, const uint8_t* m, size_t n) {
+  uint8_t enc[TG_FRAME_MAX];
+  const size_t e = tg_cobs_encode(m, n, enc);
+  p->ops->send(p->ctx, port, enc, e);
+}
+
+void tg_part_init(tg_part* p, const tg_part_config* cfg, const tg_board_ops* ops, void* ctx, uint32_t now_ms) {
+  memset(p, 0, sizeof *p);
+  p->cfg = *cfg;
+  if (p->cfg.type.outlets > TG_MAX_OUTLETS) p->cfg.type.outlets = TG_MAX_OUTLETS;
+  p->ops = ops;
+  p->ctx = ctx;
+  p->boot_ms = now_ms;
+  p->next_data_ms = now_ms;
+  p->next_info_ms = now_ms;
+  p->next_cycle_ms = now_ms;
+  p->polling = -1;
+  tg_queue_init(&p->queue);
+  tg_framer_reset(&p->up_rx);
+  for (unsigned i = 0; i < TG_MAX_OUTLETS; ++i) tg_framer_reset(&p->down_rx[i]);
+}
+
+static void emit_own(tg_part* p, uint32_t now) {
+  uint8_t m[TG_MSG_MAX];
+  if (p->cfg.type.part_kind == TG_PART_JOINT && reached(now, p->next_data_ms)) {
+    uint16_t raw[4] = {0, 0, 0, 0};
+    if (p->ops->read_angles) p->ops->read_angles(p->ctx, raw);
+    tg_queue_push(&p->queue, m, tg_build_data(m, p->cfg.id, p->seq++, raw));
+    p->next_data_ms += TG_DATA_PERIOD_MS;
+    if (reached(now, p->next_data_ms)) p->next_data_ms = now + TG_DATA_PERIOD_MS; /* fell behind */
+  }
+  if (reached(now, p->next_info_ms)) {
+    tg_queue_push(&p->queue, m, tg_build_type(m, p->cfg.id, p->seq++, &p->cfg.type));
+    if (p->cfg.type.part_kind == TG_PART_SPLITTER)
+      for (uint8_t k = 0; k < p->cfg.type.outlets; ++k)
+        tg_queue_push(&p->queue, m, tg_build_child(m, p->cfg.id, p->seq++, k, p->cfg.outlet_q14[k]));
+    const uint32_t period = (now - p->boot_ms) < TG_BOOT_PHASE_MS ? TG_BOOT_INFO_PERIOD_MS : TG_INFO_PERIOD_MS;
+    p->next_info_ms = now + period;
+  }
+}
+
+static void start_turn(tg_part* p, int8_t outlet, uint32_t now) {
+  p->polling = outlet;
+  if (outlet < 0) return;
+  uint8_t f[TG_POLL_SIZE];
+  /* Ask only for what fits: the parent's queue must not overflow because of its own children. */
+  const uint8_t budget = tg_queue_free(&p->queue);
+  p->turn_deadline_ms = now + TG_POLL_TIMEOUT_MS;
+  send_frame(p, (uint8_t)outlet, f, tg_build_poll(f, budget));
+}
+
+static void next_turn(tg_part* p, uint32_t now) {
+  const int8_t next = (int8_t)(p->polling + 1);
+  start_turn(p, next < (int8_t)p->cfg.type.outlets ? next : (int8_t)-1, now);
+}
+
+void tg_part_tick(tg_part* p, uint32_t now_ms) {
+  emit_own(p, now_ms);
+  if (p->polling >= 0 && reached(now_ms, p->turn_deadline_ms)) {
+    p->stats.poll_timeouts++;
+    next_turn(p, now_ms);
+  }
+  if (p->polling < 0 && reached(now_ms, p->next_cycle_ms)) {
+    p->next_cycle_ms += TG_POLL_PERIOD_MS;
+    if (reached(now_ms, p->next_cycle_ms)) p->next_cycle_ms = now_ms + TG_POLL_PERIOD_MS;
+    start_turn(p, 0, now_ms);
+  }
+}
+
+static void answer_poll(tg_part* p, uint8_t budget) {
+  uint8_t m[TG_MSG_MAX];
+  p->stats.polls_answered++;
+  for (uint8_t i = 0; i < budget; ++i) {
+    const size_t n = tg_queue_pop(&p->queue, m);
+    if (n == 0) break;
+    send_frame(p, TG_PORT_UP, m, n);
+  }
+  const uint8_t left = tg_queue_count(&p->queue);
+  send_frame(p, TG_PORT_UP, m, tg_build_end(m, p->cfg.id, left));
+}
+
+void tg_part_rx(tg_part* p, uint8_t port, uint8_t byte, uint32_t now_ms) {
+  uint8_t m[TG_MSG_MAX];
+  if (port == TG_PORT_UP) {
+    const int n = tg_framer_push(&p->up_rx, byte, m);
+    if (n > 0 && tg_check(m, (size_t)n) == TG_OK && tg_kind_of(m) == TG_KIND_POLL) answer_poll(p, m[1]);
+    return;
+  }
+  if (port >= p->cfg.type.outlets) return;
+  const int n = tg_framer_push(&p->down_rx[port], byte, m);
+  if (n == 0) return;
+  if (n < 0) {
+    p->stats.framing++;
+    return;
+  }
+  if (tg_check(m, (size_t)n) != TG_OK) {
+    p->stats.rejected++;
+    return;
+  }
+  const uint8_t kind = tg_kind_of(m);
+  if (kind == TG_KIND_END) {
+    if (p->polling == (int8_t)port) next_turn(p, now_ms);
+    return;
+  }
+  if (kind == TG_KIND_POLL) return; /* a child never polls */
+  if (tg_parent_of(m, (size_t)n) == 0) tg_fill_link(m, (size_t)n, p->cfg.id, port);
+  tg_queue_push(&p->queue, m, (size_t)n);
+  p->stats.relayed++;
+}

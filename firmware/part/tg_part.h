@@ -1,0 +1,84 @@
+/* One part of the device (joint or splitter): its own messages, polling of its children and relaying
+ * of their messages upward. Portable C: the board layer supplies time, the links and the sensors.
+ *
+ * Schedule (ms, from the board's clock):
+ *   - own DATA every TG_DATA_PERIOD_MS (joints);
+ *   - TYPE and one CHILD per outlet (splitters) every TG_INFO_PERIOD_MS, and every
+ *     TG_BOOT_INFO_PERIOD_MS during the first TG_BOOT_PHASE_MS after boot, so that a re-plugged part is
+ *     recognised quickly even on a lossy link;
+ *   - every TG_POLL_PERIOD_MS a poll cycle: the outlets are polled one after the other (half-duplex
+ *     links may share a UART); an outlet's turn ends with its END frame or after TG_POLL_TIMEOUT_MS.
+ * Relaying: a frame from an outlet is checked (COBS, length, both CRCs); bad frames are dropped and
+ * counted; a message with an empty parent gets this part's id and the outlet; it is queued (tg_queue).
+ * A POLL from the inlet is answered with up to `budget` queued messages and an END frame. */
+#ifndef TG_PART_H
+#define TG_PART_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "../protocol/tg_protocol.h"
+#include "tg_queue.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define TG_MAX_OUTLETS 5u
+#define TG_PORT_UP 0xFEu /* board port number of the inlet (towards the host) */
+#define TG_FW_MAJOR 1u
+#define TG_FW_MINOR 0u
+
+#define TG_POLL_PERIOD_MS 5u
+#define TG_POLL_TIMEOUT_MS 2u
+#define TG_DATA_PERIOD_MS 20u
+#define TG_INFO_PERIOD_MS 500u
+#define TG_BOOT_INFO_PERIOD_MS 20u
+#define TG_BOOT_PHASE_MS 1000u
+
+typedef struct tg_board_ops {
+  /* Sends bytes on a port (TG_PORT_UP or an outlet 0..outlets-1). */
+  void (*send)(void* ctx, uint8_t port, const uint8_t* bytes, size_t n);
+  /* Reads the four raw 14-bit angles (twist1, bend a, bend b, twist2). Joints only. */
+  void (*read_angles)(void* ctx, uint16_t raw[4]);
+} tg_board_ops;
+
+typedef struct tg_part_config {
+  uint32_t id; /* non-zero, assigned by the host and kept in flash */
+  tg_type_info type;
+  int16_t outlet_q14[TG_MAX_OUTLETS][4]; /* splitters: outlet rotations (w, x, y, z), Q14 */
+} tg_part_config;
+
+typedef struct tg_part_stats {
+  uint32_t relayed;        /* child messages accepted and queued */
+  uint32_t rejected;       /* child frames failing tg_check (CRC, length, ...) */
+  uint32_t framing;        /* child frames failing COBS or oversize */
+  uint32_t polls_answered; /* polls from the parent */
+  uint32_t poll_timeouts;  /* outlet turns ended without an END frame */
+} tg_part_stats;
+
+typedef struct tg_part {
+  tg_part_config cfg;
+  const tg_board_ops* ops;
+  void* ctx;
+  uint32_t boot_ms, next_data_ms, next_info_ms, next_cycle_ms, turn_deadline_ms;
+  int8_t polling; /* outlet whose turn it is, -1 between cycles */
+  uint16_t seq;
+  tg_queue queue;
+  tg_framer up_rx;
+  tg_framer down_rx[TG_MAX_OUTLETS];
+  tg_part_stats stats;
+} tg_part;
+
+/* Boots a part at now_ms: empty queue, sequence 0. */
+void tg_part_init(tg_part* p, const tg_part_config* cfg, const tg_board_ops* ops, void* ctx, uint32_t now_ms);
+/* Runs the schedule; call at least every millisecond. */
+void tg_part_tick(tg_part* p, uint32_t now_ms);
+/* One byte received on a port (TG_PORT_UP or an outlet). */
+void tg_part_rx(tg_part* p, uint8_t port, uint8_t byte, uint32_t now_ms);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

@@ -1,0 +1,128 @@
+#include "tg_protocol.h"
+
+#include <string.h>
+
+static void put_u16(uint8_t* p, uint16_t v) {
+  p[0] = (uint8_t)v;
+  p[1] = (uint8_t)(v >> 8);
+}
+static void put_u32(uint8_t* p, uint32_t v) {
+  p[0] = (uint8_t)v;
+  p[1] = (uint8_t)(v >> 8);
+  p[2] = (uint8_t)(v >> 16);
+  p[3] = (uint8_t)(v >> 24);
+}
+
+int tg_payload_size(uint8_t kind) {
+  switch (kind) {
+    case TG_KIND_DATA: return (int)TG_DATA_PAYLOAD;
+    case TG_KIND_TYPE: return (int)TG_TYPE_PAYLOAD;
+    case TG_KIND_CHILD: return (int)TG_CHILD_PAYLOAD;
+    default: return -1;
+  }
+}
+
+size_t tg_frame_size(uint8_t kind) {
+  if (kind == TG_KIND_POLL) return TG_POLL_SIZE;
+  if (kind == TG_KIND_END) return TG_END_SIZE;
+  const int p = tg_payload_size(kind);
+  return p < 0 ? 0 : TG_HEADER_SIZE + (size_t)p + TG_TRAILER_SIZE;
+}
+
+/* Header, then the payload already written at m + 7 by the caller, then the trailer. */
+static size_t finish_message(uint8_t* m, uint8_t kind, uint32_t creator, uint16_t seq) {
+  const size_t p = (size_t)tg_payload_size(kind);
+  m[0] = (uint8_t)((TG_PROTOCOL_VERSION << 4) | kind);
+  put_u32(m + 1, creator);
+  put_u16(m + 5, seq);
+  const size_t body = TG_HEADER_SIZE + p;
+  put_u32(m + body, tg_crc32c(m, body));
+  const size_t n = body + TG_TRAILER_SIZE;
+  tg_fill_link(m, n, 0, TG_PORT_EMPTY);
+  return n;
+}
+
+size_t tg_build_data(uint8_t* m, uint32_t creator, uint16_t seq, const uint16_t raw[4]) {
+  for (int i = 0; i < 4; ++i) put_u16(m + TG_HEADER_SIZE + 2 * i, (uint16_t)(raw[i] % TG_ANGLE_STEPS));
+  return finish_message(m, TG_KIND_DATA, creator, seq);
+}
+
+size_t tg_build_type(uint8_t* m, uint32_t creator, uint16_t seq, const tg_type_info* info) {
+  uint8_t* p = m + TG_HEADER_SIZE;
+  p[0] = info->part_kind;
+  p[1] = info->subtype;
+  p[2] = info->colour[0];
+  p[3] = info->colour[1];
+  p[4] = info->colour[2];
+  p[5] = info->fw_major;
+  p[6] = info->fw_minor;
+  p[7] = info->outlets;
+  return finish_message(m, TG_KIND_TYPE, creator, seq);
+}
+
+size_t tg_build_child(uint8_t* m, uint32_t creator, uint16_t seq, uint8_t outlet, const int16_t q14[4]) {
+  uint8_t* p = m + TG_HEADER_SIZE;
+  p[0] = outlet;
+  for (int i = 0; i < 4; ++i) put_u16(p + 1 + 2 * i, (uint16_t)q14[i]);
+  return finish_message(m, TG_KIND_CHILD, creator, seq);
+}
+
+size_t tg_build_poll(uint8_t* f, uint8_t budget) {
+  f[0] = (uint8_t)((TG_PROTOCOL_VERSION << 4) | TG_KIND_POLL);
+  f[1] = budget;
+  put_u16(f + 2, tg_crc16(f, 2));
+  return TG_POLL_SIZE;
+}
+
+size_t tg_build_end(uint8_t* f, uint32_t responder, uint8_t remaining) {
+  f[0] = (uint8_t)((TG_PROTOCOL_VERSION << 4) | TG_KIND_END);
+  put_u32(f + 1, responder);
+  f[5] = remaining;
+  put_u16(f + 6, tg_crc16(f, 6));
+  return TG_END_SIZE;
+}
+
+int tg_check(const uint8_t* m, size_t n) {
+  if (n == 0) return TG_ERR_EMPTY;
+  if ((m[0] >> 4) != TG_PROTOCOL_VERSION) return TG_ERR_VERSION;
+  const uint8_t kind = tg_kind_of(m);
+  const size_t want = tg_frame_size(kind);
+  if (want == 0) return TG_ERR_KIND;
+  if (n != want) return TG_ERR_LENGTH;
+  if (kind == TG_KIND_POLL || kind == TG_KIND_END)
+    return tg_crc16(m, n - 2) == tg_get_u16(m + n - 2) ? TG_OK : TG_ERR_CRC;
+  const size_t body = n - TG_TRAILER_SIZE;
+  if (tg_crc32c(m, body) != tg_get_u32(m + body)) return TG_ERR_CRC;
+  if (tg_crc16(m + body, 9) != tg_get_u16(m + n - 2)) return TG_ERR_LINK_CRC;
+  if (tg_creator_of(m) == 0) return TG_ERR_KIND;
+  return TG_OK;
+}
+
+void tg_fill_link(uint8_t* m, size_t n, uint32_t parent, uint8_t port) {
+  const size_t body = n - TG_TRAILER_SIZE;
+  put_u32(m + body + 4, parent);
+  m[body + 8] = port;
+  put_u16(m + n - 2, tg_crc16(m + body, 9));
+}
+
+void tg_framer_reset(tg_framer* f) {
+  f->n = 0;
+  f->overflow = 0;
+}
+
+int tg_framer_push(tg_framer* f, uint8_t byte, uint8_t* msg) {
+  if (byte != 0) {
+    if (f->n < sizeof f->buf)
+      f->buf[f->n++] = byte;
+    else
+      f->overflow = 1;
+    return 0;
+  }
+  const uint8_t n = f->n, overflow = f->overflow;
+  tg_framer_reset(f);
+  if (overflow) return TG_ERR_OVERSIZE;
+  if (n == 0) return 0;
+  const int len = tg_cobs_decode(f->buf, n, msg, TG_MSG_MAX);
+  if (len < 0) return TG_ERR_COBS;
+  return len == 0 ? TG_ERR_EMPTY : len;
+}

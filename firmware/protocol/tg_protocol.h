@@ -1,0 +1,132 @@
+/* Tangible wire protocol, version 1: the single source of truth for the parts' firmware and the host
+ * (hw/ includes this file). docs/protocol.md is the prose spec; the layout below is normative.
+ *
+ * Every frame on a link is COBS-encoded and ends with 0x00. Decoded, a MESSAGE (DATA, TYPE, CHILD) is
+ *
+ *   off      size  field
+ *   0        1     header: (TG_PROTOCOL_VERSION << 4) | kind
+ *   1        4     creator id, little endian (never 0)
+ *   5        2     sequence number of the creator, little endian (all kinds share one counter; 0 at boot)
+ *   7        P     payload (P fixed per kind: tg_payload_size)
+ *   7+P      4     end-to-end CRC-32C over bytes [0, 7+P): written by the creator, checked by every relay
+ *                  and by the host, never rewritten
+ *   11+P     4     parent id (0 = empty: the creator leaves it empty, the first relay fills it in)
+ *   15+P     1     port of the parent the creator is plugged into (splitter outlet; 0 below a joint;
+ *                  0xFF while empty)
+ *   16+P     2     link CRC-16 over bytes [7+P, 16+P) (end-to-end CRC + parent + port): written by the
+ *                  creator over the empty link section, rewritten once by the first relay, checked by all
+ *
+ * POLL (parent -> child):  header, budget (max messages wanted), CRC-16 over the first 2 bytes.
+ * END  (child -> parent, closes an answer): header, responder id (4), messages still queued (1), CRC-16.
+ */
+#ifndef TG_PROTOCOL_H
+#define TG_PROTOCOL_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "tg_cobs.h"
+#include "tg_crc.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define TG_PROTOCOL_VERSION 1u
+
+enum tg_kind {
+  TG_KIND_DATA = 1,  /* four joint angles, 50 Hz */
+  TG_KIND_TYPE = 2,  /* part type, colour, firmware version, 2 Hz */
+  TG_KIND_CHILD = 3, /* rotation of one splitter outlet, each outlet at 2 Hz */
+  TG_KIND_POLL = 4,  /* downlink: "send me what you have" */
+  TG_KIND_END = 5    /* uplink: end of an answer */
+};
+
+enum tg_part_kind { TG_PART_JOINT = 1, TG_PART_SPLITTER = 2 };
+
+/* Status codes (negative: rejected). */
+enum tg_status {
+  TG_OK = 0,
+  TG_ERR_COBS = -1,      /* not a valid COBS encoding */
+  TG_ERR_OVERSIZE = -2,  /* longer than any frame (a delimiter was lost) */
+  TG_ERR_EMPTY = -3,
+  TG_ERR_VERSION = -4,
+  TG_ERR_KIND = -5,
+  TG_ERR_LENGTH = -6,    /* length does not match the kind */
+  TG_ERR_CRC = -7,       /* end-to-end CRC-32C (or the CRC-16 of POLL/END) mismatch */
+  TG_ERR_LINK_CRC = -8   /* link-section CRC-16 mismatch */
+};
+
+#define TG_HEADER_SIZE 7u
+#define TG_DATA_PAYLOAD 8u   /* 4 x u16 raw 14-bit angles: twist1, bend a, bend b, twist2 */
+#define TG_TYPE_PAYLOAD 8u   /* part kind, subtype, r, g, b, fw major, fw minor, outlet count */
+#define TG_CHILD_PAYLOAD 9u  /* outlet, quaternion w, x, y, z as int16 Q14 */
+#define TG_TRAILER_SIZE 11u  /* e2e CRC (4) + parent (4) + port (1) + link CRC (2) */
+#define TG_MSG_MAX (TG_HEADER_SIZE + TG_CHILD_PAYLOAD + TG_TRAILER_SIZE) /* 27 */
+#define TG_POLL_SIZE 4u
+#define TG_END_SIZE 8u
+/* Largest encoded frame on the wire, delimiter included. */
+#define TG_FRAME_MAX (TG_COBS_MAX_ENCODED(TG_MSG_MAX) + 1u)
+#define TG_PORT_EMPTY 0xFFu
+#define TG_SUBTYPE_NONE 0xFFu
+#define TG_ANGLE_STEPS 16384u /* 14-bit sensors: one turn */
+#define TG_Q14_ONE 16384
+
+typedef struct tg_type_info {
+  uint8_t part_kind; /* tg_part_kind */
+  uint8_t subtype;   /* splitter type index in the kit; TG_SUBTYPE_NONE for joints */
+  uint8_t colour[3]; /* sRGB */
+  uint8_t fw_major, fw_minor;
+  uint8_t outlets; /* 1 for a joint */
+} tg_type_info;
+
+/* Payload size of a message kind, or -1 for POLL/END/unknown kinds. */
+int tg_payload_size(uint8_t kind);
+/* Total decoded length of a frame of this kind, or 0 for an unknown kind. */
+size_t tg_frame_size(uint8_t kind);
+
+/* Builders: write a complete decoded message into m (TG_MSG_MAX bytes) with an empty link section and
+ * return its length. */
+size_t tg_build_data(uint8_t* m, uint32_t creator, uint16_t seq, const uint16_t raw[4]);
+size_t tg_build_type(uint8_t* m, uint32_t creator, uint16_t seq, const tg_type_info* info);
+size_t tg_build_child(uint8_t* m, uint32_t creator, uint16_t seq, uint8_t outlet, const int16_t q14[4]);
+size_t tg_build_poll(uint8_t* f, uint8_t budget);
+size_t tg_build_end(uint8_t* f, uint32_t responder, uint8_t remaining);
+
+/* Validates a decoded frame of any kind: version, kind, exact length, CRCs, non-zero creator.
+ * Returns TG_OK or a negative tg_status. */
+int tg_check(const uint8_t* m, size_t n);
+
+/* Fills the link section of a checked message (parent id, port) and rewrites the link CRC. */
+void tg_fill_link(uint8_t* m, size_t n, uint32_t parent, uint8_t port);
+
+/* Field accessors of a checked frame. */
+static inline uint8_t tg_kind_of(const uint8_t* m) { return (uint8_t)(m[0] & 0x0Fu); }
+static inline uint32_t tg_get_u32(const uint8_t* p) {
+  return (uint32_t)p[0] | ((uint32_t)p[1] << 8) | ((uint32_t)p[2] << 16) | ((uint32_t)p[3] << 24);
+}
+static inline uint16_t tg_get_u16(const uint8_t* p) { return (uint16_t)(p[0] | (p[1] << 8)); }
+static inline uint32_t tg_creator_of(const uint8_t* m) { return tg_get_u32(m + 1); }
+static inline uint16_t tg_seq_of(const uint8_t* m) { return tg_get_u16(m + 5); }
+static inline const uint8_t* tg_payload_of(const uint8_t* m) { return m + TG_HEADER_SIZE; }
+static inline uint32_t tg_parent_of(const uint8_t* m, size_t n) { return tg_get_u32(m + n - 7); }
+static inline uint8_t tg_port_of(const uint8_t* m, size_t n) { return m[n - 3]; }
+
+/* Streaming receiver: collects the encoded bytes of one frame until the 0x00 delimiter. */
+typedef struct tg_framer {
+  uint8_t buf[TG_FRAME_MAX];
+  uint8_t n;
+  uint8_t overflow; /* current frame exceeded TG_FRAME_MAX: discard until the next delimiter */
+} tg_framer;
+
+void tg_framer_reset(tg_framer* f);
+/* Feeds one byte. Returns 0 while a frame is incomplete (or on an empty frame), the decoded length (> 0)
+ * when a frame ended and decoded into msg (TG_MSG_MAX bytes; not yet tg_check-ed), or a negative
+ * tg_status (TG_ERR_COBS, TG_ERR_OVERSIZE) for a frame that cannot be a message. */
+int tg_framer_push(tg_framer* f, uint8_t byte, uint8_t* msg);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

@@ -1,0 +1,44 @@
+// DeviceDescription: the physical device a plan prescribes, as the simulator builds it: joint and
+// splitter parts (phantom splitters are not physical and vanish: their child plugs into the phantom's
+// parent), each with a part id, its parent part and the port it plugs into.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "core/plan.h"
+#include "core/result.h"
+
+namespace tangible::hw {
+
+struct DevicePart {
+  uint32_t id = 0;  // non-zero part id, as kept in a real part's flash
+  PartKind kind = PartKind::kJoint;
+  int subtype = -1;         // splitters: index into Kit::splitters
+  std::string label;        // the plan's label ("J3", "S1")
+  int plan_index = -1;      // index into Plan::parts
+  int parent = -1;          // index into DeviceDescription::parts; -1: plugged into the host
+  int port = 0;             // outlet of the parent (0 below a joint)
+  std::array<uint8_t, 3> colour{};
+  std::vector<Eigen::Quaterniond> outlet_rotations;  // splitters: outlet_rotation(type, k) for each outlet
+};
+
+struct DeviceDescription {
+  std::vector<DevicePart> parts;  // parents before children
+  int index_of(uint32_t id) const;
+  int joint_count() const;
+};
+
+// Part id the simulator gives plan part `plan_index` (a hash of its label and index; never 0).
+uint32_t simulated_part_id(const Plan& plan, int plan_index);
+
+// Builds the physical device of a plan. Errors (naming the plan part) for a part whose parent is not
+// earlier in the list, a splitter type missing from the kit, an outlet out of range, two parts in one
+// outlet, or more than one part plugged into the host.
+Result<DeviceDescription> describe_device(const Plan& plan);
+
+}  // namespace tangible::hw

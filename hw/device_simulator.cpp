@@ -1,0 +1,247 @@
+#include "hw/device_simulator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <string>
+
+#include "hw/message.h"
+
+namespace tangible::hw {
+
+struct DeviceSimulator::Sim {
+  DeviceSimulator* owner = nullptr;
+  int index = 0;
+  tg_part_config config{};
+  tg_part part{};
+  tg_host_board board{};
+  int64_t off_until_ms = 0;  // a fault rooted here keeps the subtree off until then
+  bool was_powered = false;
+  tg_framer own_framer{};  // watches what this part sends up, to record the messages it created
+};
+
+DeviceSimulator::DeviceSimulator(DeviceDescription device, Motion motion, FaultSpec faults,
+                                 std::vector<JointCalibration> calibration)
+    : device_(std::move(device)), motion_(std::move(motion)), spec_(faults), calibration_(std::move(calibration)),
+      rng_(faults.seed) {
+  calibration_.resize(device_.parts.size());
+  for (size_t i = 0; i < device_.parts.size(); ++i) {
+    const DevicePart& d = device_.parts[i];
+    auto s = std::make_unique<Sim>();
+    s->owner = this;
+    s->index = static_cast<int>(i);
+    tg_part_config& c = s->config;
+    c.id = d.id;
+    c.type.part_kind = d.kind == PartKind::kJoint ? TG_PART_JOINT : TG_PART_SPLITTER;
+    c.type.subtype = d.kind == PartKind::kJoint ? TG_SUBTYPE_NONE : static_cast<uint8_t>(d.subtype);
+    std::memcpy(c.type.colour, d.colour.data(), 3);
+    c.type.fw_major = TG_FW_MAJOR;
+    c.type.fw_minor = TG_FW_MINOR;
+    c.type.outlets = d.kind == PartKind::kJoint ? 1 : static_cast<uint8_t>(d.outlet_rotations.size());
+    for (size_t k = 0; k < d.outlet_rotations.size() && k < TG_MAX_OUTLETS; ++k) {
+      const Eigen::Quaterniond& q = d.outlet_rotations[k];
+      const double v[4] = {q.w(), q.x(), q.y(), q.z()};
+      for (int a = 0; a < 4; ++a) c.outlet_q14[k][a] = static_cast<int16_t>(std::lround(v[a] * TG_Q14_ONE));
+    }
+    tg_host_board_init(&s->board);
+    s->board.on_read = &DeviceSimulator::on_read;
+    s->board.user = s.get();
+    parts_.push_back(std::move(s));
+  }
+  angles_.assign(device_.parts.size(), JointAngles{});
+  if (spec_.unplug_every > 0 && device_.parts.size() > 1)
+    next_unplug_ms_ = static_cast<int64_t>(std::exponential_distribution<double>(1.0 / spec_.unplug_every)(rng_) * 1000) + 500;
+  if (spec_.power_every > 0)
+    next_power_ms_ = static_cast<int64_t>(std::exponential_distribution<double>(1.0 / spec_.power_every)(rng_) * 1000) + 500;
+}
+
+DeviceSimulator::~DeviceSimulator() = default;
+
+void DeviceSimulator::on_read(void* user, const tg_host_board* b) {
+  Sim* s = static_cast<Sim*>(user);
+  DeviceSimulator* self = s->owner;
+  DataTruth t;
+  t.time = self->now();
+  t.sensor = uncalibrate(self->angles_[s->index], self->calibration_[s->index]);
+  for (int a = 0; a < 4; ++a) t.raw[a] = b->raw_angles[a];
+  const uint64_t key = (static_cast<uint64_t>(s->config.id) << 16) | s->part.seq;  // seq of the DATA being built
+  self->data_truth_.emplace(key, t);
+}
+
+bool DeviceSimulator::powered(int part) const {
+  for (int i = part; i >= 0; i = device_.parts[i].parent)
+    if (now_ms_ < parts_[i]->off_until_ms) return false;
+  return true;
+}
+
+bool DeviceSimulator::connected(int part) const { return powered(part); }
+
+void DeviceSimulator::start_fault(FaultEvent::Kind kind, int part, double seconds) {
+  const int64_t until = now_ms_ + std::max<int64_t>(1, std::llround(seconds * 1000));
+  parts_[part]->off_until_ms = std::max(parts_[part]->off_until_ms, until);
+  fault_log_.push_back({kind, part, now(), until / 1000.0});
+}
+
+void DeviceSimulator::unplug(int part, double seconds) { start_fault(FaultEvent::kUnplug, part, seconds); }
+void DeviceSimulator::power_loss(int part, double seconds) { start_fault(FaultEvent::kPowerLoss, part, seconds); }
+
+void DeviceSimulator::schedule_random_faults() {
+  const int n = static_cast<int>(device_.parts.size());
+  auto active = [&](FaultEvent::Kind kind) {
+    for (const FaultEvent& f : fault_log_)
+      if (f.kind == kind && now() < f.end) return true;
+    return false;
+  };
+  if (next_unplug_ms_ >= 0 && now_ms_ >= next_unplug_ms_) {
+    if (!active(FaultEvent::kUnplug)) {  // one unplugged subtree at a time
+      const int part = std::uniform_int_distribution<int>(1, n - 1)(rng_);
+      start_fault(FaultEvent::kUnplug, part,
+                  std::uniform_real_distribution<double>(spec_.unplug_min, spec_.unplug_max)(rng_));
+    }
+    next_unplug_ms_ = now_ms_ + static_cast<int64_t>(
+        std::exponential_distribution<double>(1.0 / spec_.unplug_every)(rng_) * 1000) + 1;
+  }
+  if (next_power_ms_ >= 0 && now_ms_ >= next_power_ms_) {
+    if (!active(FaultEvent::kPowerLoss)) {
+      const int part = std::uniform_int_distribution<int>(0, n - 1)(rng_);
+      start_fault(FaultEvent::kPowerLoss, part,
+                  std::uniform_real_distribution<double>(spec_.power_min, spec_.power_max)(rng_));
+    }
+    next_power_ms_ = now_ms_ + static_cast<int64_t>(
+        std::exponential_distribution<double>(1.0 / spec_.power_every)(rng_) * 1000) + 1;
+  }
+}
+
+std::vector<uint8_t> DeviceSimulator::faulty(const uint8_t* bytes, size_t n, bool apply) {
+  std::vector<uint8_t> out;
+  out.reserve(n);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (size_t i = 0; i < n; ++i) {
+    uint8_t b = bytes[i];
+    if (apply && (spec_.drop > 0 || spec_.corrupt > 0)) {
+      const double x = u(rng_);
+      if (x < spec_.drop) {
+        stats_.dropped++;
+        continue;
+      }
+      if (x < spec_.drop + spec_.corrupt) {
+        b ^= static_cast<uint8_t>(std::uniform_int_distribution<int>(1, 255)(rng_));
+        stats_.corrupted++;
+      }
+    }
+    out.push_back(b);
+  }
+  return out;
+}
+
+void DeviceSimulator::record_own(int part, const uint8_t* bytes, size_t n) {
+  Sim& s = *parts_[part];
+  uint8_t m[TG_MSG_MAX];
+  for (size_t i = 0; i < n; ++i) {
+    const int len = tg_framer_push(&s.own_framer, bytes[i], m);
+    if (len <= 0 || tg_check(m, static_cast<size_t>(len)) != TG_OK) continue;
+    if (tg_kind_of(m) > TG_KIND_CHILD || tg_creator_of(m) != s.config.id) continue;
+    created_.emplace(reinterpret_cast<const char*>(m), static_cast<size_t>(len) - 7u);
+  }
+}
+
+bool DeviceSimulator::created(const uint8_t* body, size_t n) const {
+  return created_.count(std::string(reinterpret_cast<const char*>(body), n)) != 0;
+}
+
+std::vector<DataTruth> DeviceSimulator::data_truth(uint32_t id, uint16_t seq) const {
+  std::vector<DataTruth> out;
+  auto [a, b] = data_truth_.equal_range((static_cast<uint64_t>(id) << 16) | seq);
+  for (auto it = a; it != b; ++it) out.push_back(it->second);
+  return out;
+}
+
+const tg_part_stats& DeviceSimulator::part_stats(int part) const { return parts_.at(part)->part.stats; }
+
+void DeviceSimulator::host_write(const uint8_t* bytes, size_t n) {
+  from_host_.insert(from_host_.end(), bytes, bytes + n);
+  stats_.bytes_from_host += n;
+}
+
+std::vector<uint8_t> DeviceSimulator::host_read() {
+  std::vector<uint8_t> out;
+  out.swap(to_host_);
+  stats_.bytes_to_host += out.size();
+  return out;
+}
+
+void DeviceSimulator::advance_to(double t) {
+  const int64_t target = static_cast<int64_t>(std::floor(t * 1000.0 + 1e-6));
+  while (now_ms_ < target) {
+    ++now_ms_;
+    step();
+  }
+}
+
+void DeviceSimulator::step() {
+  const uint32_t ms = static_cast<uint32_t>(now_ms_);
+  const int n = static_cast<int>(parts_.size());
+  schedule_random_faults();
+  std::vector<bool> on(n);
+  for (int i = 0; i < n; ++i) {
+    on[i] = powered(i);
+    Sim& s = *parts_[i];
+    if (on[i] && !s.was_powered) {  // (re)boot: empty queues, sequence 0
+      tg_part_init(&s.part, &s.config, &tg_host_board_ops, &s.board, ms);
+      tg_host_board_init(&s.board);
+      s.board.on_read = &DeviceSimulator::on_read;
+      s.board.user = &s;
+      tg_framer_reset(&s.own_framer);
+    }
+    s.was_powered = on[i];
+  }
+  motion_.evaluate(now(), angles_);
+  for (int i = 0; i < n; ++i) {
+    if (!on[i] || device_.parts[i].kind != PartKind::kJoint) continue;
+    const auto sensor = uncalibrate(angles_[i], calibration_[i]);
+    for (int a = 0; a < 4; ++a) parts_[i]->board.raw_angles[a] = radians_to_raw(sensor[a]);
+  }
+  // The host's bytes reach the base part (if it is plugged in and powered).
+  if (!from_host_.empty()) {
+    const std::vector<uint8_t> in = faulty(from_host_.data(), from_host_.size(), true);
+    from_host_.clear();
+    if (n > 0 && on[0])
+      for (uint8_t b : in) tg_part_rx(&parts_[0]->part, TG_PORT_UP, b, ms);
+  }
+  for (int i = 0; i < n; ++i)
+    if (on[i]) tg_part_tick(&parts_[i]->part, ms);
+  // Deliver bytes along the links until nothing moves (answers to polls travel within the same ms).
+  uint8_t buf[TG_HOST_OUT_CAP];
+  for (int round = 0; round < 16; ++round) {
+    bool moved = false;
+    for (int i = 0; i < n; ++i) {
+      Sim& s = *parts_[i];
+      if (!on[i]) continue;
+      const int parent = device_.parts[i].parent;
+      if (size_t k = tg_host_board_take(&s.board, TG_PORT_UP, buf, sizeof buf)) {
+        moved = true;
+        record_own(i, buf, k);
+        if (parent < 0) {
+          const std::vector<uint8_t> out = faulty(buf, k, true);
+          to_host_.insert(to_host_.end(), out.begin(), out.end());
+        } else if (on[parent]) {
+          const std::vector<uint8_t> out = faulty(buf, k, spec_.all_links);
+          for (uint8_t b : out) tg_part_rx(&parts_[parent]->part, static_cast<uint8_t>(device_.parts[i].port), b, ms);
+        }
+      }
+      for (uint8_t port = 0; port < s.config.type.outlets; ++port) {
+        const size_t k = tg_host_board_take(&s.board, port, buf, sizeof buf);
+        if (k == 0) continue;
+        moved = true;
+        for (int c = 0; c < n; ++c) {
+          if (device_.parts[c].parent != i || device_.parts[c].port != port || !on[c]) continue;
+          const std::vector<uint8_t> out = faulty(buf, k, spec_.all_links);
+          for (uint8_t b : out) tg_part_rx(&parts_[c]->part, TG_PORT_UP, b, ms);
+        }
+      }
+    }
+    if (!moved) break;
+  }
+}
+
+}  // namespace tangible::hw

@@ -1,0 +1,95 @@
+#include "hw/posix_serial_port.h"
+
+#include <fcntl.h>
+#include <poll.h>
+#include <termios.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+
+namespace tangible::hw {
+
+namespace {
+speed_t speed_of(int baud) {
+  switch (baud) {
+    case 9600: return B9600;
+    case 19200: return B19200;
+    case 38400: return B38400;
+    case 57600: return B57600;
+    case 115200: return B115200;
+    case 230400: return B230400;
+    case 460800: return B460800;
+    case 921600: return B921600;
+    default: return B230400;
+  }
+}
+}  // namespace
+
+bool set_raw_mode(int fd, int baud) {
+  termios t{};
+  if (tcgetattr(fd, &t) != 0) return false;
+  cfmakeraw(&t);
+  t.c_cflag |= CLOCAL | CREAD;
+  t.c_cflag &= ~(CSTOPB | CRTSCTS);
+  t.c_cc[VMIN] = 0;
+  t.c_cc[VTIME] = 0;
+  cfsetispeed(&t, speed_of(baud));
+  cfsetospeed(&t, speed_of(baud));
+  return tcsetattr(fd, TCSANOW, &t) == 0;
+}
+
+Result<std::unique_ptr<SerialPort>> PosixSerialPort::open(const std::string& path, int baud) {
+  const int fd = ::open(path.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) return Error{path + ": cannot open: " + std::strerror(errno)};
+  if (!isatty(fd)) {
+    ::close(fd);
+    return Error{path + ": not a terminal device"};
+  }
+  if (!set_raw_mode(fd, baud)) {
+    const std::string why = std::strerror(errno);
+    ::close(fd);
+    return Error{path + ": cannot set raw mode: " + why};
+  }
+  tcflush(fd, TCIOFLUSH);
+  return std::unique_ptr<SerialPort>(new PosixSerialPort(fd, path));
+}
+
+PosixSerialPort::~PosixSerialPort() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+Result<size_t> PosixSerialPort::read(uint8_t* buf, size_t cap, int timeout_ms) {
+  pollfd p{fd_, POLLIN, 0};
+  const int r = ::poll(&p, 1, timeout_ms < 0 ? 0 : timeout_ms);
+  if (r < 0) {
+    if (errno == EINTR) return size_t{0};
+    return Error{path_ + ": poll: " + std::strerror(errno)};
+  }
+  if (r == 0) return size_t{0};
+  if (!(p.revents & POLLIN)) return Error{path_ + ": port closed"};  // POLLHUP / POLLERR / POLLNVAL only
+  const ssize_t n = ::read(fd_, buf, cap);
+  if (n > 0) return static_cast<size_t>(n);
+  if (n < 0 && (errno == EAGAIN || errno == EINTR)) return size_t{0};
+  return Error{path_ + ": " + (n == 0 ? std::string("port closed") : std::string(std::strerror(errno)))};
+}
+
+Status PosixSerialPort::write(const uint8_t* bytes, size_t n) {
+  size_t done = 0;
+  int waits = 0;
+  while (done < n) {
+    const ssize_t w = ::write(fd_, bytes + done, n - done);
+    if (w > 0) {
+      done += static_cast<size_t>(w);
+      continue;
+    }
+    if (w < 0 && errno != EAGAIN && errno != EINTR) return Error{path_ + ": write: " + std::strerror(errno)};
+    pollfd p{fd_, POLLOUT, 0};
+    if (::poll(&p, 1, 10) < 0 && errno != EINTR) return Error{path_ + ": poll: " + std::strerror(errno)};
+    if (p.revents & (POLLHUP | POLLERR | POLLNVAL)) return Error{path_ + ": port closed"};
+    if (++waits > 10) return Error{path_ + ": write timed out"};
+  }
+  return {};
+}
+
+}  // namespace tangible::hw

@@ -74,11 +74,14 @@ std::unique_ptr<PoseInterpolator> make_pose_interpolator(std::string_view method
   if (method == "rigid") return std::make_unique<RigidInterpolator>();
   if (method == "delaunay") return std::make_unique<PoseSpaceDelaunay>();
   if (method == "rbf") return std::make_unique<PoseSpaceRbf>();
+  if (method == "rbf-cubic") return std::make_unique<PoseSpaceRbf>(RbfOptions{RbfKernel::kCubic}, "rbf-cubic");
+  if (method == "rbf-gaussian")
+    return std::make_unique<PoseSpaceRbf>(RbfOptions{RbfKernel::kGaussian}, "rbf-gaussian");
   if (method == "idw") return std::make_unique<PoseSpaceIdw>();
   return nullptr;
 }
 
-std::vector<std::string> pose_interpolator_methods() { return {"rigid", "delaunay", "rbf", "idw"}; }
+std::vector<std::string> pose_interpolator_methods() { return {"rigid", "delaunay", "rbf", "rbf-cubic", "rbf-gaussian", "idw"}; }
 
 std::string_view default_pose_interpolator() { return "rbf"; }
 

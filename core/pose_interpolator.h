@@ -5,7 +5,7 @@
 //                   allocation-free, controlled joints ALWAYS get the device's rotations unchanged.
 // Methods: "rigid" (no interpolation: rest rotations), "delaunay" (the paper: PCA to 2D, Delaunay,
 // barycentric blend; core/pose_space_delaunay.h), "rbf" (radial basis functions over rotation distances,
-// pose space deformation; core/pose_space_rbf.h), "idw" (tapered inverse-distance weights over the k
+// pose space deformation; core/pose_space_rbf.h: "rbf" linear kernel, "rbf-cubic", "rbf-gaussian"), "idw" (tapered inverse-distance weights over the k
 // nearest samples; core/pose_space_idw.h). The default is chosen by measurement (docs/pose-space.md).
 #pragma once
 
@@ -54,7 +54,7 @@ class PoseInterpolator {
   virtual std::span<const double> last_weights() const = 0;
 };
 
-// "rigid", "delaunay", "rbf", "idw"; nullptr for an unknown name.
+// A method by name (pose_interpolator_methods()); nullptr for an unknown name.
 std::unique_ptr<PoseInterpolator> make_pose_interpolator(std::string_view method);
 std::vector<std::string> pose_interpolator_methods();
 // The method the leave-one-out measurement found best (docs/pose-space.md).

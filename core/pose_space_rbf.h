@@ -26,7 +26,7 @@ enum class RbfKernel {
 struct RbfOptions {
   RbfKernel kernel = RbfKernel::kLinear;
   double width_scale = 2.0;    // Gaussian only
-  double regulariser = 1e-9;   // lambda, relative to the largest |Phi| entry (>= 0)
+  double regulariser = 1e-12;  // lambda, relative to the largest |Phi| entry (>= 0)
 };
 
 class PoseSpaceRbf final : public PoseInterpolator {

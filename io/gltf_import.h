@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "core/result.h"
 #include "core/rig.h"
@@ -21,5 +22,10 @@ struct ImportOptions {
 // Errors name the file and the element, in words a user understands, e.g.
 // "Horse.glb: accessors/7: 812 indices reach vertex 900 but the mesh has 640 vertices".
 Result<Rig> import_gltf(const std::string& path, const ImportOptions& options = {});
+
+// The same from the bytes of a .glb or self-contained .gltf (external buffer files are refused); `filename`
+// is used in messages. For the fuzzer and for data that does not come from a file.
+Result<Rig> import_gltf_from_memory(const std::vector<unsigned char>& bytes, const std::string& filename,
+                                    const ImportOptions& options = {});
 
 }  // namespace tangible::io

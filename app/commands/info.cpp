@@ -1,0 +1,110 @@
+// `tangible info FILE [--json]`: what the importer made of a rigged glTF character: joints (deforming /
+// control), roots, mesh, clips with keyframes and durations, sample poses and the fixes applied.
+// A file that cannot be loaded gives one line on stderr and exit status 1.
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "app/command.h"
+#include "io/gltf_import.h"
+
+namespace tangible::app {
+
+int run_info_command(const std::string& file, bool json);  // also used by app/main_job.cpp
+
+namespace {
+
+struct InfoOptions {
+  std::string file;
+  bool json = false;
+};
+
+int count_deforming(const Skeleton& s) {
+  int n = 0;
+  for (uint8_t d : s.deforming) n += d ? 1 : 0;
+  return n;
+}
+
+std::string root_names(const Skeleton& s) {
+  std::string out;
+  for (int r : s.roots()) out += (out.empty() ? "" : ", ") + s.names[r];
+  return out;
+}
+
+nlohmann::json to_json(const Rig& rig) {
+  const Skeleton& s = rig.skeleton;
+  nlohmann::json j;
+  j["file"] = rig.source_path;
+  j["joints"] = s.joint_count();
+  j["deforming"] = count_deforming(s);
+  j["control"] = s.joint_count() - count_deforming(s);
+  nlohmann::json roots = nlohmann::json::array(), control = nlohmann::json::array();
+  for (int r : s.roots()) roots.push_back({{"name", s.names[r]}, {"node", s.gltf_nodes[r]}});
+  for (int i = 0; i < s.joint_count(); ++i)
+    if (!s.deforming[i]) control.push_back(s.names[i]);
+  j["roots"] = roots;
+  j["control_joints"] = control;
+  j["mesh_parts"] = rig.mesh.parts.size();
+  j["vertices"] = rig.mesh.vertex_count();
+  j["triangles"] = rig.mesh.triangle_count();
+  nlohmann::json clips = nlohmann::json::array();
+  for (const Clip& c : rig.clips)
+    clips.push_back({{"name", c.name}, {"keyframes", c.key_times.size()}, {"duration", c.duration},
+                     {"tracks", c.tracks.size()}});
+  j["clips"] = clips;
+  j["sample_poses"] = rig.samples.size();
+  const ImportReport& r = rig.report;
+  j["fixes"] = {{"renormalised_weights", r.renormalised_weights},
+                {"dropped_duplicate_poses", r.dropped_duplicate_poses},
+                {"computed_normals", r.computed_normals},
+                {"rigid_mesh_vertices", r.rigid_mesh_vertices},
+                {"bind_vs_default_joints", r.bind_vs_default_joints},
+                {"bind_vs_default_max_angle_deg", r.bind_vs_default_max_angle * 180.0 / M_PI}};
+  j["notes"] = r.notes;
+  return j;
+}
+
+void print_text(const Rig& rig) {
+  const Skeleton& s = rig.skeleton;
+  const int deforming = count_deforming(s);
+  std::printf("%s\n", rig.source_path.c_str());
+  std::printf("  joints        %d (%d deforming, %d control)\n", s.joint_count(), deforming, s.joint_count() - deforming);
+  std::printf("  roots         %zu: %s\n", s.roots().size(), root_names(s).c_str());
+  std::printf("  mesh          %zu parts, %d vertices, %d triangles\n", rig.mesh.parts.size(), rig.mesh.vertex_count(),
+              rig.mesh.triangle_count());
+  std::printf("  clips         %zu\n", rig.clips.size());
+  for (const Clip& c : rig.clips)
+    std::printf("    %-40s %4zu keyframes %8.3f s\n", c.name.c_str(), c.key_times.size(), c.duration);
+  const ImportReport& r = rig.report;
+  std::printf("  sample poses  %zu (%d near-duplicates dropped)\n", rig.samples.size(), r.dropped_duplicate_poses);
+  std::printf("  fixes         %d vertices with renormalised weights, %d computed normals\n", r.renormalised_weights,
+              r.computed_normals);
+  if (r.rigid_mesh_vertices) std::printf("  rigid         %d vertices of meshes parented to joints\n", r.rigid_mesh_vertices);
+  for (const std::string& note : r.notes) std::printf("  note          %s\n", note.c_str());
+}
+
+const RegisterCommand reg{{"info", "Summarise a rigged glTF character (joints, mesh, clips, fixes)",
+                           [](CLI::App& cmd) -> Runner {
+                             auto opts = std::make_shared<InfoOptions>();
+                             cmd.add_option("file", opts->file, "Character (.glb or .gltf)")->required();
+                             cmd.add_flag("--json", opts->json, "Print JSON instead of text");
+                             return [opts] { return run_info_command(opts->file, opts->json); };
+                           }}};
+
+}  // namespace
+
+int run_info_command(const std::string& file, bool json) {
+  auto rig = io::import_gltf(file);
+  if (!rig) {
+    std::fprintf(stderr, "tangible: error: %s\n", rig.error().c_str());
+    return 1;
+  }
+  if (json) std::printf("%s\n", to_json(rig.value()).dump(1).c_str());
+  else print_text(rig.value());
+  return 0;
+}
+
+}  // namespace tangible::app

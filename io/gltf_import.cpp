@@ -1,0 +1,51 @@
+// import_gltf: the staged importer. container + JSON checks (gltf_document) -> skeleton (gltf_skeleton)
+// -> meshes and deforming joints (gltf_mesh) -> clips (gltf_clips) -> sample poses (core/sample_poses).
+#include "io/gltf_import.h"
+
+#include "core/sample_poses.h"
+#include "io/gltf_clips.h"
+#include "io/gltf_document.h"
+#include "io/gltf_mesh.h"
+#include "io/gltf_skeleton.h"
+#include "io/gltf_validate.h"
+
+namespace tangible::io {
+
+namespace {
+
+Result<Rig> import_document(const GltfDocument& doc, const std::string& path, const ImportOptions& options) {
+  if (Status st = validate_gltf_contents(doc); !st) return Error{st.error()};
+  Rig rig;
+  rig.source_path = path;
+  GltfRigFrames frames;
+  if (Status st = import_gltf_skeleton(doc, rig, frames); !st) return Error{st.error()};
+  if (Status st = import_gltf_meshes(doc, frames, options, rig); !st) return Error{st.error()};
+  if (Status st = import_gltf_clips(doc, frames, rig); !st) return Error{st.error()};
+  // The size unit of the duplicate test: the joints' bind diagonal, or the mesh's when all joints coincide.
+  double size = frames.bind_diagonal;
+  if (!(size > 1e-9) && rig.mesh.vertex_count() > 0)
+    size = (rig.mesh.positions.colwise().maxCoeff() - rig.mesh.positions.colwise().minCoeff()).cast<double>().norm();
+  if (!(size > 1e-9)) size = 1.0;
+  DuplicateThresholds thresholds;
+  thresholds.rotation = options.duplicate_rotation;
+  thresholds.translation = options.duplicate_translation * size;
+  rig.samples = sample_poses(rig.skeleton, rig.clips, thresholds, &rig.report.dropped_duplicate_poses);
+  return rig;
+}
+
+}  // namespace
+
+Result<Rig> import_gltf(const std::string& path, const ImportOptions& options) {
+  auto doc = load_gltf_document(path);
+  if (!doc) return Error{doc.error()};
+  return import_document(doc.value(), path, options);
+}
+
+Result<Rig> import_gltf_from_memory(const std::vector<unsigned char>& bytes, const std::string& filename,
+                                    const ImportOptions& options) {
+  auto doc = load_gltf_document_from_memory(bytes, filename, "");
+  if (!doc) return Error{doc.error()};
+  return import_document(doc.value(), filename, options);
+}
+
+}  // namespace tangible::io

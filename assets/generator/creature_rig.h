@@ -1,0 +1,17 @@
+// creature_rig: turns a Creature design into a core Rig: skeleton (identity bind rotations), the meshed
+// and skinned body plus membranes, one MeshPart per material, and the clips sampled at their keys.
+#pragma once
+
+#include "core/rig.h"
+#include "creature.h"
+
+namespace tangible::gen {
+
+struct RigStats {
+  int body_triangles = 0, membrane_triangles = 0;
+  double signed_volume = 0;  // m^3, positive when the triangles face outward
+};
+
+Rig creature_rig(const Creature& creature, RigStats* stats = nullptr);
+
+}  // namespace tangible::gen

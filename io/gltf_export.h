@@ -1,0 +1,43 @@
+// export_gltf: writes a core Rig (skeleton, skinned mesh, clips) as glTF 2.0: a binary .glb with one BIN
+// chunk, or a .gltf with its buffer in a .bin file beside it (same stem). The general writer for the
+// generated demo creatures and for recorded takes.
+//
+// What is written:
+//   - one node per joint, with the joint's default_local as node TRS (the rest of clips), children in
+//     joint order; a root whose root_parent_world is not the identity gets a parent node with that matrix;
+//   - one skin over all joints, inverse bind matrices = inverse of the world bind matrices (bind_local);
+//   - one mesh node (scene root, no transform) with one primitive per MeshPart and a material each
+//     (baseColorFactor = MeshPart::base_color). Each primitive holds only the vertices its triangles use,
+//     in ascending index order (a vertex shared by two parts is written twice). Attributes POSITION,
+//     NORMAL, JOINTS_0/WEIGHTS_0 and JOINTS_1/WEIGHTS_1 when any vertex uses influences 5..8;
+//   - one animation per clip with at least one track; rotations are normalised and sign-aligned key to
+//     key so that LINEAR interpolation takes the short way.
+// The bytes depend only on the rig and the options (sorted JSON keys, shortest round-trip numbers).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/result.h"
+#include "core/rig.h"
+
+namespace tangible::io {
+
+struct ExportOptions {
+  std::string generator = "Tangible";  // asset.generator
+  std::string copyright;               // asset.copyright, omitted when empty
+  bool write_mesh = true;              // false: skeleton and clips only (a take without its character)
+  bool write_clips = true;
+};
+
+// Writes `rig` to `path`; the format follows the extension (.glb or .gltf, case-insensitive).
+// Errors name the file and the element, e.g. "take.glb: clips/2 (walk) tracks/5: times are not
+// strictly increasing at key 3".
+Status export_gltf(const Rig& rig, const std::string& path, const ExportOptions& options = {});
+
+// The .glb bytes export_gltf would write (for tests and in-memory use). `name` is used in messages.
+Result<std::vector<uint8_t>> export_glb_bytes(const Rig& rig, const std::string& name,
+                                              const ExportOptions& options = {});
+
+}  // namespace tangible::io

@@ -1,0 +1,26 @@
+// plan_json: the device plan file (docs/plan-format.md, schema versioned). write_plan fills in the rig's
+// sha256 when the plan has none; read_plan checks the version and every field it needs.
+#pragma once
+
+#include <string>
+
+#include "core/plan.h"
+#include "core/result.h"
+#include "core/rig.h"
+
+namespace tangible::io {
+
+inline constexpr int kPlanFormatVersion = 1;
+
+// rig: the rig the plan was made for (node indices and names of the joints, the file to hash).
+Status write_plan(const Plan& plan, const Rig& rig, const std::string& path);
+std::string plan_to_json_text(const Plan& plan, const Rig& rig);
+
+Result<Plan> read_plan(const std::string& path);
+Result<Plan> parse_plan(const std::string& text, const std::string& where);
+
+// Lower-case hex SHA-256 of a file ("" when it cannot be read).
+std::string sha256_file(const std::string& path);
+std::string sha256_hex(const std::string& bytes);
+
+}  // namespace tangible::io

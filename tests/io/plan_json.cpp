@@ -1,0 +1,138 @@
+#include "io/plan_json.h"
+
+#include <cstdio>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "core/reduction.h"
+#include "io/gltf_import.h"
+#include "io/kit_json.h"
+#include "test_support.h"
+
+using namespace tangible;
+
+namespace {
+
+Kit default_kit() {
+  Result<Kit> k = io::read_kit((test::source_dir() / "assets/kits/default.json").string());
+  REQUIRE(k);
+  return *k;
+}
+
+std::string run(const std::string& cmd) {
+  std::string out;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return out;
+  char buf[4096];
+  while (size_t n = fread(buf, 1, sizeof buf, p)) out.append(buf, n);
+  pclose(p);
+  return out;
+}
+
+const char* kMinimalPlan = R"({"format": "tangible-plan", "version": 1,
+  "kit": {"version": 1, "joints": 2},
+  "parts": [{"id": 0, "node": 3, "type": "joint", "joint": 1, "parent": -1, "parent_outlet": 0,
+             "pre": [0,0,0,1], "post": [0,0,0,1], "rest_rotation": [0,0,0,1]}],
+  "samples": [{"clip": 0, "time": 0.5, "error": 0.1, "rotations": {"2": [0,0,0,1], "3": [0,0,0,1]},
+               "device_rotations": [[0,0,0,1]]}]})";
+
+}  // namespace
+
+TEST_CASE("plan_json: bad plan files give an error naming the field", "[plan_json]") {
+  auto error_of = [](const std::string& text) {
+    Result<Plan> p = io::parse_plan(text, "plan.json");
+    return p ? std::string() : p.error();
+  };
+  CHECK(error_of("{").find("plan.json: not valid JSON") == 0);
+  CHECK(error_of(R"({"version": 1})") == "plan.json: format: expected \"tangible-plan\"");
+  CHECK(error_of(R"({"format": "tangible-plan", "version": 7})").find("plan.json: version: 7 is not") == 0);
+  CHECK(error_of(R"({"format": "tangible-plan", "version": 1})") == "plan.json: kit: missing");
+  CHECK(error_of(R"({"format": "tangible-plan", "version": 1, "kit": {"version": 1}})") ==
+        "plan.json: kit: joints: missing");
+  std::string bad = kMinimalPlan;
+  bad.replace(bad.find("\"parent\": -1"), 12, "\"parent\": 4");
+  CHECK(error_of(bad) == "plan.json: parts[0].parent: 4 is not an earlier part");
+  bad = kMinimalPlan;
+  bad.replace(bad.find("\"pre\": [0,0,0,1]"), 16, "\"pre\": [0,0,0]");
+  CHECK(error_of(bad) == "plan.json: parts[0].pre: expected [x, y, z, w]");
+  bad = kMinimalPlan;
+  bad.replace(bad.find("\"type\": \"joint\""), 15, "\"type\": \"gear\"");
+  CHECK(error_of(bad) == "plan.json: parts[0].type: expected \"joint\" or \"splitter\"");
+  bad = kMinimalPlan;
+  bad.replace(bad.find("\"3\": [0,0,0,1]"), 14, "\"3\": [0,0,0,0]");
+  CHECK(error_of(bad) == "plan.json: samples[0].rotations.3: not a rotation (zero or non-finite)");
+  bad = kMinimalPlan;
+  bad.replace(bad.find("\"device_rotations\": [[0,0,0,1]]"), 31, "\"device_rotations\": []");
+  CHECK(error_of(bad) == "plan.json: samples[0].device_rotations: 0 rotations for 1 parts");
+  CHECK(error_of(kMinimalPlan).empty());
+  CHECK(io::read_plan("/nonexistent/plan.json").error() == "/nonexistent/plan.json: cannot open the plan file");
+}
+
+TEST_CASE("plan_json: sha256 of known strings", "[plan_json]") {
+  CHECK(io::sha256_hex("") == "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
+  CHECK(io::sha256_hex("abc") == "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+  CHECK(io::sha256_hex(std::string(1000, 'a')) == "41edece42d63e8d9bf515a9ba6932e1c20cbc9f5a5d134645adb5db1b9737ea3");
+}
+
+TEST_CASE("plan_json: a corpus plan round-trips and the independent checker recomputes its errors",
+          "[plan_json][corpus]") {
+  TANGIBLE_REQUIRE_CORPUS();
+  for (const char* model : {"KhronosFox/Fox.glb", "QuaterniusHorse/Horse.glb", "RiggedFigure/RiggedFigure.glb"}) {
+    const std::string path = (test::corpus_dir() / model).string();
+    INFO(model);
+    io::ImportOptions io_opts;
+    io_opts.load_mesh = true;
+    Result<Rig> rig = io::import_gltf(path, io_opts);
+    REQUIRE(rig);
+    ReductionOptions opts;
+    opts.max_samples = 24;
+    Result<Plan> plan = reduce(*rig, default_kit(), opts);
+    REQUIRE(plan);
+    CHECK(plan->error_total < plan->error_rigid);
+    const auto tmp = test::scratch_dir("plan_json") / "plan.json";
+    REQUIRE(io::write_plan(*plan, *rig, tmp.string()));
+
+    Result<Plan> back = io::read_plan(tmp.string());
+    REQUIRE(back);
+    CHECK(back->rig_sha256 == io::sha256_file(path));
+    REQUIRE(back->parts.size() == plan->parts.size());
+    for (size_t i = 0; i < plan->parts.size(); ++i) {
+      CHECK(back->parts[i].kind == plan->parts[i].kind);
+      CHECK(back->parts[i].parent == plan->parts[i].parent);
+      CHECK(back->parts[i].parent_outlet == plan->parts[i].parent_outlet);
+      CHECK(back->parts[i].joint == plan->parts[i].joint);
+      CHECK(back->parts[i].pre.angularDistance(plan->parts[i].pre) < 1e-9);
+    }
+    REQUIRE(back->samples.size() == plan->samples.size());
+    for (size_t s = 0; s < plan->samples.size(); ++s) {
+      CHECK(back->samples[s].error == Approx(plan->samples[s].error));
+      REQUIRE(back->samples[s].local_rotations.size() == plan->samples[s].local_rotations.size());
+      // Retargeting contract: every joint part's bone rotation is pre * R * post.
+      for (size_t p = 0; p < plan->parts.size(); ++p) {
+        const PlanPart& part = plan->parts[p];
+        if (part.kind != PartKind::kJoint) continue;
+        const Eigen::Quaterniond q = part.pre * plan->samples[s].device_rotations[p] * part.post;
+        CHECK(q.angularDistance(plan->samples[s].local_rotations[part.joint]) < 1e-9);
+      }
+    }
+
+    // The independent checker (Python + numpy) recomputes every sample's position error from the file.
+    const std::string out = run("/usr/bin/python3 '" + (test::shared_tools_dir() / "plancheck.py").string() + "' '" +
+                                path + "' '" + tmp.string() + "' 2>&1");
+    INFO(out);
+    REQUIRE(out.find("\nOK ratio=") != std::string::npos);
+    std::regex line_rx(R"(t=[-0-9.]+ device=([0-9.]+) rigid=([0-9.]+))");
+    std::vector<double> device, rigid;
+    for (auto it = std::sregex_iterator(out.begin(), out.end(), line_rx); it != std::sregex_iterator(); ++it) {
+      device.push_back(std::stod((*it)[1]));
+      rigid.push_back(std::stod((*it)[2]));
+    }
+    REQUIRE(device.size() == plan->samples.size());
+    for (size_t s = 0; s < device.size(); ++s) CHECK(device[s] == Approx(plan->samples[s].position_error).margin(1e-5));
+    std::smatch m;
+    REQUIRE(std::regex_search(out, m, std::regex(R"(OK ratio=([0-9.]+))")));
+    const double ours = plan->position_error_rigid > 0 ? plan->position_error_total / plan->position_error_rigid : 0.0;
+    CHECK(std::stod(m[1]) == Approx(ours).margin(2e-4));
+  }
+}

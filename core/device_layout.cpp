@@ -25,29 +25,7 @@ std::string part_name(const Plan& plan, int i) {
 
 }  // namespace
 
-JointAngles joint_angles_from_rotation(const Eigen::Quaterniond& R) {
-  // R = Rz(a) Ry(b) Rx(c): M(2,0) = -sin b, M(1,0)/M(0,0) = tan a, M(2,1)/M(2,2) = tan c.
-  const Eigen::Matrix3d M = R.normalized().toRotationMatrix();
-  JointAngles a;
-  a.twist1 = 0.0;
-  a.bend_b = std::atan2(-M(2, 0), std::hypot(M(0, 0), M(1, 0)));
-  if (std::hypot(M(0, 0), M(1, 0)) > 1e-9) {
-    a.bend_a = std::atan2(M(1, 0), M(0, 0));
-    a.twist2 = std::atan2(M(2, 1), M(2, 2));
-  } else {  // gimbal lock (bend_b = +-90 degrees): put everything in bend_a
-    a.bend_a = std::atan2(-M(0, 1), M(1, 1));
-    a.twist2 = 0.0;
-  }
-  return a;
-}
-
-Eigen::Quaterniond joint_rotation(const JointAngles& a) {
-  using Eigen::AngleAxisd;
-  using Eigen::Vector3d;
-  return Eigen::Quaterniond(AngleAxisd(a.twist1, Vector3d::UnitX()) * AngleAxisd(a.bend_a, Vector3d::UnitZ()) *
-                            AngleAxisd(a.bend_b, Vector3d::UnitY()) * AngleAxisd(a.twist2, Vector3d::UnitX()))
-      .normalized();
-}
+JointAngles drawn_joint_angles(const Eigen::Quaterniond& R) { return joint_angles_with_twist1(R, 0.0); }
 
 Status validate_plan_structure(const Plan& plan) {
   const int n = static_cast<int>(plan.parts.size());
@@ -92,7 +70,7 @@ Result<DeviceLayout> device_layout(const Plan& plan, const std::vector<Eigen::Qu
     const Eigen::Isometry3d plug = p.parent < 0 ? base : layout.parts[p.parent].outlets[p.parent_outlet];
     if (p.kind == PartKind::kJoint) {
       const Eigen::Quaterniond R = rotations.empty() ? p.rest_rotation : rotations[i];
-      place.angles = joint_angles_from_rotation(R);
+      place.angles = drawn_joint_angles(R);
       const JointAngles& a = place.angles;
       place.inlet = plug;
       place.inlet_half = plug * Eigen::AngleAxisd(a.twist1, Eigen::Vector3d::UnitX());

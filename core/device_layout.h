@@ -15,6 +15,7 @@
 #include <Eigen/Geometry>
 #include <Eigen/StdVector>
 
+#include "core/joint_angles.h"
 #include "core/plan.h"
 #include "core/result.h"
 
@@ -27,16 +28,9 @@ struct PartDimensions {
   double splitter_centre_to_outlet = 21.5;  // mm
 };
 
-// The four angles of one joint part, radians: R = Rx(twist1) * Rz(bend_a) * Ry(bend_b) * Rx(twist2).
-struct JointAngles {
-  double twist1 = 0, bend_a = 0, bend_b = 0, twist2 = 0;
-};
-
-// One split of R into the four angles: twist1 = 0 (the two twists are redundant), then Z-Y-X Euler
-// angles, bend_b in [-pi/2, pi/2]. Written here because no shared joint-angle header existed yet; it is
-// the inverse of joint_rotation() below.
-JointAngles joint_angles_from_rotation(const Eigen::Quaterniond& R);
-Eigen::Quaterniond joint_rotation(const JointAngles& angles);
+// Joints are drawn with the angles joint_angles_with_twist1(R, 0) (core/joint_angles.h): twist ring 1 at
+// zero, the whole twist on ring 2, which is also what the assembly steps ask the user to set.
+JointAngles drawn_joint_angles(const Eigen::Quaterniond& R);
 
 using IsometryVector = std::vector<Eigen::Isometry3d, Eigen::aligned_allocator<Eigen::Isometry3d>>;
 

@@ -107,15 +107,15 @@ TEST_CASE("assembly_steps names bones and the rest angles that matter", "[assemb
   CHECK(r->steps[1].text.find("branches at \"bone1\"") != std::string::npos);
 }
 
-TEST_CASE("joint angles round-trip through R = Rx Rz Ry Rx", "[assembly_steps]") {
-  for (double a : {-1.2, -0.3, 0.0, 0.7, 1.4})
-    for (double b : {-1.3, -0.2, 0.0, 0.4, 1.1})
-      for (double c : {-2.5, 0.0, 1.0, 3.0}) {
-        const Eigen::Quaterniond R =
-            joint_rotation({0.4, a, b, c});  // twist1 != 0: the split moves it into the others
-        const JointAngles back = joint_angles_from_rotation(R);
-        CHECK(back.twist1 == 0.0);
-        CHECK(std::abs(back.bend_b) <= EIGEN_PI / 2 + 1e-12);
-        CHECK(joint_rotation(back).angularDistance(R) < 1e-9);
+TEST_CASE("rest angles put twist ring 1 at zero and reproduce the rest rotation", "[assembly_steps]") {
+  Plan plan = test::branching_test_plan();
+  for (double a : {-1.2, 0.0, 0.7})
+    for (double b : {-1.3, 0.0, 0.4})
+      for (double c : {-2.5, 0.0, 3.0}) {
+        plan.parts[0].rest_rotation = joint_rotation({0.4, a, b, c});
+        auto r = assembly_steps(plan);
+        REQUIRE(r.ok());
+        CHECK(r->steps[0].rest.twist1 == 0.0);
+        CHECK(joint_rotation(r->steps[0].rest).angularDistance(plan.parts[0].rest_rotation) < 1e-9);
       }
 }

@@ -16,7 +16,7 @@ Creature make_dancer() {
   const int skin = c.part("skin", 0.80f, 0.55f, 0.42f);
   const int shirt = c.part("leotard", 0.55f, 0.08f, 0.16f);
   const int tights = c.part("tights", 0.08f, 0.09f, 0.15f);
-  const int shoes = c.part("shoes", 0.75f, 0.62f, 0.45f);
+  const int shoes = c.part("shoes", 0.12f, 0.06f, 0.07f);
   const int hair = c.part("hair", 0.10f, 0.06f, 0.04f);
 
   const int hips = c.joint("hips", -1, V(0, 0.98, 0));

@@ -65,17 +65,17 @@ Creature make_scorpion() {
       j = c.joint(std::string(pn[k]) + x, j, pp[k]);
       if (k < 3) c.capsule(j, pp[k + 1], pr[k], pr[k + 1] * 0.9, claw, 0.008);
     }
-    c.ellipsoid(j, V(s * 0.215, 0.225, 0.625), V(0.048, 0.034, 0.075), claw, 0.01);
+    c.ellipsoid(j, V(s * 0.215, 0.225, 0.625), V(0.058, 0.04, 0.085), claw, 0.012);
     const int chela = j;
     for (int f = 0; f < 2; ++f) {  // 0 = fixed (inner), 1 = movable (outer)
-      const double dx = f == 0 ? -0.02 : 0.02;
+      const double dx = f == 0 ? -0.024 : 0.024;
       const V a(s * (0.215 + dx), 0.225, 0.685), b(s * (0.215 + dx * 1.05), 0.225, 0.75),
           tip(s * (0.215 + dx * 0.35), 0.225, 0.81);
       const std::string fname = f == 0 ? "finger_fixed" : "finger_movable";
       const int f1 = c.joint(fname + "1" + x, chela, a);
-      c.capsule(f1, b, 0.016, 0.012, claw, 0.004);
+      c.capsule(f1, b, 0.02, 0.015, claw, 0.004);
       const int f2 = c.joint(fname + "2" + x, f1, b);
-      c.capsule(f2, tip, 0.0115, 0.008, claw, 0.004);
+      c.capsule(f2, tip, 0.0145, 0.008, claw, 0.004);
     }
     // Walking legs: coxa, femur, tibia, tarsus; knees high, feet spread wide.
     for (int l = 0; l < 4; ++l) {

@@ -1,0 +1,90 @@
+// Per-frame cost of the live path on the demo dragon: joint angles -> joint rotations -> retargeting ->
+// pose-space interpolation -> full pose -> world and skinning matrices (core/live_pose.h). Target: < 0.2 ms.
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <cstdlib>
+
+#include "core/live_pose.h"
+#include "core/reduction.h"
+#include "io/gltf_import.h"
+#include "io/kit_json.h"
+
+namespace {
+
+using namespace tangible;
+
+struct Setup {
+  Rig rig;
+  Plan plan;
+  std::vector<std::vector<JointAngles>> angles;  // the plan samples' device poses as angles
+};
+
+const Setup& setup() {
+  static const Setup s = [] {
+    Setup x;
+    auto rig = io::import_gltf(TANGIBLE_SOURCE_DIR "/assets/dragon.glb");
+    auto kit = io::read_kit(TANGIBLE_SOURCE_DIR "/assets/kits/default.json");
+    if (!rig.ok() || !kit.ok()) {
+      std::fprintf(stderr, "bench_live_pose: %s\n", (!rig.ok() ? rig.error() : kit.error()).c_str());
+      std::exit(1);
+    }
+    x.rig = std::move(rig.value());
+    auto plan = reduce(x.rig, *kit, ReductionOptions{});
+    if (!plan.ok()) {
+      std::fprintf(stderr, "bench_live_pose: %s\n", plan.error().c_str());
+      std::exit(1);
+    }
+    x.plan = std::move(plan.value());
+    for (const PlanSample& s : x.plan.samples) {
+      std::vector<JointAngles> a(x.plan.parts.size());
+      for (size_t i = 0; i < a.size(); ++i)
+        if (x.plan.parts[i].kind == PartKind::kJoint) a[i] = joint_angles_from_rotation(s.device_rotations[i]);
+      x.angles.push_back(std::move(a));
+    }
+    return x;
+  }();
+  return s;
+}
+
+void live_pose_frame(benchmark::State& state, const char* method) {
+  const Setup& s = setup();
+  auto lp = LivePose::create(s.rig, s.plan, method);
+  if (!lp.ok()) {
+    state.SkipWithError(lp.error().c_str());
+    return;
+  }
+  // Blend between consecutive sample poses so that every frame is a new device pose.
+  std::vector<JointAngles> frame(s.plan.parts.size());
+  size_t k = 0;
+  double u = 0;
+  for (auto _ : state) {
+    const auto& a = s.angles[k % s.angles.size()];
+    const auto& b = s.angles[(k + 1) % s.angles.size()];
+    for (size_t i = 0; i < frame.size(); ++i) {
+      frame[i].twist1 = a[i].twist1 + u * (b[i].twist1 - a[i].twist1);
+      frame[i].bend_a = a[i].bend_a + u * (b[i].bend_a - a[i].bend_a);
+      frame[i].bend_b = a[i].bend_b + u * (b[i].bend_b - a[i].bend_b);
+      frame[i].twist2 = a[i].twist2 + u * (b[i].twist2 - a[i].twist2);
+    }
+    lp->update_from_angles(frame);
+    benchmark::DoNotOptimize(lp->skinning().data());
+    u += 0.1;
+    if (u >= 1) {
+      u = 0;
+      ++k;
+    }
+  }
+  state.counters["joints"] = s.rig.skeleton.joint_count();
+  state.counters["driven"] = static_cast<double>(lp->retarget().bones.size());
+  state.counters["samples"] = static_cast<double>(s.plan.samples.size());
+  state.SetLabel(std::string(lp->method()));
+}
+
+BENCHMARK_CAPTURE(live_pose_frame, default_method, "")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(live_pose_frame, delaunay, "delaunay")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(live_pose_frame, rigid, "rigid")->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

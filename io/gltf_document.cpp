@@ -207,8 +207,18 @@ Result<GltfDocument> load_gltf_document_from_memory(const std::vector<unsigned c
   if (text.size() >= 3 && static_cast<unsigned char>(text[0]) == 0xEF && static_cast<unsigned char>(text[1]) == 0xBB &&
       static_cast<unsigned char>(text[2]) == 0xBF)
     text.erase(0, 3);
-  json doc = json::parse(text, nullptr, /*allow_exceptions=*/false);
-  if (doc.is_discarded()) return fail(file, is_glb ? "the GLB JSON chunk is not valid JSON" : "not a glTF file: the content is neither GLB nor valid JSON");
+  if (text.empty()) return fail(file, is_glb ? "the GLB JSON chunk is empty" : "the file is empty");
+  size_t first = text.find_first_not_of(" \t\r\n");
+  if (!is_glb && (first == std::string::npos || (text[first] != '{' && text[first] != '[')))
+    return fail(file, "not a glTF file: the content is neither GLB nor JSON");
+  json doc;
+  try {
+    doc = json::parse(text);
+  } catch (const json::exception& e) {
+    std::string what = e.what();
+    if (const size_t b = what.find("] "); what.rfind("[json.exception", 0) == 0 && b != std::string::npos) what.erase(0, b + 2);
+    return fail(file, "invalid JSON (" + what + ")");
+  }
   if (!doc.is_object()) return fail(file, "the top-level JSON value is not an object");
   if (doc.contains("asset") && doc["asset"].is_object() && doc["asset"].contains("version") &&
       doc["asset"]["version"].is_string()) {

@@ -40,6 +40,7 @@ int main(int argc, char** argv) {
   cli.add_option("--screenshot", main_opts.screenshot, "Save the window as PNG after --frames frames, then exit");
   cli.add_option("--frames", main_opts.frames, "Frames to run before --screenshot (default 30)");
   cli.add_option("--bench-frames", main_opts.bench_frames, "Render N frames and print the median frame time");
+  cli.add_flag("--auto-reduce", main_opts.auto_reduce, "Window: run the reduction once open (with --screenshot: wait)");
   cli.add_flag("--headless", main_opts.headless, "Run the headless main job even when a display exists");
   cli.add_option("--out", main_opts.out_dir, "Output folder of the headless main job (default ./tangible-out)");
 

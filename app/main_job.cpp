@@ -4,6 +4,7 @@
 #include <cstdlib>
 
 #include "app/command.h"
+#include "app/gui/gui_app.h"
 
 namespace tangible::app {
 
@@ -13,7 +14,9 @@ int run_main_job(const MainJobOptions& options) {
   const std::string file = options.file.empty() ? demo_character_path() : options.file;
   const char* display = std::getenv("DISPLAY");
   if (!options.headless && display && *display) {
-    std::fprintf(stderr, "tangible: the window is not built yet; running the headless pipeline\n");
+    MainJobOptions window_options = options;
+    window_options.file = file;
+    return run_gui(window_options);
   } else {
     std::fprintf(stderr, "tangible: no display found; running the headless pipeline on %s\n", file.c_str());
   }

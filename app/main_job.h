@@ -11,6 +11,7 @@ struct MainJobOptions {
   int frames = 30;
   int bench_frames = 0;    // > 0: render this many frames, print the median frame time, exit
   bool headless = false;   // force the headless pipeline
+  bool auto_reduce = false; // window: press Reduce once it opens (tests, docs screenshots)
   std::string out_dir = "tangible-out";
 };
 

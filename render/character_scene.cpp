@@ -76,6 +76,8 @@ void CharacterScene::set_marks(const BoneMarks& marks) {
   skeleton_->update(rig_->skeleton, joint_positions(world_), marks_, bone_scale_);
 }
 
-void CharacterScene::frame_camera(OrbitCamera& camera) const { camera.frame(bounds_min_, bounds_max_); }
+void CharacterScene::frame_camera(OrbitCamera& camera, float aspect) const {
+  camera.frame(bounds_min_, bounds_max_, aspect);
+}
 
 }  // namespace tangible::render

@@ -45,7 +45,7 @@ class CharacterScene {
   // World bounds of the bind pose (mesh vertices and joints) and a camera framed on them.
   glm::vec3 bounds_min() const { return bounds_min_; }
   glm::vec3 bounds_max() const { return bounds_max_; }
-  void frame_camera(OrbitCamera& camera) const;
+  void frame_camera(OrbitCamera& camera, float aspect = 1.6f) const;  // aspect = view width / height
 
   const Matrix4dVector& world() const { return world_; }  // #J world matrices of the current pose
   const Matrix4dVector& skin() const { return skin_; }    // #J skinning matrices of the current pose

@@ -281,6 +281,36 @@ void DeviceRenderer::draw(const FrameContext& frame, const DeviceView& view) {
     overlay_.triangle({bx - pad, by - pad, 0}, {bx + w + pad, by + h, 0}, {bx - pad, by + h, 0}, box);
     text_pixels(overlay_, text, bx, by, scale, glm::vec4(1.0f));
   }
+  // Outlet numbers (1-based, as moulded on the part) of the highlighted splitters and of the marked one.
+  auto project = [&](const glm::mat4& m, const Eigen::Vector3d& p, glm::vec2* out) {
+    const glm::vec4 clip = frame.view_projection * m * glm::vec4(p.x(), p.y(), p.z(), 1.0f);
+    if (clip.w <= 0.0f) return false;
+    *out = glm::vec2((clip.x / clip.w * 0.5f + 0.5f) * frame.width, (0.5f - clip.y / clip.w * 0.5f) * frame.height);
+    return true;
+  };
+  const float small = 0.8f * scale;
+  for (int i = 0; i < n; ++i) {
+    const PlanPart& p = plan_.parts[i];
+    if (p.kind != PartKind::kSplitter || p.phantom) continue;
+    const bool highlighted = state_of(i) == PartState::kHighlighted;
+    if (!highlighted && !(marked && view.marked_part == i)) continue;
+    const PartPlacement& place = view.layout->parts[i];
+    for (int k = 0; k < static_cast<int>(place.outlets.size()); ++k) {
+      if (!highlighted && k != view.marked_outlet) continue;
+      // A little past the outlet, along its axis.
+      const Eigen::Vector3d at = place.outlets[k] * Eigen::Vector3d(9.0, 0, 0);
+      glm::vec2 q;
+      if (!project(shift[i], at, &q)) continue;
+      const std::string text = std::to_string(k + 1);
+      const float w = text_width(text, small), h = 7.0f * small, pad = 2.0f * small;
+      const bool mark = marked && view.marked_part == i && k == view.marked_outlet;
+      const glm::vec4 box = mark ? glm::vec4(0.95f, 0.66f, 0.0f, 1.0f) : glm::vec4(0.25f, 0.27f, 0.3f, 0.9f);
+      const float bx = q.x - 0.5f * w, by = q.y - 0.5f * h;
+      overlay_.triangle({bx - pad, by - pad, 0}, {bx + w + pad, by - pad, 0}, {bx + w + pad, by + h + pad, 0}, box);
+      overlay_.triangle({bx - pad, by - pad, 0}, {bx + w + pad, by + h + pad, 0}, {bx - pad, by + h + pad, 0}, box);
+      text_pixels(overlay_, text, bx, by, small, glm::vec4(1.0f));
+    }
+  }
   const glm::mat4 pixels = glm::ortho(0.0f, static_cast<float>(frame.width), static_cast<float>(frame.height), 0.0f);
   overlay_.draw(pixels);
 }

@@ -15,11 +15,11 @@ Result<std::shared_ptr<GroundGrid>> GroundGrid::create() {
 
 void GroundGrid::place(const glm::vec3& center, float height, float size) {
   size = size > 1e-6f ? size : 1.0f;
-  const float raw = size / 8.0f;  // about 8 cells across the character
+  const float raw = size / 6.0f;  // about 6 cells across the character
   const float decade = std::pow(10.0f, std::floor(std::log10(raw)));
   const float m = raw / decade;
   const float cell = decade * (m < 1.5f ? 1.0f : m < 3.5f ? 2.0f : 5.0f);
-  const int half = 30;
+  const int half = 20;
   extent_ = cell * half;
   center_ = glm::vec3(std::round(center.x / cell) * cell, height, std::round(center.z / cell) * cell);
   batch_.clear();

@@ -14,9 +14,10 @@ struct OrbitCamera {
   float fov_y = 0.7f;      // vertical field of view
   float near_plane = 0.01f, far_plane = 100.0f;
 
-  // Frames an axis-aligned box (world min/max corners): target at its centre, distance so it fills the
-  // view, clip planes scaled to it.
-  void frame(const glm::vec3& box_min, const glm::vec3& box_max);
+  // Frames an axis-aligned box (world min/max corners) from the current yaw and pitch: target at its
+  // centre, distance so that all 8 corners fit a viewport of `aspect` (width / height) with a margin,
+  // clip planes scaled to it.
+  void frame(const glm::vec3& box_min, const glm::vec3& box_max, float aspect = 1.6f);
 
   // Interaction, in pixels of a viewport `viewport_height` pixels high.
   void orbit(float dx_pixels, float dy_pixels);

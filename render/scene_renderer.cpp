@@ -39,9 +39,12 @@ FrameContext SceneRenderer::make_frame(const OrbitCamera& camera, int width, int
   return f;
 }
 
-void SceneRenderer::render(const OrbitCamera& camera, int width, int height, float pixel_scale, double time) {
+void SceneRenderer::render(const OrbitCamera& camera, int x, int y, int width, int height, float pixel_scale,
+                           double time) {
   const FrameContext frame = make_frame(camera, width, height, pixel_scale, time);
-  glViewport(0, 0, frame.width, frame.height);
+  glViewport(x, y, frame.width, frame.height);
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(x, y, frame.width, frame.height);
   glClearColor(clear_color.r, clear_color.g, clear_color.b, clear_color.a);
   glClearDepth(1.0);
   glDepthMask(GL_TRUE);
@@ -57,6 +60,7 @@ void SceneRenderer::render(const OrbitCamera& camera, int width, int height, flo
     pass->draw(frame);
   }
   glDisable(GL_DEPTH_TEST);
+  glDisable(GL_SCISSOR_TEST);
   glEnable(GL_BLEND);
 }
 

@@ -42,7 +42,12 @@ class SceneRenderer {
 
   // Draws into the bound framebuffer (viewport 0, 0, width, height). Leaves depth test off and blending on,
   // the state ImGui expects.
-  void render(const OrbitCamera& camera, int width, int height, float pixel_scale, double time);
+  void render(const OrbitCamera& camera, int width, int height, float pixel_scale, double time) {
+    render(camera, 0, 0, width, height, pixel_scale, time);
+  }
+  // The same into the sub-rectangle (x, y, width, height) of the framebuffer (GL pixels, origin bottom left);
+  // only that rectangle is cleared.
+  void render(const OrbitCamera& camera, int x, int y, int width, int height, float pixel_scale, double time);
 
   // The FrameContext that render() builds for `camera`.
   static FrameContext make_frame(const OrbitCamera& camera, int width, int height, float pixel_scale, double time);

@@ -60,7 +60,7 @@ void SkeletonOverlay::draw(const FrameContext& frame) {
     glm::vec3 side = glm::cross(d / length, to_eye);
     if (glm::length(side) < 1e-4f) continue;  // bone points at the camera
     side = glm::normalize(side);
-    float width = std::clamp(0.12f * length, 0.4f * bone_scale_, 1.6f * bone_scale_);
+    float width = std::clamp(0.07f * length, 0.25f * bone_scale_, 0.8f * bone_scale_);
     glm::vec4 color = control ? control_color : deform_color;
     if (control) width *= 0.6f;
     if (driven) {

@@ -34,7 +34,7 @@ class SkeletonOverlay : public DrawPass {
   void draw(const FrameContext& frame) override;
 
   bool show_control_bones = true;
-  float opacity = 0.85f;
+  float opacity = 0.7f;
 
  private:
   ColorBatch batch_;

@@ -1,0 +1,168 @@
+// Inspect tab: the rig summary (the `tangible info` data), what the character shows (bind pose, a clip,
+// the sample poses one by one), and the clip list, where ticks choose the clips whose keyframes count as
+// sample poses. Also the timeline bar under the 3D view.
+#include <cmath>
+#include <filesystem>
+
+#include <imgui.h>
+
+#include "app/gui/panels.h"
+
+namespace tangible::app {
+
+namespace {
+
+void rig_summary(const Rig& rig) {
+  const Skeleton& s = rig.skeleton;
+  int deforming = 0;
+  for (uint8_t d : s.deforming) deforming += d ? 1 : 0;
+  std::string roots;
+  for (int r : s.roots()) roots += (roots.empty() ? "" : ", ") + s.names[r];
+  const ImportReport& r = rig.report;
+  ImGui::TextWrapped("%s", std::filesystem::path(rig.source_path).filename().string().c_str());
+  if (ImGui::BeginTable("summary", 2, ImGuiTableFlags_SizingStretchProp)) {
+    const auto row = [](const char* key, const std::string& value) {
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      ImGui::TextDisabled("%s", key);
+      ImGui::TableNextColumn();
+      ImGui::TextWrapped("%s", value.c_str());
+    };
+    row("joints", std::to_string(s.joint_count()) + " (" + std::to_string(deforming) + " deforming, " +
+                      std::to_string(s.joint_count() - deforming) + " control)");
+    row("roots", std::to_string(s.roots().size()) + ": " + roots);
+    row("mesh", std::to_string(rig.mesh.parts.size()) + " parts, " + std::to_string(rig.mesh.vertex_count()) +
+                    " vertices, " + std::to_string(rig.mesh.triangle_count()) + " triangles");
+    row("clips", std::to_string(rig.clips.size()));
+    row("sample poses", std::to_string(rig.samples.size()) + " (" + std::to_string(r.dropped_duplicate_poses) +
+                            " near-duplicates dropped)");
+    row("fixes", std::to_string(r.renormalised_weights) + " renormalised weights, " +
+                     std::to_string(r.computed_normals) + " computed normals");
+    if (r.rigid_mesh_vertices) row("rigid", std::to_string(r.rigid_mesh_vertices) + " vertices on joints");
+    for (const auto& note : r.notes) row("note", note);
+    ImGui::EndTable();
+  }
+}
+
+}  // namespace
+
+void draw_inspect_tab(Workspace& ws, UiState&) {
+  const Rig& rig = ws.rig();
+  if (ImGui::CollapsingHeader("Character", ImGuiTreeNodeFlags_DefaultOpen)) rig_summary(rig);
+
+  if (ImGui::CollapsingHeader("Show", ImGuiTreeNodeFlags_DefaultOpen)) {
+    int source = static_cast<int>(ws.source);
+    ImGui::RadioButton("Bind pose", &source, static_cast<int>(PoseSource::kBind));
+    ImGui::SameLine();
+    ImGui::RadioButton("Clip", &source, static_cast<int>(PoseSource::kClip));
+    ImGui::SameLine();
+    ImGui::RadioButton("Sample poses", &source, static_cast<int>(PoseSource::kSample));
+    ws.source = static_cast<PoseSource>(source);
+    if (ws.source == PoseSource::kSample) {
+      const auto used = ws.used_samples();
+      const int n = static_cast<int>(used.size());
+      if (n == 0) {
+        ImGui::TextDisabled("no sample poses in the ticked clips");
+      } else {
+        if (ImGui::ArrowButton("prev", ImGuiDir_Left)) ws.sample_cursor = (ws.sample_cursor + n - 1) % n;
+        ImGui::SameLine();
+        if (ImGui::ArrowButton("next", ImGuiDir_Right)) ws.sample_cursor = (ws.sample_cursor + 1) % n;
+        ImGui::SameLine();
+        ImGui::SetNextItemWidth(-1);
+        int shown = ws.sample_cursor + 1;
+        if (ImGui::SliderInt("##sample", &shown, 1, n, "pose %d")) ws.sample_cursor = shown - 1;
+        const SamplePose& sp = rig.samples[used[std::clamp(ws.sample_cursor, 0, n - 1)]];
+        const std::string clip = sp.clip >= 0 && sp.clip < static_cast<int>(rig.clips.size()) ? rig.clips[sp.clip].name : "?";
+        ImGui::Text("%d of %d: %s at %.3f s", ws.sample_cursor + 1, n, clip.c_str(), sp.time);
+      }
+    }
+  }
+
+  if (ImGui::CollapsingHeader("Clips", ImGuiTreeNodeFlags_DefaultOpen)) {
+    ImGui::TextDisabled("Ticked clips give the sample poses the reduction uses.");
+    if (ImGui::SmallButton("all")) std::fill(ws.clip_used.begin(), ws.clip_used.end(), 1);
+    ImGui::SameLine();
+    if (ImGui::SmallButton("none")) std::fill(ws.clip_used.begin(), ws.clip_used.end(), 0);
+    if (ImGui::BeginTable("clips", 4, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp)) {
+      ImGui::TableSetupColumn("use", ImGuiTableColumnFlags_WidthFixed);
+      ImGui::TableSetupColumn("clip");
+      ImGui::TableSetupColumn("keys", ImGuiTableColumnFlags_WidthFixed);
+      ImGui::TableSetupColumn("s", ImGuiTableColumnFlags_WidthFixed);
+      ImGui::TableHeadersRow();
+      for (size_t c = 0; c < rig.clips.size(); ++c) {
+        const Clip& clip = rig.clips[c];
+        ImGui::PushID(static_cast<int>(c));
+        ImGui::TableNextRow();
+        ImGui::TableNextColumn();
+        bool used = ws.clip_used[c] != 0;
+        if (ImGui::Checkbox("##use", &used)) ws.clip_used[c] = used ? 1 : 0;
+        ImGui::TableNextColumn();
+        const bool playing = ws.source == PoseSource::kClip && ws.playback.clip == static_cast<int>(c);
+        if (ImGui::Selectable(clip.name.c_str(), playing)) {
+          ws.source = PoseSource::kClip;
+          ws.playback.clip = static_cast<int>(c);
+          ws.playback.time = 0.0;
+          ws.playback.playing = true;
+        }
+        ImGui::TableNextColumn();
+        ImGui::Text("%zu", clip.key_times.size());
+        ImGui::TableNextColumn();
+        ImGui::Text("%.2f", clip.duration);
+        ImGui::PopID();
+      }
+      ImGui::EndTable();
+    }
+  }
+}
+
+void draw_timeline(Workspace& ws, UiState& ui) {
+  const ImGuiViewport* vp = ImGui::GetMainViewport();
+  const float left = ui.side_panel_width * ui.ui_scale;
+  const float height = ImGui::GetFrameHeightWithSpacing() + 2 * ImGui::GetStyle().WindowPadding.y;
+  ui.timeline_height = height / ui.ui_scale;
+  ImGui::SetNextWindowPos(ImVec2(vp->WorkPos.x + left, vp->WorkPos.y + vp->WorkSize.y - height));
+  ImGui::SetNextWindowSize(ImVec2(vp->WorkSize.x - left, height));
+  ImGui::SetNextWindowBgAlpha(0.75f);
+  ImGui::Begin("timeline", nullptr,
+               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings);
+  if (!ws.has_character() || ws.rig().clips.empty()) {
+    ImGui::TextDisabled(ws.has_character() ? "this character has no clips" : "no character");
+    ImGui::End();
+    return;
+  }
+  const Rig& rig = ws.rig();
+  Playback& pb = ws.playback;
+  if (pb.clip < 0 || pb.clip >= static_cast<int>(rig.clips.size())) pb.clip = 0;
+  if (ImGui::Button(pb.playing && ws.source == PoseSource::kClip ? "Pause" : "Play")) {
+    if (ws.source != PoseSource::kClip) {
+      ws.source = PoseSource::kClip;
+      pb.playing = true;
+    } else {
+      pb.playing = !pb.playing;
+    }
+  }
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(160 * ui.ui_scale);
+  if (ImGui::BeginCombo("##clip", rig.clips[pb.clip].name.c_str())) {
+    for (size_t c = 0; c < rig.clips.size(); ++c)
+      if (ImGui::Selectable(rig.clips[c].name.c_str(), pb.clip == static_cast<int>(c))) {
+        pb.clip = static_cast<int>(c);
+        pb.time = 0;
+        ws.source = PoseSource::kClip;
+      }
+    ImGui::EndCombo();
+  }
+  ImGui::SameLine();
+  float t = static_cast<float>(pb.time);
+  ImGui::SetNextItemWidth(-120 * ui.ui_scale);
+  if (ImGui::SliderFloat("##time", &t, 0.0f, static_cast<float>(rig.clips[pb.clip].duration), "%.2f s")) {
+    pb.time = t;
+    ws.source = PoseSource::kClip;
+  }
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(-1);
+  ImGui::SliderFloat("##speed", &pb.speed, 0.1f, 2.0f, "x%.1f");
+  ImGui::End();
+}
+
+}  // namespace tangible::app

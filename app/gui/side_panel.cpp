@@ -1,0 +1,52 @@
+// Side panel: a fixed window on the left, below the menu bar, full height minus the timeline. Shows a load
+// error banner (with a Dismiss button) above three tabs: Inspect, Kit, Reduce.
+#include <imgui.h>
+
+#include "app/gui/panels.h"
+
+namespace tangible::app {
+
+void draw_side_panel(Workspace& ws, UiState& ui) {
+  const ImGuiViewport* vp = ImGui::GetMainViewport();
+  const float width = ui.side_panel_width * ui.ui_scale;
+  ImGui::SetNextWindowPos(vp->WorkPos);
+  ImGui::SetNextWindowSize(ImVec2(width, vp->WorkSize.y));
+  ImGui::Begin("Tangible", nullptr,
+               ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+                   ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoBringToFrontOnFocus);
+  if (!ws.load_error.empty()) {
+    ImGui::PushStyleColor(ImGuiCol_ChildBg, ImVec4(0.45f, 0.08f, 0.08f, 1.0f));
+    ImGui::BeginChild("load_error", ImVec2(0, ImGui::GetTextLineHeightWithSpacing() * 5), true);
+    ImGui::TextUnformatted("Could not open the file:");
+    ImGui::PushTextWrapPos(0.0f);
+    ImGui::TextUnformatted(ws.load_error.c_str());
+    ImGui::PopTextWrapPos();
+    if (ImGui::SmallButton("Dismiss")) ws.load_error.clear();
+    ImGui::EndChild();
+    ImGui::PopStyleColor();
+  }
+  if (!ws.has_character()) {
+    ImGui::TextWrapped("No character loaded. Use File > Open, drop a .glb/.gltf file onto the window, or pick a "
+                       "recent file.");
+    for (const auto& p : ws.recent.paths())
+      if (ImGui::Selectable(p.c_str())) ws.open(p);
+  } else if (ImGui::BeginTabBar("steps")) {
+    if (ImGui::BeginTabItem("Inspect", nullptr, ui.select_tab == 0 ? ImGuiTabItemFlags_SetSelected : 0)) {
+      draw_inspect_tab(ws, ui);
+      ImGui::EndTabItem();
+    }
+    if (ImGui::BeginTabItem("Kit", nullptr, ui.select_tab == 1 ? ImGuiTabItemFlags_SetSelected : 0)) {
+      draw_kit_tab(ws, ui);
+      ImGui::EndTabItem();
+    }
+    if (ImGui::BeginTabItem("Reduce", nullptr, ui.select_tab == 2 ? ImGuiTabItemFlags_SetSelected : 0)) {
+      draw_reduce_tab(ws, ui);
+      ImGui::EndTabItem();
+    }
+    ImGui::EndTabBar();
+    ui.select_tab = -1;
+  }
+  ImGui::End();
+}
+
+}  // namespace tangible::app

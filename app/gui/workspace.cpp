@@ -1,0 +1,279 @@
+#include "app/gui/workspace.h"
+
+#include <algorithm>
+#include <filesystem>
+
+#include "app/command.h"
+#include "core/clip_sampling.h"
+#include "core/forward_kinematics.h"
+#include "io/gltf_import.h"
+#include "io/kit_json.h"
+#include "io/plan_json.h"
+#include "io/project_json.h"
+#include "render/skeleton_overlay.h"
+
+namespace fs = std::filesystem;
+
+namespace tangible::app {
+
+namespace {
+
+bool ends_with(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && std::equal(tail.rbegin(), tail.rend(), s.rbegin(),
+                                                [](char a, char b) { return std::tolower(a) == std::tolower(b); });
+}
+
+std::string plan_path_for(const std::string& character_path) {
+  fs::path p(character_path);
+  return (p.parent_path() / (p.stem().string() + ".plan.json")).string();
+}
+
+}  // namespace
+
+Workspace::Workspace() {
+  std::error_code ec;
+  const fs::path kits = fs::path(assets_dir()) / "kits";
+  std::vector<fs::path> files;
+  for (fs::directory_iterator it(kits, ec), end; !ec && it != end; it.increment(ec))
+    if (it->path().extension() == ".json") files.push_back(it->path());
+  std::sort(files.begin(), files.end());
+  for (const auto& f : files) {
+    auto kit = io::read_kit(f.string());
+    if (kit) shipped_kits.push_back({f.filename().string(), f.string(), std::move(kit.value())});
+    else status_line = kit.error();
+  }
+  // The shipped default kit first, if there is one.
+  for (size_t i = 0; i < shipped_kits.size(); ++i)
+    if (shipped_kits[i].name == "default.json") std::rotate(shipped_kits.begin(), shipped_kits.begin() + i,
+                                                           shipped_kits.begin() + i + 1);
+  if (!shipped_kits.empty()) choose_kit(0);
+  else kit = Kit{"manual", 6, {}};
+}
+
+Workspace::~Workspace() = default;
+
+void Workspace::choose_kit(int index) {
+  if (index < 0 || index >= static_cast<int>(shipped_kits.size())) return;
+  kit_index = index;
+  kit = shipped_kits[index].kit;
+}
+
+bool Workspace::open(const std::string& path) {
+  if (ends_with(path, ".tangible.json") || ends_with(path, ".json")) return open_project(path);
+  return open_character(path, nullptr);
+}
+
+bool Workspace::open_character(const std::string& path, const std::vector<std::string>* sample_clips) {
+  if (job.running()) {
+    load_error = "a reduction is running: cancel it before opening another character";
+    return false;
+  }
+  auto loaded = io::import_gltf(path);
+  if (!loaded) {
+    load_error = loaded.error();
+    return false;
+  }
+  auto rig = std::make_shared<Rig>(std::move(loaded.value()));
+  auto scene = render::CharacterScene::create(*rig);
+  if (!scene) {
+    load_error = scene.error();
+    return false;
+  }
+  if (scene_) scene_->remove_from(renderer);
+  rig_ = std::move(rig);
+  scene_ = std::move(scene.value());
+  scene_->add_to(renderer);
+  load_error.clear();
+  plan.reset();
+  curve.clear();
+  reduction_error.clear();
+  clip_used.assign(rig_->clips.size(), 1);
+  if (sample_clips && !sample_clips->empty())
+    for (size_t c = 0; c < rig_->clips.size(); ++c)
+      clip_used[c] = std::find(sample_clips->begin(), sample_clips->end(), rig_->clips[c].name) != sample_clips->end();
+  playback = {};
+  playback.clip = rig_->clips.empty() ? -1 : 0;
+  playback.playing = !rig_->clips.empty();
+  source = rig_->clips.empty() ? PoseSource::kBind : PoseSource::kClip;
+  sample_cursor = device_sample_cursor = 0;
+  frame_camera();
+  recent.add(path);
+  status_line = "opened " + fs::path(path).filename().string();
+  update(0.0);
+  return true;
+}
+
+bool Workspace::open_project(const std::string& path) {
+  auto project = io::read_project(path);
+  if (!project) {
+    load_error = project.error();
+    return false;
+  }
+  const std::string character = io::resolve_project_path(path, project->character);
+  if (!open_character(character, &project->sample_clips)) {
+    load_error = path + ": " + load_error;
+    return false;
+  }
+  recent.add(path);
+  if (project->kit) {
+    kit = *project->kit;
+    kit_index = -1;
+    for (size_t i = 0; i < shipped_kits.size(); ++i)
+      if (shipped_kits[i].name == project->kit_source) kit_index = static_cast<int>(i);
+  }
+  if (!project->plan.empty()) {
+    const std::string plan_file = io::resolve_project_path(path, project->plan);
+    auto p = io::read_plan(plan_file);
+    if (!p) {
+      load_error = p.error();
+    } else {
+      bool fits = true;
+      for (const PlanPart& part : p->parts) fits = fits && part.joint < rig_->skeleton.joint_count();
+      if (fits) {
+        plan = std::move(p.value());
+        apply_plan_marks();
+      } else {
+        load_error = plan_file + ": the plan names joints this character does not have";
+      }
+    }
+  }
+  status_line = "opened project " + fs::path(path).filename().string();
+  return true;
+}
+
+void Workspace::frame_camera() {
+  if (scene_) scene_->frame_camera(camera, view_aspect);
+}
+
+std::vector<int> Workspace::used_samples() const {
+  std::vector<int> out;
+  if (!rig_) return out;
+  for (size_t i = 0; i < rig_->samples.size(); ++i) {
+    const int c = rig_->samples[i].clip;
+    if (c < 0 || c >= static_cast<int>(clip_used.size()) || clip_used[c]) out.push_back(static_cast<int>(i));
+  }
+  return out;
+}
+
+bool Workspace::start_reduction() {
+  if (!rig_) {
+    reduction_error = "open a character first";
+    return false;
+  }
+  if (job.running()) return false;
+  // The reduction sees only the chosen clips' sample poses.
+  auto subset = std::make_shared<Rig>(*rig_);
+  subset->samples.clear();
+  for (int i : used_samples()) subset->samples.push_back(rig_->samples[i]);
+  if (subset->samples.empty()) {
+    reduction_error = "no sample poses: tick at least one clip in Inspect";
+    return false;
+  }
+  reduction_error.clear();
+  return job.start(subset, kit, compute_curve ? kit.joints : 0);
+}
+
+void Workspace::poll_reduction() {
+  if (!job.finished()) return;
+  ReductionOutcome outcome = job.take();
+  reduction_seconds = outcome.seconds;
+  if (!outcome.plan) {
+    reduction_error = outcome.error;
+    return;
+  }
+  plan = std::move(outcome.plan);
+  curve = std::move(outcome.curve);
+  reduction_error.clear();
+  apply_plan_marks();
+  status_line = "reduced in " + std::to_string(static_cast<int>(outcome.seconds + 0.5)) + " s";
+}
+
+void Workspace::apply_plan_marks() {
+  if (!scene_) return;
+  if (plan) scene_->set_marks(render::bone_marks_from_plan(*plan, rig_->skeleton.joint_count()));
+  else scene_->clear_marks();
+}
+
+void Workspace::update(double dt) {
+  if (!rig_ || !scene_) return;
+  const Skeleton& skeleton = rig_->skeleton;
+  Pose pose;
+  switch (source) {
+    case PoseSource::kBind: pose = bind_pose(skeleton); break;
+    case PoseSource::kClip: {
+      if (playback.clip < 0 || playback.clip >= static_cast<int>(rig_->clips.size())) {
+        pose = bind_pose(skeleton);
+        break;
+      }
+      const Clip& clip = rig_->clips[playback.clip];
+      if (playback.playing) {
+        playback.time += dt * playback.speed;
+        if (clip.duration > 0 && playback.time > clip.duration) {
+          if (playback.loop) playback.time = std::fmod(playback.time, clip.duration);
+          else playback.time = clip.duration, playback.playing = false;
+        }
+      }
+      pose = sample_clip(skeleton, clip, playback.time);
+      break;
+    }
+    case PoseSource::kSample: {
+      const auto used = used_samples();
+      if (used.empty()) {
+        pose = bind_pose(skeleton);
+        break;
+      }
+      sample_cursor = std::clamp(sample_cursor, 0, static_cast<int>(used.size()) - 1);
+      pose = rig_->samples[used[sample_cursor]].pose;
+      break;
+    }
+    case PoseSource::kDeviceSample: {
+      if (!plan || plan->samples.empty()) {
+        pose = bind_pose(skeleton);
+        break;
+      }
+      device_sample_cursor = std::clamp(device_sample_cursor, 0, static_cast<int>(plan->samples.size()) - 1);
+      const PlanSample& s = plan->samples[device_sample_cursor];
+      if (s.clip >= 0 && s.clip < static_cast<int>(rig_->clips.size()))
+        pose = sample_clip(skeleton, rig_->clips[s.clip], s.time);
+      else
+        pose = default_pose(skeleton);
+      // The device-reached local rotations replace the clip's (translations stay the sample's).
+      if (static_cast<int>(s.local_rotations.size()) == skeleton.joint_count())
+        for (int j = 0; j < skeleton.joint_count(); ++j) pose.local[j].rotation = s.local_rotations[j];
+      break;
+    }
+  }
+  if (pose.local.size() == static_cast<size_t>(skeleton.joint_count())) (void)scene_->set_pose(pose);
+}
+
+std::string Workspace::project_path() const {
+  return rig_ ? io::project_path_for(rig_->source_path) : std::string();
+}
+
+bool Workspace::save_project() {
+  if (!rig_) return false;
+  io::Project project;
+  const std::string path = project_path();
+  project.character = fs::path(rig_->source_path).filename().string();
+  project.kit = kit;
+  project.kit_source = kit_index >= 0 ? shipped_kits[kit_index].name : "";
+  for (size_t c = 0; c < rig_->clips.size(); ++c)
+    if (clip_used[c]) project.sample_clips.push_back(rig_->clips[c].name);
+  if (plan) {
+    const std::string plan_file = plan_path_for(rig_->source_path);
+    if (Status s = io::write_plan(*plan, *rig_, plan_file); !s) {
+      status_line = s.error();
+      return false;
+    }
+    project.plan = fs::path(plan_file).filename().string();
+  }
+  if (Status s = io::write_project(project, path); !s) {
+    status_line = s.error();
+    return false;
+  }
+  recent.add(path);
+  status_line = "saved " + path;
+  return true;
+}
+
+}  // namespace tangible::app

@@ -1,0 +1,101 @@
+// Workspace: everything the window shows and edits, apart from how it is drawn: the loaded character and
+// its scene, the chosen sample clips, the kit, the reduction job and its plan, the pose on screen and the
+// project file. Panels (panels.h) read and change it; gui_app.cpp owns it and the window.
+// Lives on the UI thread, with the GL context current (it owns GL resources through the scene).
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/gui/recent_files.h"
+#include "app/gui/reduction_job.h"
+#include "core/kit.h"
+#include "core/plan.h"
+#include "core/reduction.h"
+#include "core/rig.h"
+#include "render/character_scene.h"
+#include "render/orbit_camera.h"
+#include "render/scene_renderer.h"
+
+namespace tangible::app {
+
+// What the character shows.
+enum class PoseSource { kBind, kClip, kSample, kDeviceSample };
+
+struct Playback {
+  int clip = -1;        // index into Rig::clips
+  double time = 0.0;    // seconds
+  bool playing = false;
+  float speed = 1.0f;
+  bool loop = true;
+};
+
+struct ShippedKit {
+  std::string name;  // file name, "default.json"
+  std::string path;
+  Kit kit;
+};
+
+class Workspace {
+ public:
+  Workspace();
+  ~Workspace();
+
+  // Opens a character (.glb/.gltf) or a project (.tangible.json). On failure the previous character stays
+  // and `load_error` says why (shown in the window).
+  bool open(const std::string& path);
+  bool has_character() const { return rig_ != nullptr; }
+  const Rig& rig() const { return *rig_; }
+  std::shared_ptr<const Rig> rig_ptr() const { return rig_; }
+  render::CharacterScene& scene() { return *scene_; }
+  render::SceneRenderer renderer;
+  render::OrbitCamera camera;
+  void frame_camera();
+  float view_aspect = 1.2f;  // width / height of the 3D view, kept up to date by the window
+
+  std::string load_error;   // last open() failure, "" when fine
+  std::string status_line;  // last action's outcome ("saved Dragon.tangible.json")
+  RecentFiles recent;
+
+  // Sample clips: which clips' keyframes count as sample poses (#clips, 1 = used).
+  std::vector<uint8_t> clip_used;
+  std::vector<int> used_samples() const;  // indices into Rig::samples whose clip is used
+
+  // Kit.
+  std::vector<ShippedKit> shipped_kits;  // assets/kits/*.json
+  int kit_index = -1;                    // into shipped_kits; -1 once edited
+  Kit kit;
+  void choose_kit(int index);
+
+  // Reduction.
+  ReductionJob job;
+  bool compute_curve = true;
+  std::optional<Plan> plan;
+  std::vector<CurvePoint> curve;
+  std::string reduction_error;
+  double reduction_seconds = 0.0;
+  bool start_reduction();  // false when running or nothing loaded (reason in reduction_error)
+  void poll_reduction();   // takes a finished job's result (call once a frame)
+
+  // Pose on screen.
+  PoseSource source = PoseSource::kBind;
+  Playback playback;
+  int sample_cursor = 0;         // into used_samples()
+  int device_sample_cursor = 0;  // into plan->samples
+  void update(double dt_seconds);  // advances playback and poses the scene
+
+  // Project next to the character.
+  std::string project_path() const;
+  bool save_project();
+
+ private:
+  bool open_character(const std::string& path, const std::vector<std::string>* sample_clips);
+  bool open_project(const std::string& path);
+  void apply_plan_marks();
+  std::shared_ptr<Rig> rig_;
+  std::unique_ptr<render::CharacterScene> scene_;
+};
+
+}  // namespace tangible::app

@@ -1,0 +1,100 @@
+#include "io/project_json.h"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "io/kit_json.h"
+
+namespace tangible::io {
+
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+std::string project_path_for(const std::string& character_path) {
+  fs::path p(character_path);
+  return (p.parent_path() / (p.stem().string() + ".tangible.json")).string();
+}
+
+std::string resolve_project_path(const std::string& project_path, const std::string& stored) {
+  if (stored.empty()) return "";
+  fs::path s(stored);
+  if (s.is_absolute()) return stored;
+  return (fs::path(project_path).parent_path() / s).lexically_normal().string();
+}
+
+Result<Project> parse_project(const std::string& text, const std::string& where) {
+  json j = json::parse(text, nullptr, false);
+  if (j.is_discarded()) return Error{where + ": not valid JSON"};
+  if (!j.is_object()) return Error{where + ": expected a JSON object"};
+  if (j.value("format", "") != "tangible-project") return Error{where + ": format: expected \"tangible-project\""};
+  if (!j.contains("version") || !j["version"].is_number_integer())
+    return Error{where + ": version: expected an integer"};
+  if (j["version"].get<int>() > kProjectFormatVersion)
+    return Error{where + ": version " + std::to_string(j["version"].get<int>()) +
+                 " is newer than this program reads (" + std::to_string(kProjectFormatVersion) + ")"};
+  Project p;
+  if (!j.contains("character") || !j["character"].is_string() || j["character"].get<std::string>().empty())
+    return Error{where + ": character: expected the character's file name"};
+  p.character = j["character"].get<std::string>();
+  if (j.contains("kit") && !j["kit"].is_null()) {
+    auto kit = parse_kit(j["kit"].dump(), where + ": kit");
+    if (!kit) return Error{kit.error()};
+    p.kit = std::move(kit.value());
+  }
+  const auto string_field = [&](const char* name, std::string& out) -> Status {
+    if (!j.contains(name) || j[name].is_null()) return {};
+    if (!j[name].is_string()) return Error{where + ": " + name + ": expected a string"};
+    out = j[name].get<std::string>();
+    return {};
+  };
+  if (Status s = string_field("kit_source", p.kit_source); !s) return Error{s.error()};
+  if (Status s = string_field("plan", p.plan); !s) return Error{s.error()};
+  if (j.contains("sample_clips")) {
+    if (!j["sample_clips"].is_array()) return Error{where + ": sample_clips: expected an array of clip names"};
+    for (size_t i = 0; i < j["sample_clips"].size(); ++i) {
+      if (!j["sample_clips"][i].is_string())
+        return Error{where + ": sample_clips[" + std::to_string(i) + "]: expected a clip name"};
+      p.sample_clips.push_back(j["sample_clips"][i].get<std::string>());
+    }
+  }
+  if (j.contains("calibration")) p.calibration_json = j["calibration"].dump();
+  if (j.contains("takes")) p.takes_json = j["takes"].dump();
+  return p;
+}
+
+Result<Project> read_project(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return Error{path + ": cannot open"};
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parse_project(ss.str(), path);
+}
+
+std::string project_to_json_text(const Project& p) {
+  json j;
+  j["format"] = "tangible-project";
+  j["version"] = kProjectFormatVersion;
+  j["character"] = p.character;
+  j["kit"] = p.kit ? json::parse(kit_to_json_text(*p.kit)) : json(nullptr);
+  j["kit_source"] = p.kit_source;
+  j["plan"] = p.plan;
+  j["sample_clips"] = p.sample_clips;
+  j["calibration"] = json::parse(p.calibration_json, nullptr, false);
+  if (j["calibration"].is_discarded()) j["calibration"] = nullptr;
+  j["takes"] = json::parse(p.takes_json, nullptr, false);
+  if (j["takes"].is_discarded()) j["takes"] = json::array();
+  return j.dump(2) + "\n";
+}
+
+Status write_project(const Project& project, const std::string& path) {
+  std::ofstream out(path, std::ios::binary);
+  if (!out) return Error{path + ": cannot write (folder missing or read-only?)"};
+  out << project_to_json_text(project);
+  if (!out) return Error{path + ": write failed"};
+  return {};
+}
+
+}  // namespace tangible::io

@@ -1,0 +1,42 @@
+// project_json: the project file, a small JSON next to the character ("Dragon.tangible.json") so a user can
+// come back tomorrow. Format (version 1):
+//   { "format": "tangible-project", "version": 1,
+//     "character": "Dragon.glb",            // relative to the project file's folder (or absolute)
+//     "kit": { ...kit JSON (docs/kit-format.md)... }, "kit_source": "default.json",
+//     "plan": "Dragon.plan.json",           // relative; "" when not reduced yet
+//     "sample_clips": ["Flying", "Attack"], // clips whose keyframes count as sample poses
+//     "calibration": null, "takes": [] }    // filled in by the live-mode features; kept verbatim
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/kit.h"
+#include "core/result.h"
+
+namespace tangible::io {
+
+inline constexpr int kProjectFormatVersion = 1;
+
+struct Project {
+  std::string character;                  // as stored (relative to the project folder, or absolute)
+  std::optional<Kit> kit;
+  std::string kit_source;                 // shipped kit file name the kit came from, "" when edited
+  std::string plan;                       // plan file, as stored; "" = none
+  std::vector<std::string> sample_clips;  // clip names; empty = all clips
+  std::string calibration_json = "null";  // verbatim JSON owned by later features
+  std::string takes_json = "[]";
+};
+
+// "folder/Dragon.glb" -> "folder/Dragon.tangible.json".
+std::string project_path_for(const std::string& character_path);
+// Paths stored in `project` resolved against the project file's folder.
+std::string resolve_project_path(const std::string& project_path, const std::string& stored);
+
+Result<Project> read_project(const std::string& path);
+Result<Project> parse_project(const std::string& text, const std::string& where);
+Status write_project(const Project& project, const std::string& path);
+std::string project_to_json_text(const Project& project);
+
+}  // namespace tangible::io

@@ -59,7 +59,8 @@ struct ClipSpec {
 
 struct Creature {
   std::string name;
-  double cell = 0.02;  // marching grid spacing (metres): sets the triangle count
+  double cell = 0.02;       // marching grid spacing (metres): sets the detail
+  int body_triangles = 0;   // the meshed body is decimated to this many triangles (0: kept as meshed)
   std::vector<std::string> names;
   std::vector<int> parents;
   std::vector<Eigen::Vector3d> positions;  // world bind positions

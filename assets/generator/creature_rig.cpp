@@ -6,6 +6,7 @@
 
 #include "implicit_surface.h"
 #include "membrane.h"
+#include "mesh_decimation.h"
 
 namespace tangible::gen {
 namespace {
@@ -167,6 +168,8 @@ Rig creature_rig(const Creature& c, RigStats* stats) {
   WeightedMesh all;
   const SurfaceMesh body = implicit_surface(c.shapes, c.cell);
   skin_body(c, body, all);
+  const size_t meshed_triangles = all.triangles.size();
+  if (c.body_triangles > 0) decimate(all, c.body_triangles);
   const size_t body_triangles = all.triangles.size();
   for (const Membrane& m : c.membranes) add_membrane(c, m, c.cell, all);
 
@@ -201,6 +204,7 @@ Rig creature_rig(const Creature& c, RigStats* stats) {
   for (const ClipSpec& spec : c.clips) rig.clips.push_back(sample_clip(c, spec, s));
 
   if (stats) {
+    stats->meshed_triangles = static_cast<int>(meshed_triangles);
     stats->body_triangles = static_cast<int>(body_triangles);
     stats->membrane_triangles = static_cast<int>(all.triangles.size() - body_triangles);
     double volume = 0;

@@ -8,6 +8,7 @@
 namespace tangible::gen {
 
 struct RigStats {
+  int meshed_triangles = 0;  // body as meshed, before decimation
   int body_triangles = 0, membrane_triangles = 0;
   double signed_volume = 0;  // m^3, positive when the triangles face outward
 };

@@ -12,7 +12,8 @@ using V = Eigen::Vector3d;
 Creature make_dancer() {
   Creature c;
   c.name = "dancer";
-  c.cell = 0.0155;
+  c.cell = 0.0115;
+  c.body_triangles = 20000;
   const int skin = c.part("skin", 0.80f, 0.55f, 0.42f);
   const int shirt = c.part("leotard", 0.55f, 0.08f, 0.16f);
   const int tights = c.part("tights", 0.08f, 0.09f, 0.15f);

@@ -20,7 +20,8 @@ double smooth(double x) {
 Creature make_dragon() {
   Creature c;
   c.name = "dragon";
-  c.cell = 0.046;
+  c.cell = 0.032;
+  c.body_triangles = 24000;
   const int scales = c.part("scales", 0.10f, 0.28f, 0.12f);
   const int belly = c.part("belly", 0.62f, 0.52f, 0.22f);
   const int horn = c.part("horn", 0.78f, 0.72f, 0.58f);

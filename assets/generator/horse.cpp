@@ -18,7 +18,8 @@ double smooth(double x) {
 Creature make_horse() {
   Creature c;
   c.name = "horse";
-  c.cell = 0.026;
+  c.cell = 0.019;
+  c.body_triangles = 22000;
   const int coat = c.part("coat", 0.42f, 0.22f, 0.10f);
   const int mane = c.part("mane", 0.07f, 0.05f, 0.04f);
   const int hoof = c.part("hooves", 0.12f, 0.11f, 0.10f);

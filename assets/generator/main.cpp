@@ -41,8 +41,8 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "%s\n", s.error().c_str());
       return 1;
     }
-    std::printf("%s: %d joints, %d triangles (%d body, %d membrane), %d vertices, %zu parts, %zu clips, volume %.3f m3\n",
-                path.c_str(), rig.skeleton.joint_count(), rig.mesh.triangle_count(), stats.body_triangles,
+    std::printf("%s: %d joints, %d triangles (%d body from %d, %d membrane), %d vertices, %zu parts, %zu clips, volume %.3f m3\n",
+                path.c_str(), rig.skeleton.joint_count(), rig.mesh.triangle_count(), stats.body_triangles, stats.meshed_triangles,
                 stats.membrane_triangles, rig.mesh.vertex_count(), rig.mesh.parts.size(), rig.clips.size(),
                 stats.signed_volume);
   }

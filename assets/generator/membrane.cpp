@@ -50,7 +50,7 @@ struct Chain {
 
 void add_membrane(const Creature& c, const Membrane& m, double cell, WeightedMesh& out) {
   const Chain a(c, m.chain_a, m.offset_a, m.tip_a), b(c, m.chain_b, m.offset_b, m.tip_b);
-  const double step = 3.0 * cell;
+  const double step = 4.5 * cell;
   const int nu = std::max(4, static_cast<int>(std::ceil(std::max(a.length(), b.length()) / step)));
   const double width = std::max((a.points[0] - b.points[0]).norm(), (a.points.back() - b.points.back()).norm());
   const int nv = std::max(3, static_cast<int>(std::ceil(width / step)));

@@ -19,7 +19,8 @@ double smooth(double x) {
 Creature make_scorpion() {
   Creature c;
   c.name = "scorpion";
-  c.cell = 0.0098;
+  c.cell = 0.0072;
+  c.body_triangles = 25000;
   const int shell = c.part("carapace", 0.30f, 0.17f, 0.06f);
   const int legs = c.part("legs", 0.55f, 0.36f, 0.14f);
   const int claw = c.part("claws", 0.22f, 0.10f, 0.04f);

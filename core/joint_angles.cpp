@@ -88,7 +88,10 @@ JointAngles joint_angles_from_rotation(const Eigen::Quaterniond& r, const JointA
       const JointAngles a = solve(t1);
       const double over = std::max(0.0, std::abs(a.bend_a) - bend_limit) + std::max(0.0, std::abs(a.bend_b) - bend_limit);
       const double split = wrap_angle(a.twist1 - a.twist2);
-      return 100.0 * over * over + split * split + 1e-3 * (a.bend_a * a.bend_a + a.bend_b * a.bend_b);
+      const double w1 = wrap_angle(a.twist1), w2 = wrap_angle(a.twist2);
+      // Tie-breaks: small bends, then the smaller of the equal splits (t and t + pi both split evenly).
+      return 100.0 * over * over + split * split + 1e-3 * (a.bend_a * a.bend_a + a.bend_b * a.bend_b) +
+             1e-4 * (w1 * w1 + w2 * w2);
     };
   }
   // Coarse scan over twist1 (the cost is not convex), then refine around the best sample.
@@ -102,6 +105,7 @@ JointAngles joint_angles_from_rotation(const Eigen::Quaterniond& r, const JointA
   }
   JointAngles out = solve(refine(cost, best_t - h, best_t + h));
   out.twist1 = wrap_angle(out.twist1);
+  out.twist2 = wrap_angle(out.twist2);
   if (previous) {
     out.twist1 = unwrap_near(out.twist1, previous->twist1);
     out.twist2 = unwrap_near(out.twist2, previous->twist2);

@@ -12,3 +12,59 @@ add_library(tangible_firmware_host STATIC ${TANGIBLE_FW_PORTABLE}
             ${CMAKE_CURRENT_SOURCE_DIR}/board/host/tg_host_board.c)
 target_include_directories(tangible_firmware_host PUBLIC ${PROJECT_SOURCE_DIR})
 set_target_properties(tangible_firmware_host PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON)
+
+# Cross builds (arm-none-eabi-gcc): the STM32F051 part image with its size budget, and the emulated
+# Cortex-M0 test run in qemu's micro:bit machine (ctest: firmware/size_budget, firmware/qemu_m0).
+find_program(TANGIBLE_ARM_GCC arm-none-eabi-gcc)
+find_program(TANGIBLE_ARM_SIZE arm-none-eabi-size)
+find_program(TANGIBLE_QEMU_ARM qemu-system-arm)
+if(TANGIBLE_BUILD_FIRMWARE AND TANGIBLE_ARM_GCC AND TANGIBLE_ARM_SIZE)
+  set(fw ${CMAKE_CURRENT_SOURCE_DIR})
+  set(arm_flags -mcpu=cortex-m0 -mthumb -Os -g -std=c99 -Wall -Wextra -Werror -ffunction-sections
+                -fdata-sections --specs=nano.specs -nostartfiles -Wl,--gc-sections)
+  set(stm32_sources ${TANGIBLE_FW_PORTABLE} ${fw}/board/stm32f051/startup.c ${fw}/board/stm32f051/board.c)
+  set(stm32_elf ${CMAKE_CURRENT_BINARY_DIR}/tangible_part_stm32f051.elf)
+  add_custom_command(
+    OUTPUT ${stm32_elf} ${CMAKE_CURRENT_BINARY_DIR}/stm32f051_size.ok
+    COMMAND ${TANGIBLE_ARM_GCC} ${arm_flags} -T ${fw}/board/stm32f051/stm32f051.ld
+            -Wl,-Map=${CMAKE_CURRENT_BINARY_DIR}/tangible_part_stm32f051.map ${stm32_sources} -o ${stm32_elf}
+    COMMAND ${CMAKE_COMMAND} -DSIZE=${TANGIBLE_ARM_SIZE} -DELF=${stm32_elf} -DFLASH_MAX=32768 -DRAM_MAX=6144
+            -P ${fw}/cmake/check_size.cmake
+    COMMAND ${CMAKE_COMMAND} -E touch ${CMAKE_CURRENT_BINARY_DIR}/stm32f051_size.ok
+    DEPENDS ${stm32_sources} ${fw}/board/stm32f051/stm32f051.ld ${fw}/board/stm32f051/stm32f051.h
+            ${fw}/cmake/check_size.cmake ${fw}/protocol/tg_protocol.h ${fw}/part/tg_part.h ${fw}/part/tg_queue.h
+    COMMENT "Cross-building the STM32F051 part firmware (size budget: flash 32 KB, RAM 6 KB)"
+    VERBATIM)
+  add_custom_target(tangible_firmware_stm32f051 ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/stm32f051_size.ok)
+
+  set(qemu_sources ${TANGIBLE_FW_PORTABLE} ${fw}/board/host/tg_host_board.c ${fw}/test/qemu_main.c)
+  set(qemu_elf ${CMAKE_CURRENT_BINARY_DIR}/tangible_qemu_m0_test.elf)
+  add_custom_command(
+    OUTPUT ${qemu_elf}
+    COMMAND ${TANGIBLE_ARM_GCC} ${arm_flags} -DTG_HOST_OUT_CAP=384u -T ${fw}/test/microbit.ld ${qemu_sources}
+            -o ${qemu_elf}
+    DEPENDS ${qemu_sources} ${fw}/test/microbit.ld ${fw}/board/host/tg_host_board.h ${fw}/protocol/tg_protocol.h
+            ${fw}/part/tg_part.h ${fw}/part/tg_queue.h
+    COMMENT "Cross-building the emulated Cortex-M0 firmware test"
+    VERBATIM)
+  add_custom_target(tangible_firmware_qemu_test ALL DEPENDS ${qemu_elf})
+
+  if(BUILD_TESTING)
+    add_test(NAME firmware/size_budget
+             COMMAND ${CMAKE_COMMAND} -DSIZE=${TANGIBLE_ARM_SIZE} -DELF=${stm32_elf} -DFLASH_MAX=32768
+                     -DRAM_MAX=6144 -P ${fw}/cmake/check_size.cmake)
+    set_tests_properties(firmware/size_budget PROPERTIES LABELS "firmware;nosan" TIMEOUT 30)
+    if(TANGIBLE_QEMU_ARM)
+      # timeout(1) bounds the emulator even if ctest's own timeout is raised.
+      add_test(NAME firmware/qemu_m0
+               COMMAND timeout 60 ${TANGIBLE_QEMU_ARM} -M microbit -nographic -monitor none -serial none
+                       -semihosting-config enable=on,target=native -kernel ${qemu_elf})
+      set_tests_properties(firmware/qemu_m0 PROPERTIES LABELS "firmware;nosan" TIMEOUT 90
+                           FAIL_REGULAR_EXPRESSION "FAIL|hard fault")
+    else()
+      message(STATUS "qemu-system-arm not found: firmware/qemu_m0 test not registered")
+    endif()
+  endif()
+elseif(TANGIBLE_BUILD_FIRMWARE)
+  message(STATUS "arm-none-eabi-gcc not found: STM32F051 firmware and its emulated test are not built")
+endif()

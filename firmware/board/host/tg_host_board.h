@@ -12,7 +12,9 @@
 extern "C" {
 #endif
 
-#define TG_HOST_OUT_CAP 2048u
+#ifndef TG_HOST_OUT_CAP
+#define TG_HOST_OUT_CAP 2048u /* bytes per port between two drains */
+#endif
 
 struct tg_host_board;
 typedef struct tg_host_board {

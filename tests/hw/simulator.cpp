@@ -1,0 +1,189 @@
+// DeviceSimulator, DeviceDescription, Motion and FaultSpec without a pty (in memory, simulated clock).
+#include <cmath>
+#include <fstream>
+
+#include "device_fixtures.h"
+#include "hw/device_description.h"
+#include "hw/device_simulator.h"
+#include "hw/fault_spec.h"
+#include "hw/host_link.h"
+#include "hw/motion.h"
+#include "test_support.h"
+
+using namespace tangible;
+using namespace tangible::hw;
+
+TEST_CASE("device description: invalid plans are refused with the part named", "[hw][simulator]") {
+  Plan plan = test::ten_part_plan();
+  Plan p = plan;
+  p.parts[3].parent = 5;  // after itself
+  auto r = describe_device(p);
+  REQUIRE(!r.ok());
+  CHECK(r.error().find("J2") != std::string::npos);
+  p = plan;
+  p.parts[2].parent_outlet = 7;  // the 5-way has outlets 0..4
+  CHECK(!describe_device(p).ok());
+  p = plan;
+  p.parts[4].parent_outlet = 0;  // J3 into the outlet J1 already uses
+  r = describe_device(p);
+  REQUIRE(!r.ok());
+  CHECK(r.error().find("already taken") != std::string::npos);
+  p = plan;
+  p.parts[3].parent = 1;
+  p.parts[3].parent_outlet = 0;  // J2 also on S0 outlet 0
+  CHECK(!describe_device(p).ok());
+  p = plan;
+  p.parts[1].splitter_type = 9;
+  CHECK(!describe_device(p).ok());
+}
+
+TEST_CASE("device description: phantom splitters vanish, ids are stable", "[hw][simulator]") {
+  const Plan plan = test::ten_part_plan();
+  auto d = describe_device(plan);
+  REQUIRE(d.ok());
+  REQUIRE(d->parts.size() == 10);
+  CHECK(d->joint_count() == 8);
+  const DevicePart& j7 = d->parts.back();
+  CHECK(j7.label == "J7");
+  CHECK(d->parts[j7.parent].label == "J6");  // plugged where the phantom P0 was
+  CHECK(j7.port == 0);
+  const DevicePart& j4 = d->parts[d->index_of(simulated_part_id(plan, 6))];
+  CHECK(j4.label == "J4");
+  CHECK(d->parts[j4.parent].label == "S1");
+  CHECK(d->parts[1].outlet_rotations.size() == 5);
+  CHECK(simulated_part_id(plan, 0) == describe_device(plan)->parts[0].id);
+}
+
+TEST_CASE("fault spec and motion parsing", "[hw][simulator]") {
+  CHECK(!parse_fault_spec("corrupt").ok());
+  CHECK(!parse_fault_spec("corrupt=x").ok());
+  CHECK(!parse_fault_spec("drop=2").ok());
+  CHECK(!parse_fault_spec("links=some").ok());
+  CHECK(!parse_fault_spec("colour=1").ok());
+  CHECK(!parse_fault_spec("unplug-min=5,unplug-max=1").ok());
+  auto f = parse_fault_spec("corrupt=1%,drop=0.02,unplug=3,links=all,seed=9");
+  REQUIRE(f.ok());
+  CHECK(f->corrupt == Approx(0.01));
+  CHECK(f->drop == Approx(0.02));
+  CHECK(f->all_links);
+  CHECK(f->seed == 9);
+  CHECK(parse_fault_spec("").ok());
+
+  const Plan plan = test::ten_part_plan();
+  auto d = describe_device(plan);
+  REQUIRE(d.ok());
+  const auto dir = test::scratch_dir("motion");
+  {
+    std::ofstream(dir / "short.txt") << "0 1 2 3\n";
+    auto m = Motion::from_file((dir / "short.txt").string(), *d);
+    REQUIRE(!m.ok());
+    CHECK(m.error().find("short.txt:1") != std::string::npos);
+  }
+  {
+    std::ofstream o(dir / "ok.txt");
+    o << "# t, then 4 angles per joint\n";
+    for (int k = 0; k < 2; ++k) {
+      o << k;
+      for (int j = 0; j < 8 * 4; ++j) o << " " << (k ? 10 : 0);
+      o << "\n";
+    }
+  }
+  auto m = Motion::from_file((dir / "ok.txt").string(), *d);
+  REQUIRE(m.ok());
+  std::vector<JointAngles> a;
+  m->evaluate(0.5, a);
+  CHECK(a[0].bend_a == Approx(5.0 * M_PI / 180));
+  m->evaluate(0.75, a);
+  CHECK(a[0].twist2 == Approx(10.0 * M_PI / 180 * 0.84375));  // smoothstep(0.75)
+  CHECK(a[1].bend_a == 0.0);  // the splitter
+  // Samples: rotations become angles that reproduce them.
+  Plan ps = plan;
+  PlanSample s;
+  const JointAngles want{0.3, -0.4, 0.5, 0.2};
+  s.device_rotations.assign(ps.parts.size(), Eigen::Quaterniond::Identity());
+  s.device_rotations[0] = joint_rotation(want);
+  ps.samples = {s, s};
+  auto ms = Motion::from_samples(ps, *d, 1.0);
+  REQUIRE(ms.ok());
+  ms->evaluate(0.0, a);
+  CHECK(joint_rotation(a[0]).angularDistance(joint_rotation(want)) < 1e-6);
+}
+
+TEST_CASE("simulator: a clean device delivers every part's messages with the right parents", "[hw][simulator]") {
+  const Plan plan = test::ten_part_plan();
+  auto d = describe_device(plan);
+  REQUIRE(d.ok());
+  DeviceSimulator sim(*d, Motion::random(*d, 1), FaultSpec{});
+  HostLink host;
+  const auto poll = HostLink::poll_frame();
+  uint64_t accepted = 0;
+  for (int step = 1; step <= 400; ++step) {  // 2 s
+    const double t = step * 0.005;
+    sim.host_write(poll.data(), poll.size());
+    sim.advance_to(t);
+    const auto up = sim.host_read();
+    for (const Message& m : host.feed(up.data(), up.size(), t)) {
+      ++accepted;
+      REQUIRE(sim.created(m.bytes.data(), m.length - 7u));
+    }
+    host.tick(t);
+  }
+  CHECK(host.decoder().totals().rejected() == 0);
+  const DeviceState s = host.snapshot(2.0);
+  int attached = 0;
+  for (const PartState& p : s.parts) {
+    attached += p.attached;
+    const int i = d->index_of(p.id);
+    REQUIRE(i >= 0);
+    CHECK(p.parent == (d->parts[i].parent < 0 ? 0u : d->parts[d->parts[i].parent].id));
+    if (d->parts[i].kind == PartKind::kJoint) {
+      CHECK(p.data_rate == Approx(50).margin(2));
+      CHECK(p.counters.lost == 0);  // nothing superseded on a clean link at this load
+    } else {
+      CHECK(p.child_rate == Approx(2.0 * p.type.outlets).margin(1));
+      REQUIRE(p.outlet_rotations.size() == d->parts[i].outlet_rotations.size());
+      const Eigen::Quaterniond q = d->parts[i].outlet_rotations.back();
+      CHECK(std::abs(p.outlet_rotations.back()[0] - q.w()) < 1e-3);
+    }
+    CHECK(p.type_rate == Approx(2).margin(1));
+  }
+  CHECK(attached == 10);
+  // Angles: within one sensor step of the simulator's, no older than a few polls.
+  for (const PartState& p : s.parts) {
+    if (!p.has_angles) continue;
+    CHECK(2.0 - p.data_time < 0.03);
+    const auto truth = sim.data_truth(p.id, p.data_seq);
+    REQUIRE(!truth.empty());
+    for (int a = 0; a < 4; ++a) CHECK(std::abs(tangible::wrap_angle(p.angles[a] - truth.back().sensor[a])) < 4e-4);
+  }
+}
+
+TEST_CASE("simulator: faults on every link are caught by the relays", "[hw][simulator]") {
+  const Plan plan = test::ten_part_plan();
+  auto d = describe_device(plan);
+  REQUIRE(d.ok());
+  FaultSpec f;
+  f.corrupt = 0.003;
+  f.drop = 0.003;
+  f.all_links = true;
+  f.power_every = 2.0;
+  f.seed = 4;
+  DeviceSimulator sim(*d, Motion::random(*d, 2), f);
+  HostLink host;
+  const auto poll = HostLink::poll_frame();
+  for (int step = 1; step <= 2000; ++step) {  // 10 s
+    const double t = step * 0.005;
+    sim.host_write(poll.data(), poll.size());
+    sim.advance_to(t);
+    const auto up = sim.host_read();
+    for (const Message& m : host.feed(up.data(), up.size(), t)) REQUIRE(sim.created(m.bytes.data(), m.length - 7u));
+    host.tick(t);
+  }
+  uint32_t relay_rejects = 0;
+  for (int i = 0; i < 10; ++i) relay_rejects += sim.part_stats(i).rejected + sim.part_stats(i).framing;
+  CHECK(relay_rejects > 10);
+  CHECK(sim.faults().size() >= 2);
+  uint64_t restarts = 0;
+  for (const auto& [id, c] : host.decoder().parts()) restarts += c.restarts;
+  CHECK(restarts >= 1);  // power losses reboot parts
+}

@@ -1,0 +1,94 @@
+// `tangible record RIG --plan PLAN --simulate [--motion samples|random|file] [--seconds S] -o OUT.glb`
+// The whole live path without a window: the simulated device (host-board firmware over the real protocol)
+// -> decoder -> topology -> binding -> retargeting -> pose-space interpolation -> recorder (journaled to
+// OUT.journal every 0.25 s) -> the rig's own file with the take added as a glTF animation.
+// `tangible record RIG --recover JOURNAL -o OUT.glb` exports the takes a crashed session left behind.
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "app/command.h"
+#include "app/live_session.h"
+
+namespace tangible::app {
+
+namespace {
+
+struct RecordOptions {
+  SimulatedRecording req;
+  bool simulate = false;
+  bool progress = false;
+  std::string recover;
+};
+
+int run_record(RecordOptions& o) {
+  if (!o.recover.empty()) {
+    auto r = recover_journal(o.req.rig_path, o.recover, o.req.out_path);
+    if (!r.ok()) {
+      std::fprintf(stderr, "tangible record: %s\n", r.error().c_str());
+      return 1;
+    }
+    for (const std::string& n : r->notes) std::printf("recovered: %s\n", n.c_str());
+    std::printf("animation: %s (%d keys, %.2f s)\n", r->out_path.c_str(), r->keys, r->duration);
+    return 0;
+  }
+  if (!o.simulate) {
+    std::fprintf(stderr,
+                 "tangible record: only --simulate is available from the command line; use the app's Live "
+                 "panel for a real device\n");
+    return 2;
+  }
+  if (o.req.plan_path.empty()) {
+    std::fprintf(stderr, "tangible record: --plan is required with --simulate\n");
+    return 2;
+  }
+  if (o.progress)
+    o.req.on_journal_flush = [](double t) {
+      std::printf("journaled %.3f s\n", t);
+      std::fflush(stdout);
+    };
+  auto r = record_simulated_session(o.req);
+  if (!r.ok()) {
+    std::fprintf(stderr, "tangible record: %s\n", r.error().c_str());
+    return 1;
+  }
+  std::printf("bound: the device matched the plan after %.2f simulated s\n", r->bind_seconds);
+  std::printf("take: '%s', %d keys at 50 Hz, %.2f s\n", o.req.take_name.c_str(), r->keys, r->duration);
+  std::printf("animation: %s (%d channel keys written", r->out_path.c_str(), r->keys_written);
+  if (o.req.reduction_tolerance_degrees > 0)
+    std::printf(", reduction tolerance %.3f deg, max error %.3f deg", o.req.reduction_tolerance_degrees,
+                r->reduction_error_degrees);
+  std::printf(")\n");
+  if (!r->samples_path.empty()) std::printf("sample times: %s\n", r->samples_path.c_str());
+  if (!r->journal_path.empty()) std::printf("journal: %s\n", r->journal_path.c_str());
+  return 0;
+}
+
+RegisterCommand reg{{"record", "Record a take from a (simulated) device and export it as a glTF animation",
+                     [](CLI::App& cmd) -> Runner {
+                       auto o = std::make_shared<RecordOptions>();
+                       cmd.add_option("rig", o->req.rig_path, "Rigged character (.glb/.gltf)")->required();
+                       cmd.add_option("--plan", o->req.plan_path, "Plan file from `tangible reduce`");
+                       cmd.add_flag("--simulate", o->simulate, "Use the built-in device simulator");
+                       cmd.add_option("--motion", o->req.motion, "samples (default), random or file");
+                       cmd.add_option("--motion-file", o->req.motion_file, "Angles file for --motion file");
+                       cmd.add_option("--faults", o->req.faults, "Simulator faults, e.g. corrupt=1%,drop=1%");
+                       cmd.add_option("--seconds", o->req.seconds, "Take length (default: one loop of the motion)");
+                       cmd.add_option("--seconds-per-sample", o->req.seconds_per_sample,
+                                      "--motion samples: seconds between sample poses (default 2)");
+                       cmd.add_option("--method", o->req.method, "Pose interpolation method (default: measured best)");
+                       cmd.add_option("--take-name", o->req.take_name, "Name of the take (the glTF animation)");
+                       cmd.add_option("--journal", o->req.journal, "Crash journal (default: OUT.journal)");
+                       cmd.add_flag("--keep-journal", o->req.keep_journal, "Keep the journal after exporting");
+                       cmd.add_flag("--realtime", o->req.realtime, "Run the simulated device at wall-clock speed");
+                       cmd.add_option("--reduce", o->req.reduction_tolerance_degrees,
+                                      "Keyframe reduction tolerance in degrees (default 0: every key)");
+                       cmd.add_flag("--progress", o->progress, "Print each journal flush");
+                       cmd.add_option("--recover", o->recover, "Export the takes of a crashed session's journal");
+                       cmd.add_option("-o,--output", o->req.out_path, "Output .glb or .gltf")->required();
+                       return [o] { return run_record(*o); };
+                     }}};
+
+}  // namespace
+
+}  // namespace tangible::app

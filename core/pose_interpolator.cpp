@@ -23,7 +23,7 @@ class RigidInterpolator final : public PoseInterpolator {
     return {};
   }
   void query(std::span<const Eigen::Quaterniond> controlled, std::span<Eigen::Quaterniond> out) const override {
-    for (int j : blend_.filled) out[j] = blend_.rest[j];
+    for (int j = 0; j < blend_.joint_count; ++j) out[j] = blend_.rest[j];
     for (size_t k = 0; k < blend_.controlled.size(); ++k) out[blend_.controlled[k]] = controlled[k];
   }
   std::span<const double> last_weights() const override { return {}; }
@@ -51,6 +51,9 @@ Status validate(const PoseSpaceSamples& s) {
     if (seen[c]) return Error{what + ": joint " + std::to_string(c) + " is controlled twice"};
     seen[c] = 1;
   }
+  if (!s.fill.empty() && static_cast<int>(s.fill.size()) != s.joint_count)
+    return Error{what + ": " + std::to_string(s.fill.size()) + " fill flags for " + std::to_string(s.joint_count) +
+                 " joints"};
   if (s.values.size() != s.keys.size())
     return Error{what + ": " + std::to_string(s.keys.size()) + " keys but " + std::to_string(s.values.size()) +
                  " values"};

@@ -27,6 +27,11 @@ struct PoseSpaceSamples {
   int joint_count = 0;                   // #J
   std::vector<int> controlled;           // #C distinct joints the device drives (Retarget::bones order)
   std::vector<Eigen::Quaterniond> rest;  // #J local rotation a joint keeps without information (bind)
+  // #J: 1 = interpolation fills the joint; 0 = it keeps its rest rotation (controlled joints are never
+  // filled). Empty = fill every joint that is not controlled. pose_space_samples() fills only joints
+  // with no controlled joint below them: the plan fitted the device with the bones between device
+  // joints rigid, so changing those would undo the fit (docs/pose-space.md).
+  std::vector<uint8_t> fill;
   // #S x #C: local rotation of each controlled joint that the device reaches at sample s (the key).
   std::vector<std::vector<Eigen::Quaterniond>> keys;
   // #S x #J: local rotation of every joint in the true sample pose s (the value).

@@ -13,14 +13,27 @@
 
 #include "core/plan.h"
 #include "core/pose_interpolator.h"
+#include "core/pose_space_samples.h"
 #include "core/pose_error.h"
 #include "core/result.h"
 #include "core/rig.h"
 
 namespace tangible {
 
+// One measured configuration: an interpolator and the sample data it is built from. Written
+// "METHOD[:sample|refit[:all|leaves]]", e.g. "delaunay:sample:all" (the paper) or "rbf" (= rbf:refit:all).
+struct PoseSpaceEvalMethod {
+  std::string label;         // as written
+  std::string interpolator;  // make_pose_interpolator name
+  PoseSpaceSampleOptions data;
+};
+// Errors: an unknown method, value source or fill set (naming it).
+Result<PoseSpaceEvalMethod> parse_eval_method(const std::string& text);
+// rigid, the paper (delaunay:sample:all) and the alternatives (docs/pose-space.md).
+std::vector<std::string> default_eval_methods();
+
 struct PoseSpaceEvalOptions {
-  std::vector<std::string> methods = pose_interpolator_methods();  // make_pose_interpolator names
+  std::vector<std::string> methods = default_eval_methods();  // parse_eval_method texts
   // Satellite roots follow their anchor (live mode) instead of taking the sample's placement (the
   // plan's position error); pose_error.h.
   bool attach_satellites = false;
@@ -32,7 +45,7 @@ struct PoseSpaceEvalSample {
   double time = 0.0;                // seconds
   double plan_position_error = 0.0;  // as stored in the plan
   std::vector<double> error;         // #M position error of each method (all deforming joints)
-  std::vector<double> error_filled;  // #M the same over deforming joints the device does not drive
+  std::vector<double> error_filled;  // #M the same over the deforming joints interpolation fills
   std::vector<std::vector<Eigen::Quaterniond>> rotations;  // #M x #J produced local rotations (roots: the
                                                            // sample's, as the error places them)
 };
@@ -43,7 +56,7 @@ struct PoseSpaceEvalReport {
   std::vector<double> total;         // #M RMS over samples of error
   std::vector<double> total_filled;  // #M RMS over samples of error_filled
   int controlled = 0;                // joints the device drives
-  int filled_deforming = 0;          // deforming joints it does not drive
+  int filled_deforming = 0;          // deforming joints interpolation fills (no driven joint below)
   // Largest |rigid error - plan's position_error| over samples (0 when "rigid" is not among the methods):
   // shows that the evaluation measures what the reduction measured.
   double rigid_vs_plan = 0.0;

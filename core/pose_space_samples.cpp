@@ -3,15 +3,39 @@
 #include <cmath>
 #include <string>
 
+#include "core/pose_error.h"
+#include "core/pose_fit.h"
+
 namespace tangible {
 
 Result<PoseSpaceSamples> pose_space_samples(const Plan& plan, const Retarget& retarget, const Skeleton& skeleton,
-                                            const std::vector<SamplePose>& rig_samples, std::vector<int>* rig_sample) {
+                                            const std::vector<SamplePose>& rig_samples, std::vector<int>* rig_sample,
+                                            const PoseSpaceSampleOptions& options) {
   PoseSpaceSamples out;
   out.joint_count = skeleton.joint_count();
   out.controlled = retarget.bones;
   out.rest.resize(out.joint_count);
   for (int j = 0; j < out.joint_count; ++j) out.rest[j] = skeleton.bind_local[j].rotation;
+  // Fill only joints with no controlled joint in their subtree (children after parents: one reverse pass).
+  out.fill.assign(out.joint_count, 1);
+  for (int b : retarget.bones) out.fill[b] = 0;
+  if (options.fill == PoseSpaceFill::kLeaves) {
+    for (int j = out.joint_count - 1; j >= 0; --j) {
+      const int p = skeleton.parents[j];
+      if (p >= 0 && !out.fill[j]) out.fill[p] = 0;
+    }
+  }
+  // Refit: uniform weights on the deforming joints (the position error's), with markers for twist.
+  ErrorModelOptions model_options;
+  model_options.attach_satellites = options.attach_satellites;
+  std::vector<double> weights(out.joint_count);
+  for (int j = 0; j < out.joint_count; ++j) weights[j] = skeleton.deforming[j] ? 1.0 : 0.0;
+  const ErrorModel model = options.values == PoseSpaceValues::kRefit
+                               ? make_error_model(skeleton, weights, model_options)
+                               : ErrorModel{};
+  std::vector<uint8_t> free(out.joint_count, 0);
+  for (int j = 0; j < out.joint_count; ++j) free[j] = out.fill[j] && skeleton.parents[j] >= 0;
+  Skeleton held = skeleton;  // bind rotations of the controlled joints = the device's, per sample
   if (rig_sample) rig_sample->clear();
   for (size_t i = 0; i < plan.samples.size(); ++i) {
     const PlanSample& ps = plan.samples[i];
@@ -30,6 +54,15 @@ Result<PoseSpaceSamples> pose_space_samples(const Plan& plan, const Retarget& re
     retarget_driven(retarget, ps.device_rotations, key);
     std::vector<Eigen::Quaterniond> value(out.joint_count);
     for (int j = 0; j < out.joint_count; ++j) value[j] = pose.local[j].rotation;
+    if (options.values == PoseSpaceValues::kRefit) {
+      for (size_t k = 0; k < key.size(); ++k) held.bind_local[retarget.bones[k]].rotation = key[k];
+      const SampleTargets targets = make_sample_targets(held, model, pose, options.attach_satellites);
+      std::vector<Eigen::Quaterniond> fitted;
+      const std::vector<Eigen::Quaterniond> start = value;
+      fit_pose(held, model, targets, free, PoseFitOptions{}, &fitted, &start);
+      for (int j = 0; j < out.joint_count; ++j)
+        if (free[j]) value[j] = fitted[j];
+    }
     out.keys.push_back(std::move(key));
     out.values.push_back(std::move(value));
     if (rig_sample) rig_sample->push_back(found);
@@ -42,6 +75,7 @@ PoseSpaceSamples without_sample(const PoseSpaceSamples& samples, int left_out) {
   out.joint_count = samples.joint_count;
   out.controlled = samples.controlled;
   out.rest = samples.rest;
+  out.fill = samples.fill;
   for (int s = 0; s < samples.sample_count(); ++s) {
     if (s == left_out) continue;
     out.keys.push_back(samples.keys[s]);

@@ -13,8 +13,13 @@ Result<RotationBlend> make_rotation_blend(const PoseSpaceSamples& samples) {
   for (int j = 0; j < samples.joint_count; ++j) b.rest[j] = samples.rest[j].normalized();
   std::vector<uint8_t> is_controlled(samples.joint_count, 0);
   for (int c : samples.controlled) is_controlled[c] = 1;
-  for (int j = 0; j < samples.joint_count; ++j)
-    if (!is_controlled[j]) b.filled.push_back(j);
+  for (int j = 0; j < samples.joint_count; ++j) {
+    if (is_controlled[j]) continue;
+    if (samples.fill.empty() || samples.fill[j])
+      b.filled.push_back(j);
+    else
+      b.fixed.push_back(j);
+  }
   const int S = samples.sample_count();
   b.sample_count = S;
   b.values.resize(4, static_cast<Eigen::Index>(b.filled.size()) * S);
@@ -48,6 +53,7 @@ void copy_controlled(const RotationBlend& b, std::span<const Eigen::Quaterniond>
   assert(controlled.size() == b.controlled.size());
   assert(static_cast<int>(out.size()) == b.joint_count);
   for (size_t k = 0; k < b.controlled.size(); ++k) out[b.controlled[k]] = controlled[k];
+  for (int j : b.fixed) out[j] = b.rest[j];
 }
 
 }  // namespace

@@ -16,7 +16,8 @@ namespace tangible {
 struct RotationBlend {
   int joint_count = 0;           // #J
   std::vector<int> controlled;   // #C
-  std::vector<int> filled;       // #U joints not controlled, ascending
+  std::vector<int> filled;       // #U joints interpolation fills (PoseSpaceSamples::fill), ascending
+  std::vector<int> fixed;        // joints neither controlled nor filled: they keep their rest rotation
   std::vector<Eigen::Quaterniond> rest;  // #J
   // 4 x (#U * #S): column u * #S + s is the aligned (x, y, z, w) of joint filled[u] in sample s.
   Eigen::Matrix<double, 4, Eigen::Dynamic> values;
@@ -26,8 +27,8 @@ struct RotationBlend {
 // Errors: validate(samples).
 Result<RotationBlend> make_rotation_blend(const PoseSpaceSamples& samples);
 
-// Copies `controlled` into their joints and blends the filled joints with `weights` (#S, any sign;
-// entries exactly 0 are skipped). With no samples, or weights summing to a zero quaternion, a joint
+// Copies `controlled` into their joints, the rest rotations into the fixed joints, and blends the filled
+// joints with `weights` (#S, any sign). With no samples, or weights summing to a zero quaternion, a joint
 // keeps its rest rotation.
 void blend_rotations(const RotationBlend& blend, std::span<const double> weights,
                      std::span<const Eigen::Quaterniond> controlled, std::span<Eigen::Quaterniond> local_out);

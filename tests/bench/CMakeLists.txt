@@ -6,3 +6,20 @@ add_executable(bench_live_pose bench_live_pose.cpp)
 target_include_directories(bench_live_pose PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(bench_live_pose PRIVATE tangible_core tangible_io benchmark::benchmark)
 target_compile_definitions(bench_live_pose PRIVATE TANGIBLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Pose-space interpolation (issue 5): one query (< 20 us) and one build (< 10 ms) on the demo dragon.
+add_executable(bench_pose_space bench_pose_space.cpp)
+target_include_directories(bench_pose_space PRIVATE ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(bench_pose_space PRIVATE tangible_core tangible_io benchmark::benchmark)
+target_compile_definitions(bench_pose_space PRIVATE TANGIBLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Rig reduction (issue 4): full reduce() of the demo dragon with 8 joints + 2 splitters (target < 1 s, 2 cores).
+add_executable(bench_reduction bench_reduction.cpp)
+target_include_directories(bench_reduction PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(bench_reduction PRIVATE tangible_core tangible_io benchmark::benchmark)
+target_compile_definitions(bench_reduction PRIVATE TANGIBLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Host protocol path (issue 6): decoder MB/s and frame-to-published-state latency (in-process and over a pty).
+add_executable(bench_decoder bench_decoder.cpp)
+target_include_directories(bench_decoder PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(bench_decoder PRIVATE tangible_hw benchmark::benchmark)

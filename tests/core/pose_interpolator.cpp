@@ -142,7 +142,19 @@ TEST_CASE("pose interpolators reproduce every sample at its own device pose", "[
     std::vector<Eigen::Quaterniond> out(40);
     for (int i = 0; i < s.sample_count(); ++i) {
       p->query(s.keys[i], out);
-      CHECK(max_angle(out, s.values[i]) < 1e-6);
+      // Filled joints reproduce the sample, the others keep the device's or the rest rotations.
+      int filled = 0;
+      for (int j = 0; j < 40; ++j) {
+        const auto it = std::find(s.controlled.begin(), s.controlled.end(), j);
+        if (it != s.controlled.end())
+          CHECK(out[j].coeffs() == s.keys[i][it - s.controlled.begin()].coeffs());
+        else if (s.fill[j]) {
+          CHECK(quat_angle(out[j], s.values[i][j]) < 1e-6);
+          ++filled;
+        } else
+          CHECK(quat_angle(out[j], s.rest[j]) < 1e-12);
+      }
+      CHECK(filled > 5);
       double sum = 0;
       for (double w : p->last_weights()) sum += w;
       CHECK(sum == Approx(1.0).margin(1e-9));

@@ -66,8 +66,10 @@ TEST_CASE("rbf pose space interpolates a smooth pose function well", "[pose_spac
   // joints that are not driven land much closer to the truth than the rest rotations.
   const PoseSpaceFixture f = make_pose_space_fixture(30, 4, 40, 12);
   PoseSpaceRbf p;
-  REQUIRE(p.build(samples_of(f)).ok());
+  const PoseSpaceSamples s = samples_of(f);
+  REQUIRE(p.build(s).ok());
   double err = 0, rigid = 0;
+  int filled = 0;
   std::vector<Eigen::Quaterniond> out(30);
   for (int i = 0; i < 20; ++i) {
     const Eigen::Vector2d ab(0.8 * std::sin(1.3 * i), 0.8 * std::cos(0.7 * i));
@@ -75,10 +77,13 @@ TEST_CASE("rbf pose space interpolates a smooth pose function well", "[pose_spac
     for (int d : f.driven) key.push_back(f.rotation(d, ab));
     p.query(key, out);
     for (int j = 0; j < 30; ++j) {
+      if (!s.fill[j]) continue;
+      filled += i == 0;
       err += quat_angle(out[j], f.rotation(j, ab));
       rigid += quat_angle(f.rig.skeleton.bind_local[j].rotation, f.rotation(j, ab));
     }
   }
   INFO("rbf " << err << " rigid " << rigid);
+  CHECK(filled >= 5);
   CHECK(err < 0.2 * rigid);
 }

@@ -31,7 +31,18 @@ struct Point {
   double w = 0.0;          // weight, including 1 / D^2
 };
 
+struct Moments {
+  double m0 = 0.0;
+  Eigen::Vector3d m1 = Eigen::Vector3d::Zero();   // sum w x
+  Eigen::Matrix3d m2 = Eigen::Matrix3d::Zero();   // sum w x x^T
+  Eigen::Vector3d r = Eigen::Vector3d::Zero();    // sum w r
+  Eigen::Vector3d xr = Eigen::Vector3d::Zero();   // sum w x cross r
+};
+
 struct Workspace {
+  bool force_general = false;  // tests: always take the per-point Jacobian
+  std::vector<Moments> moments;
+  std::vector<Eigen::Matrix3d> rot;
   std::vector<int> seg_of;
   Matrix4dVector q;  // offset of each joint's frame in its segment's frame
   std::vector<Segment> segs;
@@ -66,10 +77,9 @@ double evaluate(Workspace& ws) {
   return e;
 }
 
-// Normal equations N = sum w B^T B and g = sum w B^T r at the current state (after evaluate()).
-void build_normal_equations(Workspace& ws, int nvar) {
-  ws.n_mat.setZero(3 * nvar, 3 * nvar);
-  ws.g.setZero(3 * nvar);
+// Normal equations N = sum w B^T B and g = sum w B^T r at the current state (after evaluate()), one
+// 3x3 block per pair of driven bones. General form, per point: B_b = -H_b [H_b^-1 (x - p_b)]x.
+void build_normal_equations_general(Workspace& ws) {
   for (Segment& s : ws.segs)
     if (s.variable) s.Hinv = s.H.inverse();
   for (const Point& pt : ws.pts) {
@@ -80,7 +90,6 @@ void build_normal_equations(Workspace& ws, int nvar) {
     const Eigen::Vector3d r = x - pt.target;
     for (int a = 0; a < len; ++a) {
       const Segment& b = ws.segs[ws.chain[s.chain_begin + a]];
-      // d x / d w_b = H_b [w]x u  with u = H_b^-1 (x - p_b): block -H_b [u]x.
       const Eigen::Vector3d u = b.Hinv * (x - b.p);
       ws.blocks[a] = -b.H * skew(u);
     }
@@ -94,6 +103,74 @@ void build_normal_equations(Workspace& ws, int nvar) {
       }
     }
   }
+}
+
+// When every driven frame H_b is a rotation times a uniform scale, B_b = -[x - p_b]x Q_b (Q_b the
+// rotation of H_b: the Jacobian columns are cross products of world axes with lever arms), and the sums
+// over points reduce to moments of each driven bone's subtree: O(points + driven^2) per iteration.
+void build_normal_equations_similar(Workspace& ws) {
+  const size_t ns = ws.segs.size();
+  ws.moments.assign(ns, Moments{});
+  for (const Point& pt : ws.pts) {
+    const Segment& s = ws.segs[pt.seg];
+    if (s.chain_end == s.chain_begin) continue;
+    const Eigen::Vector3d x = s.p + s.A * pt.y;
+    const Eigen::Vector3d r = x - pt.target;
+    Moments& m = ws.moments[pt.seg];
+    m.m0 += pt.w;
+    m.m1 += pt.w * x;
+    m.m2 += pt.w * x * x.transpose();
+    m.r += pt.w * r;
+    m.xr += pt.w * x.cross(r);
+  }
+  for (size_t k = ns; k-- > 0;) {  // subtree sums (segments are parents-first)
+    const int p = ws.segs[k].parent;
+    if (p >= 0) {
+      Moments& a = ws.moments[p];
+      const Moments& b = ws.moments[k];
+      a.m0 += b.m0, a.m1 += b.m1, a.m2 += b.m2, a.r += b.r, a.xr += b.xr;
+    }
+  }
+  for (size_t k = 0; k < ns; ++k) {
+    Segment& a = ws.segs[k];
+    if (!a.variable) continue;
+    const Moments& m = ws.moments[k];
+    const Eigen::Matrix3d qa = a.H / std::cbrt(a.H.determinant());
+    ws.rot[k] = qa;
+    ws.g.segment<3>(3 * a.var) = qa.transpose() * (m.xr - a.p.cross(m.r));
+    const double tr = m.m2.trace();
+    for (int i = a.chain_begin; i < a.chain_end; ++i) {
+      const int ci = ws.chain[i];
+      const Segment& c = ws.segs[ci];
+      // K = sum w ((u . v) I - v u^T), u = x - p_a, v = x - p_c, over the subtree of a.
+      const double uv = tr - a.p.dot(m.m1) - c.p.dot(m.m1) + m.m0 * a.p.dot(c.p);
+      const Eigen::Matrix3d vu = m.m2 - m.m1 * a.p.transpose() - c.p * m.m1.transpose() + m.m0 * c.p * a.p.transpose();
+      const Eigen::Matrix3d k_ac = uv * Eigen::Matrix3d::Identity() - vu;
+      const Eigen::Matrix3d qc = ci == static_cast<int>(k) ? qa : ws.rot[ci];
+      const Eigen::Matrix3d block = qa.transpose() * k_ac * qc;
+      ws.n_mat.block<3, 3>(3 * a.var, 3 * c.var) = block;
+      if (c.var != a.var) ws.n_mat.block<3, 3>(3 * c.var, 3 * a.var) = block.transpose();
+    }
+  }
+}
+
+bool is_similarity(const Eigen::Matrix3d& h) {
+  const Eigen::Matrix3d g = h.transpose() * h;
+  const double s2 = g.trace() / 3.0;
+  return s2 > 0.0 && (g - s2 * Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() <= 1e-9 * s2 && h.determinant() > 0.0;
+}
+
+void build_normal_equations(Workspace& ws, int nvar) {
+  ws.n_mat.setZero(3 * nvar, 3 * nvar);
+  ws.g.setZero(3 * nvar);
+  ws.rot.resize(ws.segs.size());
+  bool similar = !ws.force_general;
+  for (const Segment& s : ws.segs)
+    if (similar && s.variable && !is_similarity(s.H)) similar = false;
+  if (similar)
+    build_normal_equations_similar(ws);
+  else
+    build_normal_equations_general(ws);
 }
 
 }  // namespace
@@ -120,6 +197,7 @@ PoseFitResult fit_pose(const Skeleton& sk, const ErrorModel& model, const Sample
                        std::vector<Eigen::Quaterniond>* local_rotations,
                        const std::vector<Eigen::Quaterniond>* initial) {
   thread_local Workspace ws;
+  ws.force_general = options.general_jacobian;
   const int n = sk.joint_count();
   const Pose& pose = *targets.pose;
   ws.seg_of.assign(n, -1);

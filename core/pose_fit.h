@@ -37,6 +37,7 @@ struct PoseFitOptions {
   int max_iterations = 40;           // accepted or rejected steps
   double relative_tolerance = 1e-6;  // Eq. (15): |E_k+1 - E_k| <= |E_k+1| rel + abs
   double absolute_tolerance = 1e-12; // Eq. (15)'s absolute term in our normalised units
+  bool general_jacobian = false;     // always the per-point Jacobian (tests compare it with the moment form)
 };
 
 struct PoseFitResult {

@@ -50,7 +50,7 @@ void build_context(const Rig& rig, const ReductionOptions& options, ThreadPool* 
   c.sample_index = select_samples(rig, options.max_samples);
   c.objective.skeleton = &sk;
   c.objective.model = &c.model;
-  c.objective.fit = options.fit;
+  c.objective.fit = options.search_fit;
   c.objective.pool = pool;
   c.objective.cancel = options.cancel;
   for (int i : c.sample_index)
@@ -322,8 +322,8 @@ Result<Plan> reduce(const Rig& rig, const Kit& kit, const ReductionOptions& opti
     out.clip = sp.clip;
     out.clip_name = sp.clip >= 0 && sp.clip < static_cast<int>(rig.clips.size()) ? rig.clips[sp.clip].name : "";
     out.time = sp.time;
-    out.error = fit_pose(sk, c.model, c.objective.samples[i], dev->driven, c.objective.fit, &out.local_rotations).objective;
-    rigid[i] = fit_pose(sk, c.model, c.objective.samples[i], none, c.objective.fit).objective;
+    out.error = fit_pose(sk, c.model, c.objective.samples[i], dev->driven, options.fit, &out.local_rotations).objective;
+    rigid[i] = fit_pose(sk, c.model, c.objective.samples[i], none, options.fit).objective;
     Matrix4dVector world_sample, world_dev;
     const std::vector<Eigen::Quaterniond> bind = bind_rotations(sk);
     for (int attach = 0; attach < 2; ++attach) {

@@ -32,7 +32,8 @@ struct ReductionOptions {
   std::function<void(const ReductionProgress&)> progress;  // called on the calling thread
   const std::atomic<bool>* cancel = nullptr;               // set to stop early (reduce returns an error)
   ErrorModelOptions error;       // markers and satellite roots (pose_error.h)
-  PoseFitOptions fit;            // Gauss-Newton (pose_fit.h)
+  PoseFitOptions fit;            // Gauss-Newton for the plan's samples: Eq. (15) as in the paper
+  PoseFitOptions search_fit = {12, 1e-3, 1e-12, false};  // looser, for ranking candidates in the search
   int max_samples = 64;          // sample poses used (farthest-point subset, deterministic); 0 = all
   bool local_search = true;
   int local_search_radius = 3;   // tree edges a joint may move per step (0 = anywhere)

@@ -96,3 +96,22 @@ TEST_CASE("pose_fit: converges to a stationary point under non-uniform scale", "
         CHECK(pose_objective(m, dev, ref) >= r.objective - 1e-14);
       }
 }
+
+TEST_CASE("pose_fit: the moment form of the normal equations equals the per-point form", "[pose_fit]") {
+  const Rig rig = test::make_branching_rig(4, 21);
+  const Skeleton& sk = rig.skeleton;
+  const ErrorModel m = model_of(rig);
+  std::vector<uint8_t> driven(sk.joint_count(), 0);
+  driven[1] = driven[2] = driven[5] = driven[8] = driven[9] = 1;
+  PoseFitOptions general;
+  general.general_jacobian = true;
+  for (const SamplePose& sp : rig.samples) {
+    const SampleTargets t = make_sample_targets(sk, m, sp.pose, true);
+    std::vector<Eigen::Quaterniond> qa, qb;
+    const PoseFitResult a = fit_pose(sk, m, t, driven, {}, &qa);
+    const PoseFitResult b = fit_pose(sk, m, t, driven, general, &qb);
+    CHECK(a.iterations == b.iterations);
+    CHECK(a.objective == Approx(b.objective).epsilon(1e-9));
+    for (int j = 0; j < sk.joint_count(); ++j) CHECK(quat_angle(qa[j], qb[j]) < 1e-7);
+  }
+}

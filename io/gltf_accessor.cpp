@@ -169,23 +169,25 @@ Result<AccessorData> read_accessor(const GltfDocument& doc, int index, const std
   out.count = acc.count;
   out.components = rows * cols;
   out.integer = !is_float && !acc.normalized;
-  if (uint64_t(acc.count) * out.components > kMaxComponents)
-    return Error{at + ": count " + std::to_string(acc.count) + " is too large"};
   std::vector<size_t> offsets;
   const size_t elem_size = element_layout(rows, cols, csize, offsets);
-
-  std::vector<double> raw(acc.count * out.components, 0.0);
   auto decode = [&](const Span& span, size_t count, std::vector<double>& dst) {
     for (size_t e = 0; e < count; ++e) {
       const unsigned char* p = span.data + e * span.stride;
       for (int c = 0; c < out.components; ++c) dst[e * out.components + c] = read_component(p + offsets[c], acc.componentType);
     }
   };
+  // With a bufferView the file's own bytes bound the size (checked before allocating); without one, the cap.
+  Span span;
   if (acc.bufferView >= 0) {
-    auto span = view_span(doc, acc.bufferView, acc.byteOffset, acc.count, elem_size, false, where);
-    if (!span) return Error{span.error()};
-    decode(span.value(), acc.count, raw);
+    auto checked = view_span(doc, acc.bufferView, acc.byteOffset, acc.count, elem_size, false, where);
+    if (!checked) return Error{checked.error()};
+    span = checked.value();
+  } else if (uint64_t(acc.count) * out.components > kMaxComponents) {
+    return Error{at + ": count " + std::to_string(acc.count) + " is too large for an accessor without bufferView"};
   }
+  std::vector<double> raw(acc.count * out.components, 0.0);
+  if (acc.bufferView >= 0) decode(span, acc.count, raw);
   if (acc.sparse.isSparse) {
     const auto& sp = acc.sparse;
     if (sp.count < 0 || size_t(sp.count) > acc.count)

@@ -236,6 +236,24 @@ TEST_CASE("import_gltf handles valid but odd files", "[gltf_import]") {
     CHECK(rig->clips[0].name == "clip0");
     CHECK(rig->clips[1].name == "clip0_1");
   }
+  SECTION("materials give base colours; missing or broken images are not needed") {
+    const auto dir = test::scratch_dir("gltf_missing_image");
+    TestGltf g = test::make_test_gltf();
+    g.doc["images"] = {{{"uri", "nothere.png"}}, {{"uri", "data:image/png;base64,AAAA"}}};
+    g.doc["textures"] = {{{"source", 0}}, {{"source", 1}}};
+    nlohmann::json pbr;
+    pbr["baseColorFactor"] = {0.5, 0.25, 1.0, 1.0};
+    pbr["baseColorTexture"] = {{"index", 0}};
+    g.doc["materials"] = {{{"name", "fur"}, {"pbrMetallicRoughness", pbr}}};
+    g.doc["meshes"][0]["primitives"][0]["material"] = 0;
+    const auto bytes = g.gltf_bytes();
+    std::ofstream(dir / "test.gltf", std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+    auto rig = io::import_gltf((dir / "test.gltf").string());
+    REQUIRE(rig.ok());
+    REQUIRE(rig->mesh.parts.size() == 1);
+    CHECK(rig->mesh.parts[0].name == "quad / fur");
+    CHECK(rig->mesh.parts[0].base_color == Eigen::Vector4f(0.5f, 0.25f, 1.0f, 1.0f));
+  }
   SECTION("non-indexed triangle strips and fans") {
     for (int mode : {5, 6}) {
       TestGltf g = test::make_test_gltf();

@@ -36,18 +36,18 @@ void TopologyTracker::heard(uint32_t id, double now, std::vector<TopologyEvent>&
 
 void TopologyTracker::observe(const Message& m, double now, std::vector<TopologyEvent>& events) {
   if (m.parent != kHostId) heard(m.parent, now, events);
-  const bool known = parts_.count(m.creator) != 0;
   heard(m.creator, now, events);
   TrackedPart& p = parts_[m.creator];
-  if (p.parent != m.parent || p.port != m.port) {
-    const bool was_placed = known && p.attach_count > 0 && (p.parent != kHostId || p.port != TG_PORT_EMPTY);
+  if (!p.placed || p.parent != m.parent || p.port != m.port) {
+    const bool moved = p.placed;
     p.parent = m.parent;
     p.port = m.port;
+    p.placed = true;
     if (!events.empty() && events.back().id == m.creator && events.back().kind == TopologyEventKind::kAttached &&
         events.back().time == now) {
       events.back().parent = m.parent;  // the attach event just emitted carries the placement
       events.back().port = m.port;
-    } else if (was_placed) {
+    } else if (moved) {
       events.push_back({TopologyEventKind::kMoved, m.creator, now, p.last_heard, false, m.parent, m.port});
     }
   }

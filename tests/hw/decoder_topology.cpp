@@ -123,4 +123,11 @@ TEST_CASE("topology: tree from parent ids, 2 s detach with subtree, re-plug, typ
   CHECK(s.find(3)->has_angles);
   CHECK(s.find(3)->attach_count == 2);
   CHECK(s.find(2)->type.subtype == 1);
+  // Plugged into another outlet of the same splitter while attached: moved.
+  feed(frame(TG_KIND_DATA, 3, 1, 2, 1), 3.3);
+  ev = link.take_events();
+  REQUIRE(ev.size() == 1);
+  CHECK(ev[0].kind == TopologyEventKind::kMoved);
+  CHECK(ev[0].port == 1);
+  CHECK(link.topology().parts().at(3).port == 1);
 }

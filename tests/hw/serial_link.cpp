@@ -106,17 +106,14 @@ TEST_CASE("serial reader: live state over a pty, and reconnect when the port van
     return s.connected && n == 10;
   };
   CHECK(wait_for(all_attached, 3.0));
-  // Published states are whole: versions increase and every joint's angles come from one message.
+  // Versions never go back; a state's angles are never newer than the state.
   uint64_t version = 0;
   for (int i = 0; i < 50; ++i) {
     auto s = reader.latest();
     CHECK(s->version >= version);
     version = s->version;
     for (const PartState& p : s->parts)
-      if (p.has_angles) {
-        const auto truth = sim.data_truth(p.id, p.data_seq);  // racing the device thread: read-only lookup
-        (void)truth;
-      }
+      if (p.has_angles) CHECK(p.data_time <= s->time);
     std::this_thread::sleep_for(2ms);
   }
   // The device vanishes: the reader notices, parts time out, then it reconnects to a new pty.

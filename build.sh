@@ -17,7 +17,7 @@ PACKAGES=(
   libserialport-dev libcli11-dev catch2 libbenchmark-dev
   clang libclang-rt-14-dev
   gcc-arm-none-eabi libnewlib-arm-none-eabi binutils-arm-none-eabi qemu-system-arm
-  xvfb xauth python3 python3-numpy nodejs npm
+  xvfb xauth python3 python3-numpy nodejs npm chromium
 )
 missing=()
 for p in "${PACKAGES[@]}"; do

@@ -125,7 +125,8 @@ glm::mat4 device_beside_character(const DeviceLayout& layout, const glm::vec3& c
 }
 
 std::vector<DeviceLink> bone_links(const DeviceRenderer& renderer, const DeviceLayout& layout,
-                                   const glm::mat4& model, const Rig& rig) {
+                                   const glm::mat4& model, const Rig& rig,
+                                   const std::vector<PartState>* states) {
   std::vector<DeviceLink> links;
   const Plan& plan = renderer.plan();
   Matrix4dVector world;
@@ -133,6 +134,7 @@ std::vector<DeviceLink> bone_links(const DeviceRenderer& renderer, const DeviceL
   for (size_t i = 0; i < plan.parts.size(); ++i) {
     const PlanPart& p = plan.parts[i];
     if (p.phantom || p.joint < 0 || p.joint >= rig.skeleton.joint_count()) continue;
+    if (states && states->size() == plan.parts.size() && (*states)[i] == PartState::kHidden) continue;
     const glm::vec3 from = glm::vec3(model * glm::vec4(to_glm(layout.parts[i].centre), 1.0f));
     const Eigen::Vector3d to = world[p.joint].block<3, 1>(0, 3);
     links.push_back({from, to_glm(to), glm::vec4(renderer.part_color(static_cast<int>(i)), 0.8f)});

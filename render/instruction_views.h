@@ -40,9 +40,10 @@ OrbitCamera camera_for(const std::pair<glm::vec3, glm::vec3>& bounds, float yaw 
 glm::mat4 device_beside_character(const DeviceLayout& layout, const glm::vec3& char_min, const glm::vec3& char_max);
 
 // Lines from each physical part (its centre, as placed by `model`) to the world bind position of the
-// skeleton joint it sits on, in the part's colour.
+// skeleton joint it sits on, in the part's colour. With `states` (#parts), hidden parts get no line.
 std::vector<DeviceLink> bone_links(const DeviceRenderer& renderer, const DeviceLayout& layout,
-                                   const glm::mat4& model, const Rig& rig);
+                                   const glm::mat4& model, const Rig& rig,
+                                   const std::vector<PartState>* states = nullptr);
 
 struct ImageCaption {
   std::string title;     // large, top-left ("Step 3 of 9")

@@ -1,0 +1,44 @@
+// Instructions panel: the step viewer of the assembly instructions for the workspace's plan (next,
+// previous, step list, rotate the view, "show on character", Export). While the panel is drawn, the 3D
+// view shows the current step: the device alone with its own orbit camera (drag in the panel's view
+// slider or use the rotate buttons), or, with "show on character", the device beside the character with
+// lines to the bones it drives. The panel stops drawing into the view a frame after it is no longer shown.
+//
+// Hooking it up (the window owns the state, e.g. in UiState, and calls this inside a tab):
+//   if (ImGui::BeginTabItem("Instructions")) { draw_instructions_panel(ui.instructions, ws); ImGui::EndTabItem(); }
+// Needs the window's GL context current (it owns GL resources: destroy the state before the context).
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "app/gui/workspace.h"
+#include "core/assembly_steps.h"
+#include "core/device_layout.h"
+
+namespace tangible::app {
+
+class InstructionsPass;
+
+struct InstructionsPanelState {
+  int step = 0;
+  bool show_on_character = false;
+  float yaw = 0.7f, pitch = 0.4f;  // device-only view, radians
+  float zoom = 1.0f;
+  std::string export_dir;          // "" = beside the character: <stem>-instructions/
+  std::string status;              // last export's outcome
+
+  // Built from the plan when it changes (kept apart from the user's choices above).
+  const Plan* plan_seen = nullptr;
+  size_t plan_parts_seen = 0;
+  std::string error;
+  std::optional<AssemblyInstructions> steps;
+  std::optional<DeviceLayout> layout;
+  std::shared_ptr<InstructionsPass> pass;
+  ~InstructionsPanelState();
+};
+
+void draw_instructions_panel(InstructionsPanelState& state, Workspace& ws);
+
+}  // namespace tangible::app

@@ -1,0 +1,155 @@
+#include "app/instructions_export.h"
+
+#include <cstdio>
+#include <filesystem>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "core/device_layout.h"
+#include "io/booklet_html.h"
+#include "render/character_scene.h"
+#include "render/device_renderer.h"
+#include "render/image_io.h"
+#include "render/instruction_views.h"
+
+namespace tangible::app {
+namespace {
+
+// stb_easy_font draws ASCII only: spell the degree sign, wrap long lines.
+std::string picture_text(const std::string& text, size_t width = 72) {
+  std::string ascii;
+  for (size_t i = 0; i < text.size(); ++i) {
+    if (text.compare(i, 2, "\xC2\xB0") == 0) {
+      ascii += " deg";
+      ++i;
+    } else if (static_cast<unsigned char>(text[i]) < 0x80) {
+      ascii += text[i];
+    }
+  }
+  std::string out;
+  size_t line = 0;
+  size_t start = 0;
+  while (start < ascii.size()) {
+    size_t end = ascii.find(' ', start);
+    if (end == std::string::npos) end = ascii.size();
+    const std::string word = ascii.substr(start, end - start);
+    if (line > 0 && line + 1 + word.size() > width) {
+      out += '\n';
+      line = 0;
+    } else if (line > 0) {
+      out += ' ';
+      ++line;
+    }
+    out += word;
+    line += word.size();
+    start = end + 1;
+  }
+  return out;
+}
+
+glm::mat4 millimetres_to_metres() { return glm::scale(glm::mat4(1.0f), glm::vec3(0.001f)); }
+
+}  // namespace
+
+std::string resolve_plan_rig(const Plan& plan, const std::string& plan_path) {
+  namespace fs = std::filesystem;
+  if (plan.rig_path.empty()) return "";
+  const fs::path rig(plan.rig_path);
+  if (rig.is_absolute() || fs::exists(rig)) return rig.string();
+  const fs::path beside = fs::path(plan_path).parent_path() / rig;
+  return fs::exists(beside) ? beside.string() : rig.string();
+}
+
+Result<InstructionsExportReport> export_instructions(const Plan& plan, const Rig* rig, const std::string& rig_name,
+                                                     const std::string& out_dir,
+                                                     const InstructionsExportOptions& options) {
+  namespace fs = std::filesystem;
+  Result<AssemblyInstructions> steps = assembly_steps(plan, rig ? &rig->skeleton : nullptr);
+  if (!steps) return Error{steps.error()};
+  const Eigen::Isometry3d base = render::base_frame_for_rig(plan, rig);
+  Result<DeviceLayout> layout = device_layout(plan, {}, base);
+  if (!layout) return Error{layout.error()};
+  std::error_code ec;
+  fs::create_directories(out_dir, ec);
+  if (ec) return Error{out_dir + ": cannot create the folder: " + ec.message()};
+
+  auto device = render::DeviceRenderer::create(plan);
+  if (!device) return Error{device.error()};
+  std::shared_ptr<render::DeviceRenderer> renderer = std::move(*device);
+  InstructionsExportReport report;
+  io::BookletInfo info;
+  info.title = "Assembly instructions" + (rig_name.empty() ? std::string() : " for " + rig_name);
+  info.facts.push_back("Kit: " + plan.kit.name + " (" + std::to_string(plan.kit.joints) + " joints)");
+  info.facts.push_back(std::to_string(steps->steps.size()) + " parts, " + std::to_string(steps->steps.size()) +
+                       " steps; build from the base outward.");
+
+  // Overview: the device beside the character, lines to the bones.
+  {
+    render::SceneRenderer scene;
+    std::unique_ptr<render::CharacterScene> character;
+    auto pass = std::make_shared<render::DevicePass>(renderer);
+    pass->view.layout = &*layout;
+    std::pair<glm::vec3, glm::vec3> bounds;
+    if (rig) {
+      auto created = render::CharacterScene::create(*rig);
+      if (!created) return Error{created.error()};
+      character = std::move(*created);
+      character->set_marks(render::bone_marks_from_plan(plan, rig->skeleton.joint_count()));
+      character->add_to(scene);
+      pass->view.model = render::device_beside_character(*layout, character->bounds_min(), character->bounds_max());
+      pass->view.links = render::bone_links(*renderer, *layout, pass->view.model, *rig);
+      pass->view.label_scale = 1.6f;
+      const auto dev = render::view_bounds(pass->view, plan);
+      bounds = {glm::min(dev.first, character->bounds_min()), glm::max(dev.second, character->bounds_max())};
+    } else {
+      pass->view.model = millimetres_to_metres();
+      bounds = render::view_bounds(pass->view, plan);
+    }
+    scene.add_pass(pass);
+    const render::OrbitCamera cam = render::camera_for(bounds, 0.25f, 0.22f);
+    auto image = render::render_instruction_image(
+        scene, cam, options.width, options.height,
+        {"Overview", picture_text("The device in its rest pose" +
+                                  std::string(rig ? ", beside the character; lines join parts to bones." : "."))},
+        options.samples);
+    if (!image) return Error{image.error()};
+    const std::string path = (fs::path(out_dir) / "overview.png").string();
+    if (Status s = render::write_png(path, *image); !s) return Error{s.error()};
+    info.overview_image = "overview.png";
+    ++report.images;
+  }
+
+  // Steps: one camera for all of them (the whole device), so parts keep their place from page to page.
+  render::SceneRenderer scene;
+  auto pass = std::make_shared<render::DevicePass>(renderer);
+  scene.add_pass(pass);
+  pass->view.layout = &*layout;
+  pass->view.model = millimetres_to_metres();
+  const auto whole = render::view_bounds(pass->view, plan);
+  const int count = static_cast<int>(steps->steps.size());
+  for (int i = 0; i < count; ++i) {
+    const AssemblyStep& s = steps->steps[i];
+    pass->view = render::step_view(plan, *steps, i, *layout, millimetres_to_metres());
+    auto b = render::view_bounds(pass->view, plan);
+    b = {glm::min(b.first, whole.first), glm::max(b.second, whole.second)};
+    const render::OrbitCamera cam = render::camera_for(b, options.yaw, options.pitch);
+    const std::string title = "Step " + std::to_string(i + 1) + " of " + std::to_string(count) + ": " + s.label;
+    const std::string text = s.text + (s.set_rest ? " " + s.rest_text : "");
+    auto image = render::render_instruction_image(scene, cam, options.width, options.height,
+                                                  {title, picture_text(text)}, options.samples);
+    if (!image) return Error{image.error()};
+    char name[32];
+    std::snprintf(name, sizeof name, "step-%02d.png", i + 1);
+    if (Status st = render::write_png((fs::path(out_dir) / name).string(), *image); !st) return Error{st.error()};
+    info.step_images.push_back(name);
+    ++report.images;
+  }
+
+  report.index_path = (fs::path(out_dir) / "index.html").string();
+  if (Status st = io::write_booklet_html(*steps, info, report.index_path); !st) return Error{st.error()};
+  report.steps = count;
+  report.instructions = std::move(*steps);
+  return report;
+}
+
+}  // namespace tangible::app

@@ -1,5 +1,6 @@
 #include "render/skinned_mesh_renderer.h"
 
+#include <algorithm>
 #include <cstddef>
 #include <string>
 #include <utility>
@@ -10,12 +11,14 @@ namespace tangible::render {
 
 namespace {
 
-// Interleaved vertex: 80 bytes.
+// Interleaved vertex: 96 bytes. The colour is per vertex so the whole mesh is one draw call (llvmpipe
+// shades vertices on the calling thread, per draw: one call per part would repeat that work).
 struct Vertex {
   float position[3];
   float normal[3];
   uint16_t joints[8];
   float weights[8];
+  float color[4];
 };
 
 // The skinning shared by drawing and transform feedback (kept identical so the test checks the real thing).
@@ -27,18 +30,27 @@ layout(location = 2) in uvec4 a_joints0;
 layout(location = 3) in uvec4 a_joints1;
 layout(location = 4) in vec4 a_weights0;
 layout(location = 5) in vec4 a_weights1;
+layout(location = 6) in vec4 a_color;
 mat4 joint_matrix(uint j) {
   int b = int(j) * 4;
   return mat4(texelFetch(u_skin, b), texelFetch(u_skin, b + 1), texelFetch(u_skin, b + 2), texelFetch(u_skin, b + 3));
 }
 void skin(out vec3 position, out vec3 normal) {
-  mat4 m = mat4(0.0);
-  for (int k = 0; k < 4; ++k) {
-    if (a_weights0[k] != 0.0) m += a_weights0[k] * joint_matrix(a_joints0[k]);
-    if (a_weights1[k] != 0.0) m += a_weights1[k] * joint_matrix(a_joints1[k]);
-  }
+  // Unused influences have weight 0 and joint 0, so they add nothing; SIMD shading runs all lanes anyway,
+  // so there are no branches. Meshes with at most 4 influences compile without the second set.
+  mat4 m = a_weights0.x * joint_matrix(a_joints0.x) + a_weights0.y * joint_matrix(a_joints0.y) +
+           a_weights0.z * joint_matrix(a_joints0.z) + a_weights0.w * joint_matrix(a_joints0.w);
+#if INFLUENCES > 4
+  m += a_weights1.x * joint_matrix(a_joints1.x) + a_weights1.y * joint_matrix(a_joints1.y) +
+       a_weights1.z * joint_matrix(a_joints1.z) + a_weights1.w * joint_matrix(a_joints1.w);
+#endif
   position = (m * vec4(a_position, 1.0)).xyz;
-  vec3 n = transpose(inverse(mat3(m))) * a_normal;
+  // Normals go by the inverse transpose of the linear part; the cofactor matrix is that times det, so
+  // after normalising only det's sign matters (cheaper than inverse()).
+  mat3 a = mat3(m);
+  mat3 cof = mat3(cross(a[1], a[2]), cross(a[2], a[0]), cross(a[0], a[1]));
+  float det = dot(a[0], cof[0]);
+  vec3 n = (det < 0.0 ? -1.0 : 1.0) * (cof * a_normal);
   float len = length(n);
   normal = len > 0.0 ? n / len : a_normal;
 }
@@ -48,19 +60,21 @@ const char* kDrawVertex = R"(
 uniform mat4 u_view_projection;
 out vec3 v_position;
 out vec3 v_normal;
+out vec4 v_color;
 void main() {
+  v_color = a_color;
   skin(v_position, v_normal);
   gl_Position = u_view_projection * vec4(v_position, 1.0);
 }
 )";
 
 const char* kDrawFragment = R"(#version 330 core
-uniform vec4 u_color;
 uniform vec3 u_eye;
 uniform vec3 u_light_dir;  // towards the light, unit
 uniform float u_opacity;
 in vec3 v_position;
 in vec3 v_normal;
+in vec4 v_color;
 out vec4 frag_color;
 void main() {
   vec3 n = normalize(v_normal);
@@ -71,9 +85,9 @@ void main() {
   float hemi = 0.5 + 0.5 * n.y;
   vec3 h = normalize(u_light_dir + v);
   float spec = pow(max(dot(n, h), 0.0), 32.0) * 0.15;
-  vec3 base = u_color.rgb;
+  vec3 base = v_color.rgb;
   vec3 linear = base * (0.25 + 0.2 * hemi + 0.7 * diffuse) + vec3(spec);
-  frag_color = vec4(pow(linear, vec3(1.0 / 2.2)), u_color.a * u_opacity);  // linear -> sRGB
+  frag_color = vec4(pow(linear, vec3(1.0 / 2.2)), v_color.a * u_opacity);  // linear -> sRGB
 }
 )";
 
@@ -91,8 +105,9 @@ out vec4 frag_color;
 void main() { frag_color = vec4(1.0); }
 )";
 
-std::string vertex_source(const char* main_part) {
-  return std::string("#version 330 core\n") + kSkinningGlsl + main_part;
+std::string vertex_source(const char* main_part, int influences) {
+  return std::string("#version 330 core\n#define INFLUENCES ") + std::to_string(influences) + "\n" + kSkinningGlsl +
+         main_part;
 }
 
 }  // namespace
@@ -107,18 +122,13 @@ Result<SkinnedMeshRenderer> SkinnedMeshRenderer::create(const SkinnedMesh& mesh,
       return Error{"skinned mesh renderer: index " + std::to_string(i) + " reaches past " + std::to_string(nv) +
                    " vertices"};
 
-  SkinnedMeshRenderer r;
-  auto program = GlProgram::build("skinned_mesh", vertex_source(kDrawVertex), kDrawFragment);
-  if (!program) return Error{program.error()};
-  r.program_ = std::move(*program);
-  auto feedback = GlProgram::build("skinned_mesh_feedback", vertex_source(kFeedbackVertex), kFeedbackFragment,
-                                   {"tf_position", "tf_normal"});
-  if (!feedback) return Error{feedback.error()};
-  r.feedback_program_ = std::move(*feedback);
-
-  std::vector<Vertex> vertices(static_cast<size_t>(nv));
-  for (int v = 0; v < nv; ++v) {
-    Vertex& out = vertices[v];
+  // Vertices, duplicated where two parts (colours) share one; unused influences are zeroed.
+  std::vector<Vertex> vertices;
+  vertices.reserve(static_cast<size_t>(nv));
+  std::vector<int> vertex_part(static_cast<size_t>(nv), -1);  // part that vertex_slot refers to
+  std::vector<uint32_t> indices = mesh.indices;
+  int influences = 0;
+  const auto make_vertex = [&](int v, const glm::vec4& color, Vertex& out) -> Status {
     for (int c = 0; c < 3; ++c) {
       out.position[c] = mesh.positions(v, c);
       out.normal[c] = mesh.normals(v, c);
@@ -130,43 +140,78 @@ Result<SkinnedMeshRenderer> SkinnedMeshRenderer::create(const SkinnedMesh& mesh,
                      std::to_string(mesh.joints(v, k)) + " of " + std::to_string(joint_count)};
       out.joints[k] = used ? mesh.joints(v, k) : 0;
       out.weights[k] = used ? mesh.weights(v, k) : 0.0f;
+      if (used) influences = std::max(influences, k + 1);
     }
-  }
-  r.vertex_count_ = nv;
-  r.joint_count_ = joint_count;
-  glGenVertexArrays(1, &r.vao_);
-  glGenBuffers(1, &r.vbo_);
-  glGenBuffers(1, &r.ibo_);
-  glBindVertexArray(r.vao_);
-  glBindBuffer(GL_ARRAY_BUFFER, r.vbo_);
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(Vertex)), vertices.data(),
-               GL_STATIC_DRAW);
-  const auto offset = [](size_t o) { return reinterpret_cast<const void*>(o); };
-  glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), offset(offsetof(Vertex, position)));
-  glEnableVertexAttribArray(1);
-  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), offset(offsetof(Vertex, normal)));
-  glEnableVertexAttribArray(2);
-  glVertexAttribIPointer(2, 4, GL_UNSIGNED_SHORT, sizeof(Vertex), offset(offsetof(Vertex, joints)));
-  glEnableVertexAttribArray(3);
-  glVertexAttribIPointer(3, 4, GL_UNSIGNED_SHORT, sizeof(Vertex), offset(offsetof(Vertex, joints) + 8));
-  glEnableVertexAttribArray(4);
-  glVertexAttribPointer(4, 4, GL_FLOAT, GL_FALSE, sizeof(Vertex), offset(offsetof(Vertex, weights)));
-  glEnableVertexAttribArray(5);
-  glVertexAttribPointer(5, 4, GL_FLOAT, GL_FALSE, sizeof(Vertex), offset(offsetof(Vertex, weights) + 16));
-  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, r.ibo_);
-  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(uint32_t)),
-               mesh.indices.data(), GL_STATIC_DRAW);
-  glBindVertexArray(0);
-
-  for (const MeshPart& part : mesh.parts) {
+    for (int c = 0; c < 4; ++c) out.color[c] = color[c];
+    return {};
+  };
+  std::vector<MeshPart> parts = mesh.parts;
+  if (parts.empty()) parts.push_back(MeshPart{"mesh", 0, static_cast<uint32_t>(mesh.indices.size())});
+  std::vector<int> vertex_slot(static_cast<size_t>(nv), -1);  // output index of (v, current part)
+  for (size_t p = 0; p < parts.size(); ++p) {
+    const MeshPart& part = parts[p];
     if (part.first_index + static_cast<uint64_t>(part.index_count) > mesh.indices.size())
       return Error{"skinned mesh renderer: part '" + part.name + "' reaches past the index list"};
-    r.parts_.push_back({part.first_index, part.index_count,
-                        glm::vec4(part.base_color[0], part.base_color[1], part.base_color[2], part.base_color[3])});
+    const glm::vec4 color(part.base_color[0], part.base_color[1], part.base_color[2], part.base_color[3]);
+    for (uint32_t i = part.first_index; i < part.first_index + part.index_count; ++i) {
+      const uint32_t v = mesh.indices[i];
+      if (vertex_part[v] != static_cast<int>(p)) {
+        vertex_part[v] = static_cast<int>(p);
+        vertex_slot[v] = static_cast<int>(vertices.size());
+        vertices.emplace_back();
+        if (Status st = make_vertex(static_cast<int>(v), color, vertices.back()); !st) return Error{st.error()};
+      }
+      indices[i] = static_cast<uint32_t>(vertex_slot[v]);
+    }
   }
-  if (mesh.parts.empty() && !mesh.indices.empty())
-    r.parts_.push_back({0, static_cast<GLuint>(mesh.indices.size()), glm::vec4(0.8f, 0.8f, 0.8f, 1.0f)});
+  // The original vertex order is kept for transform feedback (the test compares vertex by vertex).
+  std::vector<Vertex> original(static_cast<size_t>(nv));
+  for (int v = 0; v < nv; ++v)
+    if (Status st = make_vertex(v, glm::vec4(1.0f), original[v]); !st) return Error{st.error()};
+  const int shader_influences = influences > 4 ? 8 : 4;
+
+  SkinnedMeshRenderer r;
+  auto program = GlProgram::build("skinned_mesh", vertex_source(kDrawVertex, shader_influences), kDrawFragment);
+  if (!program) return Error{program.error()};
+  r.program_ = std::move(*program);
+  auto feedback = GlProgram::build("skinned_mesh_feedback", vertex_source(kFeedbackVertex, shader_influences),
+                                   kFeedbackFragment, {"tf_position", "tf_normal"});
+  if (!feedback) return Error{feedback.error()};
+  r.feedback_program_ = std::move(*feedback);
+  r.vertex_count_ = nv;
+  r.joint_count_ = joint_count;
+  r.index_count_ = static_cast<GLsizei>(indices.size());
+  r.influences_ = influences;
+  const auto upload = [](GLuint& vao, GLuint& vbo, const std::vector<Vertex>& data) {
+    glGenVertexArrays(1, &vao);
+    glGenBuffers(1, &vbo);
+    glBindVertexArray(vao);
+    glBindBuffer(GL_ARRAY_BUFFER, vbo);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(Vertex)), data.data(), GL_STATIC_DRAW);
+    const auto offset = [](size_t o) { return reinterpret_cast<const void*>(o); };
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), offset(offsetof(Vertex, position)));
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), offset(offsetof(Vertex, normal)));
+    glEnableVertexAttribArray(2);
+    glVertexAttribIPointer(2, 4, GL_UNSIGNED_SHORT, sizeof(Vertex), offset(offsetof(Vertex, joints)));
+    glEnableVertexAttribArray(3);
+    glVertexAttribIPointer(3, 4, GL_UNSIGNED_SHORT, sizeof(Vertex), offset(offsetof(Vertex, joints) + 8));
+    glEnableVertexAttribArray(4);
+    glVertexAttribPointer(4, 4, GL_FLOAT, GL_FALSE, sizeof(Vertex), offset(offsetof(Vertex, weights)));
+    glEnableVertexAttribArray(5);
+    glVertexAttribPointer(5, 4, GL_FLOAT, GL_FALSE, sizeof(Vertex), offset(offsetof(Vertex, weights) + 16));
+    glEnableVertexAttribArray(6);
+    glVertexAttribPointer(6, 4, GL_FLOAT, GL_FALSE, sizeof(Vertex), offset(offsetof(Vertex, color)));
+  };
+  upload(r.vao_, r.vbo_, vertices);
+  glGenBuffers(1, &r.ibo_);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, r.ibo_);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(uint32_t)), indices.data(),
+               GL_STATIC_DRAW);
+  glBindVertexArray(0);
+  upload(r.feedback_vao_, r.feedback_vbo_, original);
+  glBindVertexArray(0);
 
   glGenBuffers(1, &r.skin_buffer_);
   glGenTextures(1, &r.skin_texture_);
@@ -187,12 +232,14 @@ Result<SkinnedMeshRenderer> SkinnedMeshRenderer::create(const SkinnedMesh& mesh,
 SkinnedMeshRenderer::~SkinnedMeshRenderer() { release(); }
 
 void SkinnedMeshRenderer::release() {
-  if (vao_) glDeleteVertexArrays(1, &vao_);
-  GLuint buffers[] = {vbo_, ibo_, skin_buffer_};
+  GLuint arrays[] = {vao_, feedback_vao_};
+  for (GLuint a : arrays)
+    if (a) glDeleteVertexArrays(1, &a);
+  GLuint buffers[] = {vbo_, ibo_, skin_buffer_, feedback_vbo_};
   for (GLuint b : buffers)
     if (b) glDeleteBuffers(1, &b);
   if (skin_texture_) glDeleteTextures(1, &skin_texture_);
-  vao_ = vbo_ = ibo_ = skin_buffer_ = skin_texture_ = 0;
+  vao_ = vbo_ = ibo_ = skin_buffer_ = skin_texture_ = feedback_vao_ = feedback_vbo_ = 0;
 }
 
 SkinnedMeshRenderer::SkinnedMeshRenderer(SkinnedMeshRenderer&& o) noexcept { *this = std::move(o); }
@@ -207,9 +254,12 @@ SkinnedMeshRenderer& SkinnedMeshRenderer::operator=(SkinnedMeshRenderer&& o) noe
     ibo_ = std::exchange(o.ibo_, 0);
     skin_buffer_ = std::exchange(o.skin_buffer_, 0);
     skin_texture_ = std::exchange(o.skin_texture_, 0);
+    feedback_vao_ = std::exchange(o.feedback_vao_, 0);
+    feedback_vbo_ = std::exchange(o.feedback_vbo_, 0);
     vertex_count_ = o.vertex_count_;
     joint_count_ = o.joint_count_;
-    parts_ = std::move(o.parts_);
+    index_count_ = o.index_count_;
+    influences_ = o.influences_;
     staging_ = std::move(o.staging_);
   }
   return *this;
@@ -244,12 +294,7 @@ void SkinnedMeshRenderer::draw(const glm::mat4& view, const glm::mat4& projectio
   glBindTexture(GL_TEXTURE_BUFFER, skin_texture_);
   glUniform1i(program_.uniform("u_skin"), 0);
   glBindVertexArray(vao_);
-  const GLint color_loc = program_.uniform("u_color");
-  for (const Part& part : parts_) {
-    glUniform4fv(color_loc, 1, glm::value_ptr(part.color));
-    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(part.index_count), GL_UNSIGNED_INT,
-                   reinterpret_cast<const void*>(static_cast<size_t>(part.first_index) * sizeof(uint32_t)));
-  }
+  glDrawElements(GL_TRIANGLES, index_count_, GL_UNSIGNED_INT, nullptr);
   glBindVertexArray(0);
   glBindTexture(GL_TEXTURE_BUFFER, 0);
 }
@@ -279,7 +324,7 @@ Status SkinnedMeshRenderer::skin_on_gpu(Eigen::Matrix<float, Eigen::Dynamic, 3, 
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_BUFFER, skin_texture_);
   glUniform1i(feedback_program_.uniform("u_skin"), 0);
-  glBindVertexArray(vao_);
+  glBindVertexArray(feedback_vao_);
   glEnable(GL_RASTERIZER_DISCARD);
   glBeginTransformFeedback(GL_POINTS);
   glDrawArrays(GL_POINTS, 0, vertex_count_);

@@ -42,17 +42,15 @@ class SkinnedMeshRenderer {
                      Eigen::Matrix<float, Eigen::Dynamic, 3, Eigen::RowMajor>& normals) const;
 
   int vertex_count() const { return vertex_count_; }
+  int influences() const { return influences_; }  // most influences any vertex uses (1..8)
 
  private:
   void release();
-  struct Part {
-    GLuint first_index = 0, index_count = 0;
-    glm::vec4 color{0.8f};
-  };
   GlProgram program_, feedback_program_;
   GLuint vao_ = 0, vbo_ = 0, ibo_ = 0, skin_buffer_ = 0, skin_texture_ = 0;
-  int vertex_count_ = 0, joint_count_ = 0;
-  std::vector<Part> parts_;
+  GLuint feedback_vao_ = 0, feedback_vbo_ = 0;  // the mesh's own vertex order, for skin_on_gpu
+  int vertex_count_ = 0, joint_count_ = 0, influences_ = 0;
+  GLsizei index_count_ = 0;
   std::vector<float> staging_;  // 16 floats per joint, column-major
 };
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <sys/resource.h>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -104,6 +105,12 @@ int run_gui(const MainJobOptions& options) {
     ws.open(file);
 
     std::vector<double> frame_ms;
+    double cpu_at_warmup = 0.0;  // process CPU seconds (all threads, llvmpipe's included)
+    const auto cpu_seconds = [] {
+      rusage u{};
+      getrusage(RUSAGE_SELF, &u);
+      return u.ru_utime.tv_sec + u.ru_stime.tv_sec + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+    };
     const int warmup = 10;
     int frame = 0, frames_since_ready = 0;
     bool reduction_started = false;
@@ -185,6 +192,7 @@ int run_gui(const MainJobOptions& options) {
       if (bench) {
         glFinish();
         const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+        if (frame == warmup - 1) cpu_at_warmup = cpu_seconds();
         if (frame >= warmup) frame_ms.push_back(ms);
         if (static_cast<int>(frame_ms.size()) >= options.bench_frames) break;
       }
@@ -196,8 +204,11 @@ int run_gui(const MainJobOptions& options) {
       const double median = sorted[sorted.size() / 2];
       int fb_w = 0, fb_h = 0;
       glfwGetFramebufferSize(window, &fb_w, &fb_h);
-      std::printf("median frame time %.2f ms (%.0f fps) over %zu frames at %dx%d; renderer %s\n", median,
-                  1000.0 / median, sorted.size(), fb_w, fb_h,
+      // CPU time per frame tells how much of the wall time is ours when other processes share the cores.
+      const double cpu_ms = 1000.0 * (cpu_seconds() - cpu_at_warmup) / static_cast<double>(sorted.size());
+      std::printf("median frame time %.2f ms (%.0f fps) over %zu frames at %dx%d; %.2f ms CPU per frame (all "
+                  "threads); renderer %s\n",
+                  median, 1000.0 / median, sorted.size(), fb_w, fb_h, cpu_ms,
                   reinterpret_cast<const char*>(glGetString(GL_RENDERER)));
     }
     if (!ws.load_error.empty() && (bench || !options.screenshot.empty())) {

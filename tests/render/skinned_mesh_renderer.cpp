@@ -2,7 +2,9 @@
 // built in code and (tagged [corpus]) on every corpus model; and offscreen drawing.
 #include "render/skinned_mesh_renderer.h"
 
+#include "core/clip_sampling.h"
 #include "core/skinning.h"
+#include "io/gltf_import.h"
 #include "render/character_scene.h"
 #include "render/image_io.h"
 #include "render/offscreen_context.h"
@@ -146,4 +148,44 @@ TEST_CASE("render target and PNG errors are values", "[render]") {
   CHECK_FALSE(write_png("/nonexistent-folder/x.png", Image{2, 2, std::vector<uint8_t>(16, 0)}).ok());
   CHECK_FALSE(write_png("/tmp/x.png", Image{2, 2, std::vector<uint8_t>(3, 0)}).ok());
   CHECK_FALSE(read_png("/nonexistent-folder/x.png").ok());
+}
+
+TEST_CASE("GPU skinning matches CPU skinning on every corpus model", "[render][corpus]") {
+  TANGIBLE_REQUIRE_CORPUS();
+  context();
+  const char* models[] = {"KhronosFox/Fox.glb",
+                          "QuaterniusHorse/Horse.glb",
+                          "QuaterniusWolf/Wolf.glb",
+                          "QuaterniusDragon/Dragon.glb",
+                          "QuaterniusSnake/Snake.glb",
+                          "QuaterniusApatosaurus/Apatosaurus.glb",
+                          "RobotExpressive/RobotExpressive.glb",
+                          "RiggedFigure/RiggedFigure.glb",
+                          "RiggedSimple/RiggedSimple.glb"};
+  for (const char* model : models) {
+    const auto path = test::corpus_dir() / model;
+    auto rig = io::import_gltf(path.string());
+    INFO(model << ": " << rig.error());
+    REQUIRE(rig.ok());
+    REQUIRE(rig->mesh.vertex_count() > 0);
+    // The size unit: the mesh's bind box diagonal; GPU floats should agree to ~1e-5 of it.
+    const double diagonal =
+        (rig->mesh.positions.colwise().maxCoeff() - rig->mesh.positions.colwise().minCoeff()).cast<double>().norm();
+    double worst = 0, worst_normal = 0;
+    int poses = 0;
+    // The bind pose and, per clip, the start, middle and end.
+    std::vector<Pose> test_poses{bind_pose(rig->skeleton)};
+    for (const Clip& clip : rig->clips)
+      for (double f : {0.0, 0.5, 1.0}) test_poses.push_back(sample_clip(rig->skeleton, clip, f * clip.duration));
+    for (const Pose& pose : test_poses) {
+      const SkinDiff d = compare_gpu_cpu(*rig, pose);
+      worst = std::max(worst, d.position);
+      worst_normal = std::max(worst_normal, d.normal);
+      ++poses;
+    }
+    WARN(model << ": " << poses << " poses, max GPU-CPU vertex distance " << worst << " (" << worst / diagonal
+               << " of the diagonal " << diagonal << "), max normal difference " << worst_normal);
+    CHECK(worst <= 1e-5 * diagonal + 1e-6);
+    CHECK(worst_normal < 1e-3);
+  }
 }

@@ -19,14 +19,15 @@ struct Expected {
   const char* name;
   int joints;                      // target joint count (deforming joints within 10%)
   std::vector<std::string> clips;  // clip names, in order
+  std::set<std::string> loops;     // clips whose last key repeats the first
 };
 
 const std::vector<Expected>& creatures() {
   static const std::vector<Expected> list = {
-      {"dragon", 110, {"fly", "walk", "roar", "tail-swipe"}},
-      {"scorpion", 62, {"walk", "attack", "defend"}},
-      {"horse", 29, {"walk", "gallop", "rear-up"}},
-      {"dancer", 22, {"walk", "wave", "dance"}},
+      {"dragon", 110, {"fly", "walk", "roar", "tail-swipe"}, {"fly", "walk"}},
+      {"scorpion", 62, {"walk", "attack", "defend"}, {"walk"}},
+      {"horse", 29, {"walk", "gallop", "rear-up"}, {"walk", "gallop"}},
+      {"dancer", 22, {"walk", "wave", "dance"}, {"walk", "dance"}},
   };
   return list;
 }
@@ -110,6 +111,25 @@ TEST_CASE("the creatures import with their joints, a skinned mesh and their clip
       REQUIRE(rig->clips[c].key_times.size() <= 12);
     }
     REQUIRE(rig->clips.size() >= 3);
+  }
+}
+
+// Joints stay within a sensible range of their bind pose (no joint turns by more than 130 degrees), and
+// cyclic clips end where they start so that they loop without a jump.
+TEST_CASE("the creatures' clips stay in range and loops close", "[assets]") {
+  for (const Expected& e : creatures()) {
+    auto rig = io::import_gltf(asset(e.name).string());
+    REQUIRE(rig.ok());
+    for (const Clip& clip : rig->clips) {
+      INFO(e.name << " " << clip.name);
+      for (const Track& t : clip.tracks) {
+        INFO("joint " << rig->skeleton.names[t.joint]);
+        if (t.path == TrackPath::kRotation)
+          for (const Eigen::Vector4d& q : t.values)
+            REQUIRE(quat_angle(Eigen::Quaterniond(q), rig->skeleton.bind_local[t.joint].rotation) < 130.0 * M_PI / 180.0);
+        if (e.loops.count(clip.name)) REQUIRE((t.values.front() - t.values.back()).norm() < 1e-6);
+      }
+    }
   }
 }
 

@@ -5,10 +5,9 @@
 
 #include "app/command.h"
 #include "app/gui/gui_app.h"
+#include "app/headless_pipeline.h"
 
 namespace tangible::app {
-
-int run_info_command(const std::string& file, bool json);  // app/commands/info.cpp
 
 int run_main_job(const MainJobOptions& options) {
   const std::string file = options.file.empty() ? demo_character_path() : options.file;
@@ -17,10 +16,10 @@ int run_main_job(const MainJobOptions& options) {
     MainJobOptions window_options = options;
     window_options.file = file;
     return run_gui(window_options);
-  } else {
-    std::fprintf(stderr, "tangible: no display found; running the headless pipeline on %s\n", file.c_str());
   }
-  return run_info_command(file, false);
+  std::fprintf(stderr, "tangible: %s; running the headless pipeline on %s\n",
+               options.headless ? "--headless given" : "no display found", file.c_str());
+  return run_headless_pipeline(file, options.out_dir);
 }
 
 }  // namespace tangible::app

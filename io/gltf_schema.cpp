@@ -98,7 +98,9 @@ class Checker {
   explicit Checker(const json& root) : root_(root) {}
 
   void check_object(const json& schema, const json& obj, const std::string& where,
-                    std::map<std::string, size_t> local) {
+                    const std::map<std::string, size_t>& outer) {
+    const std::map<std::string, size_t>* local_ptr = &outer;
+    std::map<std::string, size_t> inner;
     if (!obj.is_object()) fail(where, "expected an object, got " + describe(obj));
     for (const auto& [prop, rule] : schema.items()) {
       const bool required =
@@ -118,11 +120,18 @@ class Checker {
         if (!v.is_object())
           fail(join(join(where, "extensions"), k), "expected an object, got " + describe(v));
     }
-    if (obj.contains("samplers") && obj.contains("channels") && obj["samplers"].is_array())
-      local["@samplers"] = obj["samplers"].size();  // channel.sampler is local to its animation
+    if (obj.contains("samplers") && obj.contains("channels") && obj["samplers"].is_array()) {
+      inner = outer;
+      inner["@samplers"] = obj["samplers"].size();  // channel.sampler is local to its animation
+      local_ptr = &inner;
+    }
     for (const auto& [prop, rule] : schema.items()) {
-      if (prop == "_required" || !obj.contains(prop)) continue;
-      check_rule(rule, obj[prop], join(where, prop), local);
+      if (prop == "_required") continue;
+      const auto it = obj.find(prop);
+      if (it == obj.end()) continue;
+      // Empty top-level arrays ("materials": []) are invalid but harmless.
+      if (where.empty() && it->is_array() && it->empty()) continue;
+      check_rule(rule, *it, join(where, prop), *local_ptr);
     }
   }
 
@@ -223,12 +232,8 @@ class Checker {
 Status check_gltf_schema(const json& doc) {
   static const json schema = json::parse(kSchema);
   if (!doc.is_object()) return Error{"the top-level JSON value is not an object"};
-  // Empty top-level arrays ("materials": []) are invalid but harmless.
-  json trimmed = json::object();
-  for (const auto& [k, v] : doc.items())
-    if (!(v.is_array() && v.empty() && schema.contains(k))) trimmed[k] = v;
   try {
-    Checker(trimmed).check_object(schema, trimmed, "", {});
+    Checker(doc).check_object(schema, doc, "", {});
   } catch (const SchemaError& e) {
     return Error{e.message};
   }

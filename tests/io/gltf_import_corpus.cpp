@@ -66,6 +66,15 @@ TEST_CASE("import_gltf: every corpus model has the README's counts", "[corpus][g
     std::set<std::string> names;
     for (const Clip& c : rig->clips) CHECK(names.insert(c.name).second);
     CHECK(!rig->samples.empty());
+    // Without the mesh: the same skeleton, deforming flags and clips.
+    io::ImportOptions no_mesh;
+    no_mesh.load_mesh = false;
+    auto light = io::import_gltf(path, no_mesh);
+    REQUIRE(light.ok());
+    CHECK(light->mesh.vertex_count() == 0);
+    CHECK(light->skeleton.deforming == rig->skeleton.deforming);
+    CHECK(light->clips.size() == rig->clips.size());
+    CHECK(light->samples.size() == rig->samples.size());
   }
 }
 

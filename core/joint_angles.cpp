@@ -86,7 +86,8 @@ JointAngles joint_angles_from_rotation(const Eigen::Quaterniond& r, const JointA
   } else {
     cost = [&](double t1) {
       const JointAngles a = solve(t1);
-      const double over = std::max(0.0, std::abs(a.bend_a) - bend_limit) + std::max(0.0, std::abs(a.bend_b) - bend_limit);
+      const double over =
+          std::max(0.0, std::abs(a.bend_a) - bend_limit) + std::max(0.0, std::abs(a.bend_b) - bend_limit);
       const double split = wrap_angle(a.twist1 - a.twist2);
       const double w1 = wrap_angle(a.twist1), w2 = wrap_angle(a.twist2);
       // Tie-breaks: small bends, then the smaller of the equal splits (t and t + pi both split evenly).

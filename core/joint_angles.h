@@ -6,10 +6,9 @@
 // (the original host code added fixed 90-degree bend offsets): that is per-part calibration, kept apart.
 #pragma once
 
-#include <array>
-
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <array>
 
 namespace tangible {
 

@@ -9,9 +9,14 @@ namespace tangible::hw {
 
 namespace {
 // A small palette of distinguishable part colours (sRGB).
-constexpr std::array<std::array<uint8_t, 3>, 8> kPalette = {{{230, 25, 75}, {60, 180, 75}, {255, 225, 25},
-                                                             {0, 130, 200}, {245, 130, 48}, {145, 30, 180},
-                                                             {70, 240, 240}, {240, 50, 230}}};
+constexpr std::array<std::array<uint8_t, 3>, 8> kPalette = {{{230, 25, 75},
+                                                             {60, 180, 75},
+                                                             {255, 225, 25},
+                                                             {0, 130, 200},
+                                                             {245, 130, 48},
+                                                             {145, 30, 180},
+                                                             {70, 240, 240},
+                                                             {240, 50, 230}}};
 }  // namespace
 
 int DeviceDescription::index_of(uint32_t id) const {
@@ -65,9 +70,10 @@ Result<DeviceDescription> describe_device(const Plan& plan) {
       continue;
     }
     if (!used.insert(at).second)
-      return Error{where + ": " + (at.first < 0 ? std::string("a second part plugged into the host")
-                                                : "outlet " + std::to_string(at.second) + " of " +
-                                                      d.parts[at.first].label + " is already taken")};
+      return Error{where + ": " +
+                   (at.first < 0 ? std::string("a second part plugged into the host")
+                                 : "outlet " + std::to_string(at.second) + " of " + d.parts[at.first].label +
+                                       " is already taken")};
     DevicePart part;
     part.id = simulated_part_id(plan, i);
     part.kind = p.kind;
@@ -78,7 +84,8 @@ Result<DeviceDescription> describe_device(const Plan& plan) {
     part.colour = kPalette[d.parts.size() % kPalette.size()];
     if (p.kind == PartKind::kSplitter) {
       if (p.splitter_type < 0 || p.splitter_type >= static_cast<int>(plan.kit.splitters.size()))
-        return Error{where + ": splitter type " + std::to_string(p.splitter_type) + " is not in kit " + plan.kit.name};
+        return Error{where + ": splitter type " + std::to_string(p.splitter_type) + " is not in kit " +
+                     plan.kit.name};
       const SplitterType& type = plan.kit.splitters[p.splitter_type];
       if (type.outlet_directions.empty() || type.outlet_directions.size() > 5)
         return Error{where + ": splitter type " + type.name + " has " +
@@ -93,8 +100,8 @@ Result<DeviceDescription> describe_device(const Plan& plan) {
   }
   for (size_t a = 0; a < d.parts.size(); ++a)
     for (size_t b = a + 1; b < d.parts.size(); ++b)
-      if (d.parts[a].id == d.parts[b].id) return Error{"plan: parts " + d.parts[a].label + " and " +
-                                                       d.parts[b].label + " hash to the same id"};
+      if (d.parts[a].id == d.parts[b].id)
+        return Error{"plan: parts " + d.parts[a].label + " and " + d.parts[b].label + " hash to the same id"};
   return d;
 }
 

@@ -3,12 +3,11 @@
 // parent), each with a part id, its parent part and the port it plugs into.
 #pragma once
 
+#include <Eigen/Geometry>
 #include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
-
-#include <Eigen/Geometry>
 
 #include "core/plan.h"
 #include "core/result.h"
@@ -18,11 +17,11 @@ namespace tangible::hw {
 struct DevicePart {
   uint32_t id = 0;  // non-zero part id, as kept in a real part's flash
   PartKind kind = PartKind::kJoint;
-  int subtype = -1;         // splitters: index into Kit::splitters
-  std::string label;        // the plan's label ("J3", "S1")
-  int plan_index = -1;      // index into Plan::parts
-  int parent = -1;          // index into DeviceDescription::parts; -1: plugged into the host
-  int port = 0;             // outlet of the parent (0 below a joint)
+  int subtype = -1;     // splitters: index into Kit::splitters
+  std::string label;    // the plan's label ("J3", "S1")
+  int plan_index = -1;  // index into Plan::parts
+  int parent = -1;      // index into DeviceDescription::parts; -1: plugged into the host
+  int port = 0;         // outlet of the parent (0 below a joint)
   std::array<uint8_t, 3> colour{};
   std::vector<Eigen::Quaterniond> outlet_rotations;  // splitters: outlet_rotation(type, k) for each outlet
 };

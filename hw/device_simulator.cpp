@@ -22,7 +22,10 @@ struct DeviceSimulator::Sim {
 
 DeviceSimulator::DeviceSimulator(DeviceDescription device, Motion motion, FaultSpec faults,
                                  std::vector<JointCalibration> calibration)
-    : device_(std::move(device)), motion_(std::move(motion)), spec_(faults), calibration_(std::move(calibration)),
+    : device_(std::move(device)),
+      motion_(std::move(motion)),
+      spec_(faults),
+      calibration_(std::move(calibration)),
       rng_(faults.seed) {
   calibration_.resize(device_.parts.size());
   for (size_t i = 0; i < device_.parts.size(); ++i) {
@@ -50,9 +53,13 @@ DeviceSimulator::DeviceSimulator(DeviceDescription device, Motion motion, FaultS
   }
   angles_.assign(device_.parts.size(), JointAngles{});
   if (spec_.unplug_every > 0 && device_.parts.size() > 1)
-    next_unplug_ms_ = static_cast<int64_t>(std::exponential_distribution<double>(1.0 / spec_.unplug_every)(rng_) * 1000) + 500;
+    next_unplug_ms_ =
+        static_cast<int64_t>(std::exponential_distribution<double>(1.0 / spec_.unplug_every)(rng_) * 1000) +
+        500;
   if (spec_.power_every > 0)
-    next_power_ms_ = static_cast<int64_t>(std::exponential_distribution<double>(1.0 / spec_.power_every)(rng_) * 1000) + 500;
+    next_power_ms_ =
+        static_cast<int64_t>(std::exponential_distribution<double>(1.0 / spec_.power_every)(rng_) * 1000) +
+        500;
 }
 
 DeviceSimulator::~DeviceSimulator() = default;
@@ -64,7 +71,8 @@ void DeviceSimulator::on_read(void* user, const tg_host_board* b) {
   t.time = self->now();
   t.sensor = uncalibrate(self->angles_[s->index], self->calibration_[s->index]);
   for (int a = 0; a < 4; ++a) t.raw[a] = b->raw_angles[a];
-  const uint64_t key = (static_cast<uint64_t>(s->config.id) << 16) | s->part.seq;  // seq of the DATA being built
+  const uint64_t key =
+      (static_cast<uint64_t>(s->config.id) << 16) | s->part.seq;  // seq of the DATA being built
   self->data_truth_.emplace(key, t);
 }
 
@@ -83,7 +91,9 @@ void DeviceSimulator::start_fault(FaultEvent::Kind kind, int part, double second
 }
 
 void DeviceSimulator::unplug(int part, double seconds) { start_fault(FaultEvent::kUnplug, part, seconds); }
-void DeviceSimulator::power_loss(int part, double seconds) { start_fault(FaultEvent::kPowerLoss, part, seconds); }
+void DeviceSimulator::power_loss(int part, double seconds) {
+  start_fault(FaultEvent::kPowerLoss, part, seconds);
+}
 
 void DeviceSimulator::schedule_random_faults() {
   const int n = static_cast<int>(device_.parts.size());
@@ -98,8 +108,10 @@ void DeviceSimulator::schedule_random_faults() {
       start_fault(FaultEvent::kUnplug, part,
                   std::uniform_real_distribution<double>(spec_.unplug_min, spec_.unplug_max)(rng_));
     }
-    next_unplug_ms_ = now_ms_ + static_cast<int64_t>(
-        std::exponential_distribution<double>(1.0 / spec_.unplug_every)(rng_) * 1000) + 1;
+    next_unplug_ms_ =
+        now_ms_ +
+        static_cast<int64_t>(std::exponential_distribution<double>(1.0 / spec_.unplug_every)(rng_) * 1000) +
+        1;
   }
   if (next_power_ms_ >= 0 && now_ms_ >= next_power_ms_) {
     if (!active(FaultEvent::kPowerLoss)) {
@@ -107,8 +119,9 @@ void DeviceSimulator::schedule_random_faults() {
       start_fault(FaultEvent::kPowerLoss, part,
                   std::uniform_real_distribution<double>(spec_.power_min, spec_.power_max)(rng_));
     }
-    next_power_ms_ = now_ms_ + static_cast<int64_t>(
-        std::exponential_distribution<double>(1.0 / spec_.power_every)(rng_) * 1000) + 1;
+    next_power_ms_ =
+        now_ms_ +
+        static_cast<int64_t>(std::exponential_distribution<double>(1.0 / spec_.power_every)(rng_) * 1000) + 1;
   }
 }
 
@@ -226,7 +239,8 @@ void DeviceSimulator::step() {
           to_host_.insert(to_host_.end(), out.begin(), out.end());
         } else if (on[parent]) {
           const std::vector<uint8_t> out = faulty(buf, k, spec_.all_links);
-          for (uint8_t b : out) tg_part_rx(&parts_[parent]->part, static_cast<uint8_t>(device_.parts[i].port), b, ms);
+          for (uint8_t b : out)
+            tg_part_rx(&parts_[parent]->part, static_cast<uint8_t>(device_.parts[i].port), b, ms);
         }
       }
       for (uint8_t port = 0; port < s.config.type.outlets; ++port) {

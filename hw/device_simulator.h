@@ -40,9 +40,9 @@ struct LinkStats {
 
 // What a DATA message carried, for checking the host's decoded angles.
 struct DataTruth {
-  double time = 0.0;                 // simulated seconds the sensors were read
-  std::array<double, 4> sensor{};    // sensor angles, radians (after uncalibrate)
-  std::array<uint16_t, 4> raw{};     // what went on the wire
+  double time = 0.0;               // simulated seconds the sensors were read
+  std::array<double, 4> sensor{};  // sensor angles, radians (after uncalibrate)
+  std::array<uint16_t, 4> raw{};   // what went on the wire
 };
 
 class DeviceSimulator {

@@ -28,23 +28,33 @@ Result<FaultSpec> parse_fault_spec(const std::string& spec) {
     if (eq == std::string::npos) return Error{"--faults: '" + item + "' is not key=value"};
     const std::string key = item.substr(0, eq), value = item.substr(eq + 1);
     if (key == "links") {
-      if (value != "host" && value != "all") return Error{"--faults: links must be host or all, not '" + value + "'"};
+      if (value != "host" && value != "all")
+        return Error{"--faults: links must be host or all, not '" + value + "'"};
       f.all_links = value == "all";
       continue;
     }
     double x = 0;
-    if (!parse_number(value, x) || x < 0) return Error{"--faults: " + key + ": '" + value + "' is not a number >= 0"};
+    if (!parse_number(value, x) || x < 0)
+      return Error{"--faults: " + key + ": '" + value + "' is not a number >= 0"};
     if (key == "corrupt" || key == "drop") {
       if (x > 1) return Error{"--faults: " + key + ": " + value + " is not a probability"};
       (key == "corrupt" ? f.corrupt : f.drop) = x;
-    } else if (key == "unplug") f.unplug_every = x;
-    else if (key == "unplug-min") f.unplug_min = x;
-    else if (key == "unplug-max") f.unplug_max = x;
-    else if (key == "power") f.power_every = x;
-    else if (key == "power-min") f.power_min = x;
-    else if (key == "power-max") f.power_max = x;
-    else if (key == "seed") f.seed = static_cast<uint64_t>(x);
-    else return Error{"--faults: unknown key '" + key + "'"};
+    } else if (key == "unplug")
+      f.unplug_every = x;
+    else if (key == "unplug-min")
+      f.unplug_min = x;
+    else if (key == "unplug-max")
+      f.unplug_max = x;
+    else if (key == "power")
+      f.power_every = x;
+    else if (key == "power-min")
+      f.power_min = x;
+    else if (key == "power-max")
+      f.power_max = x;
+    else if (key == "seed")
+      f.seed = static_cast<uint64_t>(x);
+    else
+      return Error{"--faults: unknown key '" + key + "'"};
   }
   if (f.unplug_min > f.unplug_max) return Error{"--faults: unplug-min > unplug-max"};
   if (f.power_min > f.power_max) return Error{"--faults: power-min > power-max"};

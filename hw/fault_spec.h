@@ -14,8 +14,8 @@
 namespace tangible::hw {
 
 struct FaultSpec {
-  double corrupt = 0.0;  // per byte: replaced by a different random value
-  double drop = 0.0;     // per byte: lost
+  double corrupt = 0.0;    // per byte: replaced by a different random value
+  double drop = 0.0;       // per byte: lost
   bool all_links = false;  // false: the host link only
   double unplug_every = 0.0, unplug_min = 0.3, unplug_max = 4.0;  // seconds
   double power_every = 0.0, power_min = 0.05, power_max = 1.0;    // seconds

@@ -58,11 +58,21 @@ void FrameDecoder::on_frame(const uint8_t* m, int len, double now, std::vector<M
   const int status = tg_check(m, n);
   if (status != TG_OK) {
     switch (status) {
-      case TG_ERR_VERSION: totals_.version_errors++; break;
-      case TG_ERR_KIND: totals_.kind_errors++; break;
-      case TG_ERR_LENGTH: totals_.length_errors++; break;
-      case TG_ERR_LINK_CRC: totals_.link_crc_errors++; break;
-      default: totals_.crc_errors++; break;
+      case TG_ERR_VERSION:
+        totals_.version_errors++;
+        break;
+      case TG_ERR_KIND:
+        totals_.kind_errors++;
+        break;
+      case TG_ERR_LENGTH:
+        totals_.length_errors++;
+        break;
+      case TG_ERR_LINK_CRC:
+        totals_.link_crc_errors++;
+        break;
+      default:
+        totals_.crc_errors++;
+        break;
     }
     // Best effort attribution: the creator field of a frame of the right length, if it names a known part.
     if ((status == TG_ERR_CRC || status == TG_ERR_LINK_CRC) && n > TG_HEADER_SIZE) {
@@ -95,9 +105,15 @@ void FrameDecoder::on_frame(const uint8_t* m, int len, double now, std::vector<M
   c.last_seq = msg.seq;
   c.received++;
   switch (msg.kind) {
-    case MessageKind::kData: c.data++; break;
-    case MessageKind::kType: c.type++; break;
-    case MessageKind::kChild: c.child++; break;
+    case MessageKind::kData:
+      c.data++;
+      break;
+    case MessageKind::kType:
+      c.type++;
+      break;
+    case MessageKind::kChild:
+      c.child++;
+      break;
   }
   c.last_seen = now;
   out.push_back(msg);

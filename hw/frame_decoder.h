@@ -13,7 +13,7 @@
 namespace tangible::hw {
 
 struct PartCounters {
-  uint64_t received = 0;               // accepted messages of this creator
+  uint64_t received = 0;  // accepted messages of this creator
   uint64_t data = 0, type = 0, child = 0;
   uint64_t crc_errors = 0;  // rejected frames whose (untrustworthy) creator field names this part
   uint64_t lost = 0;        // messages missing by sequence gap (includes DATA superseded in relay queues)
@@ -26,14 +26,15 @@ struct PartCounters {
 
 struct DecoderTotals {
   uint64_t bytes = 0;
-  uint64_t frames = 0;        // delimited non-empty frames
-  uint64_t accepted = 0;      // messages (DATA/TYPE/CHILD) that passed every check
-  uint64_t end_frames = 0;    // valid END frames (answers closed)
+  uint64_t frames = 0;      // delimited non-empty frames
+  uint64_t accepted = 0;    // messages (DATA/TYPE/CHILD) that passed every check
+  uint64_t end_frames = 0;  // valid END frames (answers closed)
   uint64_t cobs_errors = 0, oversize = 0, version_errors = 0, kind_errors = 0, length_errors = 0;
   uint64_t crc_errors = 0;       // end-to-end CRC-32C (or POLL/END CRC-16)
   uint64_t link_crc_errors = 0;  // link-section CRC-16
   uint64_t rejected() const {
-    return cobs_errors + oversize + version_errors + kind_errors + length_errors + crc_errors + link_crc_errors;
+    return cobs_errors + oversize + version_errors + kind_errors + length_errors + crc_errors +
+           link_crc_errors;
   }
 };
 

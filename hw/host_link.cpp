@@ -77,8 +77,8 @@ DeviceState HostLink::snapshot(double now) const {
       p.outlet_rotations = l.outlets;
       double* rates[3] = {&p.data_rate, &p.type_rate, &p.child_rate};
       for (int k = 0; k < 3; ++k)
-        *rates[k] = static_cast<double>(std::count_if(l.recent[k].begin(), l.recent[k].end(),
-                                                      [&](double t0) { return t0 > now - 1.0; }));
+        *rates[k] = static_cast<double>(
+            std::count_if(l.recent[k].begin(), l.recent[k].end(), [&](double t0) { return t0 > now - 1.0; }));
     }
     s.parts.push_back(std::move(p));
   };

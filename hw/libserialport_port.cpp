@@ -48,7 +48,8 @@ LibSerialPort::~LibSerialPort() {
 
 Result<size_t> LibSerialPort::read(uint8_t* buf, size_t cap, int timeout_ms) {
   // A timeout of 0 means "forever" to libserialport; never block longer than asked.
-  const int r = sp_blocking_read_next(port_, buf, cap, static_cast<unsigned>(timeout_ms < 1 ? 1 : timeout_ms));
+  const int r =
+      sp_blocking_read_next(port_, buf, cap, static_cast<unsigned>(timeout_ms < 1 ? 1 : timeout_ms));
   if (r < 0) return Error{last_error(path_, "read")};
   if (r == 0 && !std::filesystem::exists(path_)) return Error{path_ + ": port vanished"};
   return static_cast<size_t>(r);

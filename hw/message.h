@@ -1,4 +1,5 @@
-// Message: one validated protocol message as the host sees it (the layout is firmware/protocol/tg_protocol.h).
+// Message: one validated protocol message as the host sees it (the layout is
+// firmware/protocol/tg_protocol.h).
 #pragma once
 
 #include <array>
@@ -11,9 +12,9 @@ namespace tangible::hw {
 enum class MessageKind : uint8_t { kData = TG_KIND_DATA, kType = TG_KIND_TYPE, kChild = TG_KIND_CHILD };
 
 struct TypeInfo {
-  uint8_t part_kind = 0;  // TG_PART_JOINT or TG_PART_SPLITTER
+  uint8_t part_kind = 0;              // TG_PART_JOINT or TG_PART_SPLITTER
   uint8_t subtype = TG_SUBTYPE_NONE;  // splitter type index in the kit
-  std::array<uint8_t, 3> colour{};  // sRGB
+  std::array<uint8_t, 3> colour{};    // sRGB
   uint8_t fw_major = 0, fw_minor = 0;
   uint8_t outlets = 0;
   bool operator==(const TypeInfo&) const = default;
@@ -23,13 +24,13 @@ struct Message {
   MessageKind kind = MessageKind::kData;
   uint32_t creator = 0;
   uint16_t seq = 0;
-  uint32_t parent = 0;           // 0: the creator is plugged into the host
-  uint8_t port = TG_PORT_EMPTY;  // outlet of the parent
-  std::array<uint16_t, 4> raw_angles{};  // kData: twist1, bend a, bend b, twist2; 14-bit steps
-  TypeInfo type;                         // kType
-  uint8_t outlet = 0;                    // kChild
-  std::array<int16_t, 4> outlet_q14{};   // kChild: w, x, y, z in Q14
-  double time = 0.0;                     // host clock when the frame's last byte was decoded, seconds
+  uint32_t parent = 0;                      // 0: the creator is plugged into the host
+  uint8_t port = TG_PORT_EMPTY;             // outlet of the parent
+  std::array<uint16_t, 4> raw_angles{};     // kData: twist1, bend a, bend b, twist2; 14-bit steps
+  TypeInfo type;                            // kType
+  uint8_t outlet = 0;                       // kChild
+  std::array<int16_t, 4> outlet_q14{};      // kChild: w, x, y, z in Q14
+  double time = 0.0;                        // host clock when the frame's last byte was decoded, seconds
   std::array<uint8_t, TG_MSG_MAX> bytes{};  // the validated decoded frame
   uint8_t length = 0;
 };

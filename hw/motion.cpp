@@ -10,8 +10,12 @@ namespace tangible::hw {
 
 namespace {
 constexpr double kPi = 3.14159265358979323846;
-double& at(JointAngles& a, int i) { return i == 0 ? a.twist1 : i == 1 ? a.bend_a : i == 2 ? a.bend_b : a.twist2; }
-double at(const JointAngles& a, int i) { return i == 0 ? a.twist1 : i == 1 ? a.bend_a : i == 2 ? a.bend_b : a.twist2; }
+double& at(JointAngles& a, int i) {
+  return i == 0 ? a.twist1 : i == 1 ? a.bend_a : i == 2 ? a.bend_b : a.twist2;
+}
+double at(const JointAngles& a, int i) {
+  return i == 0 ? a.twist1 : i == 1 ? a.bend_a : i == 2 ? a.bend_b : a.twist2;
+}
 
 // Closes the loop: the last key equals the first, `gap` seconds after the previous one.
 void close_loop(std::vector<double>& times, std::vector<std::vector<JointAngles>>& keys, double gap) {
@@ -28,7 +32,8 @@ Motion Motion::still(const DeviceDescription& device) {
   return m;
 }
 
-Result<Motion> Motion::from_samples(const Plan& plan, const DeviceDescription& device, double seconds_per_sample) {
+Result<Motion> Motion::from_samples(const Plan& plan, const DeviceDescription& device,
+                                    double seconds_per_sample) {
   if (seconds_per_sample <= 0) return Error{"motion: seconds per sample must be > 0"};
   Motion m;
   std::vector<JointAngles> previous(device.parts.size());
@@ -36,7 +41,8 @@ Result<Motion> Motion::from_samples(const Plan& plan, const DeviceDescription& d
     std::vector<JointAngles> key(device.parts.size());
     for (size_t i = 0; i < device.parts.size(); ++i) {
       if (device.parts[i].kind != PartKind::kJoint) continue;
-      key[i] = joint_angles_from_rotation(rotation_of(device.parts[i].plan_index), m.keys_.empty() ? nullptr : &previous[i]);
+      key[i] = joint_angles_from_rotation(rotation_of(device.parts[i].plan_index),
+                                          m.keys_.empty() ? nullptr : &previous[i]);
     }
     previous = key;
     m.times_.push_back(m.keys_.empty() ? 0.0 : m.times_.back() + seconds_per_sample);
@@ -48,8 +54,9 @@ Result<Motion> Motion::from_samples(const Plan& plan, const DeviceDescription& d
     for (size_t s = 0; s < plan.samples.size(); ++s) {
       const PlanSample& sample = plan.samples[s];
       if (sample.device_rotations.size() != plan.parts.size())
-        return Error{"plan: samples/" + std::to_string(s) + ": " + std::to_string(sample.device_rotations.size()) +
-                     " device rotations for " + std::to_string(plan.parts.size()) + " parts"};
+        return Error{"plan: samples/" + std::to_string(s) + ": " +
+                     std::to_string(sample.device_rotations.size()) + " device rotations for " +
+                     std::to_string(plan.parts.size()) + " parts"};
       pose([&](int pi) { return sample.device_rotations[pi]; });
     }
   }
@@ -57,8 +64,8 @@ Result<Motion> Motion::from_samples(const Plan& plan, const DeviceDescription& d
   return m;
 }
 
-Motion Motion::random(const DeviceDescription& device, uint64_t seed, double seconds_per_pose, double bend_limit,
-                      double duration) {
+Motion Motion::random(const DeviceDescription& device, uint64_t seed, double seconds_per_pose,
+                      double bend_limit, double duration) {
   Motion m;
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> bend(-bend_limit, bend_limit), twist(-kPi, kPi);
@@ -89,10 +96,11 @@ Result<Motion> Motion::from_file(const std::string& path, const DeviceDescriptio
     if (!ls.eof()) return Error{path + ":" + std::to_string(lineno) + ": not a number"};
     if (v.empty()) continue;
     if (static_cast<int>(v.size()) != 1 + 4 * joints)
-      return Error{path + ":" + std::to_string(lineno) + ": " + std::to_string(v.size()) + " values, expected 1 + 4 x " +
-                   std::to_string(joints) + " joints"};
+      return Error{path + ":" + std::to_string(lineno) + ": " + std::to_string(v.size()) +
+                   " values, expected 1 + 4 x " + std::to_string(joints) + " joints"};
     if (!m.times_.empty() && v[0] <= m.times_.back())
-      return Error{path + ":" + std::to_string(lineno) + ": time " + std::to_string(v[0]) + " does not increase"};
+      return Error{path + ":" + std::to_string(lineno) + ": time " + std::to_string(v[0]) +
+                   " does not increase"};
     std::vector<JointAngles> key(device.parts.size());
     int j = 0;
     for (size_t i = 0; i < device.parts.size(); ++i) {
@@ -119,12 +127,14 @@ void Motion::evaluate(double t, std::vector<JointAngles>& out) const {
   }
   t = std::fmod(t, d);
   if (t < 0) t += d;
-  const size_t k = std::min<size_t>(std::upper_bound(times_.begin(), times_.end(), t) - times_.begin(), times_.size() - 1);
+  const size_t k =
+      std::min<size_t>(std::upper_bound(times_.begin(), times_.end(), t) - times_.begin(), times_.size() - 1);
   const size_t k0 = k - 1;
   const double u = (t - times_[k0]) / (times_[k] - times_[k0]);
   const double s = u * u * (3 - 2 * u);  // smoothstep: zero speed at the keys
   for (size_t i = 0; i < out.size(); ++i)
-    for (int a = 0; a < 4; ++a) at(out[i], a) = at(keys_[k0][i], a) + s * (at(keys_[k][i], a) - at(keys_[k0][i], a));
+    for (int a = 0; a < 4; ++a)
+      at(out[i], a) = at(keys_[k0][i], a) + s * (at(keys_[k][i], a) - at(keys_[k0][i], a));
 }
 
 double Motion::max_speed() const {
@@ -132,7 +142,8 @@ double Motion::max_speed() const {
   for (size_t k = 1; k < keys_.size(); ++k)
     for (size_t i = 0; i < keys_[k].size(); ++i)
       for (int a = 0; a < 4; ++a)
-        v = std::max(v, 1.5 * std::abs(at(keys_[k][i], a) - at(keys_[k - 1][i], a)) / (times_[k] - times_[k - 1]));
+        v = std::max(
+            v, 1.5 * std::abs(at(keys_[k][i], a) - at(keys_[k - 1][i], a)) / (times_[k] - times_[k - 1]));
   return v;
 }
 

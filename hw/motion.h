@@ -36,7 +36,7 @@ class Motion {
   double max_speed() const;
 
  private:
-  std::vector<double> times_;                 // increasing, times_[0] = 0
+  std::vector<double> times_;                   // increasing, times_[0] = 0
   std::vector<std::vector<JointAngles>> keys_;  // [key][part]
 };
 

@@ -65,7 +65,8 @@ Status Pty::write(const uint8_t* bytes, size_t n) {
       done += static_cast<size_t>(w);
       continue;
     }
-    if (w < 0 && errno != EAGAIN && errno != EINTR) return Error{slave_path_ + ": master write: " + std::strerror(errno)};
+    if (w < 0 && errno != EAGAIN && errno != EINTR)
+      return Error{slave_path_ + ": master write: " + std::strerror(errno)};
     pollfd p{master_, POLLOUT, 0};
     ::poll(&p, 1, 10);
     if (++waits > 100) return Error{slave_path_ + ": client is not reading"};

@@ -2,7 +2,8 @@
 
 namespace tangible::hw {
 
-SerialReader::SerialReader(PortOpener open, ReaderOptions options) : open_(std::move(open)), options_(options) {}
+SerialReader::SerialReader(PortOpener open, ReaderOptions options)
+    : open_(std::move(open)), options_(options) {}
 
 SerialReader::~SerialReader() { stop(); }
 

@@ -7,7 +7,9 @@
 namespace tangible::hw {
 
 SimulatedPort::SimulatedPort(std::shared_ptr<DeviceSimulator> sim)
-    : sim_(std::move(sim)), t0_(std::chrono::steady_clock::now() - std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(sim_->now()))) {}
+    : sim_(std::move(sim)),
+      t0_(std::chrono::steady_clock::now() - std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                 std::chrono::duration<double>(sim_->now()))) {}
 
 void SimulatedPort::advance() {
   sim_->advance_to(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count());

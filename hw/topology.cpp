@@ -7,10 +7,14 @@ namespace tangible::hw {
 
 const char* to_string(TopologyEventKind kind) {
   switch (kind) {
-    case TopologyEventKind::kAttached: return "attached";
-    case TopologyEventKind::kDetached: return "detached";
-    case TopologyEventKind::kTypeChanged: return "type changed";
-    case TopologyEventKind::kMoved: return "moved";
+    case TopologyEventKind::kAttached:
+      return "attached";
+    case TopologyEventKind::kDetached:
+      return "detached";
+    case TopologyEventKind::kTypeChanged:
+      return "type changed";
+    case TopologyEventKind::kMoved:
+      return "moved";
   }
   return "?";
 }
@@ -43,8 +47,8 @@ void TopologyTracker::observe(const Message& m, double now, std::vector<Topology
     p.parent = m.parent;
     p.port = m.port;
     p.placed = true;
-    if (!events.empty() && events.back().id == m.creator && events.back().kind == TopologyEventKind::kAttached &&
-        events.back().time == now) {
+    if (!events.empty() && events.back().id == m.creator &&
+        events.back().kind == TopologyEventKind::kAttached && events.back().time == now) {
       events.back().parent = m.parent;  // the attach event just emitted carries the placement
       events.back().port = m.port;
     } else if (moved) {
@@ -53,7 +57,8 @@ void TopologyTracker::observe(const Message& m, double now, std::vector<Topology
   }
   if (m.kind == MessageKind::kType) {
     if (p.type_known && !(p.type == m.type))
-      events.push_back({TopologyEventKind::kTypeChanged, m.creator, now, p.last_heard, false, p.parent, p.port});
+      events.push_back(
+          {TopologyEventKind::kTypeChanged, m.creator, now, p.last_heard, false, p.parent, p.port});
     p.type = m.type;
     p.type_known = true;
   }

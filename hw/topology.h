@@ -21,10 +21,10 @@ struct TrackedPart {
   TypeInfo type;
   uint32_t parent = kHostId;
   uint8_t port = TG_PORT_EMPTY;
-  bool placed = false;          // parent/port known from a message of its own (not only heard as a relay)
-  double last_heard = -1.0;     // newest message created or first-relayed by this part, host seconds
+  bool placed = false;       // parent/port known from a message of its own (not only heard as a relay)
+  double last_heard = -1.0;  // newest message created or first-relayed by this part, host seconds
   double attached_since = -1.0;
-  int attach_count = 0;         // > 1: re-plugged
+  int attach_count = 0;  // > 1: re-plugged
 };
 
 enum class TopologyEventKind { kAttached, kDetached, kTypeChanged, kMoved };

@@ -6,10 +6,9 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <thread>
-
-#include <nlohmann/json.hpp>
 
 #include "app/command.h"
 #include "hw/serial_port.h"
@@ -18,7 +17,8 @@
 namespace tangible::app {
 
 // Also used by `tangible simulate` (in-process mode).
-std::string format_device_state(const hw::DeviceState& s, const std::vector<hw::TopologyEvent>& events, bool json);
+std::string format_device_state(const hw::DeviceState& s, const std::vector<hw::TopologyEvent>& events,
+                                bool json);
 
 namespace {
 
@@ -43,7 +43,8 @@ std::string kind_name(const hw::PartState& p) {
 
 }  // namespace
 
-std::string format_device_state(const hw::DeviceState& s, const std::vector<hw::TopologyEvent>& events, bool json) {
+std::string format_device_state(const hw::DeviceState& s, const std::vector<hw::TopologyEvent>& events,
+                                bool json) {
   if (json) {
     nlohmann::json j;
     j["port"] = s.port;
@@ -69,29 +70,38 @@ std::string format_device_state(const hw::DeviceState& s, const std::vector<hw::
         q["angles_deg"] = a;
       }
       q["rates"] = {{"data", p.data_rate}, {"type", p.type_rate}, {"child", p.child_rate}};
-      q["counters"] = {{"received", p.counters.received}, {"crc_errors", p.counters.crc_errors},
-                       {"lost", p.counters.lost}, {"restarts", p.counters.restarts}};
+      q["counters"] = {{"received", p.counters.received},
+                       {"crc_errors", p.counters.crc_errors},
+                       {"lost", p.counters.lost},
+                       {"restarts", p.counters.restarts}};
       q["last_seen_age"] = p.last_heard < 0 ? -1.0 : s.time - p.last_heard;
       q["attach_count"] = p.attach_count;
       parts.push_back(q);
     }
     j["parts"] = parts;
     const hw::DecoderTotals& t = s.totals;
-    j["totals"] = {{"bytes", t.bytes},        {"frames", t.frames},         {"accepted", t.accepted},
-                   {"rejected", t.rejected()}, {"crc_errors", t.crc_errors}, {"link_crc_errors", t.link_crc_errors},
-                   {"cobs_errors", t.cobs_errors}, {"length_errors", t.length_errors}};
+    j["totals"] = {{"bytes", t.bytes},
+                   {"frames", t.frames},
+                   {"accepted", t.accepted},
+                   {"rejected", t.rejected()},
+                   {"crc_errors", t.crc_errors},
+                   {"link_crc_errors", t.link_crc_errors},
+                   {"cobs_errors", t.cobs_errors},
+                   {"length_errors", t.length_errors}};
     nlohmann::json ev = nlohmann::json::array();
     for (const hw::TopologyEvent& e : events)
-      ev.push_back({{"time", e.time}, {"event", hw::to_string(e.kind)}, {"id", hex_id(e.id)}, {"replug", e.replug}});
+      ev.push_back(
+          {{"time", e.time}, {"event", hw::to_string(e.kind)}, {"id", hex_id(e.id)}, {"replug", e.replug}});
     j["events"] = ev;
     return j.dump(2) + "\n";
   }
   std::string o;
   char line[512];
-  std::snprintf(line, sizeof line, "%s: %s, %zu parts known\n", s.port.c_str(), s.connected ? "connected" : "not connected",
-                s.parts.size());
+  std::snprintf(line, sizeof line, "%s: %s, %zu parts known\n", s.port.c_str(),
+                s.connected ? "connected" : "not connected", s.parts.size());
   o += line;
-  o += "  id        kind        parent    port attached  data/s type/s child/s  recv   crc  lost rst  seen(s)  angles(deg)\n";
+  o += "  id        kind        parent    port attached  data/s type/s child/s  recv   crc  lost rst  "
+       "seen(s)  angles(deg)\n";
   for (const hw::PartState& p : s.parts) {
     std::string angles;
     if (p.has_angles)
@@ -100,21 +110,26 @@ std::string format_device_state(const hw::DeviceState& s, const std::vector<hw::
         std::snprintf(a, sizeof a, " %7.2f", x * 180.0 / M_PI);
         angles += a;
       }
-    std::snprintf(line, sizeof line, "  %s  %-10s  %-8s  %4d %-8s  %6.1f %6.1f %7.1f %5llu %5llu %5llu %3llu  %7.3f %s\n",
+    std::snprintf(line, sizeof line,
+                  "  %s  %-10s  %-8s  %4d %-8s  %6.1f %6.1f %7.1f %5llu %5llu %5llu %3llu  %7.3f %s\n",
                   hex_id(p.id).c_str(), kind_name(p).c_str(), p.parent ? hex_id(p.parent).c_str() : "host",
                   p.port == TG_PORT_EMPTY ? -1 : p.port, p.attached ? "yes" : "no", p.data_rate, p.type_rate,
                   p.child_rate, static_cast<unsigned long long>(p.counters.received),
-                  static_cast<unsigned long long>(p.counters.crc_errors), static_cast<unsigned long long>(p.counters.lost),
-                  static_cast<unsigned long long>(p.counters.restarts), p.last_heard < 0 ? -1.0 : s.time - p.last_heard,
-                  angles.c_str());
+                  static_cast<unsigned long long>(p.counters.crc_errors),
+                  static_cast<unsigned long long>(p.counters.lost),
+                  static_cast<unsigned long long>(p.counters.restarts),
+                  p.last_heard < 0 ? -1.0 : s.time - p.last_heard, angles.c_str());
     o += line;
   }
   const hw::DecoderTotals& t = s.totals;
-  std::snprintf(line, sizeof line, "  link: %llu bytes, %llu frames, %llu accepted, %llu rejected (crc %llu, link crc %llu, cobs %llu, length %llu)\n",
-                static_cast<unsigned long long>(t.bytes), static_cast<unsigned long long>(t.frames),
-                static_cast<unsigned long long>(t.accepted), static_cast<unsigned long long>(t.rejected()),
-                static_cast<unsigned long long>(t.crc_errors), static_cast<unsigned long long>(t.link_crc_errors),
-                static_cast<unsigned long long>(t.cobs_errors), static_cast<unsigned long long>(t.length_errors));
+  std::snprintf(
+      line, sizeof line,
+      "  link: %llu bytes, %llu frames, %llu accepted, %llu rejected (crc %llu, link crc %llu, cobs %llu, "
+      "length %llu)\n",
+      static_cast<unsigned long long>(t.bytes), static_cast<unsigned long long>(t.frames),
+      static_cast<unsigned long long>(t.accepted), static_cast<unsigned long long>(t.rejected()),
+      static_cast<unsigned long long>(t.crc_errors), static_cast<unsigned long long>(t.link_crc_errors),
+      static_cast<unsigned long long>(t.cobs_errors), static_cast<unsigned long long>(t.length_errors));
   o += line;
   return o;
 }
@@ -144,7 +159,8 @@ int run_monitor(const MonitorOptions& opt) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
     for (const hw::TopologyEvent& e : reader.take_events()) {
       if (!opt.json)
-        std::printf("%8.3f  %-12s %s%s\n", e.time, hw::to_string(e.kind), hex_id(e.id).c_str(), e.replug ? " (re-plugged)" : "");
+        std::printf("%8.3f  %-12s %s%s\n", e.time, hw::to_string(e.kind), hex_id(e.id).c_str(),
+                    e.replug ? " (re-plugged)" : "");
       events.push_back(e);
     }
   }
@@ -158,15 +174,16 @@ int run_monitor(const MonitorOptions& opt) {
   return 0;
 }
 
-RegisterCommand reg{{"monitor", "Connect to a device (or the simulator's pty) and print its topology, rates and counters",
-                     [](CLI::App& cmd) -> Runner {
-                       auto opts = std::make_shared<MonitorOptions>();
-                       cmd.add_option("port", opts->port, "Serial port or pty path (e.g. /dev/ttyUSB0, /dev/pts/3)");
-                       cmd.add_option("--seconds", opts->seconds, "How long to listen (default 3)");
-                       cmd.add_flag("--json", opts->json, "Print the result as JSON");
-                       cmd.add_flag("--list", opts->list, "List the serial ports and exit");
-                       return [opts] { return run_monitor(*opts); };
-                     }}};
+RegisterCommand reg{
+    {"monitor", "Connect to a device (or the simulator's pty) and print its topology, rates and counters",
+     [](CLI::App& cmd) -> Runner {
+       auto opts = std::make_shared<MonitorOptions>();
+       cmd.add_option("port", opts->port, "Serial port or pty path (e.g. /dev/ttyUSB0, /dev/pts/3)");
+       cmd.add_option("--seconds", opts->seconds, "How long to listen (default 3)");
+       cmd.add_flag("--json", opts->json, "Print the result as JSON");
+       cmd.add_flag("--list", opts->list, "List the serial ports and exit");
+       return [opts] { return run_monitor(*opts); };
+     }}};
 
 }  // namespace
 }  // namespace tangible::app

@@ -26,7 +26,8 @@
 
 namespace tangible::app {
 
-std::string format_device_state(const hw::DeviceState& s, const std::vector<hw::TopologyEvent>& events, bool json);
+std::string format_device_state(const hw::DeviceState& s, const std::vector<hw::TopologyEvent>& events,
+                                bool json);
 
 namespace {
 
@@ -50,10 +51,14 @@ int run_simulate(const SimulateOptions& opt) {
   auto faults = hw::parse_fault_spec(opt.faults);
   if (!faults) return fail(faults.error());
   Result<hw::Motion> motion = hw::Motion::still(*device);
-  if (opt.motion == "samples") motion = hw::Motion::from_samples(*plan, *device);
-  else if (opt.motion == "random") motion = hw::Motion::random(*device, opt.seed);
-  else if (opt.motion == "file") motion = hw::Motion::from_file(opt.motion_file, *device);
-  else if (opt.motion != "still") return fail("--motion must be samples, random, still or file");
+  if (opt.motion == "samples")
+    motion = hw::Motion::from_samples(*plan, *device);
+  else if (opt.motion == "random")
+    motion = hw::Motion::random(*device, opt.seed);
+  else if (opt.motion == "file")
+    motion = hw::Motion::from_file(opt.motion_file, *device);
+  else if (opt.motion != "still")
+    return fail("--motion must be samples, random, still or file");
   if (!motion) return fail(motion.error());
   auto sim = std::make_shared<hw::DeviceSimulator>(*device, std::move(motion).value(), *faults);
 
@@ -97,31 +102,35 @@ int run_simulate(const SimulateOptions& opt) {
     sim->advance_to(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     const std::vector<uint8_t> out = sim->host_read();
     if (!out.empty())
-      if (auto w = pty->write(out.data(), out.size()); !w) std::fprintf(stderr, "simulate: %s\n", w.error().c_str());
+      if (auto w = pty->write(out.data(), out.size()); !w)
+        std::fprintf(stderr, "simulate: %s\n", w.error().c_str());
   }
   const hw::LinkStats& ls = sim->link_stats();
-  std::printf("simulated %.1f s: %llu bytes to the host, %llu from it, %llu corrupted, %llu dropped, %zu faults\n",
-              sim->now(), static_cast<unsigned long long>(ls.bytes_to_host),
-              static_cast<unsigned long long>(ls.bytes_from_host), static_cast<unsigned long long>(ls.corrupted),
-              static_cast<unsigned long long>(ls.dropped), sim->faults().size());
+  std::printf(
+      "simulated %.1f s: %llu bytes to the host, %llu from it, %llu corrupted, %llu dropped, %zu faults\n",
+      sim->now(), static_cast<unsigned long long>(ls.bytes_to_host),
+      static_cast<unsigned long long>(ls.bytes_from_host), static_cast<unsigned long long>(ls.corrupted),
+      static_cast<unsigned long long>(ls.dropped), sim->faults().size());
   if (!opt.link.empty()) ::unlink(opt.link.c_str());
   return 0;
 }
 
-RegisterCommand reg{{"simulate", "Simulate the device a plan prescribes (on a pty, or in-process)",
-                     [](CLI::App& cmd) -> Runner {
-                       auto opts = std::make_shared<SimulateOptions>();
-                       cmd.add_option("--plan", opts->plan, "Plan file (.plan.json) from `tangible reduce`")->required();
-                       cmd.add_flag("--pty", opts->pty, "Serve the device on a pseudo-terminal (prints its path)");
-                       cmd.add_option("--motion", opts->motion, "samples (default), random, still or file");
-                       cmd.add_option("--motion-file", opts->motion_file, "Angles file for --motion file (hw/motion.h)");
-                       cmd.add_option("--faults", opts->faults, "e.g. corrupt=1%,drop=1%,unplug=3,power=10,links=host,seed=7");
-                       cmd.add_option("--seconds", opts->seconds, "Run time (default: 5 in-process, forever on a pty)");
-                       cmd.add_option("--link", opts->link, "With --pty: also make this symlink to the pty");
-                       cmd.add_option("--seed", opts->seed, "Seed of --motion random");
-                       cmd.add_flag("--json", opts->json, "In-process: print the result as JSON");
-                       return [opts] { return run_simulate(*opts); };
-                     }}};
+RegisterCommand reg{
+    {"simulate", "Simulate the device a plan prescribes (on a pty, or in-process)",
+     [](CLI::App& cmd) -> Runner {
+       auto opts = std::make_shared<SimulateOptions>();
+       cmd.add_option("--plan", opts->plan, "Plan file (.plan.json) from `tangible reduce`")->required();
+       cmd.add_flag("--pty", opts->pty, "Serve the device on a pseudo-terminal (prints its path)");
+       cmd.add_option("--motion", opts->motion, "samples (default), random, still or file");
+       cmd.add_option("--motion-file", opts->motion_file, "Angles file for --motion file (hw/motion.h)");
+       cmd.add_option("--faults", opts->faults,
+                      "e.g. corrupt=1%,drop=1%,unplug=3,power=10,links=host,seed=7");
+       cmd.add_option("--seconds", opts->seconds, "Run time (default: 5 in-process, forever on a pty)");
+       cmd.add_option("--link", opts->link, "With --pty: also make this symlink to the pty");
+       cmd.add_option("--seed", opts->seed, "Seed of --motion random");
+       cmd.add_flag("--json", opts->json, "In-process: print the result as JSON");
+       return [opts] { return run_simulate(*opts); };
+     }}};
 
 }  // namespace
 }  // namespace tangible::app

@@ -11,7 +11,8 @@ static void send_frame(tg_part* p, uint8_t port, const uint8_t* m, size_t n) {
   p->ops->send(p->ctx, port, enc, e);
 }
 
-void tg_part_init(tg_part* p, const tg_part_config* cfg, const tg_board_ops* ops, void* ctx, uint32_t now_ms) {
+void tg_part_init(tg_part* p, const tg_part_config* cfg, const tg_board_ops* ops, void* ctx,
+                  uint32_t now_ms) {
   memset(p, 0, sizeof *p);
   p->cfg = *cfg;
   if (p->cfg.type.outlets > TG_MAX_OUTLETS) p->cfg.type.outlets = TG_MAX_OUTLETS;
@@ -41,7 +42,8 @@ static void emit_own(tg_part* p, uint32_t now) {
     if (p->cfg.type.part_kind == TG_PART_SPLITTER)
       for (uint8_t k = 0; k < p->cfg.type.outlets; ++k)
         tg_queue_push(&p->queue, m, tg_build_child(m, p->cfg.id, p->seq++, k, p->cfg.outlet_q14[k]));
-    const uint32_t period = (now - p->boot_ms) < TG_BOOT_PHASE_MS ? TG_BOOT_INFO_PERIOD_MS : TG_INFO_PERIOD_MS;
+    const uint32_t period =
+        (now - p->boot_ms) < TG_BOOT_PHASE_MS ? TG_BOOT_INFO_PERIOD_MS : TG_INFO_PERIOD_MS;
     p->next_info_ms = now + period;
   }
 }

@@ -19,7 +19,8 @@ extern "C" {
 size_t tg_cobs_encode(const uint8_t* in, size_t n, uint8_t* out);
 
 /* Decodes n encoded bytes (without the delimiter) into `out` (cap bytes). Returns the decoded length, or
- * -1 if the input is not a valid COBS encoding (a 0x00 inside, a code running past the end) or does not fit. */
+ * -1 if the input is not a valid COBS encoding (a 0x00 inside, a code running past the end) or does not fit.
+ */
 int tg_cobs_decode(const uint8_t* in, size_t n, uint8_t* out, size_t cap);
 
 #ifdef __cplusplus

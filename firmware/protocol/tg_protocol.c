@@ -15,10 +15,14 @@ static void put_u32(uint8_t* p, uint32_t v) {
 
 int tg_payload_size(uint8_t kind) {
   switch (kind) {
-    case TG_KIND_DATA: return (int)TG_DATA_PAYLOAD;
-    case TG_KIND_TYPE: return (int)TG_TYPE_PAYLOAD;
-    case TG_KIND_CHILD: return (int)TG_CHILD_PAYLOAD;
-    default: return -1;
+    case TG_KIND_DATA:
+      return (int)TG_DATA_PAYLOAD;
+    case TG_KIND_TYPE:
+      return (int)TG_TYPE_PAYLOAD;
+    case TG_KIND_CHILD:
+      return (int)TG_CHILD_PAYLOAD;
+    default:
+      return -1;
   }
 }
 

@@ -47,21 +47,21 @@ enum tg_part_kind { TG_PART_JOINT = 1, TG_PART_SPLITTER = 2 };
 /* Status codes (negative: rejected). */
 enum tg_status {
   TG_OK = 0,
-  TG_ERR_COBS = -1,      /* not a valid COBS encoding */
-  TG_ERR_OVERSIZE = -2,  /* longer than any frame (a delimiter was lost) */
+  TG_ERR_COBS = -1,     /* not a valid COBS encoding */
+  TG_ERR_OVERSIZE = -2, /* longer than any frame (a delimiter was lost) */
   TG_ERR_EMPTY = -3,
   TG_ERR_VERSION = -4,
   TG_ERR_KIND = -5,
-  TG_ERR_LENGTH = -6,    /* length does not match the kind */
-  TG_ERR_CRC = -7,       /* end-to-end CRC-32C (or the CRC-16 of POLL/END) mismatch */
-  TG_ERR_LINK_CRC = -8   /* link-section CRC-16 mismatch */
+  TG_ERR_LENGTH = -6,  /* length does not match the kind */
+  TG_ERR_CRC = -7,     /* end-to-end CRC-32C (or the CRC-16 of POLL/END) mismatch */
+  TG_ERR_LINK_CRC = -8 /* link-section CRC-16 mismatch */
 };
 
 #define TG_HEADER_SIZE 7u
-#define TG_DATA_PAYLOAD 8u   /* 4 x u16 raw 14-bit angles: twist1, bend a, bend b, twist2 */
-#define TG_TYPE_PAYLOAD 8u   /* part kind, subtype, r, g, b, fw major, fw minor, outlet count */
-#define TG_CHILD_PAYLOAD 9u  /* outlet, quaternion w, x, y, z as int16 Q14 */
-#define TG_TRAILER_SIZE 11u  /* e2e CRC (4) + parent (4) + port (1) + link CRC (2) */
+#define TG_DATA_PAYLOAD 8u  /* 4 x u16 raw 14-bit angles: twist1, bend a, bend b, twist2 */
+#define TG_TYPE_PAYLOAD 8u  /* part kind, subtype, r, g, b, fw major, fw minor, outlet count */
+#define TG_CHILD_PAYLOAD 9u /* outlet, quaternion w, x, y, z as int16 Q14 */
+#define TG_TRAILER_SIZE 11u /* e2e CRC (4) + parent (4) + port (1) + link CRC (2) */
 #define TG_MSG_MAX (TG_HEADER_SIZE + TG_CHILD_PAYLOAD + TG_TRAILER_SIZE) /* 27 */
 #define TG_POLL_SIZE 4u
 #define TG_END_SIZE 8u

@@ -52,7 +52,12 @@ void BM_FrameDecoder(benchmark::State& state) {
   state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * bytes.size()));
   state.SetLabel(faulty ? "1% corrupt + 1% drop" : "clean");
 }
-BENCHMARK(BM_FrameDecoder)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_FrameDecoder)
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMicrosecond)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true);
 
 void BM_HostLinkFeed(benchmark::State& state) {  // decoder + topology + rates, per byte
   const std::vector<uint8_t> bytes = device_stream(20.0, 0, 0);
@@ -92,7 +97,11 @@ void BM_LatencyInProcess(benchmark::State& state) {
     state.SetIterationTime(std::chrono::duration<double>(t1 - t0).count());
   }
 }
-BENCHMARK(BM_LatencyInProcess)->UseManualTime()->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_LatencyInProcess)
+    ->UseManualTime()
+    ->Unit(benchmark::kMicrosecond)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true);
 
 // Through a real pty and the reader thread.
 void BM_LatencyPty(benchmark::State& state) {
@@ -130,7 +139,12 @@ void BM_LatencyPty(benchmark::State& state) {
   }
   reader.stop();
 }
-BENCHMARK(BM_LatencyPty)->UseManualTime()->Unit(benchmark::kMicrosecond)->Iterations(2000)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_LatencyPty)
+    ->UseManualTime()
+    ->Unit(benchmark::kMicrosecond)
+    ->Iterations(2000)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true);
 
 }  // namespace
 

@@ -1,8 +1,9 @@
 // core/joint_angles: R = Rx(t1) Rz(a) Ry(b) Rx(t2), calibration, and the inverse with its twist split.
+#include "core/joint_angles.h"
+
 #include <cmath>
 #include <random>
 
-#include "core/joint_angles.h"
 #include "test_support.h"
 
 using namespace tangible;
@@ -30,17 +31,21 @@ TEST_CASE("joint angles: calibration wraps, and handles polarity and zero offset
   CHECK((id.twist1 == 0 && id.bend_a == 0 && id.bend_b == 0 && id.twist2 == 0));
 }
 
-TEST_CASE("joint angles: the rotation is Rx(t1) Rz(a) Ry(b) Rx(t2) with the bone along +x", "[core][joint_angles]") {
+TEST_CASE("joint angles: the rotation is Rx(t1) Rz(a) Ry(b) Rx(t2) with the bone along +x",
+          "[core][joint_angles]") {
   CHECK(dist(joint_rotation({}), Eigen::Quaterniond::Identity()) < 1e-12);
   // Twists alone turn about the bone and add up.
   const auto t = joint_rotation({0.3, 0, 0, 0.5});
   CHECK(dist(t, Eigen::Quaterniond(Eigen::AngleAxisd(0.8, Eigen::Vector3d::UnitX()))) < 1e-12);
   // Bend a about z takes the bone towards +y; bend b about y takes it towards -z.
-  CHECK((joint_rotation({0, M_PI / 2, 0, 0}) * Eigen::Vector3d::UnitX() - Eigen::Vector3d::UnitY()).norm() < 1e-12);
-  CHECK((joint_rotation({0, 0, M_PI / 2, 0}) * Eigen::Vector3d::UnitX() + Eigen::Vector3d::UnitZ()).norm() < 1e-12);
+  CHECK((joint_rotation({0, M_PI / 2, 0, 0}) * Eigen::Vector3d::UnitX() - Eigen::Vector3d::UnitY()).norm() <
+        1e-12);
+  CHECK((joint_rotation({0, 0, M_PI / 2, 0}) * Eigen::Vector3d::UnitX() + Eigen::Vector3d::UnitZ()).norm() <
+        1e-12);
   // Twist 1 turns the bend plane: t1 = 90 deg makes bend a point the bone towards +z.
   CHECK((joint_rotation({M_PI / 2, M_PI / 4, 0, 0}) * Eigen::Vector3d::UnitX() -
-         Eigen::Vector3d(std::sqrt(0.5), 0, std::sqrt(0.5))).norm() < 1e-12);
+         Eigen::Vector3d(std::sqrt(0.5), 0, std::sqrt(0.5)))
+            .norm() < 1e-12);
 }
 
 TEST_CASE("joint angles: the inverse reproduces any rotation and splits the twist", "[core][joint_angles]") {
@@ -64,7 +69,8 @@ TEST_CASE("joint angles: the inverse reproduces any rotation and splits the twis
   CHECK(tw.bend_a == Approx(0).margin(1e-6));
 }
 
-TEST_CASE("joint angles: with a previous pose the inverse is continuous, also through endless twist", "[core][joint_angles]") {
+TEST_CASE("joint angles: with a previous pose the inverse is continuous, also through endless twist",
+          "[core][joint_angles]") {
   JointAngles prev{0, 0.2, -0.3, 0};
   double max_jump = 0;
   for (int k = 1; k <= 400; ++k) {  // twist ring 1 turns 2.5 times while the bends wobble

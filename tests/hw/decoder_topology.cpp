@@ -9,7 +9,8 @@
 using namespace tangible::hw;
 
 namespace {
-std::vector<uint8_t> frame(uint8_t kind, uint32_t id, uint16_t seq, uint32_t parent = 0, uint8_t port = TG_PORT_EMPTY) {
+std::vector<uint8_t> frame(uint8_t kind, uint32_t id, uint16_t seq, uint32_t parent = 0,
+                           uint8_t port = TG_PORT_EMPTY) {
   uint8_t m[TG_MSG_MAX];
   size_t n = 0;
   if (kind == TG_KIND_DATA) {

@@ -12,7 +12,8 @@ inline Kit test_kit() {
   kit.name = "test kit";
   kit.joints = 18;
   const double s = std::sqrt(3.0) / 2;
-  kit.splitters.push_back({"5-way", 2, {{1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}}, {0, 0, 0, 0, 0}});
+  kit.splitters.push_back(
+      {"5-way", 2, {{1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}}, {0, 0, 0, 0, 0}});
   kit.splitters.push_back({"Y", 2, {{0.5, s, 0}, {0.5, -s, 0}}, {0, 0}});
   kit.splitters.push_back({"H", 2, {{1, 0, 0}, {0, s, 0.5}, {0, -s, 0.5}}, {0, 0.3, -0.3}});
   return kit;
@@ -23,7 +24,8 @@ inline Kit test_kit() {
 inline Plan ten_part_plan() {
   Plan plan;
   plan.kit = test_kit();
-  auto add = [&](PartKind kind, const char* label, int parent, int outlet, int type = -1, bool phantom = false) {
+  auto add = [&](PartKind kind, const char* label, int parent, int outlet, int type = -1,
+                 bool phantom = false) {
     PlanPart p;
     p.kind = kind;
     p.label = label;

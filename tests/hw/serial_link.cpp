@@ -22,14 +22,18 @@ TEST_CASE("serial: bad paths are errors naming the path", "[hw][serial]") {
   CHECK(r.error().find("/dev/does-not-exist-tangible") != std::string::npos);
   const auto dir = test::scratch_dir("serial_bad");
   const auto file = dir / "plain.txt";
-  { std::FILE* f = std::fopen(file.c_str(), "w"); std::fclose(f); }
+  {
+    std::FILE* f = std::fopen(file.c_str(), "w");
+    std::fclose(f);
+  }
   auto p = PosixSerialPort::open(file.string());
   REQUIRE(!p.ok());
   CHECK(p.error().find("not a terminal") != std::string::npos);
   CHECK(list_serial_ports().ok());  // may be empty in a container; must not fail
 }
 
-TEST_CASE("serial: bytes cross a pty both ways, raw (0x00, 0x0D, 0x11 intact); closing is seen", "[hw][serial]") {
+TEST_CASE("serial: bytes cross a pty both ways, raw (0x00, 0x0D, 0x11 intact); closing is seen",
+          "[hw][serial]") {
   auto pty = Pty::open();
   REQUIRE(pty.ok());
   auto port = open_serial_port(pty->slave_path());
@@ -55,7 +59,7 @@ TEST_CASE("serial: bytes cross a pty both ways, raw (0x00, 0x0D, 0x11 intact); c
   CHECK(got == all);  // no echo, no translation
   auto r = (*port)->read(buf, sizeof buf, 10);
   REQUIRE(r.ok());
-  CHECK(*r == 0);  // timeout
+  CHECK(*r == 0);                  // timeout
   { Pty gone = std::move(*pty); }  // the device vanishes
   bool failed = false;
   for (int i = 0; i < 10 && !failed; ++i) failed = !(*port)->read(buf, sizeof buf, 20).ok();
@@ -78,7 +82,8 @@ void serve(Pty& pty, DeviceSimulator& sim, std::atomic<bool>& stop) {
 }
 }  // namespace
 
-TEST_CASE("serial reader: live state over a pty, and reconnect when the port vanishes", "[hw][serial][realtime]") {
+TEST_CASE("serial reader: live state over a pty, and reconnect when the port vanishes",
+          "[hw][serial][realtime]") {
   auto d = describe_device(test::ten_part_plan());
   REQUIRE(d.ok());
   DeviceSimulator sim(*d, Motion::random(*d, 3), FaultSpec{});
@@ -123,11 +128,13 @@ TEST_CASE("serial reader: live state over a pty, and reconnect when the port van
   std::filesystem::remove(link);
   CHECK(wait_for([](const DeviceState& s) { return !s.connected; }, 2.0));
   // With the port gone the parts still time out (2 s), so that their return is a re-plug.
-  CHECK(wait_for([](const DeviceState& s) {
-    for (const PartState& p : s.parts)
-      if (p.attached) return false;
-    return !s.parts.empty();
-  }, 3.0));
+  CHECK(wait_for(
+      [](const DeviceState& s) {
+        for (const PartState& p : s.parts)
+          if (p.attached) return false;
+        return !s.parts.empty();
+      },
+      3.0));
   auto pty2 = Pty::open();
   REQUIRE(pty2.ok());
   std::filesystem::create_symlink(pty2->slave_path(), link);
@@ -141,11 +148,13 @@ TEST_CASE("serial reader: live state over a pty, and reconnect when the port van
   CHECK(st.connects >= 2);
   CHECK(st.disconnects >= 1);
   bool replug = false;
-  for (const TopologyEvent& e : reader.take_events()) replug |= e.kind == TopologyEventKind::kAttached && e.replug;
+  for (const TopologyEvent& e : reader.take_events())
+    replug |= e.kind == TopologyEventKind::kAttached && e.replug;
   CHECK(replug);
 }
 
-TEST_CASE("simulated port: the simulator in-process behind the SerialPort interface", "[hw][serial][realtime]") {
+TEST_CASE("simulated port: the simulator in-process behind the SerialPort interface",
+          "[hw][serial][realtime]") {
   auto d = describe_device(test::ten_part_plan());
   REQUIRE(d.ok());
   auto sim = std::make_shared<DeviceSimulator>(*d, Motion::still(*d), FaultSpec{});

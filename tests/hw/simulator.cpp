@@ -95,7 +95,7 @@ TEST_CASE("fault spec and motion parsing", "[hw][simulator]") {
   CHECK(a[0].bend_a == Approx(5.0 * M_PI / 180));
   m->evaluate(0.75, a);
   CHECK(a[0].twist2 == Approx(10.0 * M_PI / 180 * 0.84375));  // smoothstep(0.75)
-  CHECK(a[1].bend_a == 0.0);  // the splitter
+  CHECK(a[1].bend_a == 0.0);                                  // the splitter
   // Samples: rotations become angles that reproduce them.
   Plan ps = plan;
   PlanSample s;
@@ -109,7 +109,8 @@ TEST_CASE("fault spec and motion parsing", "[hw][simulator]") {
   CHECK(joint_rotation(a[0]).angularDistance(joint_rotation(want)) < 1e-6);
 }
 
-TEST_CASE("simulator: a clean device delivers every part's messages with the right parents", "[hw][simulator]") {
+TEST_CASE("simulator: a clean device delivers every part's messages with the right parents",
+          "[hw][simulator]") {
   const Plan plan = test::ten_part_plan();
   auto d = describe_device(plan);
   REQUIRE(d.ok());
@@ -154,7 +155,8 @@ TEST_CASE("simulator: a clean device delivers every part's messages with the rig
     CHECK(2.0 - p.data_time < 0.03);
     const auto truth = sim.data_truth(p.id, p.data_seq);
     REQUIRE(!truth.empty());
-    for (int a = 0; a < 4; ++a) CHECK(std::abs(tangible::wrap_angle(p.angles[a] - truth.back().sensor[a])) < 4e-4);
+    for (int a = 0; a < 4; ++a)
+      CHECK(std::abs(tangible::wrap_angle(p.angles[a] - truth.back().sensor[a])) < 4e-4);
   }
 }
 
@@ -176,7 +178,8 @@ TEST_CASE("simulator: faults on every link are caught by the relays", "[hw][simu
     sim.host_write(poll.data(), poll.size());
     sim.advance_to(t);
     const auto up = sim.host_read();
-    for (const Message& m : host.feed(up.data(), up.size(), t)) REQUIRE(sim.created(m.bytes.data(), m.length - 7u));
+    for (const Message& m : host.feed(up.data(), up.size(), t))
+      REQUIRE(sim.created(m.bytes.data(), m.length - 7u));
     host.tick(t);
   }
   uint32_t relay_rejects = 0;

@@ -55,7 +55,8 @@ std::string topology_diff(const HostLink& host, const DeviceSimulator& sim) {
     auto it = parts.find(d.parts[i].id);
     const bool attached = it != parts.end() && it->second.attached;
     if (attached != sim.connected(i)) {
-      o << d.parts[i].label << (attached ? " attached on host but not connected; " : " connected but not attached; ");
+      o << d.parts[i].label
+        << (attached ? " attached on host but not connected; " : " connected but not attached; ");
       continue;
     }
     if (!attached) continue;
@@ -137,7 +138,8 @@ TEST_CASE("soak: 10-part device over a real pty, 1% corrupt + 1% drop, random un
         for (const DataTruth& truth : sim.data_truth(m.creator, m.seq)) {
           bool all = truth.raw == m.raw_angles;
           for (int a = 0; a < 4; ++a)
-            all = all && std::abs(wrap_angle(raw_to_radians(m.raw_angles[a]) - truth.sensor[a])) <= 0.5 * 2 * M_PI / 16384 + 1e-9;
+            all = all && std::abs(wrap_angle(raw_to_radians(m.raw_angles[a]) - truth.sensor[a])) <=
+                             0.5 * 2 * M_PI / 16384 + 1e-9;
           match |= all;
         }
         wrong_angles += !match;
@@ -206,22 +208,25 @@ TEST_CASE("soak: 10-part device over a real pty, 1% corrupt + 1% drop, random un
       for (int a = i; a >= 0; a = d.parts[a].parent) inside |= a == f.part;
       if (!inside) continue;
       bool seen = false;
-      for (const TopologyEvent& e : detaches) seen |= e.id == d.parts[i].id && e.time >= f.start && e.time <= f.end + 0.1;
+      for (const TopologyEvent& e : detaches)
+        seen |= e.id == d.parts[i].id && e.time >= f.start && e.time <= f.end + 0.1;
       missing_detaches += !seen;
     }
   }
   std::ostringstream report;
   report << "simulated " << seconds << " s; link: " << sim.link_stats().bytes_to_host << " bytes up, "
          << sim.link_stats().corrupted << " corrupted, " << sim.link_stats().dropped << " dropped; frames "
-         << tot.frames << ", accepted " << tot.accepted << ", rejected " << tot.rejected() << " (crc " << tot.crc_errors
-         << ", link crc " << tot.link_crc_errors << ", length " << tot.length_errors << ", cobs " << tot.cobs_errors
-         << ", other " << tot.version_errors + tot.kind_errors + tot.oversize << ")\n"
+         << tot.frames << ", accepted " << tot.accepted << ", rejected " << tot.rejected() << " (crc "
+         << tot.crc_errors << ", link crc " << tot.link_crc_errors << ", length " << tot.length_errors
+         << ", cobs " << tot.cobs_errors << ", other " << tot.version_errors + tot.kind_errors + tot.oversize
+         << ")\n"
          << "faults " << sim.faults().size() << " (unplugs > 2.2 s: " << unplugs_long << "), detach events "
          << detaches.size() << ", detach timing error min/max "
-         << (detach_errors.empty() ? 0 : detach_errors.front()) << "/" << (detach_errors.empty() ? 0 : detach_errors.back())
-         << " s; replug checks " << replug_checks << " (failed " << replug_failures << "), quiet checks " << quiet_checks
-         << " (failed " << quiet_failures << "); published angle age median "
-         << (ages.empty() ? 0 : ages[ages.size() / 2]) << " s, max " << (ages.empty() ? 0 : ages.back()) << " s";
+         << (detach_errors.empty() ? 0 : detach_errors.front()) << "/"
+         << (detach_errors.empty() ? 0 : detach_errors.back()) << " s; replug checks " << replug_checks
+         << " (failed " << replug_failures << "), quiet checks " << quiet_checks << " (failed "
+         << quiet_failures << "); published angle age median " << (ages.empty() ? 0 : ages[ages.size() / 2])
+         << " s, max " << (ages.empty() ? 0 : ages.back()) << " s";
   WARN(report.str());
   if (!first_failure.empty()) WARN("first topology failure: " << first_failure);
 

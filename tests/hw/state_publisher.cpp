@@ -1,8 +1,9 @@
 // StatePublisher: a UI thread reading while the reader thread publishes never sees a torn state.
+#include "hw/state_publisher.h"
+
 #include <atomic>
 #include <thread>
 
-#include "hw/state_publisher.h"
 #include "test_support.h"
 
 using namespace tangible::hw;
@@ -19,7 +20,8 @@ TEST_CASE("state publisher: no torn states, versions never go back", "[hw][publi
       s->parts.resize(10);
       for (PartState& p : s->parts) {
         p.data_seq = static_cast<uint16_t>(v);
-        p.raw_angles = {static_cast<uint16_t>(v), static_cast<uint16_t>(v), static_cast<uint16_t>(v), static_cast<uint16_t>(v)};
+        p.raw_angles = {static_cast<uint16_t>(v), static_cast<uint16_t>(v), static_cast<uint16_t>(v),
+                        static_cast<uint16_t>(v)};
       }
       pub.publish(std::move(s));
     }
@@ -32,7 +34,8 @@ TEST_CASE("state publisher: no torn states, versions never go back", "[hw][publi
     backwards += s->version < last;
     last = s->version;
     for (const PartState& p : s->parts)
-      torn += p.data_seq != static_cast<uint16_t>(s->version) || p.raw_angles[3] != static_cast<uint16_t>(s->version);
+      torn += p.data_seq != static_cast<uint16_t>(s->version) ||
+              p.raw_angles[3] != static_cast<uint16_t>(s->version);
   }
   writer.join();
   CHECK(reads > 0);

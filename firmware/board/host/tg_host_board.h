@@ -18,7 +18,7 @@ extern "C" {
 
 struct tg_host_board;
 typedef struct tg_host_board {
-  uint16_t raw_angles[4]; /* what the sensors read now (14-bit) */
+  uint16_t raw_angles[4];                            /* what the sensors read now (14-bit) */
   uint8_t out[TG_MAX_OUTLETS + 1u][TG_HOST_OUT_CAP]; /* [0]: inlet (up), [1 + k]: outlet k */
   size_t out_len[TG_MAX_OUTLETS + 1u];
   uint32_t out_overflow; /* bytes lost because the simulator did not drain */

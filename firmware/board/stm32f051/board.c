@@ -2,7 +2,8 @@
  * baud (USART1 = inlet towards the host, USART2 = outlets; a splitter selects the outlet with an
  * external analog multiplexer on PB0..PB2, which works because tg_part polls one outlet at a time),
  * and the SPI angle sensors (14-bit magnetic encoders: twist1 on PA4, the 2-D bend sensor on PB3,
- * twist2 on PB4 as chip selects). The part logic itself is firmware/part (the same code the simulator runs). */
+ * twist2 on PB4 as chip selects). The part logic itself is firmware/part (the same code the simulator runs).
+ */
 #include <stddef.h>
 #include <stdint.h>
 
@@ -27,11 +28,15 @@ static volatile uint8_t down_port; /* outlet the multiplexer selects */
 static tg_part part;
 
 /* Kept in the last flash page; an erased page (id 0xFFFFFFFF) falls back to a hash of the unique id. */
-__attribute__((section(".part_config"), used)) const tg_part_config tg_flash_config = {
-    .id = 0xFFFFFFFFu,
-    .type = {.part_kind = TG_PART_JOINT, .subtype = TG_SUBTYPE_NONE, .colour = {230, 25, 75},
-             .fw_major = TG_FW_MAJOR, .fw_minor = TG_FW_MINOR, .outlets = 1},
-    .outlet_q14 = {{TG_Q14_ONE, 0, 0, 0}}};
+__attribute__((section(".part_config"), used))
+const tg_part_config tg_flash_config = {.id = 0xFFFFFFFFu,
+                                        .type = {.part_kind = TG_PART_JOINT,
+                                                 .subtype = TG_SUBTYPE_NONE,
+                                                 .colour = {230, 25, 75},
+                                                 .fw_major = TG_FW_MAJOR,
+                                                 .fw_minor = TG_FW_MINOR,
+                                                 .outlets = 1},
+                                        .outlet_q14 = {{TG_Q14_ONE, 0, 0, 0}}};
 
 void tg_systick_handler(void) { ms_now++; }
 
@@ -122,7 +127,8 @@ static void board_init(void) {
   RCC_APB2ENR |= RCC_APB2ENR_USART1EN | RCC_APB2ENR_SPI1EN;
   RCC_APB1ENR |= RCC_APB1ENR_USART2EN;
   /* PA2 (USART2_TX), PA9 (USART1_TX): AF1, open drain for the shared wire; PA5-7: SPI1 (AF0); PA4 CS out. */
-  GPIO_MODER(GPIOA_BASE) = (GPIO_MODER(GPIOA_BASE) & ~((3u << 4) | (3u << 8) | (3u << 10) | (3u << 12) | (3u << 14) | (3u << 18))) |
+  GPIO_MODER(GPIOA_BASE) = (GPIO_MODER(GPIOA_BASE) &
+                            ~((3u << 4) | (3u << 8) | (3u << 10) | (3u << 12) | (3u << 14) | (3u << 18))) |
                            (2u << 4) | (1u << 8) | (2u << 10) | (2u << 12) | (2u << 14) | (2u << 18);
   GPIO_OTYPER(GPIOA_BASE) |= (1u << 2) | (1u << 9);
   GPIO_PUPDR(GPIOA_BASE) |= (1u << 4) | (1u << 18);

@@ -22,21 +22,16 @@ static void default_handler(void) {
 }
 
 __attribute__((section(".isr_vector"), used)) static void (*const vectors[16 + 32])(void) = {
-    (void (*)(void))(&_estack),
-    tg_reset_handler,
-    default_handler, /* NMI */
-    default_handler, /* HardFault */
-    0, 0, 0, 0, 0, 0, 0,
-    default_handler, /* SVCall */
-    0, 0,
-    default_handler, /* PendSV */
+    (void (*)(void))(&_estack), tg_reset_handler, default_handler, /* NMI */
+    default_handler,                                               /* HardFault */
+    0, 0, 0, 0, 0, 0, 0, default_handler,                          /* SVCall */
+    0, 0, default_handler,                                         /* PendSV */
     tg_systick_handler,
     /* IRQ 0..31 */
     default_handler, default_handler, default_handler, default_handler, default_handler, default_handler,
     default_handler, default_handler, default_handler, default_handler, default_handler, default_handler,
     default_handler, default_handler, default_handler, default_handler, default_handler, default_handler,
     default_handler, default_handler, default_handler, default_handler, default_handler, default_handler,
-    default_handler, default_handler, default_handler,
-    tg_usart1_handler, /* 27 */
-    tg_usart2_handler, /* 28 */
+    default_handler, default_handler, default_handler, tg_usart1_handler, /* 27 */
+    tg_usart2_handler,                                                    /* 28 */
     default_handler, default_handler, default_handler};

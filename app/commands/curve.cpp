@@ -20,6 +20,7 @@ namespace {
 struct CurveOptions {
   std::string rig, kit, plot;
   int max_joints = 10, threads = 0, max_samples = 64;
+  double max_angle = 60.0;
 };
 
 // A small RGB canvas with lines and 3x5 digits, enough for an honest plot.
@@ -101,6 +102,7 @@ int run_curve(const CurveOptions& o) {
   ReductionOptions ro;
   ro.threads = o.threads;
   ro.max_samples = o.max_samples;
+  ro.max_splitter_angle_deg = o.max_angle;
   ro.progress = [](const ReductionProgress& p) {
     if (p.phase == "curve") std::fprintf(stderr, "\rcurve %d / %d joints   ", p.done, p.total), std::fflush(stderr);
   };
@@ -129,6 +131,7 @@ RegisterCommand reg{{"curve", "Print device error versus number of joints (CSV),
                        cmd.add_option("--plot", o->plot, "Also draw the curve into this PNG");
                        cmd.add_option("--threads", o->threads, "Worker threads (0 = one per core)");
                        cmd.add_option("--max-samples", o->max_samples, "Sample poses used (0 = all; default 64)");
+                       cmd.add_option("--max-angle", o->max_angle, "Splitter outlet filter in degrees (default 60)");
                        return [o] { return run_curve(*o); };
                      }}};
 

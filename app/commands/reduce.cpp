@@ -16,6 +16,7 @@ namespace {
 struct ReduceOptions {
   std::string rig, kit, out;
   int threads = 0, max_samples = 64;
+  double max_angle = 60.0;
   bool no_local_search = false, quiet = false;
 };
 
@@ -35,6 +36,7 @@ int run_reduce(const ReduceOptions& o) {
   ReductionOptions ro;
   ro.threads = o.threads;
   ro.max_samples = o.max_samples;
+  ro.max_splitter_angle_deg = o.max_angle;
   ro.local_search = !o.no_local_search;
   if (!o.quiet)
     ro.progress = [](const ReductionProgress& p) {
@@ -76,6 +78,7 @@ RegisterCommand reg{{"reduce", "Design the device (joints and splitters) for a c
                        cmd.add_option("-o,--output", o->out, "Plan file to write")->required();
                        cmd.add_option("--threads", o->threads, "Worker threads (0 = one per core)");
                        cmd.add_option("--max-samples", o->max_samples, "Sample poses used (0 = all; default 64)");
+                       cmd.add_option("--max-angle", o->max_angle, "Splitter outlet filter in degrees (default 60)");
                        cmd.add_flag("--no-local-search", o->no_local_search, "Skip the local search phase");
                        cmd.add_flag("-q,--quiet", o->quiet, "No progress on stderr");
                        return [o] { return run_reduce(*o); };

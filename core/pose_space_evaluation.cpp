@@ -45,8 +45,9 @@ Result<PoseSpaceEvalMethod> parse_eval_method(const std::string& text) {
 }
 
 std::vector<std::string> default_eval_methods() {
-  return {"rigid", "delaunay:sample:all", "delaunay:sample:leaves", "delaunay:refit:all", "rbf:refit:all",
-          "rbf-gaussian:refit:all", "idw:refit:all"};
+  return {"rigid",           "delaunay:sample:all", "delaunay:sample:leaves", "delaunay:refit:leaves",
+          "rbf:sample:leaves", "rbf:refit:leaves",   "rbf:refit:all",          "rbf-gaussian:refit:leaves",
+          "idw:refit:leaves"};
 }
 
 Result<PoseSpaceEvalReport> evaluate_pose_space(const Plan& plan, const Rig& rig, const PoseSpaceEvalOptions& options) {

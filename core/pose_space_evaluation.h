@@ -21,7 +21,8 @@
 namespace tangible {
 
 // One measured configuration: an interpolator and the sample data it is built from. Written
-// "METHOD[:sample|refit[:all|leaves]]", e.g. "delaunay:sample:all" (the paper) or "rbf" (= rbf:refit:all).
+// "METHOD[:sample|refit[:all|leaves]]", e.g. "delaunay:sample:all" (the paper) or "rbf" (= rbf:refit:leaves,
+// the defaults of PoseSpaceSampleOptions).
 struct PoseSpaceEvalMethod {
   std::string label;         // as written
   std::string interpolator;  // make_pose_interpolator name

@@ -28,7 +28,7 @@ enum class PoseSpaceFill { kAll, kLeaves };
 
 struct PoseSpaceSampleOptions {
   PoseSpaceValues values = PoseSpaceValues::kRefit;
-  PoseSpaceFill fill = PoseSpaceFill::kAll;
+  PoseSpaceFill fill = PoseSpaceFill::kLeaves;
   bool attach_satellites = false;  // kRefit: satellite roots follow their anchors (pose_error.h)
 };
 

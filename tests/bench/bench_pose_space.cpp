@@ -2,6 +2,7 @@
 // all the plan's samples, for each method. Targets: query < 20 us, build < 10 ms. The plan comes from
 // reducing the dragon with the default kit in the set-up (not timed). The sample data (including the
 // refit of the filled bones, pose_space_samples.h) is timed separately: it is made once per plan.
+// Set-ups are made lazily (inside the first benchmark), never during static initialisation.
 // A synthetic 110-bone rig (tests/pose_space_fixture.h) gives the same figures without any asset.
 #include <benchmark/benchmark.h>
 
@@ -82,7 +83,8 @@ void counters(benchmark::State& state, const Setup& s) {
   state.counters["samples"] = s.samples.sample_count();
 }
 
-void query(benchmark::State& state, const Setup& s, const char* method) {
+void query(benchmark::State& state, const Setup& (*get)(), const char* method) {
+  const Setup& s = get();
   auto p = make_pose_interpolator(method);
   if (Status st = p->build(s.samples); !st) {
     state.SkipWithError(st.error().c_str());
@@ -108,7 +110,8 @@ void query(benchmark::State& state, const Setup& s, const char* method) {
   counters(state, s);
 }
 
-void build(benchmark::State& state, const Setup& s, const char* method) {
+void build(benchmark::State& state, const Setup& (*get)(), const char* method) {
+  const Setup& s = get();
   auto p = make_pose_interpolator(method);
   for (auto _ : state) {
     Status st = p->build(s.samples);
@@ -117,7 +120,8 @@ void build(benchmark::State& state, const Setup& s, const char* method) {
   counters(state, s);
 }
 
-void samples(benchmark::State& state, const Setup& s) {
+void samples(benchmark::State& state, const Setup& (*get)()) {
+  const Setup& s = get();
   for (auto _ : state) {
     auto x = pose_space_samples(s.plan, s.retarget, s.rig.skeleton, s.rig.samples);
     benchmark::DoNotOptimize(x);
@@ -126,16 +130,16 @@ void samples(benchmark::State& state, const Setup& s) {
 }
 
 #define POSE_SPACE_BENCH(method)                                                                        \
-  BENCHMARK_CAPTURE(query, dragon_##method, dragon(), #method)->Unit(benchmark::kMicrosecond);         \
-  BENCHMARK_CAPTURE(build, dragon_##method, dragon(), #method)->Unit(benchmark::kMillisecond);         \
-  BENCHMARK_CAPTURE(query, synthetic110_##method, synthetic(), #method)->Unit(benchmark::kMicrosecond); \
-  BENCHMARK_CAPTURE(build, synthetic110_##method, synthetic(), #method)->Unit(benchmark::kMillisecond);
+  BENCHMARK_CAPTURE(query, dragon_##method, dragon, #method)->Unit(benchmark::kMicrosecond);         \
+  BENCHMARK_CAPTURE(build, dragon_##method, dragon, #method)->Unit(benchmark::kMillisecond);         \
+  BENCHMARK_CAPTURE(query, synthetic110_##method, synthetic, #method)->Unit(benchmark::kMicrosecond); \
+  BENCHMARK_CAPTURE(build, synthetic110_##method, synthetic, #method)->Unit(benchmark::kMillisecond);
 
 POSE_SPACE_BENCH(delaunay)
 POSE_SPACE_BENCH(rbf)
 POSE_SPACE_BENCH(idw)
-BENCHMARK_CAPTURE(query, dragon_rbf_gaussian, dragon(), "rbf-gaussian")->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(samples, dragon_refit_data, dragon())->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(query, dragon_rbf_gaussian, dragon, "rbf-gaussian")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(samples, dragon_refit_data, dragon)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

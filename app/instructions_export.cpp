@@ -106,7 +106,8 @@ Result<InstructionsExportReport> export_instructions(const Plan& plan, const Rig
       bounds = render::view_bounds(pass->view, plan);
     }
     scene.add_pass(pass);
-    const render::OrbitCamera cam = render::camera_for(bounds, 0.25f, 0.22f);
+    render::OrbitCamera cam = render::camera_for(bounds, 0.25f, 0.22f);
+    cam.distance /= 0.72f;  // the character and the device side by side fill a box well: no tightening
     auto image = render::render_instruction_image(
         scene, cam, options.width, options.height,
         {"Overview", picture_text("The device in its rest pose" +
@@ -119,19 +120,21 @@ Result<InstructionsExportReport> export_instructions(const Plan& plan, const Rig
     ++report.images;
   }
 
-  // Steps: one camera for all of them (the whole device), so parts keep their place from page to page.
+  // Steps.
   render::SceneRenderer scene;
   auto pass = std::make_shared<render::DevicePass>(renderer);
   scene.add_pass(pass);
   pass->view.layout = &*layout;
   pass->view.model = millimetres_to_metres();
-  const auto whole = render::view_bounds(pass->view, plan);
   const int count = static_cast<int>(steps->steps.size());
   for (int i = 0; i < count; ++i) {
     const AssemblyStep& s = steps->steps[i];
     pass->view = render::step_view(plan, *steps, i, *layout, millimetres_to_metres());
+    // Framed on what this step shows (at least a 0.1 m box), so early steps are not lost in the whole
+    // device; the view direction stays the same on every page.
     auto b = render::view_bounds(pass->view, plan);
-    b = {glm::min(b.first, whole.first), glm::max(b.second, whole.second)};
+    const glm::vec3 centre = 0.5f * (b.first + b.second), half = glm::max(0.5f * (b.second - b.first), 0.05f);
+    b = {centre - half, centre + half};
     const render::OrbitCamera cam = render::camera_for(b, options.yaw, options.pitch);
     const std::string title = "Step " + std::to_string(i + 1) + " of " + std::to_string(count) + ": " + s.label;
     const std::string text = s.text + (s.set_rest ? " " + s.rest_text : "");

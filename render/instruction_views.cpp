@@ -107,7 +107,7 @@ OrbitCamera camera_for(const std::pair<glm::vec3, glm::vec3>& bounds, float yaw,
   cam.yaw = yaw;
   cam.pitch = pitch;
   cam.frame(bounds.first, bounds.second);
-  cam.distance *= 0.82f;  // frame() fits the bounding sphere; boxes of parts are far from spheres
+  cam.distance *= 0.72f;  // frame() fits the bounding sphere; boxes of parts are far from spheres
   return cam;
 }
 
@@ -115,10 +115,11 @@ glm::mat4 device_beside_character(const DeviceLayout& layout, const glm::vec3& c
   const Eigen::Vector3d dmin = layout.bounds.min(), dmax = layout.bounds.max();
   const glm::vec3 dsize = to_glm(dmax - dmin) + glm::vec3(22.0f);
   const glm::vec3 csize = char_max - char_min;
-  const float s = std::max(csize.x, std::max(csize.y, csize.z)) * 0.7f /
-                  std::max(dsize.x, std::max(dsize.y, dsize.z));
+  // As tall as ~70% of the character, or of half its length for low, long ones (snakes, dragons' tails).
+  const float reference = std::max(csize.y, 0.5f * std::max(csize.x, csize.z));
+  const float s = reference * 0.85f / std::max(dsize.x, std::max(dsize.y, dsize.z));
   const glm::vec3 dcentre = to_glm(0.5 * (dmin + dmax));
-  const glm::vec3 place(char_max.x + 0.6f * s * dsize.x + 0.08f * csize.x, char_min.y + 0.5f * s * dsize.y,
+  const glm::vec3 place(char_max.x + 0.55f * s * dsize.x + 0.03f * csize.x, char_min.y + 0.5f * s * dsize.y,
                         0.5f * (char_min.z + char_max.z));
   return glm::translate(glm::mat4(1.0f), place) * glm::scale(glm::mat4(1.0f), glm::vec3(s)) *
          glm::translate(glm::mat4(1.0f), -dcentre);

@@ -156,6 +156,24 @@ Status Recorder::add_key(TakeKey key) {
   return {};
 }
 
+Status Recorder::insert_key(int take_id, TakeKey key) {
+  const Take* t = find_take(take_id);
+  if (!t) return Error{"recorder: no take " + std::to_string(take_id)};
+  if (take_id == current_) return add_key(std::move(key));
+  if (t->mode != TakeMode::kKeyframe) return Error{"recorder: keys can be inserted into keyframe takes only"};
+  if (static_cast<int>(key.rotations.size()) != joint_count_ ||
+      static_cast<int>(key.root_translations.size()) != root_count_)
+    return Error{"recorder: key has the wrong number of joints or roots"};
+  if (!std::isfinite(key.time) || key.time < 0) return Error{"recorder: key time must be finite and >= 0"};
+  RecorderEvent e;
+  e.kind = RecorderEvent::Kind::kKeys;
+  e.take = take_id;
+  e.keys.push_back(std::move(key));
+  apply(e);
+  emit(std::move(e));
+  return {};
+}
+
 Status Recorder::delete_key(int take_id, int key_index) {
   RecorderEvent e;
   e.kind = RecorderEvent::Kind::kDeleteKey;

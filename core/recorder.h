@@ -78,6 +78,8 @@ class Recorder {
   Status add_key(double time, const Pose& pose, const std::vector<int>& roots);
   Status add_key(TakeKey key);
 
+  // Keyframe editing of a take that is not being recorded: adds (or replaces) a key at key.time.
+  Status insert_key(int take_id, TakeKey key);
   Status delete_key(int take_id, int key_index);
   Status rename_take(int take_id, const std::string& name);
   Status delete_take(int take_id);

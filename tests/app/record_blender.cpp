@@ -1,0 +1,62 @@
+// A real client reads the exported take: Blender 3.4 (headless) imports the file and finds the take as an
+// action whose rotation curves have the expected number of keyframes. Skipped with a WARN where blender
+// is not installed (the test command does not install it: ~640 MB).
+#include <cstdlib>
+#include <fstream>
+
+#include "record_support.h"
+
+using namespace tangible;
+
+TEST_CASE("Blender imports the recorded take as an action with every keyframe", "[record][blender]") {
+  if (std::system("command -v blender > /dev/null 2>&1") != 0) {
+    WARN("SKIPPED: blender is not installed (Debian package blender 3.4 + python3-numpy)");
+    return;
+  }
+  REQUIRE(std::filesystem::exists(test::tangible_exe()));
+  const auto dir = test::scratch_dir("record_blender");
+  const auto rig = test::source_dir() / "assets/dragon.glb";
+  const auto plan = dir / "plan.json";
+  const auto out = dir / "take.glb";
+  auto reduce = test::run_tangible("reduce " + test::quote(rig) + " --max-samples 8 -q -o " + test::quote(plan));
+  INFO(reduce.output);
+  REQUIRE(reduce.status == 0);
+  // 3 s at 50 Hz: keys at 0, 0.02, ..., 3.00 = 151 per channel.
+  auto rec = test::run_tangible("record " + test::quote(rig) + " --plan " + test::quote(plan) +
+                                " --simulate --seconds 3 --take-name BlenderTake -o " + test::quote(out));
+  INFO(rec.output);
+  REQUIRE(rec.status == 0);
+  REQUIRE(rec.output.find("151 keys") != std::string::npos);
+
+  const auto script = dir / "check.py";
+  std::ofstream(script) << R"PY(
+import sys
+import numpy
+numpy.bool = bool  # Blender 3.4's glTF importer uses numpy.bool, gone from newer numpy
+import bpy
+path, expected = sys.argv[sys.argv.index("--") + 1], int(sys.argv[sys.argv.index("--") + 2])
+bpy.ops.import_scene.gltf(filepath=path)
+names = [a.name for a in bpy.data.actions]
+print("actions:", names)
+takes = [a for a in bpy.data.actions if a.name.startswith("BlenderTake")]
+if not takes:
+    sys.exit("no action named BlenderTake")
+rot = [fc for fc in takes[0].fcurves if fc.data_path.endswith("rotation_quaternion")]
+counts = sorted(set(len(fc.keyframe_points) for fc in rot))
+print("rotation fcurves:", len(rot), "keyframe counts:", counts)
+if not rot or counts != [expected]:
+    sys.exit("expected %d keyframes on every rotation curve, got %s" % (expected, counts))
+print("BLENDER-OK")
+)PY";
+  const std::string cmd = "blender -b --factory-startup --python-exit-code 1 --python " + test::quote(script) +
+                          " -- " + test::quote(out) + " 151 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  REQUIRE(p != nullptr);
+  std::string output;
+  char buf[4096];
+  while (fgets(buf, sizeof buf, p)) output += buf;
+  const int status = pclose(p);
+  INFO(output);
+  CHECK(status == 0);
+  CHECK(output.find("BLENDER-OK") != std::string::npos);
+}

@@ -53,7 +53,7 @@ TEST_CASE("protocol: CRC check values and COBS round trips", "[hw][protocol]") {
     for (size_t i = 0; i + 1 < e; ++i) REQUIRE(enc[i] != 0);
     const int d = tg_cobs_decode(enc.data(), e - 1, dec.data(), dec.size());
     REQUIRE(d == static_cast<int>(in.size()));
-    REQUIRE(std::memcmp(in.data(), dec.data(), in.size()) == 0);
+    REQUIRE((in.empty() || std::memcmp(in.data(), dec.data(), in.size()) == 0));
   }
 }
 

@@ -60,7 +60,8 @@ void rebuild_live(LivePanelState& s, Workspace& ws) {
   s.virtual_angles.assign(parts, JointAngles{});
   // The virtual device starts in the plan's bind-pose angles.
   for (size_t i = 0; i < parts; ++i)
-    if (plan->parts[i].kind == PartKind::kJoint) s.virtual_angles[i] = joint_angles_from_rotation(plan->parts[i].rest_rotation);
+    if (plan->parts[i].kind == PartKind::kJoint)
+      s.virtual_angles[i] = joint_angles_from_rotation(plan->parts[i].rest_rotation);
 }
 
 Status ensure_journal(LivePanelState& s) {
@@ -97,7 +98,8 @@ void draw_connect(LivePanelState& s, Workspace& ws) {
     if (!s.ports.empty()) {
       ImGui::SameLine();
       ImGui::SetNextItemWidth(160);
-      if (ImGui::BeginCombo("##port", s.ports[std::clamp(s.port_index, 0, (int)s.ports.size() - 1)].c_str())) {
+      if (ImGui::BeginCombo("##port",
+                            s.ports[std::clamp(s.port_index, 0, (int)s.ports.size() - 1)].c_str())) {
         for (int i = 0; i < (int)s.ports.size(); ++i)
           if (ImGui::Selectable(s.ports[i].c_str(), i == s.port_index)) s.port_index = i;
         ImGui::EndCombo();
@@ -115,14 +117,17 @@ void draw_connect(LivePanelState& s, Workspace& ws) {
     if (!can_sim) ImGui::BeginDisabled();
     if (ImGui::Button("Start the built-in simulator")) {
       auto device = hw::describe_device(*ws.plan);
-      auto motion = device.ok() ? hw::Motion::from_samples(*ws.plan, *device) : Result<hw::Motion>(Error{device.error()});
+      auto motion = device.ok() ? hw::Motion::from_samples(*ws.plan, *device)
+                                : Result<hw::Motion>(Error{device.error()});
       if (!motion.ok()) {
         s.connect_error = motion.error();
       } else {
-        s.simulator = std::make_shared<hw::DeviceSimulator>(*device, std::move(motion).value(), hw::FaultSpec{});
+        s.simulator =
+            std::make_shared<hw::DeviceSimulator>(*device, std::move(motion).value(), hw::FaultSpec{});
         auto sim = s.simulator;
-        s.reader = std::make_unique<hw::SerialReader>(
-            [sim]() -> Result<std::unique_ptr<hw::SerialPort>> { return std::unique_ptr<hw::SerialPort>(new hw::SimulatedPort(sim)); });
+        s.reader = std::make_unique<hw::SerialReader>([sim]() -> Result<std::unique_ptr<hw::SerialPort>> {
+          return std::unique_ptr<hw::SerialPort>(new hw::SimulatedPort(sim));
+        });
         s.reader->start();
         s.source = LiveSource::kSimulator;
         s.connect_error.clear();
@@ -137,9 +142,9 @@ void draw_connect(LivePanelState& s, Workspace& ws) {
     if (!s.connect_error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "%s", s.connect_error.c_str());
     return;
   }
-  const char* what = s.source == LiveSource::kVirtual ? "virtual device (sliders)"
+  const char* what = s.source == LiveSource::kVirtual     ? "virtual device (sliders)"
                      : s.source == LiveSource::kSimulator ? "built-in simulator (plan's sample poses)"
-                                                           : "serial device";
+                                                          : "serial device";
   ImGui::Text("Source: %s", what);
   ImGui::SameLine();
   if (ImGui::Button("Disconnect")) disconnect(s);
@@ -161,13 +166,16 @@ void draw_parts(LivePanelState& s, Workspace& ws) {
       ImGui::TableNextColumn();
       ImGui::Text("%08x", p.id);
       ImGui::TableNextColumn();
-      ImGui::TextUnformatted(!p.type_known ? "?" : p.type.part_kind == TG_PART_SPLITTER ? "splitter" : "joint");
+      ImGui::TextUnformatted(!p.type_known                          ? "?"
+                             : p.type.part_kind == TG_PART_SPLITTER ? "splitter"
+                                                                    : "joint");
       ImGui::TableNextColumn();
       ImGui::TextUnformatted(p.attached ? (p.attach_count > 1 ? "re-plugged" : "attached") : "lost");
       ImGui::TableNextColumn();
       ImGui::Text("%.0f", p.data_rate);
       ImGui::TableNextColumn();
-      ImGui::Text("%llu/%llu", (unsigned long long)p.counters.lost, (unsigned long long)p.counters.crc_errors);
+      ImGui::Text("%llu/%llu", (unsigned long long)p.counters.lost,
+                  (unsigned long long)p.counters.crc_errors);
     }
     ImGui::EndTable();
   }
@@ -195,7 +203,8 @@ void draw_virtual_device(LivePanelState& s, Workspace& ws) {
   s.selected_part = std::clamp(s.selected_part, 0, (int)plan.parts.size() - 1);
   if (ImGui::BeginCombo("part", plan.parts[s.selected_part].label.c_str())) {
     for (int i = 0; i < (int)plan.parts.size(); ++i)
-      if (plan.parts[i].kind == PartKind::kJoint && ImGui::Selectable(plan.parts[i].label.c_str(), i == s.selected_part))
+      if (plan.parts[i].kind == PartKind::kJoint &&
+          ImGui::Selectable(plan.parts[i].label.c_str(), i == s.selected_part))
         s.selected_part = i;
     ImGui::EndCombo();
   }
@@ -204,7 +213,9 @@ void draw_virtual_device(LivePanelState& s, Workspace& ws) {
     float deg[4] = {float(a.twist1 * 180 / kPi), float(a.bend_a * 180 / kPi), float(a.bend_b * 180 / kPi),
                     float(a.twist2 * 180 / kPi)};
     const char* names[4] = {"twist 1", "bend a", "bend b", "twist 2"};
-    for (int k = 0; k < 4; ++k) ImGui::SliderFloat(names[k], &deg[k], k == 1 || k == 2 ? -120.f : -180.f, k == 1 || k == 2 ? 120.f : 180.f, "%.1f deg");
+    for (int k = 0; k < 4; ++k)
+      ImGui::SliderFloat(names[k], &deg[k], k == 1 || k == 2 ? -120.f : -180.f,
+                         k == 1 || k == 2 ? 120.f : 180.f, "%.1f deg");
     a = {deg[0] * kPi / 180, deg[1] * kPi / 180, deg[2] * kPi / 180, deg[3] * kPi / 180};
     if (ImGui::Button("Straighten part")) a = {};
   }
@@ -228,7 +239,8 @@ void draw_recording(LivePanelState& s, Workspace& ws) {
   ImGui::TextUnformatted("Root placement (the device senses only local rotations)");
   float tr[3] = {(float)s.root_placement.translation.x(), (float)s.root_placement.translation.y(),
                  (float)s.root_placement.translation.z()};
-  if (ImGui::DragFloat3("position", tr, 0.01f)) s.root_placement.translation = Eigen::Vector3d(tr[0], tr[1], tr[2]);
+  if (ImGui::DragFloat3("position", tr, 0.01f))
+    s.root_placement.translation = Eigen::Vector3d(tr[0], tr[1], tr[2]);
   if (ImGui::SliderFloat("turn", &s.root_yaw_degrees, -180, 180, "%.0f deg"))
     s.root_placement.rotation = Eigen::AngleAxisd(s.root_yaw_degrees * kPi / 180, Eigen::Vector3d::UnitY());
 
@@ -245,7 +257,8 @@ void draw_recording(LivePanelState& s, Workspace& ws) {
       }
     }
     ImGui::SameLine();
-    if (ImGui::Button("Key (K)") || (live_ok && ImGui::IsKeyPressed(75 /* GLFW_KEY_K */, false) && !ImGui::GetIO().WantTextInput)) {
+    if (ImGui::Button("Key (K)") ||
+        (live_ok && ImGui::IsKeyPressed(75 /* GLFW_KEY_K */, false) && !ImGui::GetIO().WantTextInput)) {
       const Take* sel = rec.find_take(s.selected_take);
       // Keys go into the selected keyframe take, or a new one.
       if (!sel || sel->mode != TakeMode::kKeyframe) {
@@ -304,7 +317,8 @@ void draw_recording(LivePanelState& s, Workspace& ws) {
     int nearest = -1;
     double best = 1e9;
     for (int k = 0; k < (int)sel->keys.size(); ++k)
-      if (std::abs(sel->keys[k].time - s.play_time) < best) best = std::abs(sel->keys[k].time - s.play_time), nearest = k;
+      if (std::abs(sel->keys[k].time - s.play_time) < best)
+        best = std::abs(sel->keys[k].time - s.play_time), nearest = k;
     if (nearest >= 0) {
       ImGui::Text("nearest key %d at %.2f s", nearest, sel->keys[nearest].time);
       ImGui::SameLine();
@@ -325,13 +339,15 @@ void draw_recording(LivePanelState& s, Workspace& ws) {
                   (p.parent_path() / (p.stem().string() + "-takes.glb")).string().c_str());
   }
   ImGui::InputText("export to", s.export_path, sizeof s.export_path);
-  ImGui::SliderFloat("key reduction", &s.reduce_tolerance, 0.0f, 2.0f, s.reduce_tolerance > 0 ? "%.2f deg" : "off");
+  ImGui::SliderFloat("key reduction", &s.reduce_tolerance, 0.0f, 2.0f,
+                     s.reduce_tolerance > 0 ? "%.2f deg" : "off");
   if (ImGui::Button("Export takes as glTF") && ws.has_character()) {
     io::AnimationExportOptions opt;
     opt.reduction_tolerance_degrees = s.reduce_tolerance;
     auto r = io::export_gltf_with_takes(ws.rig(), rec.takes(), s.export_path, opt);
-    s.message = r.ok() ? "exported " + std::to_string(r->animation_names.size()) + " take(s) to " + s.export_path
-                       : r.error();
+    s.message = r.ok()
+                    ? "exported " + std::to_string(r->animation_names.size()) + " take(s) to " + s.export_path
+                    : r.error();
   }
   flush_journal(s);
 }

@@ -68,16 +68,16 @@ struct LivePanelState {
   double last_journal_flush = 0.0;  // seconds (panel clock)
   double clock = 0.0;               // seconds since the panel started
   double take_start = 0.0;
-  double keyframe_cursor = 0.0;     // seconds: where the next key goes in a keyframe take
+  double keyframe_cursor = 0.0;  // seconds: where the next key goes in a keyframe take
   double keyframe_step = 0.5;
-  int selected_take = -1;           // take id
+  int selected_take = -1;  // take id
   int selected_key = -1;
   bool playing = false;
   double play_time = 0.0;
   char rename_buffer[128] = {};
   char export_path[512] = {};
-  float reduce_tolerance = 0.0f;    // degrees, 0 = every key
-  std::string message;              // last action's outcome
+  float reduce_tolerance = 0.0f;  // degrees, 0 = every key
+  std::string message;            // last action's outcome
   bool recovery_checked = false;
 };
 

@@ -24,6 +24,36 @@ void progress_view(Workspace& ws) {
   if (ImGui::Button("Cancel")) ws.job.cancel();
 }
 
+// The error-vs-joints curve drawn directly (axes, polyline, points; the plan's joint count ringed).
+void curve_plot(const std::vector<CurvePoint>& curve, int plan_joints, ImVec2 size) {
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+  const ImVec2 p0 = ImGui::GetCursorScreenPos();
+  ImGui::InvisibleButton("curve_plot", size);
+  const ImU32 axis = IM_COL32(150, 150, 160, 255), line = IM_COL32(90, 170, 255, 255),
+              mark = IM_COL32(255, 140, 40, 255);
+  draw->AddRectFilled(p0, ImVec2(p0.x + size.x, p0.y + size.y), IM_COL32(25, 28, 36, 255));
+  const float pad = ImGui::GetFontSize() * 1.6f;
+  const ImVec2 o(p0.x + pad, p0.y + size.y - pad);  // plot origin (0 joints, ratio 0)
+  const float w = size.x - pad * 1.4f, h = size.y - pad * 1.5f;
+  draw->AddLine(o, ImVec2(o.x + w, o.y), axis);
+  draw->AddLine(o, ImVec2(o.x, o.y - h), axis);
+  const int max_joints = std::max(curve.back().joints, 1);
+  const auto at = [&](const CurvePoint& c) {
+    return ImVec2(o.x + w * static_cast<float>(c.joints) / static_cast<float>(max_joints),
+                  o.y - h * static_cast<float>(std::clamp(c.ratio, 0.0, 1.0)));
+  };
+  for (size_t i = 1; i < curve.size(); ++i) draw->AddLine(at(curve[i - 1]), at(curve[i]), line, 2.0f);
+  for (const CurvePoint& c : curve) {
+    draw->AddCircleFilled(at(c), 3.0f, line);
+    if (c.joints == plan_joints) draw->AddCircle(at(c), 6.0f, mark, 0, 2.0f);
+  }
+  draw->AddText(ImVec2(o.x - pad * 0.9f, o.y - h - ImGui::GetFontSize() * 0.5f), axis, "1");
+  draw->AddText(ImVec2(o.x - pad * 0.9f, o.y - ImGui::GetFontSize() * 0.5f), axis, "0");
+  draw->AddText(ImVec2(o.x - 3, o.y + 2), axis, "0");
+  const std::string right = std::to_string(max_joints) + " joints";
+  draw->AddText(ImVec2(o.x + w - ImGui::CalcTextSize(right.c_str()).x, o.y + 2), axis, right.c_str());
+}
+
 void plan_view(Workspace& ws, UiState& ui) {
   const Plan& plan = *ws.plan;
   const Rig& rig = ws.rig();
@@ -85,11 +115,8 @@ void plan_view(Workspace& ws, UiState& ui) {
   }
 
   if (!ws.curve.empty()) {
-    std::vector<float> ratios;
-    for (const CurvePoint& p : ws.curve) ratios.push_back(static_cast<float>(p.ratio));
     ImGui::Text("Error vs joints (0..%d), error / all-rigid error:", ws.curve.back().joints);
-    ImGui::PlotLines("##curve", ratios.data(), static_cast<int>(ratios.size()), 0, nullptr, 0.0f, 1.0f,
-                     ImVec2(-1, 120 * ui.ui_scale));
+    curve_plot(ws.curve, plan.joint_part_count(), ImVec2(ImGui::GetContentRegionAvail().x, 130 * ui.ui_scale));
     if (ImGui::BeginTable("curve", 3, ImGuiTableFlags_SizingStretchProp | ImGuiTableFlags_ScrollY,
                           ImVec2(0, ImGui::GetTextLineHeightWithSpacing() * 5))) {
       ImGui::TableSetupColumn("joints");

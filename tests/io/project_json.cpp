@@ -1,0 +1,49 @@
+// The project file (io/project_json.h): invalid inputs first, then a round trip.
+#include "io/project_json.h"
+
+#include "test_support.h"
+
+using namespace tangible;
+
+TEST_CASE("project JSON rejects invalid files with messages naming the field", "[io][project]") {
+  CHECK_FALSE(io::parse_project("{", "p.json").ok());
+  CHECK_FALSE(io::parse_project("[]", "p.json").ok());
+  CHECK_THAT(io::parse_project(R"({"format":"x","version":1,"character":"a.glb"})", "p.json").error(),
+             Catch::Contains("format"));
+  CHECK_THAT(io::parse_project(R"({"format":"tangible-project","version":99,"character":"a.glb"})", "p.json").error(),
+             Catch::Contains("newer"));
+  CHECK_THAT(io::parse_project(R"({"format":"tangible-project","version":1})", "p.json").error(),
+             Catch::Contains("character"));
+  CHECK_THAT(io::parse_project(R"({"format":"tangible-project","version":1,"character":"a.glb","sample_clips":[1]})",
+                               "p.json")
+                 .error(),
+             Catch::Contains("sample_clips[0]"));
+  CHECK_FALSE(io::read_project("/nonexistent/p.tangible.json").ok());
+}
+
+TEST_CASE("project JSON round trip and paths next to the character", "[io][project]") {
+  CHECK(io::project_path_for("/a/b/Dragon.glb") == "/a/b/Dragon.tangible.json");
+  CHECK(io::resolve_project_path("/a/b/Dragon.tangible.json", "Dragon.glb") == "/a/b/Dragon.glb");
+  CHECK(io::resolve_project_path("/a/b/Dragon.tangible.json", "/c/X.glb") == "/c/X.glb");
+  io::Project p;
+  p.character = "Dragon.glb";
+  p.kit = Kit{"mine", 7, {}};
+  p.kit_source = "";
+  p.plan = "Dragon.plan.json";
+  p.sample_clips = {"fly", "walk"};
+  p.takes_json = R"([{"name":"take1"}])";
+  const auto dir = test::scratch_dir("project_json");
+  const std::string path = (dir / "Dragon.tangible.json").string();
+  REQUIRE(io::write_project(p, path).ok());
+  auto back = io::read_project(path);
+  INFO(back.error());
+  REQUIRE(back.ok());
+  CHECK(back->character == "Dragon.glb");
+  REQUIRE(back->kit.has_value());
+  CHECK(back->kit->joints == 7);
+  CHECK(back->kit->name == "mine");
+  CHECK(back->plan == "Dragon.plan.json");
+  CHECK(back->sample_clips == std::vector<std::string>{"fly", "walk"});
+  CHECK(back->takes_json == R"([{"name":"take1"}])");
+  CHECK(back->calibration_json == "null");
+}

@@ -84,10 +84,12 @@ void main() {
   float diffuse = max(dot(n, u_light_dir), 0.0);
   float hemi = 0.5 + 0.5 * n.y;
   vec3 h = normalize(u_light_dir + v);
-  float spec = pow(max(dot(n, h), 0.0), 32.0) * 0.15;
+  float s2 = max(dot(n, h), 0.0);
+  s2 *= s2; s2 *= s2; s2 *= s2; s2 *= s2; s2 *= s2;  // ^32 by squaring: pow() is slow on llvmpipe
+  float spec = s2 * 0.15;
   vec3 base = v_color.rgb;
   vec3 linear = base * (0.25 + 0.2 * hemi + 0.7 * diffuse) + vec3(spec);
-  frag_color = vec4(pow(linear, vec3(1.0 / 2.2)), v_color.a * u_opacity);  // linear -> sRGB
+  frag_color = vec4(sqrt(linear), v_color.a * u_opacity);  // linear -> display, gamma 2 (cheap)
 }
 )";
 

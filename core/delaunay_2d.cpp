@@ -1,14 +1,14 @@
 // The only translation unit that includes CGAL (it costs ~9 s and ~0.7 GB to compile).
 #include "core/delaunay_2d.h"
 
+#include <CGAL/Delaunay_triangulation_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
+
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <string>
-
-#include <CGAL/Delaunay_triangulation_2.h>
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
 namespace tangible {
 namespace {
@@ -53,17 +53,20 @@ Result<Delaunay2d> delaunay_2d(const std::vector<Eigen::Vector2d>& points) {
 
   if (out.dimension == 2) {
     for (auto f = t.finite_faces_begin(); f != t.finite_faces_end(); ++f)
-      out.triangles.push_back({f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info()});  // CGAL: CCW
+      out.triangles.push_back(
+          {f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info()});  // CGAL: CCW
     for (auto f = t.all_faces_begin(); f != t.all_faces_end(); ++f) {
       if (!t.is_infinite(f)) continue;
       const int inf = f->index(t.infinite_vertex());
       // In the infinite face (CCW) the finite edge runs cw(inf) -> ccw(inf) seen from outside, so the
       // finite neighbour sees it the other way round: ccw(inf) -> cw(inf) keeps the inside on the left.
-      out.hull.push_back({f->vertex(Triangulation::ccw(inf))->info(), f->vertex(Triangulation::cw(inf))->info()});
+      out.hull.push_back(
+          {f->vertex(Triangulation::ccw(inf))->info(), f->vertex(Triangulation::cw(inf))->info()});
     }
     // Make sure the inside is on the left (cheap check against the centroid of the kept points).
     Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
-    for (const auto& tri : out.triangles) centroid += (points[tri[0]] + points[tri[1]] + points[tri[2]]) / 3.0;
+    for (const auto& tri : out.triangles)
+      centroid += (points[tri[0]] + points[tri[1]] + points[tri[2]]) / 3.0;
     centroid /= static_cast<double>(out.triangles.size());
     for (auto& e : out.hull)
       if (cross(points[e[1]] - points[e[0]], centroid - points[e[0]]) < 0) std::swap(e[0], e[1]);
@@ -76,16 +79,19 @@ Result<Delaunay2d> delaunay_2d(const std::vector<Eigen::Vector2d>& points) {
     double best = -1;
     for (int i : distinct)
       for (int j : distinct)
-        if ((points[i] - points[j]).squaredNorm() > best) best = (points[i] - points[j]).squaredNorm(), a = i, b = j;
+        if ((points[i] - points[j]).squaredNorm() > best)
+          best = (points[i] - points[j]).squaredNorm(), a = i, b = j;
     const Eigen::Vector2d dir = (points[b] - points[a]).normalized();
-    std::sort(distinct.begin(), distinct.end(),
-              [&](int i, int j) { return (points[i] - points[a]).dot(dir) < (points[j] - points[a]).dot(dir); });
+    std::sort(distinct.begin(), distinct.end(), [&](int i, int j) {
+      return (points[i] - points[a]).dot(dir) < (points[j] - points[a]).dot(dir);
+    });
     for (size_t k = 0; k + 1 < distinct.size(); ++k) out.hull.push_back({distinct[k], distinct[k + 1]});
   }
   return out;
 }
 
-std::vector<int> delaunay_2d_locate_reference(const Delaunay2d& tri, const std::vector<Eigen::Vector2d>& queries) {
+std::vector<int> delaunay_2d_locate_reference(const Delaunay2d& tri,
+                                              const std::vector<Eigen::Vector2d>& queries) {
   Triangulation t;
   insert_all(t, tri.points);
   std::map<std::array<int, 3>, int> index;  // sorted vertex triple -> triangle index

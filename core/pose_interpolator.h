@@ -5,18 +5,18 @@
 //                   allocation-free, controlled joints ALWAYS get the device's rotations unchanged.
 // Methods: "rigid" (no interpolation: rest rotations), "delaunay" (the paper: PCA to 2D, Delaunay,
 // barycentric blend; core/pose_space_delaunay.h), "rbf" (radial basis functions over rotation distances,
-// pose space deformation; core/pose_space_rbf.h: "rbf" linear kernel, "rbf-cubic", "rbf-gaussian"), "idw" (tapered inverse-distance weights over the k
-// nearest samples; core/pose_space_idw.h). The default is chosen by measurement (docs/pose-space.md).
+// pose space deformation; core/pose_space_rbf.h: "rbf" linear kernel, "rbf-cubic", "rbf-gaussian"), "idw"
+// (tapered inverse-distance weights over the k nearest samples; core/pose_space_idw.h). The default is chosen
+// by measurement (docs/pose-space.md).
 #pragma once
 
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <memory>
 #include <span>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <Eigen/Core>
-#include <Eigen/Geometry>
 
 #include "core/result.h"
 

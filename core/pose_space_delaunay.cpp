@@ -1,10 +1,9 @@
 #include "core/pose_space_delaunay.h"
 
+#include <Eigen/SVD>
 #include <algorithm>
 #include <cassert>
 #include <limits>
-
-#include <Eigen/SVD>
 
 namespace tangible {
 
@@ -130,8 +129,8 @@ void PoseSpaceDelaunay::query(std::span<const Eigen::Quaterniond> controlled,
     return;
   }
   for (int k = 0; k < n; ++k) weights_[s[k]] += w[k];
-  blend_rotations_sparse(blend_, std::span<const int>(s.data(), n), std::span<const double>(w.data(), n), controlled,
-                         local_out);
+  blend_rotations_sparse(blend_, std::span<const int>(s.data(), n), std::span<const double>(w.data(), n),
+                         controlled, local_out);
 }
 
 }  // namespace tangible

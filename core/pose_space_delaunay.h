@@ -20,7 +20,8 @@ class PoseSpaceDelaunay final : public PoseInterpolator {
  public:
   std::string_view name() const override { return "delaunay"; }
   Status build(const PoseSpaceSamples& samples) override;
-  void query(std::span<const Eigen::Quaterniond> controlled, std::span<Eigen::Quaterniond> local_out) const override;
+  void query(std::span<const Eigen::Quaterniond> controlled,
+             std::span<Eigen::Quaterniond> local_out) const override;
   std::span<const double> last_weights() const override { return weights_; }
 
   // 2D pose-space point of a key (#C rotations), and the samples' points (for tools and tests).
@@ -33,14 +34,14 @@ class PoseSpaceDelaunay final : public PoseInterpolator {
 
   RotationBlend blend_;
   // PCA: x = stacked aligned keys (4 #C); point = basis * (x - mean).
-  std::vector<Eigen::Vector4d> reference_;  // #C sign references
-  Eigen::VectorXd mean_;                    // 4 #C
+  std::vector<Eigen::Vector4d> reference_;          // #C sign references
+  Eigen::VectorXd mean_;                            // 4 #C
   Eigen::Matrix<double, 2, Eigen::Dynamic> basis_;  // 2 x 4 #C
   Delaunay2d tri_;
   // Runtime triangle data: barycentric (l1, l2) = to_bary[t] * (p - origin[t]), l0 = 1 - l1 - l2.
   std::vector<Eigen::Matrix2d> to_bary_;
   std::vector<Eigen::Vector2d> origin_;
-  std::vector<int> distinct_;  // dimension 0: the samples to average
+  std::vector<int> distinct_;            // dimension 0: the samples to average
   mutable std::vector<double> weights_;  // #S, last query
 };
 

@@ -30,27 +30,41 @@ Result<PoseSpaceEvalMethod> parse_eval_method(const std::string& text) {
   }
   if (parts.size() > 3) return Error{"method '" + text + "': expected METHOD[:sample|refit[:all|leaves]]"};
   m.interpolator = parts[0];
-  if (!make_pose_interpolator(m.interpolator)) return Error{"method '" + text + "': unknown interpolator '" + parts[0] + "'"};
+  if (!make_pose_interpolator(m.interpolator))
+    return Error{"method '" + text + "': unknown interpolator '" + parts[0] + "'"};
   if (parts.size() > 1) {
-    if (parts[1] == "sample") m.data.values = PoseSpaceValues::kSample;
-    else if (parts[1] == "refit") m.data.values = PoseSpaceValues::kRefit;
-    else return Error{"method '" + text + "': unknown value source '" + parts[1] + "' (sample, refit)"};
+    if (parts[1] == "sample")
+      m.data.values = PoseSpaceValues::kSample;
+    else if (parts[1] == "refit")
+      m.data.values = PoseSpaceValues::kRefit;
+    else
+      return Error{"method '" + text + "': unknown value source '" + parts[1] + "' (sample, refit)"};
   }
   if (parts.size() > 2) {
-    if (parts[2] == "all") m.data.fill = PoseSpaceFill::kAll;
-    else if (parts[2] == "leaves") m.data.fill = PoseSpaceFill::kLeaves;
-    else return Error{"method '" + text + "': unknown fill set '" + parts[2] + "' (all, leaves)"};
+    if (parts[2] == "all")
+      m.data.fill = PoseSpaceFill::kAll;
+    else if (parts[2] == "leaves")
+      m.data.fill = PoseSpaceFill::kLeaves;
+    else
+      return Error{"method '" + text + "': unknown fill set '" + parts[2] + "' (all, leaves)"};
   }
   return m;
 }
 
 std::vector<std::string> default_eval_methods() {
-  return {"rigid",           "delaunay:sample:all", "delaunay:sample:leaves", "delaunay:refit:leaves",
-          "rbf:sample:leaves", "rbf:refit:leaves",   "rbf:refit:all",          "rbf-gaussian:refit:leaves",
+  return {"rigid",
+          "delaunay:sample:all",
+          "delaunay:sample:leaves",
+          "delaunay:refit:leaves",
+          "rbf:sample:leaves",
+          "rbf:refit:leaves",
+          "rbf:refit:all",
+          "rbf-gaussian:refit:leaves",
           "idw:refit:leaves"};
 }
 
-Result<PoseSpaceEvalReport> evaluate_pose_space(const Plan& plan, const Rig& rig, const PoseSpaceEvalOptions& options) {
+Result<PoseSpaceEvalReport> evaluate_pose_space(const Plan& plan, const Rig& rig,
+                                                const PoseSpaceEvalOptions& options) {
   const Skeleton& sk = rig.skeleton;
   PoseSpaceEvalReport report;
   report.methods = options.methods;
@@ -73,13 +87,15 @@ Result<PoseSpaceEvalReport> evaluate_pose_space(const Plan& plan, const Rig& rig
       if (specs[k].data.values == specs[m].data.values && specs[k].data.fill == specs[m].data.fill)
         data[m] = data[k], reused = true;
     if (reused) continue;
-    Result<PoseSpaceSamples> all = pose_space_samples(plan, *retarget, sk, rig.samples, &rig_sample, specs[m].data);
+    Result<PoseSpaceSamples> all =
+        pose_space_samples(plan, *retarget, sk, rig.samples, &rig_sample, specs[m].data);
     if (!all) return Error{all.error()};
     data[m] = std::move(*all);
   }
   if (M == 0) return report;
   const int S = data[0].sample_count();
-  if (S < 2) return Error{"interp-eval: leave-one-out needs at least 2 samples, the plan has " + std::to_string(S)};
+  if (S < 2)
+    return Error{"interp-eval: leave-one-out needs at least 2 samples, the plan has " + std::to_string(S)};
 
   ErrorModelOptions model_options;
   model_options.attach_satellites = options.attach_satellites;
@@ -92,7 +108,8 @@ Result<PoseSpaceEvalReport> evaluate_pose_space(const Plan& plan, const Rig& rig
   Result<PoseSpaceSamples> leaf_data = pose_space_samples(plan, *retarget, sk, rig.samples, nullptr, leaves);
   if (!leaf_data) return Error{leaf_data.error()};
   ErrorModel filled_model = model;
-  for (int j = 0; j < sk.joint_count(); ++j) filled_model.deforming[j] = model.deforming[j] && leaf_data->fill[j];
+  for (int j = 0; j < sk.joint_count(); ++j)
+    filled_model.deforming[j] = model.deforming[j] && leaf_data->fill[j];
   report.controlled = static_cast<int>(retarget->bones.size());
   for (int j = 0; j < sk.joint_count(); ++j) report.filled_deforming += filled_model.deforming[j] != 0;
 
@@ -114,7 +131,8 @@ Result<PoseSpaceEvalReport> evaluate_pose_space(const Plan& plan, const Rig& rig
     for (int m = 0; m < M; ++m) {
       const PoseSpaceSamples others = without_sample(data[m], s);
       if (Status st = methods[m]->build(others); !st)
-        return Error{"interp-eval: " + options.methods[m] + " without sample " + std::to_string(s) + ": " + st.error()};
+        return Error{"interp-eval: " + options.methods[m] + " without sample " + std::to_string(s) + ": " +
+                     st.error()};
       std::vector<Eigen::Quaterniond> q(sk.joint_count());
       methods[m]->query(data[m].keys[s], q);
       // Roots take their placement from the sample (pose_error.h): say so in the produced pose too, so

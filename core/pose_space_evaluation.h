@@ -5,16 +5,15 @@
 // joints / bind diagonal, with the sample's own translations, scales and root placement).
 #pragma once
 
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <string>
 #include <vector>
 
-#include <Eigen/Core>
-#include <Eigen/Geometry>
-
 #include "core/plan.h"
+#include "core/pose_error.h"
 #include "core/pose_interpolator.h"
 #include "core/pose_space_samples.h"
-#include "core/pose_error.h"
 #include "core/result.h"
 #include "core/rig.h"
 
@@ -41,9 +40,9 @@ struct PoseSpaceEvalOptions {
 };
 
 struct PoseSpaceEvalSample {
-  int plan_sample = -1;             // index into Plan::samples
+  int plan_sample = -1;  // index into Plan::samples
   std::string clip_name;
-  double time = 0.0;                // seconds
+  double time = 0.0;                 // seconds
   double plan_position_error = 0.0;  // as stored in the plan
   std::vector<double> error;         // #M position error of each method (all deforming joints)
   std::vector<double> error_filled;  // #M the same over the deforming joints interpolation fills
@@ -54,10 +53,10 @@ struct PoseSpaceEvalSample {
 struct PoseSpaceEvalReport {
   std::vector<std::string> methods;          // #M
   std::vector<PoseSpaceEvalSample> samples;  // #S
-  std::vector<double> total;         // #M RMS over samples of error
-  std::vector<double> total_filled;  // #M RMS over samples of error_filled
-  int controlled = 0;                // joints the device drives
-  int filled_deforming = 0;          // deforming joints interpolation fills (no driven joint below)
+  std::vector<double> total;                 // #M RMS over samples of error
+  std::vector<double> total_filled;          // #M RMS over samples of error_filled
+  int controlled = 0;                        // joints the device drives
+  int filled_deforming = 0;                  // deforming joints interpolation fills (no driven joint below)
   // Largest |rigid error - plan's position_error| over samples (0 when "rigid" is not among the methods):
   // shows that the evaluation measures what the reduction measured.
   double rigid_vs_plan = 0.0;

@@ -22,7 +22,8 @@ Status PoseSpaceIdw::build(const PoseSpaceSamples& samples) {
   return {};
 }
 
-void PoseSpaceIdw::query(std::span<const Eigen::Quaterniond> controlled, std::span<Eigen::Quaterniond> local_out) const {
+void PoseSpaceIdw::query(std::span<const Eigen::Quaterniond> controlled,
+                         std::span<Eigen::Quaterniond> local_out) const {
   assert(static_cast<int>(controlled.size()) == controlled_count_);
   const int S = blend_.sample_count;
   const int C = controlled_count_;

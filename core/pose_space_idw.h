@@ -18,14 +18,15 @@ class PoseSpaceIdw final : public PoseInterpolator {
   std::string_view name() const override { return "idw"; }
   // Errors: validate(samples); neighbours < 1.
   Status build(const PoseSpaceSamples& samples) override;
-  void query(std::span<const Eigen::Quaterniond> controlled, std::span<Eigen::Quaterniond> local_out) const override;
+  void query(std::span<const Eigen::Quaterniond> controlled,
+             std::span<Eigen::Quaterniond> local_out) const override;
   std::span<const double> last_weights() const override { return weights_; }
 
  private:
   int neighbours_;
   RotationBlend blend_;
   int controlled_count_ = 0;
-  std::vector<Eigen::Quaterniond> keys_;  // #S * #C, sample-major
+  std::vector<Eigen::Quaterniond> keys_;                     // #S * #C, sample-major
   mutable std::vector<double> distance_, sorted_, weights_;  // #S scratch
 };
 

@@ -1,18 +1,20 @@
 #include "core/pose_space_rbf.h"
 
+#include <Eigen/LU>
 #include <cassert>
 #include <cmath>
 #include <limits>
-
-#include <Eigen/LU>
 
 namespace tangible {
 
 double PoseSpaceRbf::kernel(double r) const {
   switch (options_.kernel) {
-    case RbfKernel::kLinear: return r;
-    case RbfKernel::kCubic: return r * r * r;
-    case RbfKernel::kGaussian: return std::exp(-(r / width_) * (r / width_));
+    case RbfKernel::kLinear:
+      return r;
+    case RbfKernel::kCubic:
+      return r * r * r;
+    case RbfKernel::kGaussian:
+      return std::exp(-(r / width_) * (r / width_));
   }
   return r;
 }
@@ -60,7 +62,8 @@ Status PoseSpaceRbf::build(const PoseSpaceSamples& samples) {
   a.block(0, S, S, 1).setOnes();
   a.block(S, 0, 1, S).setOnes();
   Eigen::FullPivLU<Eigen::MatrixXd> lu(a);
-  if (!lu.isInvertible()) return Error{"rbf: the system is singular (repeated device poses and no regulariser)"};
+  if (!lu.isInvertible())
+    return Error{"rbf: the system is singular (repeated device poses and no regulariser)"};
   Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(S + 1, S);
   rhs.topRows(S).setIdentity();
   // Column i of the solution is the coefficient vector of cardinal function i: w_i(x) = sum_j A_ji k_j + c_i.
@@ -70,7 +73,8 @@ Status PoseSpaceRbf::build(const PoseSpaceSamples& samples) {
   return {};
 }
 
-void PoseSpaceRbf::query(std::span<const Eigen::Quaterniond> controlled, std::span<Eigen::Quaterniond> local_out) const {
+void PoseSpaceRbf::query(std::span<const Eigen::Quaterniond> controlled,
+                         std::span<Eigen::Quaterniond> local_out) const {
   assert(static_cast<int>(controlled.size()) == controlled_count_);
   const int S = blend_.sample_count;
   const int C = controlled_count_;

@@ -37,7 +37,8 @@ class PoseSpaceRbf final : public PoseInterpolator {
   // Errors: validate(samples); a negative regulariser or width; a singular system (only possible with
   // lambda = 0 and repeated keys).
   Status build(const PoseSpaceSamples& samples) override;
-  void query(std::span<const Eigen::Quaterniond> controlled, std::span<Eigen::Quaterniond> local_out) const override;
+  void query(std::span<const Eigen::Quaterniond> controlled,
+             std::span<Eigen::Quaterniond> local_out) const override;
   std::span<const double> last_weights() const override { return weights_; }
 
  private:
@@ -46,12 +47,12 @@ class PoseSpaceRbf final : public PoseInterpolator {
   RbfOptions options_;
   std::string name_;
   RotationBlend blend_;
-  int controlled_count_ = 0;             // #C
+  int controlled_count_ = 0;              // #C
   std::vector<Eigen::Quaterniond> keys_;  // #S * #C, sample-major
   double width_ = 1.0;
-  Eigen::MatrixXd weights_of_kernel_;  // #S x #S  (W^T)
-  Eigen::VectorXd weights_constant_;   // #S       (c)
-  mutable Eigen::VectorXd k_;          // #S scratch
+  Eigen::MatrixXd weights_of_kernel_;    // #S x #S  (W^T)
+  Eigen::VectorXd weights_constant_;     // #S       (c)
+  mutable Eigen::VectorXd k_;            // #S scratch
   mutable std::vector<double> weights_;  // #S, last query
 };
 

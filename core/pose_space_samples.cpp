@@ -8,8 +8,10 @@
 
 namespace tangible {
 
-Result<PoseSpaceSamples> pose_space_samples(const Plan& plan, const Retarget& retarget, const Skeleton& skeleton,
-                                            const std::vector<SamplePose>& rig_samples, std::vector<int>* rig_sample,
+Result<PoseSpaceSamples> pose_space_samples(const Plan& plan, const Retarget& retarget,
+                                            const Skeleton& skeleton,
+                                            const std::vector<SamplePose>& rig_samples,
+                                            std::vector<int>* rig_sample,
                                             const PoseSpaceSampleOptions& options) {
   PoseSpaceSamples out;
   out.joint_count = skeleton.joint_count();
@@ -39,16 +41,17 @@ Result<PoseSpaceSamples> pose_space_samples(const Plan& plan, const Retarget& re
   if (rig_sample) rig_sample->clear();
   for (size_t i = 0; i < plan.samples.size(); ++i) {
     const PlanSample& ps = plan.samples[i];
-    const std::string where = "plan: samples/" + std::to_string(i) + " (" + ps.clip_name + " at " +
-                              std::to_string(ps.time) + " s)";
+    const std::string where =
+        "plan: samples/" + std::to_string(i) + " (" + ps.clip_name + " at " + std::to_string(ps.time) + " s)";
     int found = -1;
     for (size_t k = 0; k < rig_samples.size() && found < 0; ++k)
-      if (rig_samples[k].clip == ps.clip && std::abs(rig_samples[k].time - ps.time) <= 1e-6) found = static_cast<int>(k);
+      if (rig_samples[k].clip == ps.clip && std::abs(rig_samples[k].time - ps.time) <= 1e-6)
+        found = static_cast<int>(k);
     if (found < 0) return Error{where + ": the rig has no sample pose of that clip and time"};
     const Pose& pose = rig_samples[found].pose;
     if (static_cast<int>(pose.local.size()) != out.joint_count)
-      return Error{where + ": the rig sample has " + std::to_string(pose.local.size()) + " joints, the skeleton " +
-                   std::to_string(out.joint_count)};
+      return Error{where + ": the rig sample has " + std::to_string(pose.local.size()) +
+                   " joints, the skeleton " + std::to_string(out.joint_count)};
     if (Status s = check_device_rotations(retarget, ps.device_rotations, where); !s) return Error{s.error()};
     std::vector<Eigen::Quaterniond> key(retarget.bones.size());
     retarget_driven(retarget, ps.device_rotations, key);

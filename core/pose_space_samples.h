@@ -37,7 +37,8 @@ struct PoseSpaceSampleOptions {
 //          rig_samples of each plan sample.
 // Errors:  a plan sample with no rig sample of the same clip and time (|dt| <= 1e-6 s), device rotations
 //          of the wrong size, sample poses with the wrong joint count.
-Result<PoseSpaceSamples> pose_space_samples(const Plan& plan, const Retarget& retarget, const Skeleton& skeleton,
+Result<PoseSpaceSamples> pose_space_samples(const Plan& plan, const Retarget& retarget,
+                                            const Skeleton& skeleton,
                                             const std::vector<SamplePose>& rig_samples,
                                             std::vector<int>* rig_sample = nullptr,
                                             const PoseSpaceSampleOptions& options = {});

@@ -19,7 +19,8 @@ Result<Retarget> make_retarget(const Plan& plan, const Skeleton& skeleton) {
   for (int i = 0; i < r.part_count; ++i) {
     const PlanPart& part = plan.parts[i];
     const std::string where = "plan: parts/" + std::to_string(i) + " (" + part.label + ")";
-    if (part.parent >= i) return Error{where + ": parent " + std::to_string(part.parent) + " is not an earlier part"};
+    if (part.parent >= i)
+      return Error{where + ": parent " + std::to_string(part.parent) + " is not an earlier part"};
     if (part.kind != PartKind::kJoint) continue;
     if (part.joint < 0 || part.joint >= skeleton.joint_count())
       return Error{where + ": drives joint " + std::to_string(part.joint) + " but the skeleton has " +
@@ -27,7 +28,8 @@ Result<Retarget> make_retarget(const Plan& plan, const Skeleton& skeleton) {
     if (driver[part.joint] >= 0)
       return Error{where + ": joint " + skeleton.names[part.joint] + " is already driven by parts/" +
                    std::to_string(driver[part.joint])};
-    if (!usable(part.pre) || !usable(part.post)) return Error{where + ": pre/post rotation is not a rotation"};
+    if (!usable(part.pre) || !usable(part.post))
+      return Error{where + ": pre/post rotation is not a rotation"};
     driver[part.joint] = i;
     r.parts.push_back(i);
     r.bones.push_back(part.joint);
@@ -52,7 +54,8 @@ void retarget(const Retarget& r, std::span<const Eigen::Quaterniond> device_rota
     local_rotations[r.bones[k]] = r.pre[k] * device_rotations[r.parts[k]] * r.post[k];
 }
 
-Pose retarget_pose(const Retarget& r, const Skeleton& skeleton, std::span<const Eigen::Quaterniond> device_rotations) {
+Pose retarget_pose(const Retarget& r, const Skeleton& skeleton,
+                   std::span<const Eigen::Quaterniond> device_rotations) {
   Pose pose{skeleton.bind_local};
   for (size_t k = 0; k < r.bones.size(); ++k)
     pose.local[r.bones[k]].rotation = r.pre[k] * device_rotations[r.parts[k]] * r.post[k];

@@ -3,11 +3,10 @@
 // compact Retarget; the per-frame call is two quaternion products per joint and allocates nothing.
 #pragma once
 
-#include <span>
-#include <vector>
-
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <span>
+#include <vector>
 
 #include "core/plan.h"
 #include "core/pose.h"
@@ -17,10 +16,10 @@
 namespace tangible {
 
 struct Retarget {
-  int part_count = 0;   // #parts of the plan (size of a device rotation array)
-  int joint_count = 0;  // #J of the skeleton
-  std::vector<int> parts;  // #D indices into Plan::parts of the joint parts, in plan order
-  std::vector<int> bones;  // #D skeleton joint each of them drives (distinct)
+  int part_count = 0;                         // #parts of the plan (size of a device rotation array)
+  int joint_count = 0;                        // #J of the skeleton
+  std::vector<int> parts;                     // #D indices into Plan::parts of the joint parts, in plan order
+  std::vector<int> bones;                     // #D skeleton joint each of them drives (distinct)
   std::vector<Eigen::Quaterniond> pre, post;  // #D unit quaternions: q_bone = pre * R * post
 };
 

@@ -31,7 +31,8 @@ Result<RotationBlend> make_rotation_blend(const PoseSpaceSamples& samples) {
       const Eigen::Vector4d q = samples.values[s][j].normalized().coeffs();
       mean += q.dot(samples.values[0][j].coeffs()) < 0 ? Eigen::Vector4d(-q) : q;
     }
-    if (mean.norm() < 1e-12) mean = samples.values.empty() ? Eigen::Vector4d(0, 0, 0, 1) : samples.values[0][j].coeffs();
+    if (mean.norm() < 1e-12)
+      mean = samples.values.empty() ? Eigen::Vector4d(0, 0, 0, 1) : samples.values[0][j].coeffs();
     for (int s = 0; s < S; ++s) {
       const Eigen::Vector4d q = samples.values[s][j].normalized().coeffs();
       b.values.col(static_cast<Eigen::Index>(u) * S + s) = q.dot(mean) < 0 ? Eigen::Vector4d(-q) : q;
@@ -74,14 +75,16 @@ void blend_rotations(const RotationBlend& b, std::span<const double> weights,
   }
 }
 
-void blend_rotations_sparse(const RotationBlend& b, std::span<const int> samples, std::span<const double> weights,
-                            std::span<const Eigen::Quaterniond> controlled, std::span<Eigen::Quaterniond> out) {
+void blend_rotations_sparse(const RotationBlend& b, std::span<const int> samples,
+                            std::span<const double> weights, std::span<const Eigen::Quaterniond> controlled,
+                            std::span<Eigen::Quaterniond> out) {
   copy_controlled(b, controlled, out);
   assert(samples.size() == weights.size());
   const int S = b.sample_count;
   for (int u = 0; u < static_cast<int>(b.filled.size()); ++u) {
     Eigen::Vector4d sum = Eigen::Vector4d::Zero();
-    for (size_t k = 0; k < samples.size(); ++k) sum += weights[k] * b.values.col(static_cast<Eigen::Index>(u) * S + samples[k]);
+    for (size_t k = 0; k < samples.size(); ++k)
+      sum += weights[k] * b.values.col(static_cast<Eigen::Index>(u) * S + samples[k]);
     finish(b, u, sum, out);
   }
 }

@@ -3,21 +3,20 @@
 // continuous), and blends them with per-sample weights by normalised quaternion averaging.
 #pragma once
 
-#include <span>
-#include <vector>
-
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <span>
+#include <vector>
 
 #include "core/pose_interpolator.h"
 
 namespace tangible {
 
 struct RotationBlend {
-  int joint_count = 0;           // #J
-  std::vector<int> controlled;   // #C
-  std::vector<int> filled;       // #U joints interpolation fills (PoseSpaceSamples::fill), ascending
-  std::vector<int> fixed;        // joints neither controlled nor filled: they keep their rest rotation
+  int joint_count = 0;          // #J
+  std::vector<int> controlled;  // #C
+  std::vector<int> filled;      // #U joints interpolation fills (PoseSpaceSamples::fill), ascending
+  std::vector<int> fixed;       // joints neither controlled nor filled: they keep their rest rotation
   std::vector<Eigen::Quaterniond> rest;  // #J
   // 4 x (#U * #S): column u * #S + s is the aligned (x, y, z, w) of joint filled[u] in sample s.
   Eigen::Matrix<double, 4, Eigen::Dynamic> values;
@@ -34,8 +33,9 @@ void blend_rotations(const RotationBlend& blend, std::span<const double> weights
                      std::span<const Eigen::Quaterniond> controlled, std::span<Eigen::Quaterniond> local_out);
 
 // The same with only a few non-zero weights: `samples` #K sample indices, `weights` #K.
-void blend_rotations_sparse(const RotationBlend& blend, std::span<const int> samples, std::span<const double> weights,
-                            std::span<const Eigen::Quaterniond> controlled, std::span<Eigen::Quaterniond> local_out);
+void blend_rotations_sparse(const RotationBlend& blend, std::span<const int> samples,
+                            std::span<const double> weights, std::span<const Eigen::Quaterniond> controlled,
+                            std::span<Eigen::Quaterniond> local_out);
 
 // Sign-invariant squared distance between two stacked rotation vectors: sum over entries of
 // 1 - (a . b)^2 = sin^2(half angle) (smooth, 0 only for equal rotations). a, b: #C each.

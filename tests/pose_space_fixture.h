@@ -4,12 +4,11 @@
 // rotations reach the driven bones exactly, so a sample's key is its own driven rotations.
 #pragma once
 
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <cmath>
 #include <random>
 #include <vector>
-
-#include <Eigen/Core>
-#include <Eigen/Geometry>
 
 #include "core/plan.h"
 #include "core/rig.h"
@@ -20,9 +19,9 @@ namespace tangible::test {
 struct PoseSpaceFixture {
   Rig rig;
   Plan plan;
-  std::vector<Eigen::Vector2d> params;  // #S hidden (a, b) of each sample
+  std::vector<Eigen::Vector2d> params;          // #S hidden (a, b) of each sample
   std::vector<Eigen::Vector3d> axis_a, axis_b;  // #J rotation-vector gradients (radians per unit a, b)
-  std::vector<int> driven;              // #C joints with a joint part
+  std::vector<int> driven;                      // #C joints with a joint part
 
   // Local rotation of joint j at parameters (a, b): bind * exp(a axis_a + b axis_b) (+ a small curve).
   Eigen::Quaterniond rotation(int j, const Eigen::Vector2d& ab) const {
@@ -35,7 +34,8 @@ struct PoseSpaceFixture {
     std::vector<Eigen::Quaterniond> r(plan.parts.size(), Eigen::Quaterniond::Identity());
     for (size_t p = 0; p < plan.parts.size(); ++p) {
       const PlanPart& part = plan.parts[p];
-      if (part.kind == PartKind::kJoint) r[p] = (part.pre.conjugate() * local[part.joint] * part.post.conjugate()).normalized();
+      if (part.kind == PartKind::kJoint)
+        r[p] = (part.pre.conjugate() * local[part.joint] * part.post.conjugate()).normalized();
     }
     return r;
   }
@@ -55,7 +55,8 @@ inline PoseSpaceFixture make_pose_space_fixture(int joints, int controlled, int 
   Skeleton& sk = f.rig.skeleton;
   for (int j = 0; j < joints; ++j) {
     // Mostly chains with some branching: parent is the previous joint, or sometimes an earlier one.
-    const int parent = j == 0 ? -1 : (j % 7 == 0 ? static_cast<int>((j - 1) * 0.5 * (1 + u(rng)) * 0.5) : j - 1);
+    const int parent =
+        j == 0 ? -1 : (j % 7 == 0 ? static_cast<int>((j - 1) * 0.5 * (1 + u(rng)) * 0.5) : j - 1);
     sk.parents.push_back(parent);
     sk.names.push_back("j" + std::to_string(j));
     sk.gltf_nodes.push_back(j + 1);

@@ -6,10 +6,9 @@
 #include <cstdio>
 #include <fstream>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "app/command.h"
 #include "core/pose_interpolator.h"
@@ -65,7 +64,8 @@ nlohmann::json poses_json(const InterpEvalOptions& o, const Rig& rig, const Pose
   j["plan"] = o.plan;
   j["note"] =
       "local rotation (x, y, z, w) of every joint by glTF node index, per left-out sample and method; roots "
-      "carry the sample's own rotation (their placement comes from the sample), every joint keeps the sample's "
+      "carry the sample's own rotation (their placement comes from the sample), every joint keeps the "
+      "sample's "
       "translation and scale";
   j["methods"] = r.methods;
   nlohmann::json samples = nlohmann::json::array();
@@ -75,19 +75,21 @@ nlohmann::json poses_json(const InterpEvalOptions& o, const Rig& rig, const Pose
       nlohmann::json joints = nlohmann::json::array();
       for (int i = 0; i < sk.joint_count(); ++i) {
         const Eigen::Quaterniond& q = s.rotations[m][i];
-        joints.push_back({{"node", sk.gltf_nodes[i]}, {"name", sk.names[i]}, {"rotation", {q.x(), q.y(), q.z(), q.w()}}});
+        joints.push_back(
+            {{"node", sk.gltf_nodes[i]}, {"name", sk.names[i]}, {"rotation", {q.x(), q.y(), q.z(), q.w()}}});
       }
       poses[r.methods[m]] = {{"error", s.error[m]}, {"joints", joints}};
     }
-    samples.push_back({{"plan_sample", s.plan_sample}, {"clip", s.clip_name}, {"time", s.time}, {"poses", poses}});
+    samples.push_back(
+        {{"plan_sample", s.plan_sample}, {"clip", s.clip_name}, {"time", s.time}, {"poses", poses}});
   }
   j["samples"] = samples;
   return j;
 }
 
 void print_text(const InterpEvalOptions& o, const PoseSpaceEvalReport& r) {
-  std::printf("%s with %s: %d controlled joints, %d deforming joints filled by interpolation\n", o.rig.c_str(),
-              o.plan.c_str(), r.controlled, r.filled_deforming);
+  std::printf("%s with %s: %d controlled joints, %d deforming joints filled by interpolation\n",
+              o.rig.c_str(), o.plan.c_str(), r.controlled, r.filled_deforming);
   std::printf("leave-one-out position error (RMS joint distance / bind diagonal, %%)\n");
   std::printf("%-28s %8s %9s", "sample", "time s", "plan");
   for (const std::string& m : r.methods) std::printf(" %22s", m.c_str());
@@ -101,7 +103,8 @@ void print_text(const InterpEvalOptions& o, const PoseSpaceEvalReport& r) {
   for (double e : r.total) std::printf(" %22.4f", 100 * e);
   std::printf("\n%-28s %8s %9s", "total, filled joints only", "", "");
   for (double e : r.total_filled) std::printf(" %22.4f", 100 * e);
-  std::printf("\n(filled joints: the %d deforming joints with no driven joint below them)", r.filled_deforming);
+  std::printf("\n(filled joints: the %d deforming joints with no driven joint below them)",
+              r.filled_deforming);
   std::printf("\nrigid vs the plan's own error: max difference %.2g; default method: %s\n", r.rigid_vs_plan,
               std::string(default_pose_interpolator()).c_str());
 }
@@ -154,13 +157,16 @@ const RegisterCommand reg{
        cmd.add_option("plan", opts->plan, "Device plan (.json) from `tangible reduce`")->required();
        std::string names;
        for (const std::string& m : pose_interpolator_methods()) names += (names.empty() ? "" : ", ") + m;
-       cmd.add_option("--method", opts->methods,
-                      "Method(s) to measure besides rigid, METHOD[:sample|refit[:all|leaves]] with METHOD one of " +
-                          names + " (default: the paper's delaunay:sample:all and the alternatives)");
+       cmd.add_option(
+           "--method", opts->methods,
+           "Method(s) to measure besides rigid, METHOD[:sample|refit[:all|leaves]] with METHOD one of " +
+               names + " (default: the paper's delaunay:sample:all and the alternatives)");
        cmd.add_flag("--json", opts->json, "Print JSON instead of a table");
-       cmd.add_option("--poses-out", opts->poses_out, "Write the produced poses (per sample and method) as JSON");
-       cmd.add_flag("--attach", opts->attach, "Satellite roots follow their anchor joints (live mode) instead of "
-                                              "taking the sample's placement");
+       cmd.add_option("--poses-out", opts->poses_out,
+                      "Write the produced poses (per sample and method) as JSON");
+       cmd.add_flag("--attach", opts->attach,
+                    "Satellite roots follow their anchor joints (live mode) instead of "
+                    "taking the sample's placement");
        return [opts] { return run(*opts); };
      }}};
 

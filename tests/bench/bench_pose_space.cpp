@@ -129,9 +129,9 @@ void samples(benchmark::State& state, const Setup& (*get)()) {
   counters(state, s);
 }
 
-#define POSE_SPACE_BENCH(method)                                                                        \
-  BENCHMARK_CAPTURE(query, dragon_##method, dragon, #method)->Unit(benchmark::kMicrosecond);         \
-  BENCHMARK_CAPTURE(build, dragon_##method, dragon, #method)->Unit(benchmark::kMillisecond);         \
+#define POSE_SPACE_BENCH(method)                                                                      \
+  BENCHMARK_CAPTURE(query, dragon_##method, dragon, #method)->Unit(benchmark::kMicrosecond);          \
+  BENCHMARK_CAPTURE(build, dragon_##method, dragon, #method)->Unit(benchmark::kMillisecond);          \
   BENCHMARK_CAPTURE(query, synthetic110_##method, synthetic, #method)->Unit(benchmark::kMicrosecond); \
   BENCHMARK_CAPTURE(build, synthetic110_##method, synthetic, #method)->Unit(benchmark::kMillisecond);
 

@@ -90,9 +90,11 @@ TEST_CASE("delaunay_2d random points: empty circumcircles, CGAL location agrees"
     // Circumcentre.
     const double d = 2 * (a.x() * (b.y() - c.y()) + b.x() * (c.y() - a.y()) + c.x() * (a.y() - b.y()));
     const Eigen::Vector2d o((a.squaredNorm() * (b.y() - c.y()) + b.squaredNorm() * (c.y() - a.y()) +
-                             c.squaredNorm() * (a.y() - b.y())) / d,
+                             c.squaredNorm() * (a.y() - b.y())) /
+                                d,
                             (a.squaredNorm() * (c.x() - b.x()) + b.squaredNorm() * (a.x() - c.x()) +
-                             c.squaredNorm() * (b.x() - a.x())) / d);
+                             c.squaredNorm() * (b.x() - a.x())) /
+                                d);
     const double r2 = (a - o).squaredNorm();
     for (int i = 0; i < 60; ++i)
       if (i != t[0] && i != t[1] && i != t[2]) CHECK((pts[i] - o).squaredNorm() >= r2 * (1 - 1e-9));
@@ -105,7 +107,8 @@ TEST_CASE("delaunay_2d random points: empty circumcircles, CGAL location agrees"
   for (size_t i = 0; i < queries.size(); ++i) {
     if (found[i] < 0) {
       ++outside;
-      for (size_t t = 0; t < r->triangles.size(); ++t) CHECK_FALSE(contains(*r, static_cast<int>(t), queries[i]));
+      for (size_t t = 0; t < r->triangles.size(); ++t)
+        CHECK_FALSE(contains(*r, static_cast<int>(t), queries[i]));
     } else {
       CHECK(contains(*r, found[i], queries[i]));
     }

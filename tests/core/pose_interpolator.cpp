@@ -14,10 +14,10 @@ using tangible::test::PoseSpaceFixture;
 
 namespace {
 
-PoseSpaceSamples samples_of(const PoseSpaceFixture& f) {
+PoseSpaceSamples samples_of(const PoseSpaceFixture& f, const PoseSpaceSampleOptions& options = {}) {
   const Result<Retarget> r = make_retarget(f.plan, f.rig.skeleton);
   REQUIRE(r.ok());
-  Result<PoseSpaceSamples> s = pose_space_samples(f.plan, *r, f.rig.skeleton, f.rig.samples);
+  Result<PoseSpaceSamples> s = pose_space_samples(f.plan, *r, f.rig.skeleton, f.rig.samples, nullptr, options);
   REQUIRE(s.ok());
   return *s;
 }
@@ -105,7 +105,8 @@ TEST_CASE("pose interpolators reject invalid samples", "[pose_interpolator]") {
   for (const auto& [what, s] : bad) {
     INFO(what);
     CHECK_FALSE(validate(s).ok());
-    for (const std::string& m : pose_interpolator_methods()) CHECK_FALSE(make_pose_interpolator(m)->build(s).ok());
+    for (const std::string& m : pose_interpolator_methods())
+      CHECK_FALSE(make_pose_interpolator(m)->build(s).ok());
   }
   const Status st = validate(bad[3].second);
   CHECK(st.error().find("sample 2") != std::string::npos);
@@ -170,7 +171,8 @@ TEST_CASE("pose interpolators keep the controlled joints at the device's rotatio
     auto p = make_pose_interpolator(m);
     REQUIRE(p->build(s).ok());
     std::vector<Eigen::Quaterniond> out(40);
-    for (const Eigen::Vector2d& ab : {Eigen::Vector2d(0.1, 0.2), Eigen::Vector2d(3.0, -2.0), Eigen::Vector2d(-0.7, 0.9)}) {
+    for (const Eigen::Vector2d& ab :
+         {Eigen::Vector2d(0.1, 0.2), Eigen::Vector2d(3.0, -2.0), Eigen::Vector2d(-0.7, 0.9)}) {
       const auto key = key_at(f, ab);
       p->query(key, out);
       for (size_t k = 0; k < f.driven.size(); ++k) CHECK(out[f.driven[k]].coeffs() == key[k].coeffs());
@@ -181,7 +183,8 @@ TEST_CASE("pose interpolators keep the controlled joints at the device's rotatio
 
 TEST_CASE("pose interpolators are continuous along a path", "[pose_interpolator]") {
   const PoseSpaceFixture f = make_pose_space_fixture(40, 5, 25, 5);
-  const PoseSpaceSamples s = samples_of(f);
+  // The method's own continuity, on the fixture's smooth sample rotations (every joint filled).
+  const PoseSpaceSamples s = samples_of(f, {PoseSpaceValues::kSample, PoseSpaceFill::kAll});
   for (const std::string& m : pose_interpolator_methods()) {
     INFO(m);
     auto p = make_pose_interpolator(m);
@@ -193,5 +196,21 @@ TEST_CASE("pose interpolators are continuous along a path", "[pose_interpolator]
     INFO("coarse " << coarse << " fine " << fine);
     CHECK(coarse < 0.05);
     CHECK(fine < 0.25 * coarse + 1e-9);
+  }
+}
+
+TEST_CASE("pose interpolators are continuous on the default (refit) sample data", "[pose_interpolator]") {
+  // Refit values can change steeply between samples (they compensate for rigid bones), so only the
+  // shrinking of the largest jump is required here, not a small absolute bound.
+  const PoseSpaceFixture f = make_pose_space_fixture(40, 5, 25, 5);
+  const PoseSpaceSamples s = samples_of(f);
+  for (const std::string& m : pose_interpolator_methods()) {
+    INFO(m);
+    auto p = make_pose_interpolator(m);
+    REQUIRE(p->build(s).ok());
+    const double coarse = max_jump(*p, f, 2000);
+    const double fine = max_jump(*p, f, 16000);
+    INFO("coarse " << coarse << " fine " << fine);
+    CHECK(fine < 0.5 * coarse + 1e-9);
   }
 }

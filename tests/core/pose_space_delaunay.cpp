@@ -109,7 +109,7 @@ TEST_CASE("delaunay pose space: degenerate sample sets", "[pose_space_delaunay]"
     REQUIRE(p.build(one).ok());
     p.query(key_at(f, {0.9, -0.9}), out);
     for (int j = 0; j < 15; ++j)
-      if (std::find(f.driven.begin(), f.driven.end(), j) == f.driven.end()) CHECK(quat_angle(out[j], one.values[0][j]) < 1e-12);
+      if (one.fill[j]) CHECK(quat_angle(out[j], one.values[0][j]) < 1e-12);
   }
   SECTION("two samples: interpolation along the segment") {
     PoseSpaceSamples two = all;

@@ -39,7 +39,8 @@ TEST_CASE("evaluate_pose_space rejects what it cannot measure", "[pose_space_eva
   CHECK(r2.error().find("samples/3") != std::string::npos);
 }
 
-TEST_CASE("evaluate_pose_space: interpolation beats rigid on a smooth pose family", "[pose_space_evaluation]") {
+TEST_CASE("evaluate_pose_space: interpolation beats rigid on a smooth pose family",
+          "[pose_space_evaluation]") {
   const auto f = make_pose_space_fixture(40, 5, 30, 21);
   const Result<PoseSpaceEvalReport> r = evaluate_pose_space(f.plan, f.rig);
   REQUIRE(r.ok());
@@ -68,7 +69,8 @@ TEST_CASE("evaluate_pose_space: interpolation beats rigid on a smooth pose famil
     for (size_t m = 0; m < r->methods.size(); ++m) {
       CHECK(s.error[m] >= 0.0);
       // The device's rotations are kept on the controlled joints.
-      for (int d : f.driven) CHECK(quat_angle(s.rotations[m][d], f.plan.samples[s.plan_sample].local_rotations[d]) < 1e-9);
+      for (int d : f.driven)
+        CHECK(quat_angle(s.rotations[m][d], f.plan.samples[s.plan_sample].local_rotations[d]) < 1e-9);
     }
   }
 }

@@ -11,10 +11,10 @@ using tangible::test::PoseSpaceFixture;
 
 namespace {
 
-PoseSpaceSamples samples_of(const PoseSpaceFixture& f) {
+PoseSpaceSamples samples_of(const PoseSpaceFixture& f, const PoseSpaceSampleOptions& options = {}) {
   const Result<Retarget> r = make_retarget(f.plan, f.rig.skeleton);
   REQUIRE(r.ok());
-  Result<PoseSpaceSamples> s = pose_space_samples(f.plan, *r, f.rig.skeleton, f.rig.samples);
+  Result<PoseSpaceSamples> s = pose_space_samples(f.plan, *r, f.rig.skeleton, f.rig.samples, nullptr, options);
   REQUIRE(s.ok());
   return *s;
 }
@@ -49,7 +49,8 @@ TEST_CASE("rbf pose space: every kernel reproduces samples and sums to one", "[p
     std::vector<Eigen::Quaterniond> out(30);
     for (int i = 0; i < s.sample_count(); ++i) {
       p.query(s.keys[i], out);
-      for (int j = 0; j < s.sample_count(); ++j) CHECK(p.last_weights()[j] == Approx(i == j ? 1.0 : 0.0).margin(1e-6));
+      for (int j = 0; j < s.sample_count(); ++j)
+        CHECK(p.last_weights()[j] == Approx(i == j ? 1.0 : 0.0).margin(1e-6));
     }
     // Away from the samples the weights are a partition of unity.
     std::vector<Eigen::Quaterniond> key;
@@ -65,8 +66,9 @@ TEST_CASE("rbf pose space interpolates a smooth pose function well", "[pose_spac
   // Held-out points of the fixture's smooth (a, b) -> pose map: the interpolated rotations of the
   // joints that are not driven land much closer to the truth than the rest rotations.
   const PoseSpaceFixture f = make_pose_space_fixture(30, 4, 40, 12);
+  // The interpolation itself: true sample rotations on every joint that is not driven.
   PoseSpaceRbf p;
-  const PoseSpaceSamples s = samples_of(f);
+  const PoseSpaceSamples s = samples_of(f, {PoseSpaceValues::kSample, PoseSpaceFill::kAll});
   REQUIRE(p.build(s).ok());
   double err = 0, rigid = 0;
   int filled = 0;

@@ -57,7 +57,8 @@ TEST_CASE("retarget reproduces the plan's device-reached poses", "[retarget]") {
   splitter.joint = 3;
   plan.parts.insert(plan.parts.begin() + 1, splitter);
   for (size_t p = 2; p < plan.parts.size(); ++p) plan.parts[p].parent += plan.parts[p].parent >= 1 ? 1 : 0;
-  for (PlanSample& s : plan.samples) s.device_rotations.insert(s.device_rotations.begin() + 1, Eigen::Quaterniond(0.5, 0.5, 0.5, 0.5));
+  for (PlanSample& s : plan.samples)
+    s.device_rotations.insert(s.device_rotations.begin() + 1, Eigen::Quaterniond(0.5, 0.5, 0.5, 0.5));
 
   const Result<Retarget> r = make_retarget(plan, f.rig.skeleton);
   REQUIRE(r.ok());
@@ -89,5 +90,6 @@ TEST_CASE("retarget at the rest rotations gives the bind pose", "[retarget]") {
   std::vector<Eigen::Quaterniond> rest;
   for (const PlanPart& p : f.plan.parts) rest.push_back(p.rest_rotation);
   const Pose pose = retarget_pose(*r, f.rig.skeleton, rest);
-  for (int j = 0; j < 20; ++j) CHECK(quat_angle(pose.local[j].rotation, f.rig.skeleton.bind_local[j].rotation) < 1e-9);
+  for (int j = 0; j < 20; ++j)
+    CHECK(quat_angle(pose.local[j].rotation, f.rig.skeleton.bind_local[j].rotation) < 1e-9);
 }

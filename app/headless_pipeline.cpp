@@ -60,8 +60,8 @@ int run_headless_pipeline(const std::string& rig_path, const std::string& out_di
   } else {
     auto booklet = export_instructions(*plan, &rig.value(), stem, booklet_dir);
     if (!booklet) return fail(booklet.error());
-    std::printf("      booklet: %s (%d steps, %d pictures; %.1f s)\n", booklet->index_path.c_str(), booklet->steps,
-                booklet->images, seconds_since(t0));
+    std::printf("      booklet: %s (%d steps, %d pictures; %.1f s)\n", booklet->index_path.c_str(),
+                booklet->steps, booklet->images, seconds_since(t0));
   }
 
   // 3. Simulated live session, recorded and exported.

@@ -4,9 +4,8 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <thread>
-
 #include <nlohmann/json.hpp>
+#include <thread>
 
 #include "core/live_pose.h"
 #include "core/recorder.h"
@@ -54,10 +53,10 @@ int device_angles(const hw::DeviceState& state, const DeviceBinding& binding, co
 
 namespace {
 
-constexpr double kPollPeriod = 0.005;   // seconds: the host polls the device every 5 ms
-constexpr double kFramePeriod = 0.02;   // seconds: 50 Hz, the device's data rate
-constexpr double kJournalPeriod = 0.25; // seconds of take (and, in real time, of wall clock)
-constexpr double kBindTimeout = 10.0;   // simulated seconds
+constexpr double kPollPeriod = 0.005;    // seconds: the host polls the device every 5 ms
+constexpr double kFramePeriod = 0.02;    // seconds: 50 Hz, the device's data rate
+constexpr double kJournalPeriod = 0.25;  // seconds of take (and, in real time, of wall clock)
+constexpr double kBindTimeout = 10.0;    // simulated seconds
 
 Result<RecordingResult> export_takes(const Rig& rig, const Recorder& recorder, const std::string& out_path,
                                      double tolerance, RecordingResult result) {
@@ -85,9 +84,12 @@ Result<RecordingResult> record_simulated_session(const SimulatedRecording& req) 
   auto faults = hw::parse_fault_spec(req.faults);
   if (!faults.ok()) return Error{faults.error()};
   Result<hw::Motion> motion = Error{"--motion must be samples, random or file"};
-  if (req.motion == "samples") motion = hw::Motion::from_samples(*plan, *device, req.seconds_per_sample);
-  else if (req.motion == "random") motion = hw::Motion::random(*device, 1);
-  else if (req.motion == "file") motion = hw::Motion::from_file(req.motion_file, *device);
+  if (req.motion == "samples")
+    motion = hw::Motion::from_samples(*plan, *device, req.seconds_per_sample);
+  else if (req.motion == "random")
+    motion = hw::Motion::random(*device, 1);
+  else if (req.motion == "file")
+    motion = hw::Motion::from_file(req.motion_file, *device);
   if (!motion.ok()) return Error{motion.error()};
   const double loop = motion->duration();
   hw::DeviceSimulator sim(*device, std::move(motion).value(), *faults);
@@ -98,7 +100,8 @@ Result<RecordingResult> record_simulated_session(const SimulatedRecording& req) 
   result.journal_path = req.journal.empty() ? req.out_path + ".journal" : req.journal;
   Recorder recorder = Recorder::for_skeleton(rig->skeleton);
   recorder.min_interval = 0.5 * kFramePeriod;
-  auto journal = io::TakeJournalWriter::create(result.journal_path, recorder.joint_count(), recorder.root_count());
+  auto journal =
+      io::TakeJournalWriter::create(result.journal_path, recorder.joint_count(), recorder.root_count());
   if (!journal.ok()) return Error{journal.error()};
 
   const auto wall0 = std::chrono::steady_clock::now();
@@ -144,7 +147,8 @@ Result<RecordingResult> record_simulated_session(const SimulatedRecording& req) 
       const hw::DeviceState state = link.snapshot(t);
       device_angles(state, binding, *plan, calibration, angles);
       live->update_from_angles(angles);
-      if (Status s = recorder.add_key(std::round(take_time / kFramePeriod) * kFramePeriod, live->pose(), live->roots());
+      if (Status s = recorder.add_key(std::round(take_time / kFramePeriod) * kFramePeriod, live->pose(),
+                                      live->roots());
           !s)
         return Error{s.error()};
       if (take_time - last_flush >= kJournalPeriod - 1e-9) {
@@ -215,7 +219,8 @@ Result<RecordingResult> recover_journal(const std::string& rig_path, const std::
     result.duration = std::max(result.duration, t.duration());
   }
   if (contents->dropped_tail_bytes)
-    result.notes.push_back(std::to_string(contents->dropped_tail_bytes) + " bytes of a torn last record dropped");
+    result.notes.push_back(std::to_string(contents->dropped_tail_bytes) +
+                           " bytes of a torn last record dropped");
   if (skipped) result.notes.push_back(std::to_string(skipped) + " journal events did not apply");
   result.notes.push_back(std::to_string(recorder.takes().size()) + " take(s) recovered");
   if (recorder.takes().empty()) return Error{journal + ": no takes to recover"};

@@ -30,23 +30,23 @@ struct SimulatedRecording {
   std::string rig_path, plan_path, out_path;  // out: .glb or .gltf
   std::string motion = "samples";             // samples | random | file
   std::string motion_file;
-  std::string faults;                          // hw/fault_spec.h, "" = none
-  double seconds = 0;                          // take length; 0 = one loop of the motion
-  double seconds_per_sample = 2.0;             // --motion samples: each sample pose is reached every this
-  std::string method;                          // pose interpolator ("" = default)
+  std::string faults;               // hw/fault_spec.h, "" = none
+  double seconds = 0;               // take length; 0 = one loop of the motion
+  double seconds_per_sample = 2.0;  // --motion samples: each sample pose is reached every this
+  std::string method;               // pose interpolator ("" = default)
   std::string take_name = "live take";
-  std::string journal;                         // "" = out_path + ".journal"
-  bool realtime = false;                       // pace the simulated clock to the wall clock
+  std::string journal;    // "" = out_path + ".journal"
+  bool realtime = false;  // pace the simulated clock to the wall clock
   bool keep_journal = false;
-  double reduction_tolerance_degrees = 0;      // keyframe reduction on export (0 = every key)
+  double reduction_tolerance_degrees = 0;                     // keyframe reduction on export (0 = every key)
   std::function<void(double take_seconds)> on_journal_flush;  // after every journal append
 };
 
 struct RecordingResult {
   std::string out_path, samples_path, journal_path;  // samples: "" unless --motion samples
   int keys = 0;
-  double duration = 0;          // seconds
-  double bind_seconds = 0;      // simulated seconds until the device was bound
+  double duration = 0;      // seconds
+  double bind_seconds = 0;  // simulated seconds until the device was bound
   int keys_written = 0;
   double reduction_error_degrees = 0;
   std::vector<std::string> notes;

@@ -8,7 +8,8 @@ Status calibrate_straight(DeviceCalibration& calibration, const std::vector<Sens
   for (const SensorReading& r : readings) {
     if (r.id == 0) return Error{"calibration: part id 0 is not a part"};
     for (double a : r.sensor)
-      if (!std::isfinite(a)) return Error{"calibration: part " + std::to_string(r.id) + " reads a non-finite angle"};
+      if (!std::isfinite(a))
+        return Error{"calibration: part " + std::to_string(r.id) + " reads a non-finite angle"};
   }
   for (const SensorReading& r : readings) {
     JointCalibration& c = calibration.parts[r.id];

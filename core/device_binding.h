@@ -22,14 +22,14 @@ struct PhysicalPart {
   uint32_t id = 0;          // non-zero part id
   bool type_known = false;  // false until the part's TYPE message arrived
   PartKind kind = PartKind::kJoint;
-  int splitter_type = -1;   // splitters: index into the plan's Kit::splitters
-  uint32_t parent = 0;      // parent part id, 0 = plugged into the host
-  int port = 0;             // 0-based outlet of the parent (0 below a joint or the host)
+  int splitter_type = -1;  // splitters: index into the plan's Kit::splitters
+  uint32_t parent = 0;     // parent part id, 0 = plugged into the host
+  int port = 0;            // 0-based outlet of the parent (0 below a joint or the host)
 };
 
 struct DeviceBinding {
-  bool bound = false;                // the whole plan is present and nothing else is attached
-  std::vector<uint32_t> part_ids;    // #plan parts: physical id bound to each plan part, 0 = none/phantom
+  bool bound = false;                    // the whole plan is present and nothing else is attached
+  std::vector<uint32_t> part_ids;        // #plan parts: physical id bound to each plan part, 0 = none/phantom
   std::vector<std::string> differences;  // empty when bound; user-facing sentences
 };
 

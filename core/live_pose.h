@@ -39,9 +39,9 @@ class LivePose {
   // The same from per-part model angles (#parts; calibrated, radians).
   void update_from_angles(std::span<const JointAngles> part_angles, const Trs& root_placement = Trs{});
 
-  const Pose& pose() const { return pose_; }                      // #J local transforms
-  const Matrix4dVector& world() const { return world_; }          // #J world matrices
-  const Matrix4dVector& skinning() const { return skin_; }        // #J world * inverse(bind world)
+  const Pose& pose() const { return pose_; }                              // #J local transforms
+  const Matrix4dVector& world() const { return world_; }                  // #J world matrices
+  const Matrix4dVector& skinning() const { return skin_; }                // #J world * inverse(bind world)
   std::span<const Eigen::Quaterniond> driven() const { return driven_; }  // #D, Retarget::bones order
   const Retarget& retarget() const { return retarget_; }
   const std::vector<int>& roots() const { return roots_; }

@@ -9,12 +9,11 @@
 // second and hands them to the journal writer; recovery reads the events back and calls replay.
 #pragma once
 
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <cstdint>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
-#include <Eigen/Geometry>
 
 #include "core/pose.h"
 #include "core/result.h"
@@ -25,9 +24,9 @@ namespace tangible {
 enum class TakeMode : uint8_t { kKeyframe = 0, kContinuous = 1 };
 
 struct TakeKey {
-  double time = 0.0;                                // seconds from the take's start
-  std::vector<Eigen::Quaterniond> rotations;        // #J local rotations (unit)
-  std::vector<Eigen::Vector3d> root_translations;   // #roots local translations, Skeleton::roots() order
+  double time = 0.0;                               // seconds from the take's start
+  std::vector<Eigen::Quaterniond> rotations;       // #J local rotations (unit)
+  std::vector<Eigen::Vector3d> root_translations;  // #roots local translations, Skeleton::roots() order
 };
 
 struct Take {

@@ -2,9 +2,8 @@
 
 #include <cmath>
 #include <fstream>
-#include <sstream>
-
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 namespace tangible::io {
 
@@ -34,7 +33,8 @@ std::string calibration_to_json_text(const DeviceCalibration& calibration) {
 Result<DeviceCalibration> parse_calibration(const std::string& text, const std::string& where) {
   const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
   if (j.is_discarded() || !j.is_object()) return Error{where + ": not JSON"};
-  if (j.value("format", "") != "tangible-calibration") return Error{where + ": format is not tangible-calibration"};
+  if (j.value("format", "") != "tangible-calibration")
+    return Error{where + ": format is not tangible-calibration"};
   if (!j.contains("version") || !j["version"].is_number_integer() || j["version"].get<int>() != 1)
     return Error{where + ": version must be 1"};
   if (!j.contains("parts") || !j["parts"].is_array()) return Error{where + ": parts must be an array"};
@@ -42,17 +42,20 @@ Result<DeviceCalibration> parse_calibration(const std::string& text, const std::
   for (size_t k = 0; k < j["parts"].size(); ++k) {
     const nlohmann::json& p = j["parts"][k];
     const std::string at = where + ": parts/" + std::to_string(k);
-    if (!p.is_object() || !p.contains("id") || !p["id"].is_string()) return Error{at + ": id must be a hex string"};
+    if (!p.is_object() || !p.contains("id") || !p["id"].is_string())
+      return Error{at + ": id must be a hex string"};
     const std::string hex = p["id"].get<std::string>();
     char* end = nullptr;
     const unsigned long id = std::strtoul(hex.c_str(), &end, 16);
-    if (hex.empty() || *end != '\0' || id == 0 || id > 0xFFFFFFFFul) return Error{at + ": id '" + hex + "' is not a part id"};
+    if (hex.empty() || *end != '\0' || id == 0 || id > 0xFFFFFFFFul)
+      return Error{at + ": id '" + hex + "' is not a part id"};
     JointCalibration c;
     for (const char* key : {"zero_degrees", "polarity"}) {
       if (!p.contains(key) || !p[key].is_array() || p[key].size() != 4)
         return Error{at + ": " + key + " must hold 4 numbers"};
       for (int i = 0; i < 4; ++i) {
-        if (!p[key][i].is_number()) return Error{at + ": " + key + "/" + std::to_string(i) + " is not a number"};
+        if (!p[key][i].is_number())
+          return Error{at + ": " + key + "/" + std::to_string(i) + " is not a number"};
         const double v = p[key][i].get<double>();
         if (!std::isfinite(v)) return Error{at + ": " + key + "/" + std::to_string(i) + " is not finite"};
         if (std::string(key) == "polarity") {
@@ -63,7 +66,8 @@ Result<DeviceCalibration> parse_calibration(const std::string& text, const std::
         }
       }
     }
-    if (!out.parts.emplace(static_cast<uint32_t>(id), c).second) return Error{at + ": part " + hex + " listed twice"};
+    if (!out.parts.emplace(static_cast<uint32_t>(id), c).second)
+      return Error{at + ": part " + hex + " listed twice"};
   }
   return out;
 }

@@ -1,5 +1,7 @@
 #include "io/gltf_animation_export.h"
 
+#include <tiny_gltf.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -8,8 +10,6 @@
 #include <map>
 #include <set>
 #include <sstream>
-
-#include <tiny_gltf.h>
 
 #include "core/forward_kinematics.h"
 #include "core/transform.h"
@@ -53,7 +53,8 @@ Result<tinygltf::Model> load_original(const Rig& rig, const std::string& out_nam
   if (rig.source_path.empty()) {
     auto bytes = export_glb_bytes(rig, out_name);
     if (!bytes.ok()) return Error{bytes.error()};
-    ok = loader.LoadBinaryFromMemory(&model, &err, &warn, bytes->data(), static_cast<unsigned>(bytes->size()));
+    ok =
+        loader.LoadBinaryFromMemory(&model, &err, &warn, bytes->data(), static_cast<unsigned>(bytes->size()));
   } else {
     std::ifstream f(rig.source_path, std::ios::binary);
     char magic[4] = {};
@@ -83,7 +84,8 @@ Status gather_into_one_buffer(tinygltf::Model& model, const std::string& name) {
   }
   for (tinygltf::BufferView& v : model.bufferViews) {
     if (v.buffer < 0 || v.buffer >= static_cast<int>(model.buffers.size()))
-      return Error{name + ": a bufferView names buffer " + std::to_string(v.buffer) + ", which does not exist"};
+      return Error{name + ": a bufferView names buffer " + std::to_string(v.buffer) +
+                   ", which does not exist"};
     v.byteOffset += offset[v.buffer];
     v.buffer = 0;
   }
@@ -91,7 +93,8 @@ Status gather_into_one_buffer(tinygltf::Model& model, const std::string& name) {
     tinygltf::Image& img = model.images[i];
     if (img.bufferView < 0) {
       if (img.image.empty())
-        return Error{name + ": images/" + std::to_string(i) + ": its data could not be read (uri " + img.uri + ")"};
+        return Error{name + ": images/" + std::to_string(i) + ": its data could not be read (uri " + img.uri +
+                     ")"};
       pad4(data);
       tinygltf::BufferView v;
       v.buffer = 0;
@@ -185,7 +188,8 @@ std::vector<Eigen::Quaterniond> fold_rotations(const tinygltf::Model& model, con
       return decompose(m).rotation;
     }
     if (node.rotation.size() == 4)
-      return Eigen::Quaterniond(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2]).normalized();
+      return Eigen::Quaterniond(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2])
+          .normalized();
     return Eigen::Quaterniond::Identity();
   };
   std::vector<Eigen::Quaterniond> fold(skel.joint_count(), Eigen::Quaterniond::Identity());
@@ -226,8 +230,7 @@ Result<AnimationExportReport> export_gltf_with_takes(const Rig& rig, const std::
                                                      const AnimationExportOptions& options) {
   const std::string out_name = std::filesystem::path(out_path).filename().string();
   const std::string ext = lower_extension(out_path);
-  if (ext != ".glb" && ext != ".gltf")
-    return Error{out_name + ": the output must end in .glb or .gltf"};
+  if (ext != ".glb" && ext != ".gltf") return Error{out_name + ": the output must end in .glb or .gltf"};
   const Skeleton& skel = rig.skeleton;
   const int joints = skel.joint_count();
   const std::vector<int> roots = skel.roots();
@@ -240,7 +243,8 @@ Result<AnimationExportReport> export_gltf_with_takes(const Rig& rig, const std::
                      std::to_string(key.root_translations.size()) + " root translations, the skeleton has " +
                      std::to_string(joints) + " joints and " + std::to_string(roots.size()) + " roots"};
       if (k > 0 && !(key.time > t.keys[k - 1].time))
-        return Error{out_name + ": take '" + t.name + "' key " + std::to_string(k) + ": time does not increase"};
+        return Error{out_name + ": take '" + t.name + "' key " + std::to_string(k) +
+                     ": time does not increase"};
     }
   }
 
@@ -249,8 +253,8 @@ Result<AnimationExportReport> export_gltf_with_takes(const Rig& rig, const std::
   tinygltf::Model model = std::move(loaded.value());
   for (int j = 0; j < joints; ++j)
     if (skel.gltf_nodes[j] < 0 || skel.gltf_nodes[j] >= static_cast<int>(model.nodes.size()))
-      return Error{out_name + ": joint " + skel.names[j] + " names node " + std::to_string(skel.gltf_nodes[j]) +
-                   ", which the original file does not have"};
+      return Error{out_name + ": joint " + skel.names[j] + " names node " +
+                   std::to_string(skel.gltf_nodes[j]) + ", which the original file does not have"};
   if (Status s = gather_into_one_buffer(model, out_name); !s) return Error{s.error()};
   const std::vector<Eigen::Quaterniond> fold = fold_rotations(model, skel);
   for (int j = 0; j < joints; ++j) matrix_to_trs(model.nodes[skel.gltf_nodes[j]]);
@@ -266,7 +270,8 @@ Result<AnimationExportReport> export_gltf_with_takes(const Rig& rig, const std::
   for (const Take& take : takes) {
     if (take.keys.empty()) continue;
     std::string name = take.name.empty() ? "take" : take.name;
-    for (int n = 2; used.count(name); ++n) name = (take.name.empty() ? "take" : take.name) + " " + std::to_string(n);
+    for (int n = 2; used.count(name); ++n)
+      name = (take.name.empty() ? "take" : take.name) + " " + std::to_string(n);
     used.insert(name);
     report.animation_names.push_back(name);
 
@@ -293,8 +298,8 @@ Result<AnimationExportReport> export_gltf_with_takes(const Rig& rig, const std::
       time_accessors[kept] = a;
       return a;
     };
-    auto add_channel = [&](int node, const char* path, const std::vector<int>& kept, std::vector<float> values,
-                           int type) {
+    auto add_channel = [&](int node, const char* path, const std::vector<int>& kept,
+                           std::vector<float> values, int type) {
       tinygltf::AnimationSampler s;
       s.input = input_for(kept);
       s.output = add_float_accessor(model, values, type, static_cast<int>(kept.size()), false);

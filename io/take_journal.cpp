@@ -152,9 +152,11 @@ Result<TakeJournalContents> parse_take_journal(const uint8_t* data, size_t size,
   in.get(version);
   in.get(joints);
   in.get(roots);
-  if (version != kVersion) return Error{name + ": journal version " + std::to_string(version) + " (expected 1)"};
+  if (version != kVersion)
+    return Error{name + ": journal version " + std::to_string(version) + " (expected 1)"};
   if (joints == 0 || joints > kMaxJoints || roots > joints)
-    return Error{name + ": header: bad joint/root count " + std::to_string(joints) + "/" + std::to_string(roots)};
+    return Error{name + ": header: bad joint/root count " + std::to_string(joints) + "/" +
+                 std::to_string(roots)};
   TakeJournalContents out;
   out.joint_count = static_cast<int>(joints);
   out.root_count = static_cast<int>(roots);

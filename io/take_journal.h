@@ -56,7 +56,8 @@ class TakeJournalWriter {
   size_t bytes_written() const { return bytes_; }
 
  private:
-  TakeJournalWriter(std::string path, int fd, size_t bytes) : path_(std::move(path)), fd_(fd), bytes_(bytes) {}
+  TakeJournalWriter(std::string path, int fd, size_t bytes)
+      : path_(std::move(path)), fd_(fd), bytes_(bytes) {}
   std::string path_;
   int fd_ = -1;
   size_t bytes_ = 0;

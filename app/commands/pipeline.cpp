@@ -13,13 +13,14 @@ struct PipelineOptions {
   std::string rig, out = "tangible-out";
 };
 
-RegisterCommand reg{{"pipeline", "Reduce, write instructions and record a simulated take, without a window",
-                     [](CLI::App& cmd) -> Runner {
-                       auto o = std::make_shared<PipelineOptions>();
-                       cmd.add_option("rig", o->rig, "Rigged character (default: the demo dragon)");
-                       cmd.add_option("--out", o->out, "Output folder (default: tangible-out)");
-                       return [o] { return run_headless_pipeline(o->rig.empty() ? demo_character_path() : o->rig, o->out); };
-                     }}};
+RegisterCommand reg{
+    {"pipeline", "Reduce, write instructions and record a simulated take, without a window",
+     [](CLI::App& cmd) -> Runner {
+       auto o = std::make_shared<PipelineOptions>();
+       cmd.add_option("rig", o->rig, "Rigged character (default: the demo dragon)");
+       cmd.add_option("--out", o->out, "Output folder (default: tangible-out)");
+       return [o] { return run_headless_pipeline(o->rig.empty() ? demo_character_path() : o->rig, o->out); };
+     }}};
 
 }  // namespace
 }  // namespace tangible::app

@@ -64,30 +64,31 @@ int run_record(RecordOptions& o) {
   return 0;
 }
 
-RegisterCommand reg{{"record", "Record a take from a (simulated) device and export it as a glTF animation",
-                     [](CLI::App& cmd) -> Runner {
-                       auto o = std::make_shared<RecordOptions>();
-                       cmd.add_option("rig", o->req.rig_path, "Rigged character (.glb/.gltf)")->required();
-                       cmd.add_option("--plan", o->req.plan_path, "Plan file from `tangible reduce`");
-                       cmd.add_flag("--simulate", o->simulate, "Use the built-in device simulator");
-                       cmd.add_option("--motion", o->req.motion, "samples (default), random or file");
-                       cmd.add_option("--motion-file", o->req.motion_file, "Angles file for --motion file");
-                       cmd.add_option("--faults", o->req.faults, "Simulator faults, e.g. corrupt=1%,drop=1%");
-                       cmd.add_option("--seconds", o->req.seconds, "Take length (default: one loop of the motion)");
-                       cmd.add_option("--seconds-per-sample", o->req.seconds_per_sample,
-                                      "--motion samples: seconds between sample poses (default 2)");
-                       cmd.add_option("--method", o->req.method, "Pose interpolation method (default: measured best)");
-                       cmd.add_option("--take-name", o->req.take_name, "Name of the take (the glTF animation)");
-                       cmd.add_option("--journal", o->req.journal, "Crash journal (default: OUT.journal)");
-                       cmd.add_flag("--keep-journal", o->req.keep_journal, "Keep the journal after exporting");
-                       cmd.add_flag("--realtime", o->req.realtime, "Run the simulated device at wall-clock speed");
-                       cmd.add_option("--reduce", o->req.reduction_tolerance_degrees,
-                                      "Keyframe reduction tolerance in degrees (default 0: every key)");
-                       cmd.add_flag("--progress", o->progress, "Print each journal flush");
-                       cmd.add_option("--recover", o->recover, "Export the takes of a crashed session's journal");
-                       cmd.add_option("-o,--output", o->req.out_path, "Output .glb or .gltf")->required();
-                       return [o] { return run_record(*o); };
-                     }}};
+RegisterCommand reg{
+    {"record", "Record a take from a (simulated) device and export it as a glTF animation",
+     [](CLI::App& cmd) -> Runner {
+       auto o = std::make_shared<RecordOptions>();
+       cmd.add_option("rig", o->req.rig_path, "Rigged character (.glb/.gltf)")->required();
+       cmd.add_option("--plan", o->req.plan_path, "Plan file from `tangible reduce`");
+       cmd.add_flag("--simulate", o->simulate, "Use the built-in device simulator");
+       cmd.add_option("--motion", o->req.motion, "samples (default), random or file");
+       cmd.add_option("--motion-file", o->req.motion_file, "Angles file for --motion file");
+       cmd.add_option("--faults", o->req.faults, "Simulator faults, e.g. corrupt=1%,drop=1%");
+       cmd.add_option("--seconds", o->req.seconds, "Take length (default: one loop of the motion)");
+       cmd.add_option("--seconds-per-sample", o->req.seconds_per_sample,
+                      "--motion samples: seconds between sample poses (default 2)");
+       cmd.add_option("--method", o->req.method, "Pose interpolation method (default: measured best)");
+       cmd.add_option("--take-name", o->req.take_name, "Name of the take (the glTF animation)");
+       cmd.add_option("--journal", o->req.journal, "Crash journal (default: OUT.journal)");
+       cmd.add_flag("--keep-journal", o->req.keep_journal, "Keep the journal after exporting");
+       cmd.add_flag("--realtime", o->req.realtime, "Run the simulated device at wall-clock speed");
+       cmd.add_option("--reduce", o->req.reduction_tolerance_degrees,
+                      "Keyframe reduction tolerance in degrees (default 0: every key)");
+       cmd.add_flag("--progress", o->progress, "Print each journal flush");
+       cmd.add_option("--recover", o->recover, "Export the takes of a crashed session's journal");
+       cmd.add_option("-o,--output", o->req.out_path, "Output .glb or .gltf")->required();
+       return [o] { return run_record(*o); };
+     }}};
 
 }  // namespace
 

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
-
 #include <nlohmann/json.hpp>
 
 #include "core/clip_sampling.h"
@@ -78,7 +77,8 @@ double record_and_check(const std::filesystem::path& rig_path, const std::string
     const Pose p = sample_clip(back->skeleton, *take, t);
     for (const PlanPart& part : plan->parts) {
       if (part.kind != PartKind::kJoint) continue;
-      const double e = quat_angle(p.local[part.joint].rotation, plan->samples[i].local_rotations[part.joint]) / kDeg;
+      const double e =
+          quat_angle(p.local[part.joint].rotation, plan->samples[i].local_rotations[part.joint]) / kDeg;
       worst = std::max(worst, e);
       if (e > 0.3 && std::getenv("TANGIBLE_RECORD_DEBUG"))
         std::printf("  sample %d t=%.2f joint %d: %.3f deg\n", i, t, part.joint, e);
@@ -87,7 +87,8 @@ double record_and_check(const std::filesystem::path& rig_path, const std::string
   }
   CHECK(checked > 0);
   CHECK(worst < 0.5);
-  std::printf("record %-12s %zu samples, driven-bone max error %.4f deg\n", tag.c_str(), plan->samples.size(), worst);
+  std::printf("record %-12s %zu samples, driven-bone max error %.4f deg\n", tag.c_str(), plan->samples.size(),
+              worst);
   return worst;
 }
 
@@ -97,13 +98,15 @@ TEST_CASE("record rejects bad invocations", "[record]") {
   REQUIRE(std::filesystem::exists(test::tangible_exe()));
   const auto dir = test::scratch_dir("record_bad");
   const auto dragon = test::source_dir() / "assets/dragon.glb";
-  CHECK(test::run_tangible("record " + test::quote(dragon) + " -o " + test::quote(dir / "x.glb")).status != 0);
+  CHECK(test::run_tangible("record " + test::quote(dragon) + " -o " + test::quote(dir / "x.glb")).status !=
+        0);
   auto r = test::run_tangible("record " + test::quote(dragon) + " --simulate --plan /nonexistent.json -o " +
                               test::quote(dir / "x.glb"));
   CHECK(r.status != 0);
   CHECK(r.output.find("nonexistent.json") != std::string::npos);
   CHECK(test::run_tangible("record " + test::quote(dragon) + " --recover /nonexistent.journal -o " +
-                           test::quote(dir / "x.glb")).status != 0);
+                           test::quote(dir / "x.glb"))
+            .status != 0);
 }
 
 TEST_CASE("headless record of the demo characters", "[record]") {

@@ -18,7 +18,8 @@ TEST_CASE("Blender imports the recorded take as an action with every keyframe", 
   const auto rig = test::source_dir() / "assets/dragon.glb";
   const auto plan = dir / "plan.json";
   const auto out = dir / "take.glb";
-  auto reduce = test::run_tangible("reduce " + test::quote(rig) + " --max-samples 8 -q -o " + test::quote(plan));
+  auto reduce =
+      test::run_tangible("reduce " + test::quote(rig) + " --max-samples 8 -q -o " + test::quote(plan));
   INFO(reduce.output);
   REQUIRE(reduce.status == 0);
   // 3 s at 50 Hz: keys at 0, 0.02, ..., 3.00 = 151 per channel.
@@ -48,8 +49,8 @@ if not rot or counts != [expected]:
     sys.exit("expected %d keyframes on every rotation curve, got %s" % (expected, counts))
 print("BLENDER-OK")
 )PY";
-  const std::string cmd = "blender -b --factory-startup --python-exit-code 1 --python " + test::quote(script) +
-                          " -- " + test::quote(out) + " 151 2>&1";
+  const std::string cmd = "blender -b --factory-startup --python-exit-code 1 --python " +
+                          test::quote(script) + " -- " + test::quote(out) + " 151 2>&1";
   FILE* p = popen(cmd.c_str(), "r");
   REQUIRE(p != nullptr);
   std::string output;

@@ -22,7 +22,8 @@ TEST_CASE("a killed recording loses at most the last second", "[record][crash]")
   REQUIRE(std::filesystem::exists(rig));
   const auto plan = dir / "plan.json";
   const auto journal = dir / "session.journal";
-  auto reduce = test::run_tangible("reduce " + test::quote(rig) + " --max-samples 8 -q -o " + test::quote(plan));
+  auto reduce =
+      test::run_tangible("reduce " + test::quote(rig) + " --max-samples 8 -q -o " + test::quote(plan));
   INFO(reduce.output);
   REQUIRE(reduce.status == 0);
 
@@ -36,7 +37,8 @@ TEST_CASE("a killed recording loses at most the last second", "[record][crash]")
     const std::string exe = test::tangible_exe().string(), r = rig.string(), p = plan.string(),
                       j = journal.string(), o = (dir / "never.glb").string();
     execl(exe.c_str(), exe.c_str(), "record", r.c_str(), "--plan", p.c_str(), "--simulate", "--realtime",
-          "--progress", "--seconds", "60", "--journal", j.c_str(), "-o", o.c_str(), static_cast<char*>(nullptr));
+          "--progress", "--seconds", "60", "--journal", j.c_str(), "-o", o.c_str(),
+          static_cast<char*>(nullptr));
     _exit(127);
   }
   close(fds[1]);
@@ -76,8 +78,8 @@ TEST_CASE("a killed recording loses at most the last second", "[record][crash]")
     if (c.name == "live take") take = &c;
   REQUIRE(take != nullptr);
   const double lost = at_kill - take->duration;
-  std::printf("crash test: killed at take time %.3f s, recovered %.3f s, lost %.3f s\n", at_kill, take->duration,
-              lost);
+  std::printf("crash test: killed at take time %.3f s, recovered %.3f s, lost %.3f s\n", at_kill,
+              take->duration, lost);
   CHECK(take->duration >= last - 1e-6);  // everything reported as journaled is there
   CHECK(lost <= 1.0);
 }

@@ -10,7 +10,9 @@
 
 namespace tangible::test {
 
-inline std::filesystem::path tangible_exe() { return std::filesystem::path(TANGIBLE_BINARY_DIR) / "app/tangible"; }
+inline std::filesystem::path tangible_exe() {
+  return std::filesystem::path(TANGIBLE_BINARY_DIR) / "app/tangible";
+}
 
 struct Run {
   int status = -1;

@@ -39,7 +39,8 @@ const Setup& setup() {
     for (const PlanSample& s : x.plan.samples) {
       std::vector<JointAngles> a(x.plan.parts.size());
       for (size_t i = 0; i < a.size(); ++i)
-        if (x.plan.parts[i].kind == PartKind::kJoint) a[i] = joint_angles_from_rotation(s.device_rotations[i]);
+        if (x.plan.parts[i].kind == PartKind::kJoint)
+          a[i] = joint_angles_from_rotation(s.device_rotations[i]);
       x.angles.push_back(std::move(a));
     }
     return x;

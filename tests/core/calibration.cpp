@@ -3,7 +3,6 @@
 #include <cmath>
 
 #include "core/transform.h"
-
 #include "test_support.h"
 
 using namespace tangible;

@@ -20,7 +20,8 @@ Plan small_plan() {
   y.outlet_directions = {{0.5, 0.866, 0}, {0.5, -0.866, 0}};
   y.outlet_twists.assign(2, 0.0);
   plan.kit.splitters = {five, y};
-  auto add = [&](PartKind kind, const char* label, int parent, int outlet, int type = -1, bool phantom = false) {
+  auto add = [&](PartKind kind, const char* label, int parent, int outlet, int type = -1,
+                 bool phantom = false) {
     PlanPart p;
     p.kind = kind;
     p.label = label;
@@ -39,7 +40,9 @@ Plan small_plan() {
   return plan;
 }
 
-PhysicalPart joint(uint32_t id, uint32_t parent, int port) { return {id, true, PartKind::kJoint, -1, parent, port}; }
+PhysicalPart joint(uint32_t id, uint32_t parent, int port) {
+  return {id, true, PartKind::kJoint, -1, parent, port};
+}
 PhysicalPart splitter(uint32_t id, int type, uint32_t parent, int port) {
   return {id, true, PartKind::kSplitter, type, parent, port};
 }
@@ -69,8 +72,8 @@ TEST_CASE("binding reports what differs", "[device_binding]") {
   SECTION("the wrong splitter type and a joint in the wrong outlet") {
     const DeviceBinding b = bind_device(plan, {joint(10, 0, 0), splitter(11, 1, 10, 0)});
     CHECK(has(b, "J1 outlet: expected splitter S1 (5-way), found a Y splitter (id 0000000b)"));
-    const DeviceBinding c = bind_device(
-        plan, {joint(10, 0, 0), splitter(11, 0, 10, 0), joint(12, 11, 0), joint(13, 11, 3), joint(14, 13, 0)});
+    const DeviceBinding c = bind_device(plan, {joint(10, 0, 0), splitter(11, 0, 10, 0), joint(12, 11, 0),
+                                               joint(13, 11, 3), joint(14, 13, 0)});
     CHECK(has(c, "S1 outlet 3: expected joint J3, nothing attached"));
     CHECK(has(c, "S1 outlet 4: a joint (id 0000000d) is attached, the plan has nothing there"));
   }
@@ -92,8 +95,8 @@ TEST_CASE("binding reports what differs", "[device_binding]") {
 TEST_CASE("binding matches the plan tree, phantoms skipped", "[device_binding]") {
   const Plan plan = small_plan();
   // any order of the physical list
-  const DeviceBinding b = bind_device(plan, {joint(14, 13, 0), joint(12, 11, 0), splitter(11, 0, 10, 0),
-                                             joint(10, 0, 0), joint(13, 11, 2)});
+  const DeviceBinding b = bind_device(
+      plan, {joint(14, 13, 0), joint(12, 11, 0), splitter(11, 0, 10, 0), joint(10, 0, 0), joint(13, 11, 2)});
   INFO((b.differences.empty() ? std::string() : b.differences[0]));
   REQUIRE(b.bound);
   CHECK(b.part_ids == std::vector<uint32_t>{10, 11, 12, 13, 0, 14});

@@ -70,7 +70,8 @@ TEST_CASE("live pose: angles path and root placement", "[live_pose]") {
   const PlanSample& sample = f.plan.samples.back();
   std::vector<JointAngles> angles(f.plan.parts.size());
   for (size_t i = 0; i < angles.size(); ++i)
-    if (f.plan.parts[i].kind == PartKind::kJoint) angles[i] = joint_angles_from_rotation(sample.device_rotations[i]);
+    if (f.plan.parts[i].kind == PartKind::kJoint)
+      angles[i] = joint_angles_from_rotation(sample.device_rotations[i]);
   lp->update_from_angles(angles);
   const Matrix4dVector at_origin = lp->world();
   for (int bone : lp->retarget().bones)
@@ -81,9 +82,8 @@ TEST_CASE("live pose: angles path and root placement", "[live_pose]") {
   lp->update_from_angles(angles, placement);
   // Every joint moves rigidly with the placement (applied above the roots).
   for (const int r : lp->roots()) {
-    const Eigen::Matrix4d expect =
-        f.rig.skeleton.root_parent_world[r] * placement.matrix() * f.rig.skeleton.root_parent_world[r].inverse() *
-        at_origin[r];
+    const Eigen::Matrix4d expect = f.rig.skeleton.root_parent_world[r] * placement.matrix() *
+                                   f.rig.skeleton.root_parent_world[r].inverse() * at_origin[r];
     CHECK((lp->world()[r] - expect).cwiseAbs().maxCoeff() < 1e-9);
   }
 }

@@ -141,9 +141,9 @@ TEST_CASE("keys can be inserted into a finished keyframe take", "[recorder]") {
   auto c = r.begin_take("c", TakeMode::kContinuous);
   REQUIRE(c.ok());
   r.end_take();
-  CHECK_FALSE(r.insert_key(*c, make_key(0, 1, 1, 0)));   // not a keyframe take
-  CHECK_FALSE(r.insert_key(42, make_key(0, 1, 1, 0)));   // no such take
-  CHECK_FALSE(r.insert_key(*k, make_key(0, 2, 1, 0)));   // wrong size
+  CHECK_FALSE(r.insert_key(*c, make_key(0, 1, 1, 0)));  // not a keyframe take
+  CHECK_FALSE(r.insert_key(42, make_key(0, 1, 1, 0)));  // no such take
+  CHECK_FALSE(r.insert_key(*k, make_key(0, 2, 1, 0)));  // wrong size
   REQUIRE(r.insert_key(*k, make_key(1, 1, 1, 0.1)));
   REQUIRE(r.insert_key(*k, make_key(0.5, 1, 1, 0.05)));
   CHECK(r.find_take(*k)->keys.size() == 2);

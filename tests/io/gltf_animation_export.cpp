@@ -74,16 +74,17 @@ TEST_CASE("animation export rejects bad input", "[gltf_animation_export]") {
   CHECK_FALSE(io::export_gltf_with_takes(*rig, {t}, (dir / "no/such/dir/x.glb").string()).ok());
 }
 
-TEST_CASE("takes are added to the original file's content, valid and faithful", "[gltf_animation_export][corpus]") {
+TEST_CASE("takes are added to the original file's content, valid and faithful",
+          "[gltf_animation_export][corpus]") {
   TANGIBLE_REQUIRE_CORPUS();
   const auto dir = test::scratch_dir("anim_export");
-  for (const char* file : {"KhronosFox/Fox.glb", "QuaterniusHorse/Horse.glb", "RobotExpressive/RobotExpressive.glb",
-                           "RiggedSimple/RiggedSimple.glb"}) {
+  for (const char* file : {"KhronosFox/Fox.glb", "QuaterniusHorse/Horse.glb",
+                           "RobotExpressive/RobotExpressive.glb", "RiggedSimple/RiggedSimple.glb"}) {
     for (const char* ext : {".glb", ".gltf"}) {
       INFO(file << " -> " << ext);
       auto rig = io::import_gltf((test::corpus_dir() / file).string());
       REQUIRE(rig.ok());
-      const Take a = wave_take(rig->skeleton, "Walk", 100, 50, 40);  // "Walk" clashes with Fox's clip
+      const Take a = wave_take(rig->skeleton, "Walk", 100, 50, 40);       // "Walk" clashes with Fox's clip
       const Take b = wave_take(rig->skeleton, "second take", 1, 50, 10);  // a single key is allowed
       const auto out = dir / (std::filesystem::path(file).stem().string() + ext);
       auto rep = io::export_gltf_with_takes(*rig, {a, b}, out.string());

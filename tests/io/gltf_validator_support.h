@@ -22,8 +22,8 @@ inline bool have_gltf_validator() {
 
 inline ValidatorResult validate_gltf_file(const std::filesystem::path& file) {
   ValidatorResult r;
-  const std::string cmd = "node " + (source_dir() / "tests/io/validate_gltf_file.js").string() + " '" +
-                          file.string() + "' 2>&1";
+  const std::string cmd =
+      "node " + (source_dir() / "tests/io/validate_gltf_file.js").string() + " '" + file.string() + "' 2>&1";
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return r;
   std::array<char, 4096> buf;

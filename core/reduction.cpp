@@ -54,7 +54,8 @@ void build_context(const Rig& rig, const ReductionOptions& options, ThreadPool* 
   c.objective.pool = pool;
   c.objective.cancel = options.cancel;
   for (int i : c.sample_index)
-    c.objective.samples.push_back(make_sample_targets(sk, c.model, rig.samples[i].pose, c.model.attach_satellites));
+    c.objective.samples.push_back(
+        make_sample_targets(sk, c.model, rig.samples[i].pose, c.model.attach_satellites));
   const int n = sk.joint_count();
   // Candidates: deforming, non-root bones of the device tree whose rotation moves a weighted point.
   std::vector<uint8_t> moves(n, 0);
@@ -83,6 +84,50 @@ struct Device {
   double joints_seconds = 0.0, splitters_seconds = 0.0, local_search_seconds = 0.0;
 };
 
+// One splitter pass on dev.driven: branching nodes, candidates, gains, the ILP. Fills dev.nodes,
+// dev.candidates, dev.chosen; returns the pruned branch roots (empty: the device is complete).
+Result<std::vector<int>> splitter_pass(Context& c, const Kit& kit, Device& dev) {
+  const Skeleton& sk = c.rig->skeleton;
+  const ReductionOptions& o = *c.options;
+  dev.nodes = find_branching_nodes(sk, c.frames, dev.driven, c.model.device_root);
+  dev.candidates = splitter_candidates(dev.nodes, kit, o.max_splitter_angle_deg * EIGEN_PI / 180.0);
+  dev.chosen.assign(dev.nodes.size(), -1);
+  if (dev.nodes.empty()) return std::vector<int>{};
+  // Branch gains: the error rise when a branch's bones go rigid.
+  std::vector<std::vector<uint8_t>> sets;
+  std::vector<std::pair<int, int>> which;
+  for (int ni = 0; ni < static_cast<int>(dev.nodes.size()); ++ni)
+    for (int b = 0; b < static_cast<int>(dev.nodes[ni].branches.size()); ++b) {
+      sets.push_back(dev.driven);
+      for (int j : dev.nodes[ni].branch_joints[b]) sets.back()[j] = 0;
+      which.push_back({ni, b});
+    }
+  const double base = c.objective.total(dev.driven);
+  const std::vector<double> e = c.objective.totals(sets);
+  if (c.objective.cancelled()) return Error{"reduction cancelled"};
+  report(o, "splitters", static_cast<int>(sets.size()), static_cast<int>(sets.size()), base);
+  std::vector<std::vector<double>> gain(dev.nodes.size());
+  for (size_t ni = 0; ni < dev.nodes.size(); ++ni) gain[ni].assign(dev.nodes[ni].branches.size(), 0.0);
+  for (size_t i = 0; i < which.size(); ++i)
+    gain[which[i].first][which[i].second] = std::max(0.0, e[i] - base);
+  for (SplitterCandidate& cand : dev.candidates) {
+    cand.gain = 0.0;
+    for (size_t b = 0; b < cand.outlet_of_branch.size(); ++b)
+      if (cand.outlet_of_branch[b] >= 0) cand.gain += gain[cand.node][b];
+  }
+  Result<SplitterAssignment> sa = assign_splitters(sk, dev.nodes, dev.candidates, kit, dev.driven);
+  if (!sa) return Error{sa.error()};
+  dev.chosen = sa->chosen;
+  dev.driven = sa->driven;
+  return sa->pruned;
+}
+
+// The alternation. Every round ends with a complete device (each branching has a splitter or a
+// phantom): pruning is repeated until nothing is pruned. The best complete device over the rounds is
+// returned, so a later round (or a bigger kit, which starts from more joints) cannot make it worse
+// than an earlier one. Pruned branches are closed for the next refills; when joints are left over and
+// no open bone remains, the closed branches are reopened once (their bones may come back through
+// phantoms or spare splitters once the rest of the device has changed).
 Result<Device> design(Context& c, const Kit& kit, bool with_splitters) {
   const Skeleton& sk = c.rig->skeleton;
   const ReductionOptions& o = *c.options;
@@ -91,7 +136,11 @@ Result<Device> design(Context& c, const Kit& kit, bool with_splitters) {
   dev.driven.assign(n, 0);
   std::vector<uint8_t> allowed = c.candidates;
   const auto children = sk.children();
-  for (int round = 0;; ++round) {
+  Device best;
+  double best_error = std::numeric_limits<double>::infinity();
+  bool reopened = false;
+  std::vector<uint8_t> previous;
+  for (int round = 0; round < std::max(1, o.max_rounds); ++round) {
     // Joint phase.
     auto t0 = Clock::now();
     int have = 0, free_candidates = 0;
@@ -100,13 +149,14 @@ Result<Device> design(Context& c, const Kit& kit, bool with_splitters) {
     int planned = 0;
     for (int k = have; k < want; ++k) planned += free_candidates - (k - have);
     int done = 0, last = free_candidates;
-    JointAssignment ja = assign_joints_greedy(c.objective, dev.driven, allowed, kit.joints,
-                                              [&](int step, int, double err) {
-                                                done += last;
-                                                last = free_candidates - step;
-                                                report(o, "joints", done, planned, err);
-                                              });
+    JointAssignment ja =
+        assign_joints_greedy(c.objective, dev.driven, allowed, kit.joints, [&](int step, int, double err) {
+          done += last;
+          last = free_candidates - step;
+          report(o, "joints", done, planned, err);
+        });
     if (c.objective.cancelled()) return Error{"reduction cancelled"};
+    const bool added = ja.driven != dev.driven;
     dev.driven = ja.driven;
     dev.joints_seconds += seconds_since(t0);
     // Local search.
@@ -120,42 +170,16 @@ Result<Device> design(Context& c, const Kit& kit, bool with_splitters) {
       if (c.objective.cancelled()) return Error{"reduction cancelled"};
     }
     if (!with_splitters) return dev;
-    // Splitter phase; repeated without refilling once the round budget is spent.
+    if (round > 0 && !added && dev.driven == previous) break;  // the refill changed nothing
+    // Splitter phase, repeated until the device is complete.
     t0 = Clock::now();
     bool pruned_any = false;
     for (;;) {
-      dev.nodes = find_branching_nodes(sk, c.frames, dev.driven, c.model.device_root);
-      dev.candidates = splitter_candidates(dev.nodes, kit, o.max_splitter_angle_deg * EIGEN_PI / 180.0);
-      dev.chosen.assign(dev.nodes.size(), -1);
-      if (dev.nodes.empty()) break;
-      // Branch gains: the error rise when a branch's bones go rigid.
-      std::vector<std::vector<uint8_t>> sets;
-      std::vector<std::pair<int, int>> which;
-      for (int ni = 0; ni < static_cast<int>(dev.nodes.size()); ++ni)
-        for (int b = 0; b < static_cast<int>(dev.nodes[ni].branches.size()); ++b) {
-          sets.push_back(dev.driven);
-          for (int j : dev.nodes[ni].branch_joints[b]) sets.back()[j] = 0;
-          which.push_back({ni, b});
-        }
-      const double base = c.objective.total(dev.driven);
-      const std::vector<double> e = c.objective.totals(sets);
-      if (c.objective.cancelled()) return Error{"reduction cancelled"};
-      report(o, "splitters", static_cast<int>(sets.size()), static_cast<int>(sets.size()), base);
-      std::vector<std::vector<double>> gain(dev.nodes.size());
-      for (size_t ni = 0; ni < dev.nodes.size(); ++ni) gain[ni].assign(dev.nodes[ni].branches.size(), 0.0);
-      for (size_t i = 0; i < which.size(); ++i) gain[which[i].first][which[i].second] = std::max(0.0, e[i] - base);
-      for (SplitterCandidate& cand : dev.candidates) {
-        cand.gain = 0.0;
-        for (size_t b = 0; b < cand.outlet_of_branch.size(); ++b)
-          if (cand.outlet_of_branch[b] >= 0) cand.gain += gain[cand.node][b];
-      }
-      Result<SplitterAssignment> sa = assign_splitters(sk, dev.nodes, dev.candidates, kit, dev.driven);
-      if (!sa) return Error{sa.error()};
-      dev.chosen = sa->chosen;
-      if (sa->pruned.empty()) break;
+      Result<std::vector<int>> pruned = splitter_pass(c, kit, dev);
+      if (!pruned) return Error{pruned.error()};
+      if (pruned->empty()) break;
       pruned_any = true;
-      dev.driven = sa->driven;
-      for (int r : sa->pruned) {  // close the dropped branches for later rounds
+      for (int r : *pruned) {  // close the dropped branches for the next refills
         std::vector<int> stack{r};
         while (!stack.empty()) {
           const int x = stack.back();
@@ -164,18 +188,31 @@ Result<Device> design(Context& c, const Kit& kit, bool with_splitters) {
           for (int y : children[x]) stack.push_back(y);
         }
       }
-      if (round + 1 < o.max_rounds) break;  // refill in the next round
     }
     dev.splitters_seconds += seconds_since(t0);
-    if (!pruned_any) return dev;
+    const double err = c.objective.total(dev.driven);
+    if (c.objective.cancelled()) return Error{"reduction cancelled"};
+    if (err < best_error * (1.0 - 1e-12) || best_error == std::numeric_limits<double>::infinity()) {
+      best_error = err;
+      best = dev;
+    }
+    previous = dev.driven;
     int count = 0, left = 0;
     for (int j = 0; j < n; ++j) count += dev.driven[j], left += allowed[j] && !dev.driven[j];
-    if (round + 1 >= o.max_rounds || count >= kit.joints || left == 0) {
-      // Nothing to refill: the last splitter pass already holds (it pruned only when refilling was possible).
-      if (round + 1 < o.max_rounds) continue;  // let the loop verify once more
-      return dev;
+    if (count >= kit.joints && !pruned_any) break;  // complete and the kit is used up
+    if (left == 0) {                                // joints left over, no open bone
+      if (reopened) break;
+      reopened = true;
+      allowed = c.candidates;
+      continue;
     }
+    if (!pruned_any) break;  // the greedy stopped with bones open: more joints would not help
   }
+  best.joints_seconds = dev.joints_seconds;
+  best.splitters_seconds = dev.splitters_seconds;
+  best.local_search_seconds = dev.local_search_seconds;
+  best.local_search_gain = dev.local_search_gain;
+  return best;
 }
 
 // Builds the plan's parts from the device (frames: docs/reduction.md).
@@ -185,7 +222,8 @@ void build_parts(const Context& c, const Kit& kit, const Device& dev, Plan& plan
   const int n = sk.joint_count();
   std::vector<int> node_at(n, -1);
   for (size_t i = 0; i < dev.nodes.size(); ++i)
-    if (dev.chosen[i] >= 0 && dev.candidates[dev.chosen[i]].type >= 0) node_at[dev.nodes[i].joint] = static_cast<int>(i);
+    if (dev.chosen[i] >= 0 && dev.candidates[dev.chosen[i]].type >= 0)
+      node_at[dev.nodes[i].joint] = static_cast<int>(i);
   std::vector<int> joint_part(n, -1), splitter_part(n, -1);
   std::vector<Eigen::Quaterniond> frame;  // world bind frame of each part
   // The part (and outlet) that the thing sitting at `x`, reached from its child `from`, plugs into.
@@ -194,7 +232,8 @@ void build_parts(const Context& c, const Kit& kit, const Device& dev, Plan& plan
       if (splitter_part[x] >= 0 && from >= 0) {
         const BranchingNode& b = dev.nodes[node_at[x]];
         const SplitterCandidate& cand = dev.candidates[dev.chosen[node_at[x]]];
-        const int bi = static_cast<int>(std::find(b.branches.begin(), b.branches.end(), from) - b.branches.begin());
+        const int bi =
+            static_cast<int>(std::find(b.branches.begin(), b.branches.end(), from) - b.branches.begin());
         *outlet = bi < static_cast<int>(b.branches.size()) ? cand.outlet_of_branch[bi] : 0;
         return splitter_part[x];
       }
@@ -222,11 +261,20 @@ void build_parts(const Context& c, const Kit& kit, const Device& dev, Plan& plan
       p.parent = feeder(x, sk.parents[x], &p.parent_outlet);
       // For a joint: walk from its parent joint, having come from x.
       const Eigen::Quaterniond o = outlet_frame(p.parent, p.parent_outlet);
+      // A joint feeding a freely oriented splitter at its own node takes the splitter's frame as its part
+      // frame (F = W K^-1, so K = F^-1 W), so the splitter plugs in along +x with no turn.
+      Eigen::Quaterniond part = f.part_frame(x);
       p.post = f.align[x];
+      if (node_at[x] >= 0 && dev.nodes[node_at[x]].inlet_joint == x &&
+          dev.nodes[node_at[x]].free_orientation) {
+        const BranchingNode& b = dev.nodes[node_at[x]];
+        part = (b.inlet_frame * dev.candidates[dev.chosen[node_at[x]]].orientation).normalized();
+        p.post = (part.conjugate() * f.world[x]).normalized();
+      }
       p.pre = (f.world[sk.parents[x]].conjugate() * o).normalized();
       p.rest_rotation = (p.pre.conjugate() * sk.bind_local[x].rotation * p.post.conjugate()).normalized();
       joint_part[x] = static_cast<int>(plan.parts.size());
-      frame.push_back(f.part_frame(x));
+      frame.push_back(part);
       plan.parts.push_back(p);
     }
     if (node_at[x] >= 0) {
@@ -287,7 +335,8 @@ Result<Plan> reduce(const Rig& rig, const Kit& kit, const ReductionOptions& opti
   const int n = sk.joint_count();
   if (n == 0) return Error{rig.source_path + ": the rig has no joints: nothing to reduce"};
   if (rig.samples.empty())
-    return Error{rig.source_path + ": the rig has no sample poses (no animation clips): nothing to fit the device to"};
+    return Error{rig.source_path +
+                 ": the rig has no sample poses (no animation clips): nothing to fit the device to"};
   if (kit.joints < 0) return Error{"kit " + kit.name + ": joints must be >= 0"};
   for (const SplitterType& t : kit.splitters)
     if (t.count < 0) return Error{"kit " + kit.name + ": splitter " + t.name + ": count must be >= 0"};
@@ -314,15 +363,17 @@ Result<Plan> reduce(const Rig& rig, const Kit& kit, const ReductionOptions& opti
   // Samples: fit, then the checker's numbers from the device-reached rotations.
   const std::vector<uint8_t> none(n, 0);
   plan.samples.resize(c.sample_index.size());
-  std::vector<double> pos(c.sample_index.size()), pos_rigid(pos.size()), att(pos.size()), att_rigid(pos.size()),
-      rigid(pos.size());
+  std::vector<double> pos(c.sample_index.size()), pos_rigid(pos.size()), att(pos.size()),
+      att_rigid(pos.size()), rigid(pos.size());
   auto one = [&](int i) {
     const SamplePose& sp = rig.samples[c.sample_index[i]];
     PlanSample& out = plan.samples[i];
     out.clip = sp.clip;
-    out.clip_name = sp.clip >= 0 && sp.clip < static_cast<int>(rig.clips.size()) ? rig.clips[sp.clip].name : "";
+    out.clip_name =
+        sp.clip >= 0 && sp.clip < static_cast<int>(rig.clips.size()) ? rig.clips[sp.clip].name : "";
     out.time = sp.time;
-    out.error = fit_pose(sk, c.model, c.objective.samples[i], dev->driven, options.fit, &out.local_rotations).objective;
+    out.error = fit_pose(sk, c.model, c.objective.samples[i], dev->driven, options.fit, &out.local_rotations)
+                    .objective;
     rigid[i] = fit_pose(sk, c.model, c.objective.samples[i], none, options.fit).objective;
     Matrix4dVector world_sample, world_dev;
     const std::vector<Eigen::Quaterniond> bind = bind_rotations(sk);
@@ -348,7 +399,8 @@ Result<Plan> reduce(const Rig& rig, const Kit& kit, const ReductionOptions& opti
     for (double x : v) s += x * x;
     return v.empty() ? 0.0 : std::sqrt(s / v.size());
   };
-  for (size_t i = 0; i < plan.samples.size(); ++i) plan.error_total += plan.samples[i].error, plan.error_rigid += rigid[i];
+  for (size_t i = 0; i < plan.samples.size(); ++i)
+    plan.error_total += plan.samples[i].error, plan.error_rigid += rigid[i];
   plan.position_error_total = rms(pos);
   plan.position_error_rigid = rms(pos_rigid);
   plan.position_error_attached_total = rms(att);
@@ -383,9 +435,9 @@ Result<std::vector<CurvePoint>> error_curve(const Rig& rig, const Kit& kit, int 
     p.joints = k;
     p.error = plan->error_total;
     p.ratio = plan->error_rigid > 0 ? plan->error_total / plan->error_rigid : 0.0;
-    p.position_ratio = plan->position_error_rigid > 0 ? plan->position_error_total / plan->position_error_rigid : 0.0;
-    const double g = k == 0 ? ja.error_start
-                            : ja.error_after[std::min<size_t>(k, ja.error_after.size()) - 1];
+    p.position_ratio =
+        plan->position_error_rigid > 0 ? plan->position_error_total / plan->position_error_rigid : 0.0;
+    const double g = k == 0 ? ja.error_start : ja.error_after[std::min<size_t>(k, ja.error_after.size()) - 1];
     p.greedy_ratio = ja.error_start > 0 ? (ja.error_after.empty() && k > 0 ? 1.0 : g / ja.error_start) : 0.0;
     if (options.progress) options.progress(ReductionProgress{k, max_joints, p.error, "curve"});
     out.push_back(p);

@@ -1,5 +1,6 @@
 #include "core/splitter_candidates.h"
 
+#include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -66,6 +67,12 @@ std::vector<BranchingNode> find_branching_nodes(const Skeleton& sk, const BoneFr
         break;
       }
     b.inlet_frame = b.inlet_joint >= 0 ? frames.part_frame(b.inlet_joint) : frames.world[device_root];
+    b.free_orientation = b.inlet_joint < 0 || b.inlet_joint == b.joint;
+    if (b.inlet_joint == b.joint) {
+      const Eigen::Vector3d in = frames.position[b.joint] - frames.position[sk.parents[b.joint]];
+      if (in.norm() > 1e-6 * (1.0 + frames.position[b.joint].norm()))
+        b.incoming = (b.inlet_frame.conjugate() * in).normalized();
+    }
     for (int c : b.branches) {
       Eigen::Vector3d d = frames.position[c] - frames.position[b.joint];
       if (d.norm() < 1e-6 * (1.0 + frames.position[b.joint].norm())) d = frames.direction[c];
@@ -87,6 +94,27 @@ void twist_kabsch(const std::vector<Eigen::Vector3d>& d, const std::vector<Eigen
   }
   const double theta = (std::abs(c) + std::abs(s) > 1e-15) ? std::atan2(s, c) : 0.0;
   *q = Eigen::Quaterniond(Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitX()));
+  *max_angle = 0.0;
+  *mean_angle = 0.0;
+  for (size_t i = 0; i < d.size(); ++i) {
+    const double a = std::acos(std::clamp((*q * d[i]).dot(g[i]), -1.0, 1.0));
+    *max_angle = std::max(*max_angle, a);
+    *mean_angle += a / static_cast<double>(d.size());
+  }
+}
+
+// Best rotation taking the outlet directions d onto the branch directions g, plus the inlet axis +x onto
+// `incoming` (weight 1) when that is non-zero: weighted Kabsch (SVD, proper rotation).
+void free_kabsch(const std::vector<Eigen::Vector3d>& d, const std::vector<Eigen::Vector3d>& g,
+                 const Eigen::Vector3d& incoming, Eigen::Quaterniond* q, double* max_angle,
+                 double* mean_angle) {
+  Eigen::Matrix3d m = Eigen::Matrix3d::Zero();
+  for (size_t i = 0; i < d.size(); ++i) m += g[i] * d[i].transpose();
+  if (incoming.squaredNorm() > 0.5) m += incoming * Eigen::Vector3d::UnitX().transpose();
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(m, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Eigen::Matrix3d s = Eigen::Matrix3d::Identity();
+  if ((svd.matrixU() * svd.matrixV().transpose()).determinant() < 0.0) s(2, 2) = -1.0;
+  *q = Eigen::Quaterniond(Eigen::Matrix3d(svd.matrixU() * s * svd.matrixV().transpose())).normalized();
   *max_angle = 0.0;
   *mean_angle = 0.0;
   for (size_t i = 0; i < d.size(); ++i) {
@@ -128,7 +156,10 @@ std::vector<SplitterCandidate> splitter_candidates(const std::vector<BranchingNo
         c.node = ni;
         c.type = t;
         c.outlet_of_branch = assign;
-        twist_kabsch(d, g, &c.orientation, &c.max_angle, &c.mean_angle);
+        if (node.free_orientation)
+          free_kabsch(d, g, node.incoming, &c.orientation, &c.max_angle, &c.mean_angle);
+        else
+          twist_kabsch(d, g, &c.orientation, &c.max_angle, &c.mean_angle);
         if (c.max_angle > max_angle) return;
         auto it = best.find(mask);
         if (it == best.end() || c.mean_angle < it->second.mean_angle - 1e-12) best[mask] = c;

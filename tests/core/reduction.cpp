@@ -13,9 +13,10 @@ Kit kit_of(int joints, int five, int y, int h) {
   Kit k;
   k.name = "test";
   k.joints = joints;
-  k.splitters = {{"5-way", five, {{1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}}, {0, 0, 0, 0, 0}},
-                 {"Y", y, {{0.5, 0.8660254037844386, 0}, {0.5, -0.8660254037844386, 0}}, {0, 0}},
-                 {"H", h, {{1, 0, 0}, {0, 0.8660254037844386, 0.5}, {0, -0.8660254037844386, 0.5}}, {0, 0, 0}}};
+  k.splitters = {
+      {"5-way", five, {{1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}}, {0, 0, 0, 0, 0}},
+      {"Y", y, {{0.5, 0.8660254037844386, 0}, {0.5, -0.8660254037844386, 0}}, {0, 0}},
+      {"H", h, {{1, 0, 0}, {0, 0.8660254037844386, 0.5}, {0, -0.8660254037844386, 0.5}}, {0, 0, 0}}};
   return k;
 }
 
@@ -54,7 +55,8 @@ void check_plan(const Rig& rig, const Kit& kit, const Plan& plan) {
         CHECK(quat_angle(p.pre * s.device_rotations[i] * p.post, s.local_rotations[p.joint]) < 1e-9);
     }
     for (int j = 0; j < sk.joint_count(); ++j)
-      if (plan.part_driving(j) < 0) CHECK(quat_angle(s.local_rotations[j], sk.bind_local[j].rotation) < 1e-12);
+      if (plan.part_driving(j) < 0)
+        CHECK(quat_angle(s.local_rotations[j], sk.bind_local[j].rotation) < 1e-12);
     // The reported errors come back from the rotations alone.
     Matrix4dVector dev, ref;
     const Pose& pose = rig.samples[static_cast<size_t>(&s - plan.samples.data())].pose;
@@ -133,6 +135,39 @@ TEST_CASE("reduce: the same plan with 1 and 2 threads", "[reduction][threads]") 
   }
   CHECK(a->error_total == b->error_total);  // bit for bit
   CHECK(a->local_search_gain == b->local_search_gain);
+}
+
+TEST_CASE("reduce: a bigger kit never does worse", "[reduction]") {
+  // The paper's 18-joint kit holds the default kit (8 joints, one splitter of each type) and more.
+  for (unsigned seed : {4u, 6u, 9u}) {
+    INFO("seed " << seed);
+    const Rig rig = test::make_branching_rig(6, seed);
+    Result<Plan> small = reduce(rig, kit_of(8, 1, 1, 1), {});
+    Result<Plan> big = reduce(rig, kit_of(18, 3, 2, 2), {});
+    REQUIRE(small);
+    REQUIRE(big);
+    check_plan(rig, kit_of(18, 3, 2, 2), *big);
+    CHECK(big->error_total <= small->error_total * (1.0 + 1e-6));
+    CHECK(big->joint_part_count() >= small->joint_part_count());
+  }
+}
+
+TEST_CASE("reduce: a joint at a branching node carries the splitter it feeds straight on", "[reduction]") {
+  const Rig rig = test::make_branching_rig(6, 4);
+  int seen = 0;
+  for (const Kit& kit : {kit_of(8, 1, 1, 1), kit_of(10, 2, 2, 2)}) {
+    Result<Plan> plan = reduce(rig, kit, {});
+    REQUIRE(plan);
+    for (const PlanPart& p : plan->parts) {
+      if (p.kind != PartKind::kSplitter || p.parent < 0) continue;
+      const PlanPart& feeder = plan->parts[p.parent];
+      // Plugged into the joint at its own node: the joint's part frame is the splitter's (no turn).
+      if (feeder.kind != PartKind::kJoint || feeder.joint != p.joint) continue;
+      ++seen;
+      CHECK(quat_angle(p.orientation, Eigen::Quaterniond::Identity()) < 1e-9);
+    }
+  }
+  CHECK(seen > 0);
 }
 
 TEST_CASE("error_curve: error never increases with more joints", "[reduction]") {

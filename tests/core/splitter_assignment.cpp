@@ -5,6 +5,7 @@
 
 #include "core/bone_frames.h"
 #include "core/ilp_solver.h"
+#include "core/transform.h"
 #include "reduction_test_rigs.h"
 #include "test_support.h"
 
@@ -18,7 +19,8 @@ Kit published_kit(int joints, int five, int y, int h) {
   k.joints = joints;
   SplitterType t5{"5-way", five, {{1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}}, {0, 0, 0, 0, 0}};
   SplitterType ty{"Y", y, {{0.5, 0.8660254037844386, 0}, {0.5, -0.8660254037844386, 0}}, {0, 0}};
-  SplitterType th{"H", h, {{1, 0, 0}, {0, 0.8660254037844386, 0.5}, {0, -0.8660254037844386, 0.5}}, {0, 0, 0}};
+  SplitterType th{
+      "H", h, {{1, 0, 0}, {0, 0.8660254037844386, 0.5}, {0, -0.8660254037844386, 0.5}}, {0, 0, 0}};
   k.splitters = {t5, ty, th};
   return k;
 }
@@ -94,7 +96,81 @@ TEST_CASE("splitter_candidates: a 5-way fork gets the right outlet assignment", 
   }
 }
 
-TEST_CASE("splitter_assignment: ILP solutions respect every constraint and the kit", "[splitter_assignment]") {
+// root -> 1 -> 2 (along r * x) -> five arms along r * the 5-way's outlets: a fork turned by a general
+// rotation, not a twist about the first bone.
+static Rig turned_fork_rig(const Eigen::Quaterniond& r, bool arms_at_root) {
+  std::vector<int> parents = {-1, 0, 1};
+  std::vector<Eigen::Vector3d> offsets = {{0, 0, 0}, {1, 0, 0}, r * Eigen::Vector3d(1, 0, 0)};
+  const int fork = arms_at_root ? 0 : 2;
+  for (Eigen::Vector3d d : {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 1, 0), Eigen::Vector3d(0, -1, 0),
+                            Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(0, 0, -1)}) {
+    if (arms_at_root && d.x() > 0.5) continue;  // the root's first child is the 1 -> 2 chain
+    parents.push_back(fork);
+    offsets.push_back(r * d);
+    parents.push_back(static_cast<int>(parents.size()) - 1);
+    offsets.push_back(r * d * 0.5);
+  }
+  return test::make_test_rig(parents, offsets, 2, 3, 0.5, false);
+}
+
+TEST_CASE("splitter_candidates: a splitter fed by the joint at its node or by the base turns freely",
+          "[splitter_candidates]") {
+  const Eigen::Quaterniond r(Eigen::AngleAxisd(0.9, Eigen::Vector3d(0.3, 1.0, -0.5).normalized()));
+  const Kit kit = published_kit(8, 1, 0, 0);
+  {
+    // The joint at the fork (2) is driven: its incoming segment 1 -> 2 is r * x, the arms r * outlets.
+    const Rig rig = turned_fork_rig(r, false);
+    const Skeleton& sk = rig.skeleton;
+    std::vector<uint8_t> driven(sk.joint_count(), 0);
+    driven[2] = 1;
+    for (int arm = 0; arm < 5; ++arm) driven[3 + 2 * arm] = 1;
+    const std::vector<BranchingNode> nodes = find_branching_nodes(sk, bone_frames(sk), driven, 0);
+    REQUIRE(nodes.size() == 1);
+    CHECK(nodes[0].inlet_joint == 2);
+    CHECK(nodes[0].free_orientation);
+    CHECK((nodes[0].inlet_frame * nodes[0].incoming - r * Eigen::Vector3d::UnitX()).norm() < 1e-9);
+    bool full = false;
+    for (const SplitterCandidate& c : splitter_candidates(nodes, kit, 60.0 * EIGEN_PI / 180.0))
+      if (c.covered() == 5) {
+        full = true;
+        CHECK(c.outlet_of_branch == std::vector<int>({0, 1, 2, 3, 4}));
+        CHECK(c.max_angle < 1e-9);
+        // The splitter's world frame is r: its inlet axis continues the incoming segment.
+        CHECK(quat_angle(nodes[0].inlet_frame * c.orientation, r) < 1e-9);
+      }
+    CHECK(full);
+    // Fed from bone 1 through the undriven bone 2, it may only twist: the turn r is out of reach.
+    driven[2] = 0;
+    driven[1] = 1;
+    const std::vector<BranchingNode> fixed = find_branching_nodes(sk, bone_frames(sk), driven, 0);
+    REQUIRE(fixed.size() == 1);
+    CHECK(fixed[0].inlet_joint == 1);
+    CHECK_FALSE(fixed[0].free_orientation);
+    for (const SplitterCandidate& c : splitter_candidates(fixed, kit, 60.0 * EIGEN_PI / 180.0))
+      if (c.type >= 0)
+        CHECK(Eigen::AngleAxisd(c.orientation).axis().cross(Eigen::Vector3d::UnitX()).norm() < 1e-9);
+  }
+  {
+    // Arms at the root, nothing driven above: the base feeds the splitter, any orientation goes.
+    const Rig rig = turned_fork_rig(r, true);
+    const Skeleton& sk = rig.skeleton;
+    std::vector<uint8_t> driven(sk.joint_count(), 0);
+    driven[1] = 1;
+    for (int arm = 0; arm < 4; ++arm) driven[3 + 2 * arm] = 1;
+    const std::vector<BranchingNode> nodes = find_branching_nodes(sk, bone_frames(sk), driven, 0);
+    REQUIRE(nodes.size() == 1);
+    CHECK(nodes[0].inlet_joint == -1);
+    CHECK(nodes[0].free_orientation);
+    CHECK(nodes[0].incoming.norm() == 0.0);
+    double best = 10.0;
+    for (const SplitterCandidate& c : splitter_candidates(nodes, kit, 60.0 * EIGEN_PI / 180.0))
+      if (c.covered() == 4) best = std::min(best, c.max_angle);
+    CHECK(best < 1e-9);
+  }
+}
+
+TEST_CASE("splitter_assignment: ILP solutions respect every constraint and the kit",
+          "[splitter_assignment]") {
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   int checked = 0;

@@ -51,3 +51,6 @@ add_subdirectory(assets)
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()
+if(TANGIBLE_FUZZ)
+  add_subdirectory(tests/fuzz)  # libFuzzer harnesses (clang); hw/ defines its own fuzz_decoder
+endif()

@@ -51,6 +51,19 @@ configure build -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j "$jobs"
 (cd build && ctest -j "$jobs" --output-on-failure --timeout 600)
 
+echo "== short fuzz runs (libFuzzer): protocol decoder and glTF importer, 20 s each"
+CC=clang CXX=clang++ configure build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTANGIBLE_FUZZ=ON \
+  -DBUILD_TESTING=OFF -DTANGIBLE_BUILD_APP=OFF -DTANGIBLE_BUILD_BENCH=OFF -DTANGIBLE_BUILD_FIRMWARE=OFF
+cmake --build build-fuzz -j "$jobs" --target fuzz_decoder fuzz_gltf_import
+mkdir -p build-fuzz/corpus-decoder build-fuzz/corpus-gltf build-fuzz/seeds-gltf
+build-fuzz/hw/fuzz_decoder -max_total_time=20 -artifact_prefix=build-fuzz/ build-fuzz/corpus-decoder hw/fuzz/corpus
+if [ -d ../shared/corpus ]; then
+  cp -f ../shared/corpus/bad-inputs/assimp_*/*.gltf ../shared/corpus/RiggedSimple/*.glb \
+    ../shared/corpus/RiggedFigure/*.glb build-fuzz/seeds-gltf/ 2>/dev/null || true
+fi
+build-fuzz/tests/fuzz/fuzz_gltf_import -dict=tests/fuzz/gltf.dict -max_len=60000 -timeout=10 -rss_limit_mb=2048 \
+  -max_total_time=20 -artifact_prefix=build-fuzz/ build-fuzz/corpus-gltf build-fuzz/seeds-gltf
+
 echo "== AddressSanitizer + UndefinedBehaviorSanitizer build and tests"
 configure build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
   -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g" -DTANGIBLE_SANITIZE=ON -DTANGIBLE_BUILD_BENCH=OFF \

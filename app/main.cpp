@@ -41,6 +41,8 @@ int main(int argc, char** argv) {
   cli.add_option("--frames", main_opts.frames, "Frames to run before --screenshot (default 30)");
   cli.add_option("--bench-frames", main_opts.bench_frames, "Render N frames and print the median frame time");
   cli.add_flag("--auto-reduce", main_opts.auto_reduce, "Window: run the reduction once open (with --screenshot: wait)");
+  cli.add_option("--tab", main_opts.tab, "Window: tab to show once ready")
+      ->check(CLI::IsMember({"inspect", "kit", "reduce", "instructions", "live"}));
   cli.add_flag("--headless", main_opts.headless, "Run the headless main job even when a display exists");
   cli.add_option("--out", main_opts.out_dir, "Output folder of the headless main job (default ./tangible-out)");
 

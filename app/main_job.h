@@ -10,6 +10,7 @@ struct MainJobOptions {
   std::string screenshot;  // PNG path: save the window after `frames` frames and exit
   int frames = 30;
   int bench_frames = 0;    // > 0: render this many frames, print the median frame time, exit
+  std::string tab;         // window: tab to show once ready (inspect, kit, reduce, instructions, live)
   bool headless = false;   // force the headless pipeline
   bool auto_reduce = false; // window: press Reduce once it opens (tests, docs screenshots)
   std::string out_dir = "tangible-out";

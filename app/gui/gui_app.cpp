@@ -132,7 +132,13 @@ int run_gui(const MainJobOptions& options) {
         if (!reduction_started) std::fprintf(stderr, "tangible: reduce: %s\n", ws.reduction_error.c_str());
       }
       ws.poll_reduction();
+      if (frames_since_ready == 1 && !options.tab.empty()) {
+        static const char* const kTabs[] = {"inspect", "kit", "reduce", "instructions", "live"};
+        for (int i = 0; i < 5; ++i)
+          if (options.tab == kTabs[i]) ui.select_tab = i;
+      }
       ws.update(bench ? 1.0 / 60.0 : dt);
+      update_live(ui.live, ws, bench ? 1.0 / 60.0 : dt);  // the live pose overrides the workspace's pose
 
       ImGui_ImplOpenGL3_NewFrame();
       ImGui_ImplGlfw_NewFrame();

@@ -3,6 +3,8 @@
 #pragma once
 
 #include "app/gui/file_browser.h"
+#include "app/gui/instructions_panel.h"
+#include "app/gui/live_panel.h"
 #include "app/gui/workspace.h"
 
 namespace tangible::app {
@@ -16,7 +18,9 @@ struct UiState {
   float mesh_opacity = 1.0f;
   bool quit = false;
   float ui_scale = 1.0f;  // content scale (high-DPI)
-  int select_tab = -1;    // 0 Inspect, 1 Kit, 2 Reduce: selected on the next frame (scripted actions)
+  int select_tab = -1;    // 0 Inspect, 1 Kit, 2 Reduce, 3 Instructions, 4 Live: selected next frame
+  InstructionsPanelState instructions;  // owns GL resources: destroyed with the UiState, before the context
+  LivePanelState live;
 };
 
 void draw_menu_bar(Workspace& ws, UiState& ui);       // menu_bar.cpp: File, View

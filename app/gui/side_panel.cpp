@@ -1,5 +1,6 @@
 // Side panel: a fixed window on the left, below the menu bar, full height minus the timeline. Shows a load
-// error banner (with a Dismiss button) above three tabs: Inspect, Kit, Reduce.
+// error banner (with a Dismiss button) above the tabs: Inspect, Kit, Reduce,
+// Instructions, Live.
 #include <imgui.h>
 
 #include "app/gui/panels.h"
@@ -41,6 +42,14 @@ void draw_side_panel(Workspace& ws, UiState& ui) {
     }
     if (ImGui::BeginTabItem("Reduce", nullptr, ui.select_tab == 2 ? ImGuiTabItemFlags_SetSelected : 0)) {
       draw_reduce_tab(ws, ui);
+      ImGui::EndTabItem();
+    }
+    if (ImGui::BeginTabItem("Instructions", nullptr, ui.select_tab == 3 ? ImGuiTabItemFlags_SetSelected : 0)) {
+      draw_instructions_panel(ui.instructions, ws);
+      ImGui::EndTabItem();
+    }
+    if (ImGui::BeginTabItem("Live", nullptr, ui.select_tab == 4 ? ImGuiTabItemFlags_SetSelected : 0)) {
+      draw_live_panel(ui.live, ws);
       ImGui::EndTabItem();
     }
     ImGui::EndTabBar();

@@ -4,7 +4,8 @@
 // splitter (or nothing changes any more): the greedy joint phase (joint_assignment.h), a local search
 // that moves joints while the error drops (local_search.h), the splitter phase as an ILP
 // (splitter_assignment.h) which may drop branches; dropped branches are closed and their joints are
-// placed again. The result never uses more joints or splitters than the kit holds.
+// placed again (closed branches are reopened once if joints are left with no open bone). The best
+// complete device over the rounds is kept. The result never uses more joints or splitters than the kit.
 #pragma once
 
 #include <atomic>

@@ -136,3 +136,38 @@ TEST_CASE("plan_json: a corpus plan round-trips and the independent checker reco
     CHECK(std::stod(m[1]) == Approx(ours).margin(2e-4));
   }
 }
+
+TEST_CASE("reduce: on corpus rigs a bigger kit does no worse and spare joints are placed",
+          "[reduction][corpus]") {
+  TANGIBLE_REQUIRE_CORPUS();
+  io::ImportOptions io_opts;
+  io_opts.load_mesh = true;
+  ReductionOptions opts;
+  opts.max_samples = 16;
+  Result<Kit> paper = io::read_kit((test::source_dir() / "assets/kits/paper-18.json").string());
+  REQUIRE(paper);
+  {
+    // The Horse: the first implementation gave the paper-18 kit a worse device than the default kit
+    // (pruned branches closed for good; twist-only splitters at the base-fed hips).
+    Result<Rig> rig = io::import_gltf((test::corpus_dir() / "QuaterniusHorse/Horse.glb").string(), io_opts);
+    REQUIRE(rig);
+    Result<Plan> small = reduce(*rig, default_kit(), opts);
+    Result<Plan> big = reduce(*rig, *paper, opts);
+    REQUIRE(small);
+    REQUIRE(big);
+    INFO("default " << small->error_total / small->error_rigid << ", paper-18 "
+                    << big->error_total / big->error_rigid);
+    CHECK(big->error_total <= small->error_total);
+    CHECK(big->joint_part_count() == 18);
+    // With both hind legs and the tail on the hip splitter, 8 joints leave well under a tenth.
+    CHECK(small->error_total < 0.1 * small->error_rigid);
+  }
+  {
+    // The Snake: a pruned branch used to leave the 8th joint of the default kit unplaced.
+    Result<Rig> rig = io::import_gltf((test::corpus_dir() / "QuaterniusSnake/Snake.glb").string(), io_opts);
+    REQUIRE(rig);
+    Result<Plan> plan = reduce(*rig, default_kit(), opts);
+    REQUIRE(plan);
+    CHECK(plan->joint_part_count() == 8);
+  }
+}

@@ -59,13 +59,22 @@ CC=clang CXX=clang++ configure build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTA
   -DBUILD_TESTING=OFF -DTANGIBLE_BUILD_APP=OFF -DTANGIBLE_BUILD_BENCH=OFF -DTANGIBLE_BUILD_FIRMWARE=OFF
 cmake --build build-fuzz -j "$jobs" --target fuzz_decoder fuzz_gltf_import
 mkdir -p build-fuzz/corpus-decoder build-fuzz/corpus-gltf build-fuzz/seeds-gltf
-build-fuzz/hw/fuzz_decoder -max_total_time=20 -artifact_prefix=build-fuzz/ build-fuzz/corpus-decoder hw/fuzz/corpus
+fuzz() {  # fuzz <name> <libFuzzer arguments...>: the log goes to build-fuzz/<name>.log, its tail to the terminal
+  local name=$1; shift
+  if ! "build-fuzz/$@" > "build-fuzz/$name.log" 2>&1; then
+    tail -40 "build-fuzz/$name.log"; echo "fuzzing $name found a failure (build-fuzz/$name.log)" >&2; return 1
+  fi
+  grep -E "^Done|stat::number_of_executed_units" "build-fuzz/$name.log" | tail -1 | sed "s/^/  $name: /"
+}
+fuzz decoder hw/fuzz_decoder -max_total_time=20 -print_final_stats=1 -artifact_prefix=build-fuzz/ \
+  build-fuzz/corpus-decoder hw/fuzz/corpus
 if [ -d ../shared/corpus ]; then
   cp -f ../shared/corpus/bad-inputs/assimp_*/*.gltf ../shared/corpus/RiggedSimple/*.glb \
     ../shared/corpus/RiggedFigure/*.glb build-fuzz/seeds-gltf/ 2>/dev/null || true
 fi
-build-fuzz/tests/fuzz/fuzz_gltf_import -dict=tests/fuzz/gltf.dict -max_len=60000 -timeout=10 -rss_limit_mb=2048 \
-  -max_total_time=20 -artifact_prefix=build-fuzz/ build-fuzz/corpus-gltf build-fuzz/seeds-gltf
+fuzz gltf_import tests/fuzz/fuzz_gltf_import -dict=tests/fuzz/gltf.dict -max_len=60000 -timeout=10 \
+  -rss_limit_mb=2048 -max_total_time=20 -print_final_stats=1 -artifact_prefix=build-fuzz/ \
+  build-fuzz/corpus-gltf build-fuzz/seeds-gltf
 
 echo "== AddressSanitizer + UndefinedBehaviorSanitizer build and tests"
 configure build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \

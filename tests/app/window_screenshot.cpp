@@ -21,7 +21,10 @@ bool have_xvfb() { return std::system("command -v xvfb-run > /dev/null 2>&1") ==
 fs::path screenshot(const fs::path& character, const std::string& name, const std::string& extra = "") {
   const fs::path dir = test::scratch_dir("window_" + name);
   const fs::path png = dir / (name + ".png");
-  const std::string cmd = "XDG_CONFIG_HOME=" + test::quote(dir / "config") +
+  // detect_leaks=0: under the sanitizer build, Mesa's dlopen'ed llvmpipe/X driver leaks ~5 KB at exit from a
+  // module LeakSanitizer cannot name (so no suppression can match it); our own code's leaks are covered by
+  // every other test. No effect on builds without sanitizers.
+  const std::string cmd = "ASAN_OPTIONS=detect_leaks=0 XDG_CONFIG_HOME=" + test::quote(dir / "config") +
                           " timeout 900 xvfb-run -a -s '-screen 0 1400x900x24' " + test::quote(test::tangible_exe()) +
                           " " + test::quote(character) + " --screenshot " + test::quote(png) + " --frames 4 " + extra +
                           " > " + test::quote(dir / "log.txt") + " 2>&1";
@@ -69,7 +72,10 @@ TEST_CASE("window: a missing character shows the error and the screenshot still 
   }
   const fs::path dir = test::scratch_dir("window_missing");
   const fs::path png = dir / "missing.png";
-  const std::string cmd = "XDG_CONFIG_HOME=" + test::quote(dir / "config") + " timeout 300 xvfb-run -a " +
+  // detect_leaks=0: under the sanitizer build, Mesa's dlopen'ed llvmpipe/X driver leaks ~5 KB at exit from a
+  // module LeakSanitizer cannot name (so no suppression can match it); our own code's leaks are covered by
+  // every other test. No effect on builds without sanitizers.
+  const std::string cmd = "ASAN_OPTIONS=detect_leaks=0 XDG_CONFIG_HOME=" + test::quote(dir / "config") + " timeout 300 xvfb-run -a " +
                           test::quote(test::tangible_exe()) + " " + test::quote(dir / "nope.glb") +
                           " --screenshot " + test::quote(png) + " --frames 3 > " + test::quote(dir / "log.txt") +
                           " 2>&1";

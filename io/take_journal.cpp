@@ -102,13 +102,13 @@ bool decode_payload(const uint8_t* p, size_t n, int joints, int roots, RecorderE
     in.get(k.time);
     k.rotations.resize(joints);
     for (Eigen::Quaterniond& q : k.rotations) {
-      float c[4];
+      float c[4] = {};  // the size check above guarantees the bytes; zero keeps -Wmaybe-uninitialized quiet
       for (float& x : c) in.get(x);
       q = Eigen::Quaterniond(c[3], c[0], c[1], c[2]);
     }
     k.root_translations.resize(roots);
     for (Eigen::Vector3d& t : k.root_translations) {
-      float c[3];
+      float c[3] = {};
       for (float& x : c) in.get(x);
       t = Eigen::Vector3d(c[0], c[1], c[2]);
     }

@@ -21,6 +21,7 @@ struct CurveOptions {
   std::string rig, kit, plot;
   int max_joints = 10, threads = 0, max_samples = 64;
   double max_angle = 60.0;
+  double marker_weight = ErrorModelOptions{}.marker_weight;  // mu of Eq. 1; 0 = positions only (the paper)
 };
 
 // A small RGB canvas with lines and 3x5 digits, enough for an honest plot.
@@ -103,6 +104,7 @@ int run_curve(const CurveOptions& o) {
   ro.threads = o.threads;
   ro.max_samples = o.max_samples;
   ro.max_splitter_angle_deg = o.max_angle;
+  ro.error.marker_weight = o.marker_weight;
   ro.progress = [](const ReductionProgress& p) {
     if (p.phase == "curve") std::fprintf(stderr, "\rcurve %d / %d joints   ", p.done, p.total), std::fflush(stderr);
   };
@@ -132,6 +134,9 @@ RegisterCommand reg{{"curve", "Print device error versus number of joints (CSV),
                        cmd.add_option("--threads", o->threads, "Worker threads (0 = one per core)");
                        cmd.add_option("--max-samples", o->max_samples, "Sample poses used (0 = all; default 64)");
                        cmd.add_option("--max-angle", o->max_angle, "Splitter outlet filter in degrees (default 60)");
+                       cmd.add_option("--marker-weight", o->marker_weight,
+                                      "Weight of the twist markers in the objective (default 0.5; 0 = node positions only, as in the paper)")
+                           ->check(CLI::NonNegativeNumber);
                        return [o] { return run_curve(*o); };
                      }}};
 

@@ -12,7 +12,7 @@
 #include "hw/pty.h"
 #include "hw/serial_reader.h"
 #include "hw/state_publisher.h"
-#include "tests/hw/device_fixtures.h"
+#include "tests/plan_fixtures.h"
 
 using namespace tangible;
 using namespace tangible::hw;

@@ -1,5 +1,6 @@
 #include "core/device_binding.h"
 
+#include "plan_fixtures.h"
 #include "test_support.h"
 
 using namespace tangible;
@@ -8,36 +9,14 @@ namespace {
 
 // J1 (base) -> S1 (5-way) -> outlet 0: J2, outlet 2: J3 -> phantom P1 -> J4
 Plan small_plan() {
-  Plan plan;
-  SplitterType five;
-  five.name = "5-way";
-  five.count = 1;
-  five.outlet_directions = {{1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
-  five.outlet_twists.assign(5, 0.0);
-  SplitterType y;
-  y.name = "Y";
-  y.count = 1;
-  y.outlet_directions = {{0.5, 0.866, 0}, {0.5, -0.866, 0}};
-  y.outlet_twists.assign(2, 0.0);
-  plan.kit.splitters = {five, y};
-  auto add = [&](PartKind kind, const char* label, int parent, int outlet, int type = -1,
-                 bool phantom = false) {
-    PlanPart p;
-    p.kind = kind;
-    p.label = label;
-    p.parent = parent;
-    p.parent_outlet = outlet;
-    p.splitter_type = type;
-    p.phantom = phantom;
-    plan.parts.push_back(p);
-  };
-  add(PartKind::kJoint, "J1", -1, 0);
-  add(PartKind::kSplitter, "S1", 0, 0, 0);
-  add(PartKind::kJoint, "J2", 1, 0);
-  add(PartKind::kJoint, "J3", 1, 2);
-  add(PartKind::kSplitter, "P1", 3, 0, -1, true);
-  add(PartKind::kJoint, "J4", 4, 0);
-  return plan;
+  test::PlanBuilder b(test::default_test_kit());
+  const int j1 = b.joint("J1", -1, 0);
+  const int s1 = b.splitter("S1", j1, 0, 0);
+  b.joint("J2", s1, 0);
+  const int j3 = b.joint("J3", s1, 2);
+  const int p1 = b.phantom("P1", j3, 0);
+  b.joint("J4", p1, 0);
+  return b.plan;
 }
 
 PhysicalPart joint(uint32_t id, uint32_t parent, int port) {

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "core/instruction_fixtures.h"
+#include "plan_fixtures.h"
 #include "test_support.h"
 
 using namespace tangible;

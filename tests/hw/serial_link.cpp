@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <thread>
 
-#include "device_fixtures.h"
+#include "plan_fixtures.h"
 #include "hw/device_simulator.h"
 #include "hw/posix_serial_port.h"
 #include "hw/pty.h"

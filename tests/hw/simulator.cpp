@@ -2,7 +2,7 @@
 #include <cmath>
 #include <fstream>
 
-#include "device_fixtures.h"
+#include "plan_fixtures.h"
 #include "hw/device_description.h"
 #include "hw/device_simulator.h"
 #include "hw/fault_spec.h"

@@ -9,7 +9,7 @@
 #include <set>
 #include <sstream>
 
-#include "device_fixtures.h"
+#include "plan_fixtures.h"
 #include "hw/device_simulator.h"
 #include "hw/host_link.h"
 #include "hw/pty.h"

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "core/instruction_fixtures.h"
+#include "plan_fixtures.h"
 #include "render/device_renderer.h"
 #include "render/image_io.h"
 #include "render/instruction_views.h"

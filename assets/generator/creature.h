@@ -3,6 +3,7 @@
 // clip's local rotation of a joint is a rotation about world-aligned axes through the joint.
 #pragma once
 
+#include <algorithm>
 #include <functional>
 #include <string>
 #include <vector>
@@ -11,6 +12,14 @@
 #include <Eigen/Geometry>
 
 namespace tangible::gen {
+
+constexpr double kTau = 6.28318530717958647692;  // a full turn, radians
+
+// Smoothstep of x clamped to [0, 1]: 0 -> 0, 1 -> 1, zero slope at both ends (clip envelopes).
+inline double smooth(double x) {
+  x = std::clamp(x, 0.0, 1.0);
+  return x * x * (3 - 2 * x);
+}
 
 // A solid attached to one joint; the body is the smooth union of all solids.
 struct Shape {

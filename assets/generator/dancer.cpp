@@ -5,7 +5,6 @@
 
 namespace tangible::gen {
 namespace {
-constexpr double kTau = 6.28318530717958647692;
 using V = Eigen::Vector3d;
 }  // namespace
 

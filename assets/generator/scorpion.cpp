@@ -7,13 +7,7 @@
 
 namespace tangible::gen {
 namespace {
-constexpr double kTau = 6.28318530717958647692;
 using V = Eigen::Vector3d;
-
-double smooth(double x) {
-  x = std::clamp(x, 0.0, 1.0);
-  return x * x * (3 - 2 * x);
-}
 }  // namespace
 
 Creature make_scorpion() {

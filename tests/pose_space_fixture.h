@@ -41,7 +41,11 @@ struct PoseSpaceFixture {
   }
 };
 
-inline Eigen::Quaterniond random_rotation(std::mt19937& rng, double max_angle) {
+// Not called random_rotation: tests/core/reduction_test_rigs.h has an inline function of that name and
+// signature with another body, and the two in one test executable broke the one-definition rule (the
+// linker kept one copy for every call it did not inline, so at -O0/-O1 this fixture silently drew other
+// rotations and other samples than at -O3).
+inline Eigen::Quaterniond random_fixture_rotation(std::mt19937& rng, double max_angle) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   const Eigen::Vector3d axis = Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized();
   return Eigen::Quaterniond(Eigen::AngleAxisd(max_angle * std::abs(u(rng)), axis));
@@ -62,7 +66,7 @@ inline PoseSpaceFixture make_pose_space_fixture(int joints, int controlled, int 
     sk.gltf_nodes.push_back(j + 1);
     Trs t;
     t.translation = j == 0 ? Eigen::Vector3d::Zero() : Eigen::Vector3d(0.1, 0.02 * u(rng), 0.02 * u(rng));
-    t.rotation = random_rotation(rng, 0.4);
+    t.rotation = random_fixture_rotation(rng, 0.4);
     sk.bind_local.push_back(t);
     sk.default_local.push_back(t);
     sk.root_parent_world.push_back(Eigen::Matrix4d::Identity());
@@ -79,8 +83,8 @@ inline PoseSpaceFixture make_pose_space_fixture(int joints, int controlled, int 
     p.label = "J" + std::to_string(k + 1);
     p.parent = k - 1;
     p.joint = f.driven[k];
-    p.pre = random_rotation(rng, 3.0);
-    p.post = random_rotation(rng, 3.0);
+    p.pre = random_fixture_rotation(rng, 3.0);
+    p.post = random_fixture_rotation(rng, 3.0);
     p.rest_rotation = (p.pre.conjugate() * sk.bind_local[p.joint].rotation * p.post.conjugate()).normalized();
     f.plan.parts.push_back(p);
   }

@@ -7,6 +7,8 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include "render/closed_surface.h"
+
 namespace tangible::render {
 
 namespace {
@@ -150,6 +152,7 @@ Result<SkinnedMeshRenderer> SkinnedMeshRenderer::create(const SkinnedMesh& mesh,
   std::vector<MeshPart> parts = mesh.parts;
   if (parts.empty()) parts.push_back(MeshPart{"mesh", 0, static_cast<uint32_t>(mesh.indices.size())});
   std::vector<int> vertex_slot(static_cast<size_t>(nv), -1);  // output index of (v, current part)
+  std::vector<DrawRange> draws;
   for (size_t p = 0; p < parts.size(); ++p) {
     const MeshPart& part = parts[p];
     if (part.first_index + static_cast<uint64_t>(part.index_count) > mesh.indices.size())
@@ -165,6 +168,23 @@ Result<SkinnedMeshRenderer> SkinnedMeshRenderer::create(const SkinnedMesh& mesh,
       }
       indices[i] = static_cast<uint32_t>(vertex_slot[v]);
     }
+  }
+  // Triangles grouped by how they may be culled (closed pieces lose nothing, see closed_surface.h), so the
+  // whole mesh stays at most three draw calls. Colours are per vertex, so regrouping across parts is free.
+  {
+    const std::vector<SurfaceClosure> closure = triangle_closure(mesh.positions, mesh.indices);
+    std::vector<uint32_t> grouped;
+    grouped.reserve(indices.size());
+    const std::pair<SurfaceClosure, GLenum> kinds[] = {
+        {SurfaceClosure::kOutward, GL_BACK}, {SurfaceClosure::kInward, GL_FRONT}, {SurfaceClosure::kOpen, GL_NONE}};
+    for (const auto& [kind, cull] : kinds) {
+      const auto first = static_cast<uint32_t>(grouped.size());
+      for (size_t t = 0; t < closure.size(); ++t)
+        if (closure[t] == kind) grouped.insert(grouped.end(), indices.begin() + 3 * t, indices.begin() + 3 * t + 3);
+      const auto count = static_cast<uint32_t>(grouped.size()) - first;
+      if (count > 0) draws.push_back(DrawRange{cull, first, count});
+    }
+    indices = std::move(grouped);
   }
   // The original vertex order is kept for transform feedback (the test compares vertex by vertex).
   std::vector<Vertex> original(static_cast<size_t>(nv));
@@ -184,6 +204,7 @@ Result<SkinnedMeshRenderer> SkinnedMeshRenderer::create(const SkinnedMesh& mesh,
   r.joint_count_ = joint_count;
   r.index_count_ = static_cast<GLsizei>(indices.size());
   r.influences_ = influences;
+  r.draws_ = std::move(draws);
   const auto upload = [](GLuint& vao, GLuint& vbo, const std::vector<Vertex>& data) {
     glGenVertexArrays(1, &vao);
     glGenBuffers(1, &vbo);
@@ -262,6 +283,8 @@ SkinnedMeshRenderer& SkinnedMeshRenderer::operator=(SkinnedMeshRenderer&& o) noe
     joint_count_ = o.joint_count_;
     index_count_ = o.index_count_;
     influences_ = o.influences_;
+    draws_ = std::move(o.draws_);
+    cull_closed_parts = o.cull_closed_parts;
     staging_ = std::move(o.staging_);
   }
   return *this;
@@ -280,6 +303,13 @@ Status SkinnedMeshRenderer::set_skin(const Matrix4dVector& skin) {
   return {};
 }
 
+int SkinnedMeshRenderer::culled_triangle_count() const {
+  int n = 0;
+  for (const DrawRange& d : draws_)
+    if (d.cull != GL_NONE) n += static_cast<int>(d.count / 3);
+  return n;
+}
+
 void SkinnedMeshRenderer::draw(const glm::mat4& view, const glm::mat4& projection, const glm::vec3& eye,
                                float opacity) const {
   if (!vao_) return;
@@ -296,7 +326,20 @@ void SkinnedMeshRenderer::draw(const glm::mat4& view, const glm::mat4& projectio
   glBindTexture(GL_TEXTURE_BUFFER, skin_texture_);
   glUniform1i(program_.uniform("u_skin"), 0);
   glBindVertexArray(vao_);
-  glDrawElements(GL_TRIANGLES, index_count_, GL_UNSIGNED_INT, nullptr);
+  // Culling only when opaque: a see-through mesh shows its far side too.
+  const bool cull = cull_closed_parts && opacity >= 1.0f;
+  glFrontFace(GL_CCW);
+  for (const DrawRange& d : draws_) {
+    if (cull && d.cull != GL_NONE) {
+      glEnable(GL_CULL_FACE);
+      glCullFace(d.cull);
+    } else {
+      glDisable(GL_CULL_FACE);
+    }
+    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(d.count), GL_UNSIGNED_INT,
+                   reinterpret_cast<const void*>(static_cast<uintptr_t>(d.first) * sizeof(uint32_t)));
+  }
+  glDisable(GL_CULL_FACE);
   glBindVertexArray(0);
   glBindTexture(GL_TEXTURE_BUFFER, 0);
 }

@@ -4,7 +4,9 @@
 // indices and weights per vertex); each frame only the #J skinning matrices change (world frame,
 // skin[j] = world[j] * inverse(bind_world[j]), see core/skinning.h). They live in a texture buffer (4 RGBA32F
 // texels per joint), so any joint count fits. Shading: the part's base colour, a key light from above the
-// camera and a hemisphere ambient, lit on both sides (some files have inconsistent winding).
+// camera and a hemisphere ambient, lit on both sides (some files have inconsistent winding). Triangles of
+// closed pieces are drawn with back faces culled when opaque (render/closed_surface.h): the same picture
+// from outside, about half the triangles and fragments for the software renderer.
 // Needs a current GL 3.3 core context for its whole life.
 #pragma once
 
@@ -43,6 +45,12 @@ class SkinnedMeshRenderer {
 
   int vertex_count() const { return vertex_count_; }
   int influences() const { return influences_; }  // most influences any vertex uses (1..8)
+  // Triangles whose back faces draw() culls when opaque: those of closed pieces (render/closed_surface.h).
+  int culled_triangle_count() const;
+
+  // Back faces of closed pieces are culled when opaque (a software renderer's cost is per triangle and
+  // per fragment; nothing visible is lost from outside the surface). False draws everything two-sided.
+  bool cull_closed_parts = true;
 
  private:
   void release();
@@ -51,6 +59,11 @@ class SkinnedMeshRenderer {
   GLuint feedback_vao_ = 0, feedback_vbo_ = 0;  // the mesh's own vertex order, for skin_on_gpu
   int vertex_count_ = 0, joint_count_ = 0, influences_ = 0;
   GLsizei index_count_ = 0;
+  struct DrawRange {
+    GLenum cull;  // GL_BACK, GL_FRONT or GL_NONE (two-sided)
+    uint32_t first, count;  // into the index buffer
+  };
+  std::vector<DrawRange> draws_;
   std::vector<float> staging_;  // 16 floats per joint, column-major
 };
 

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <sys/resource.h>
 #include <cstdio>
+#include <ctime>
 #include <string>
 #include <vector>
 
@@ -111,6 +112,19 @@ int run_gui(const MainJobOptions& options) {
       getrusage(RUSAGE_SELF, &u);
       return u.ru_utime.tv_sec + u.ru_stime.tv_sec + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
     };
+    const auto thread_cpu_seconds = [] {
+      timespec t{};
+      clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+      return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+    };
+    double main_cpu_at_warmup = 0.0;  // this (the UI) thread only: the rest is llvmpipe's raster threads
+    // Wall-time split of each measured frame, in the order the loop runs them (milliseconds).
+    enum Phase { kUpdate, kUiBuild, kScene, kUiDraw, kPresent, kPhases };
+    static const char* const kPhaseNames[kPhases] = {"pose update", "UI build", "scene draw calls",
+                                                     "UI draw calls", "raster+swap"};
+    std::vector<double> phase_ms[kPhases];
+    const auto phase_clock = [] { return std::chrono::steady_clock::now(); };
+    const auto ms_between = [](auto a, auto b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
     const int warmup = 10;
     int frame = 0, frames_since_ready = 0;
     bool reduction_started = false;
@@ -137,8 +151,10 @@ int run_gui(const MainJobOptions& options) {
         for (int i = 0; i < 5; ++i)
           if (options.tab == kTabs[i]) ui.select_tab = i;
       }
+      const auto t_update = phase_clock();
       ws.update(bench ? 1.0 / 60.0 : dt);
       update_live(ui.live, ws, bench ? 1.0 / 60.0 : dt);  // the live pose overrides the workspace's pose
+      const auto t_ui = phase_clock();
 
       ImGui_ImplOpenGL3_NewFrame();
       ImGui_ImplGlfw_NewFrame();
@@ -152,6 +168,7 @@ int run_gui(const MainJobOptions& options) {
       const float top_pt = vp->WorkPos.y - vp->Pos.y;
       viewport_input(ws, std::max(vp->Size.y - top_pt - bottom_pt, 1.0f));
       ImGui::Render();
+      const auto t_scene = phase_clock();
 
       int fb_w = 0, fb_h = 0;
       glfwGetFramebufferSize(window, &fb_w, &fb_h);
@@ -172,7 +189,9 @@ int run_gui(const MainJobOptions& options) {
           ws.renderer.render(ws.camera, x, y, w, h, ui.ui_scale * sx,
                              std::chrono::duration<double>(t0 - started).count());
       }
+      const auto t_ui_draw = phase_clock();
       ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+      const auto t_present = phase_clock();
 
       // Screenshot: after `frames` frames (counted once an --auto-reduce reduction has finished).
       const bool ready = !options.auto_reduce || (reduction_started && !ws.job.running() && !ws.job.finished());
@@ -197,9 +216,17 @@ int run_gui(const MainJobOptions& options) {
       glfwSwapBuffers(window);
       if (bench) {
         glFinish();
-        const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-        if (frame == warmup - 1) cpu_at_warmup = cpu_seconds();
-        if (frame >= warmup) frame_ms.push_back(ms);
+        const auto t_end = phase_clock();
+        const double ms = ms_between(t0, t_end);
+        if (frame == warmup - 1) {
+          cpu_at_warmup = cpu_seconds();
+          main_cpu_at_warmup = thread_cpu_seconds();
+        }
+        if (frame >= warmup) {
+          frame_ms.push_back(ms);
+          const decltype(t0) marks[kPhases + 1] = {t_update, t_ui, t_scene, t_ui_draw, t_present, t_end};
+          for (int p = 0; p < kPhases; ++p) phase_ms[p].push_back(ms_between(marks[p], marks[p + 1]));
+        }
         if (static_cast<int>(frame_ms.size()) >= options.bench_frames) break;
       }
       ++frame;
@@ -212,10 +239,22 @@ int run_gui(const MainJobOptions& options) {
       glfwGetFramebufferSize(window, &fb_w, &fb_h);
       // CPU time per frame tells how much of the wall time is ours when other processes share the cores.
       const double cpu_ms = 1000.0 * (cpu_seconds() - cpu_at_warmup) / static_cast<double>(sorted.size());
+      const double main_cpu_ms =
+          1000.0 * (thread_cpu_seconds() - main_cpu_at_warmup) / static_cast<double>(sorted.size());
       std::printf("median frame time %.2f ms (%.0f fps) over %zu frames at %dx%d; %.2f ms CPU per frame (all "
                   "threads); renderer %s\n",
                   median, 1000.0 / median, sorted.size(), fb_w, fb_h, cpu_ms,
                   reinterpret_cast<const char*>(glGetString(GL_RENDERER)));
+      // Where the time goes: medians of each phase (they need not add up to the median frame exactly).
+      // llvmpipe shades vertices inside the draw calls on this thread and rasterises at swap on its own threads.
+      std::printf("  per frame: %.2f ms CPU on the UI thread, %.2f ms on llvmpipe's threads; median wall ms:",
+                  main_cpu_ms, std::max(cpu_ms - main_cpu_ms, 0.0));
+      for (int p = 0; p < kPhases; ++p) {
+        std::vector<double>& v = phase_ms[p];
+        std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+        std::printf("%s %s %.2f", p ? "," : "", kPhaseNames[p], v[v.size() / 2]);
+      }
+      std::printf("\n");
     }
     if (!ws.load_error.empty() && (bench || !options.screenshot.empty())) {
       std::fprintf(stderr, "tangible: error: %s\n", ws.load_error.c_str());

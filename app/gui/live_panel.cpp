@@ -191,8 +191,8 @@ void draw_parts(LivePanelState& s, Workspace& ws) {
     std::vector<SensorReading> readings;
     for (const hw::PartState& p : st.parts)
       if (p.attached && p.has_angles) readings.push_back({p.id, p.angles});
-    const Status c = calibrate_straight(s.calibration, readings);
-    s.message = c ? "calibrated " + std::to_string(readings.size()) + " joints" : c.error();
+    const Status c = calibrate_straight(ws.calibration, readings);
+    s.message = c ? "calibrated " + std::to_string(readings.size()) + " joints (Save project keeps it)" : c.error();
   }
 }
 
@@ -382,7 +382,7 @@ void update_live(LivePanelState& s, Workspace& ws, double dt) {
     s.state = s.reader->latest();
     if (s.state) {
       s.binding = bind_device(*ws.plan, physical_parts(*s.state));
-      if (s.binding.bound) device_angles(*s.state, s.binding, *ws.plan, s.calibration, s.angles);
+      if (s.binding.bound) device_angles(*s.state, s.binding, *ws.plan, ws.calibration, s.angles);
     }
   } else if (s.source == LiveSource::kVirtual) {
     s.angles = s.virtual_angles;

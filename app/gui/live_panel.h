@@ -53,7 +53,6 @@ struct LivePanelState {
   std::string live_error;
 
   DeviceBinding binding;
-  DeviceCalibration calibration;
   std::vector<JointAngles> angles;          // #parts, calibrated (device) or from the sliders (virtual)
   std::vector<JointAngles> virtual_angles;  // #parts, the virtual device's sliders (radians)
   int selected_part = 0;

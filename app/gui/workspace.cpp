@@ -6,6 +6,7 @@
 #include "app/command.h"
 #include "core/clip_sampling.h"
 #include "core/forward_kinematics.h"
+#include "io/calibration_json.h"
 #include "io/gltf_import.h"
 #include "io/kit_json.h"
 #include "io/plan_json.h"
@@ -137,6 +138,13 @@ bool Workspace::open_project(const std::string& path) {
       }
     }
   }
+  if (project->calibration_json != "null") {
+    auto c = io::parse_calibration(project->calibration_json, path + ": calibration");
+    if (c)
+      calibration = std::move(c.value());
+    else
+      load_error = c.error();
+  }
   status_line = "opened project " + fs::path(path).filename().string();
   return true;
 }
@@ -267,6 +275,7 @@ bool Workspace::save_project() {
     }
     project.plan = fs::path(plan_file).filename().string();
   }
+  if (!calibration.parts.empty()) project.calibration_json = io::calibration_to_json_text(calibration);
   if (Status s = io::write_project(project, path); !s) {
     status_line = s.error();
     return false;

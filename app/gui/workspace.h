@@ -11,6 +11,7 @@
 
 #include "app/gui/recent_files.h"
 #include "app/gui/reduction_job.h"
+#include "core/calibration.h"
 #include "core/kit.h"
 #include "core/plan.h"
 #include "core/reduction.h"
@@ -85,6 +86,10 @@ class Workspace {
   int sample_cursor = 0;         // into used_samples()
   int device_sample_cursor = 0;  // into plan->samples
   void update(double dt_seconds);  // advances playback and poses the scene
+
+  // Live mode: the zero of every physical joint part (by part id). It belongs to the device, not the
+  // character, so it stays when another character is opened; saved in and restored from the project.
+  DeviceCalibration calibration;
 
   // Project next to the character.
   std::string project_path() const;

@@ -1,6 +1,8 @@
 // The project file (io/project_json.h): invalid inputs first, then a round trip.
 #include "io/project_json.h"
 
+#include "io/calibration_json.h"
+
 #include "test_support.h"
 
 using namespace tangible;
@@ -46,4 +48,35 @@ TEST_CASE("project JSON round trip and paths next to the character", "[io][proje
   CHECK(back->sample_clips == std::vector<std::string>{"fly", "walk"});
   CHECK(back->takes_json == R"([{"name":"take1"}])");
   CHECK(back->calibration_json == "null");
+}
+
+TEST_CASE("a device calibration survives the project file (the window's save and open)", "[io][project]") {
+  DeviceCalibration cal;
+  cal.parts[0x1a2b3c4d].zero = {0.25, -0.5, 1.0, -3.0};
+  cal.parts[0x1a2b3c4d].polarity = {1, -1, 1, -1};
+  cal.parts[7].zero = {0, 0.125, 0, 0};
+  io::Project p;
+  p.character = "Dragon.glb";
+  p.calibration_json = io::calibration_to_json_text(cal);
+  const auto dir = test::scratch_dir("project_calibration");
+  const std::string path = (dir / "Dragon.tangible.json").string();
+  REQUIRE(io::write_project(p, path).ok());
+  auto back = io::read_project(path);
+  REQUIRE(back.ok());
+  auto c = io::parse_calibration(back->calibration_json, path + ": calibration");
+  INFO(c.error());
+  REQUIRE(c.ok());
+  REQUIRE(c->parts.size() == 2);
+  for (const auto& [id, want] : cal.parts) {
+    REQUIRE(c->parts.count(id) == 1);
+    for (int k = 0; k < 4; ++k) {
+      CHECK(c->parts.at(id).zero[k] == Approx(want.zero[k]).margin(1e-12));
+      CHECK(c->parts.at(id).polarity[k] == want.polarity[k]);
+    }
+  }
+  // A damaged calibration is reported with the project file's name.
+  auto bad = io::parse_calibration(R"({"format":"tangible-calibration","version":1,"parts":[{"id":5}]})",
+                                   path + ": calibration");
+  REQUIRE_FALSE(bad.ok());
+  CHECK_THAT(bad.error(), Catch::Contains("Dragon.tangible.json: calibration"));
 }

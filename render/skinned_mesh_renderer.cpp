@@ -153,11 +153,13 @@ Result<SkinnedMeshRenderer> SkinnedMeshRenderer::create(const SkinnedMesh& mesh,
   if (parts.empty()) parts.push_back(MeshPart{"mesh", 0, static_cast<uint32_t>(mesh.indices.size())});
   std::vector<int> vertex_slot(static_cast<size_t>(nv), -1);  // output index of (v, current part)
   std::vector<DrawRange> draws;
+  bool opaque = true;  // every part's alpha is 1
   for (size_t p = 0; p < parts.size(); ++p) {
     const MeshPart& part = parts[p];
     if (part.first_index + static_cast<uint64_t>(part.index_count) > mesh.indices.size())
       return Error{"skinned mesh renderer: part '" + part.name + "' reaches past the index list"};
     const glm::vec4 color(part.base_color[0], part.base_color[1], part.base_color[2], part.base_color[3]);
+    if (color.a < 1.0f) opaque = false;
     for (uint32_t i = part.first_index; i < part.first_index + part.index_count; ++i) {
       const uint32_t v = mesh.indices[i];
       if (vertex_part[v] != static_cast<int>(p)) {
@@ -205,6 +207,7 @@ Result<SkinnedMeshRenderer> SkinnedMeshRenderer::create(const SkinnedMesh& mesh,
   r.index_count_ = static_cast<GLsizei>(indices.size());
   r.influences_ = influences;
   r.draws_ = std::move(draws);
+  r.opaque_ = opaque;
   const auto upload = [](GLuint& vao, GLuint& vbo, const std::vector<Vertex>& data) {
     glGenVertexArrays(1, &vao);
     glGenBuffers(1, &vbo);
@@ -284,6 +287,7 @@ SkinnedMeshRenderer& SkinnedMeshRenderer::operator=(SkinnedMeshRenderer&& o) noe
     index_count_ = o.index_count_;
     influences_ = o.influences_;
     draws_ = std::move(o.draws_);
+    opaque_ = o.opaque_;
     cull_closed_parts = o.cull_closed_parts;
     staging_ = std::move(o.staging_);
   }
@@ -326,8 +330,11 @@ void SkinnedMeshRenderer::draw(const glm::mat4& view, const glm::mat4& projectio
   glBindTexture(GL_TEXTURE_BUFFER, skin_texture_);
   glUniform1i(program_.uniform("u_skin"), 0);
   glBindVertexArray(vao_);
-  // Culling only when opaque: a see-through mesh shows its far side too.
+  // Culling only when opaque: a see-through mesh shows its far side too. Opaque, blending would give the
+  // source colour exactly, at a read-modify-write per fragment: it is switched off for the draw.
   const bool cull = cull_closed_parts && opacity >= 1.0f;
+  const bool blend_was_on = glIsEnabled(GL_BLEND) == GL_TRUE;
+  if (opaque_ && opacity >= 1.0f) glDisable(GL_BLEND);
   glFrontFace(GL_CCW);
   for (const DrawRange& d : draws_) {
     if (cull && d.cull != GL_NONE) {
@@ -340,6 +347,7 @@ void SkinnedMeshRenderer::draw(const glm::mat4& view, const glm::mat4& projectio
                    reinterpret_cast<const void*>(static_cast<uintptr_t>(d.first) * sizeof(uint32_t)));
   }
   glDisable(GL_CULL_FACE);
+  if (blend_was_on) glEnable(GL_BLEND);
   glBindVertexArray(0);
   glBindTexture(GL_TEXTURE_BUFFER, 0);
 }

@@ -64,6 +64,7 @@ class SkinnedMeshRenderer {
     uint32_t first, count;  // into the index buffer
   };
   std::vector<DrawRange> draws_;
+  bool opaque_ = true;  // all base colours have alpha 1
   std::vector<float> staging_;  // 16 floats per joint, column-major
 };
 

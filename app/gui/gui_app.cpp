@@ -6,6 +6,7 @@
 #include <chrono>
 #include <sys/resource.h>
 #include <cstdio>
+#include <malloc.h>
 #include <ctime>
 #include <string>
 #include <vector>
@@ -55,9 +56,26 @@ void viewport_input(Workspace& ws, float view_height_points) {
   }
 }
 
+// ImGui draws glyphs and panel backgrounds at whole pixels from a font atlas rasterised at the drawn size, so
+// bilinear sampling (the backend's default) gives the same pixels as nearest at four times the texture reads,
+// per pixel of every panel, on a software renderer. The atlas exists after the first NewFrame.
+void nearest_font_sampling(const ImGuiIO& io) {
+  const auto texture = static_cast<GLuint>(reinterpret_cast<intptr_t>(io.Fonts->TexID));
+  if (texture == 0) return;
+  glBindTexture(GL_TEXTURE_2D, texture);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glBindTexture(GL_TEXTURE_2D, 0);
+}
+
 }  // namespace
 
 int run_gui(const MainJobOptions& options) {
+  // Mesa's software renderer allocates and frees multi-megabyte buffers every frame; with glibc's defaults
+  // the heap top is trimmed and grown again each time, and the page faults that follow cost more than the
+  // drawing (seen as 3x the UI thread's time in some layouts). Keep that memory instead.
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 512 << 20);
   glfwSetErrorCallback(on_glfw_error);
   if (!glfwInit()) {
     std::fprintf(stderr, "tangible: cannot open a window (no display?)\n");
@@ -168,6 +186,7 @@ int run_gui(const MainJobOptions& options) {
       const float top_pt = vp->WorkPos.y - vp->Pos.y;
       viewport_input(ws, std::max(vp->Size.y - top_pt - bottom_pt, 1.0f));
       ImGui::Render();
+      if (frame == 0) nearest_font_sampling(io);
       const auto t_scene = phase_clock();
 
       int fb_w = 0, fb_h = 0;

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include "core/bone_frames.h"
 #include "core/device_objective.h"
@@ -20,6 +21,13 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+// "J3", "S1": built by appending (GCC 12 at -O3 warns falsely on `"J" + std::to_string(n)`).
+std::string part_label(char prefix, int number) {
+  std::string label(1, prefix);
+  label += std::to_string(number);
+  return label;
+}
 
 double pose_distance(const Pose& a, const Pose& b) {
   double d = 0.0;
@@ -256,7 +264,7 @@ void build_parts(const Context& c, const Kit& kit, const Device& dev, Plan& plan
     if (dev.driven[x] && sk.parents[x] >= 0) {
       PlanPart p;
       p.kind = PartKind::kJoint;
-      p.label = "J" + std::to_string(++joints);
+      p.label = part_label('J', ++joints);
       p.joint = x;
       p.parent = feeder(x, sk.parents[x], &p.parent_outlet);
       // For a joint: walk from its parent joint, having come from x.
@@ -282,7 +290,7 @@ void build_parts(const Context& c, const Kit& kit, const Device& dev, Plan& plan
       const SplitterCandidate& cand = dev.candidates[dev.chosen[node_at[x]]];
       PlanPart p;
       p.kind = PartKind::kSplitter;
-      p.label = "S" + std::to_string(++splitters);
+      p.label = part_label('S', ++splitters);
       p.joint = x;
       p.splitter_type = cand.type;
       if (joint_part[x] >= 0) {

@@ -91,12 +91,20 @@ void blend_rotations_sparse(const RotationBlend& b, std::span<const int> samples
 
 double rotation_distance2(std::span<const Eigen::Quaterniond> a, std::span<const Eigen::Quaterniond> b) {
   assert(a.size() == b.size());
+  // 1 - (a . b)^2 = |a|^2 |b|^2 - (a . b)^2 = sum_{i<j} (a_i b_j - a_j b_i)^2 for unit a, b (Lagrange's
+  // identity). The sum of squares keeps full relative precision for small angles and is exactly 0 for
+  // b = +-a, where 1 - c^2 leaves rounding noise up to 1e-15 (a distance of 3e-8 after the square root,
+  // far above the RBF regulariser for repeated keys).
   double d = 0;
   for (size_t k = 0; k < a.size(); ++k) {
-    const double c = a[k].coeffs().dot(b[k].coeffs());
-    d += 1.0 - c * c;
+    const Eigen::Vector4d& p = a[k].coeffs();
+    const Eigen::Vector4d& q = b[k].coeffs();
+    const double m01 = p[0] * q[1] - p[1] * q[0], m02 = p[0] * q[2] - p[2] * q[0];
+    const double m03 = p[0] * q[3] - p[3] * q[0], m12 = p[1] * q[2] - p[2] * q[1];
+    const double m13 = p[1] * q[3] - p[3] * q[1], m23 = p[2] * q[3] - p[3] * q[2];
+    d += m01 * m01 + m02 * m02 + m03 * m03 + m12 * m12 + m13 * m13 + m23 * m23;
   }
-  return d < 0 ? 0 : d;
+  return d;
 }
 
 }  // namespace tangible

@@ -38,7 +38,8 @@ void blend_rotations_sparse(const RotationBlend& blend, std::span<const int> sam
                             std::span<Eigen::Quaterniond> local_out);
 
 // Sign-invariant squared distance between two stacked rotation vectors: sum over entries of
-// 1 - (a . b)^2 = sin^2(half angle) (smooth, 0 only for equal rotations). a, b: #C each.
+// 1 - (a . b)^2 = sin^2(half angle) (smooth, 0 only for equal rotations; exactly 0 for b = +-a, accurate
+// for small angles). a, b: #C unit quaternions each.
 double rotation_distance2(std::span<const Eigen::Quaterniond> a, std::span<const Eigen::Quaterniond> b);
 
 }  // namespace tangible

@@ -3,30 +3,16 @@
 
 #include <algorithm>
 
-#include "core/pose_space_samples.h"
-#include "core/retarget.h"
-#include "pose_space_fixture.h"
+#include "pose_space_helpers.h"
 #include "test_support.h"
 
 using namespace tangible;
+using tangible::test::fixture_key;
+using tangible::test::fixture_samples;
 using tangible::test::make_pose_space_fixture;
 using tangible::test::PoseSpaceFixture;
 
 namespace {
-
-PoseSpaceSamples samples_of(const PoseSpaceFixture& f, const PoseSpaceSampleOptions& options = {}) {
-  const Result<Retarget> r = make_retarget(f.plan, f.rig.skeleton);
-  REQUIRE(r.ok());
-  Result<PoseSpaceSamples> s = pose_space_samples(f.plan, *r, f.rig.skeleton, f.rig.samples, nullptr, options);
-  REQUIRE(s.ok());
-  return *s;
-}
-
-std::vector<Eigen::Quaterniond> key_at(const PoseSpaceFixture& f, const Eigen::Vector2d& ab) {
-  std::vector<Eigen::Quaterniond> k;
-  for (int d : f.driven) k.push_back(f.rotation(d, ab));
-  return k;
-}
 
 double max_angle(const std::vector<Eigen::Quaterniond>& a, const std::vector<Eigen::Quaterniond>& b) {
   double m = 0;
@@ -43,7 +29,7 @@ double max_jump(const PoseInterpolator& interp, const PoseSpaceFixture& f, int s
     const double t = 2 * EIGEN_PI * i / steps;
     // A loop that leaves the samples' hull (radius 1.3 > the samples' box) and comes back inside.
     const Eigen::Vector2d ab(1.3 * std::cos(t), 0.9 * std::sin(2 * t));
-    interp.query(key_at(f, ab), cur);
+    interp.query(fixture_key(f, ab), cur);
     if (i > 0) jump = std::max(jump, max_angle(prev, cur));
     std::swap(prev, cur);
   }
@@ -64,7 +50,7 @@ TEST_CASE("pose interpolators: factory names", "[pose_interpolator]") {
 
 TEST_CASE("pose interpolators reject invalid samples", "[pose_interpolator]") {
   const PoseSpaceFixture f = make_pose_space_fixture(12, 3, 5);
-  const PoseSpaceSamples good = samples_of(f);
+  const PoseSpaceSamples good = fixture_samples(f);
   REQUIRE(validate(good).ok());
   std::vector<std::pair<std::string, PoseSpaceSamples>> bad;
   {
@@ -114,8 +100,8 @@ TEST_CASE("pose interpolators reject invalid samples", "[pose_interpolator]") {
 
 TEST_CASE("pose interpolators with no samples give the rest rotations", "[pose_interpolator]") {
   const PoseSpaceFixture f = make_pose_space_fixture(12, 3, 0);
-  const PoseSpaceSamples s = samples_of(f);
-  const std::vector<Eigen::Quaterniond> key = key_at(f, {0.3, -0.2});
+  const PoseSpaceSamples s = fixture_samples(f);
+  const std::vector<Eigen::Quaterniond> key = fixture_key(f, {0.3, -0.2});
   for (const std::string& m : pose_interpolator_methods()) {
     INFO(m);
     auto p = make_pose_interpolator(m);
@@ -134,7 +120,7 @@ TEST_CASE("pose interpolators with no samples give the rest rotations", "[pose_i
 
 TEST_CASE("pose interpolators reproduce every sample at its own device pose", "[pose_interpolator]") {
   const PoseSpaceFixture f = make_pose_space_fixture(40, 5, 25, 3);
-  const PoseSpaceSamples s = samples_of(f);
+  const PoseSpaceSamples s = fixture_samples(f);
   for (const std::string& m : pose_interpolator_methods()) {
     if (m == "rigid") continue;
     INFO(m);
@@ -165,7 +151,7 @@ TEST_CASE("pose interpolators reproduce every sample at its own device pose", "[
 
 TEST_CASE("pose interpolators keep the controlled joints at the device's rotations", "[pose_interpolator]") {
   const PoseSpaceFixture f = make_pose_space_fixture(40, 5, 25, 4);
-  const PoseSpaceSamples s = samples_of(f);
+  const PoseSpaceSamples s = fixture_samples(f);
   for (const std::string& m : pose_interpolator_methods()) {
     INFO(m);
     auto p = make_pose_interpolator(m);
@@ -173,7 +159,7 @@ TEST_CASE("pose interpolators keep the controlled joints at the device's rotatio
     std::vector<Eigen::Quaterniond> out(40);
     for (const Eigen::Vector2d& ab :
          {Eigen::Vector2d(0.1, 0.2), Eigen::Vector2d(3.0, -2.0), Eigen::Vector2d(-0.7, 0.9)}) {
-      const auto key = key_at(f, ab);
+      const auto key = fixture_key(f, ab);
       p->query(key, out);
       for (size_t k = 0; k < f.driven.size(); ++k) CHECK(out[f.driven[k]].coeffs() == key[k].coeffs());
       for (const auto& q : out) CHECK(q.norm() == Approx(1.0).margin(1e-12));
@@ -184,7 +170,7 @@ TEST_CASE("pose interpolators keep the controlled joints at the device's rotatio
 TEST_CASE("pose interpolators are continuous along a path", "[pose_interpolator]") {
   const PoseSpaceFixture f = make_pose_space_fixture(40, 5, 25, 5);
   // The method's own continuity, on the fixture's smooth sample rotations (every joint filled).
-  const PoseSpaceSamples s = samples_of(f, {PoseSpaceValues::kSample, PoseSpaceFill::kAll});
+  const PoseSpaceSamples s = fixture_samples(f, {PoseSpaceValues::kSample, PoseSpaceFill::kAll});
   for (const std::string& m : pose_interpolator_methods()) {
     INFO(m);
     auto p = make_pose_interpolator(m);
@@ -203,7 +189,7 @@ TEST_CASE("pose interpolators are continuous on the default (refit) sample data"
   // Refit values can change steeply between samples (they compensate for rigid bones), so only the
   // shrinking of the largest jump is required here, not a small absolute bound.
   const PoseSpaceFixture f = make_pose_space_fixture(40, 5, 25, 5);
-  const PoseSpaceSamples s = samples_of(f);
+  const PoseSpaceSamples s = fixture_samples(f);
   for (const std::string& m : pose_interpolator_methods()) {
     INFO(m);
     auto p = make_pose_interpolator(m);

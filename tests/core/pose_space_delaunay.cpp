@@ -1,29 +1,15 @@
 #include "core/pose_space_delaunay.h"
 
-#include "core/pose_space_samples.h"
-#include "core/retarget.h"
-#include "pose_space_fixture.h"
+#include "pose_space_helpers.h"
 #include "test_support.h"
 
 using namespace tangible;
+using tangible::test::fixture_key;
+using tangible::test::fixture_samples;
 using tangible::test::make_pose_space_fixture;
 using tangible::test::PoseSpaceFixture;
 
 namespace {
-
-PoseSpaceSamples samples_of(const PoseSpaceFixture& f) {
-  const Result<Retarget> r = make_retarget(f.plan, f.rig.skeleton);
-  REQUIRE(r.ok());
-  Result<PoseSpaceSamples> s = pose_space_samples(f.plan, *r, f.rig.skeleton, f.rig.samples);
-  REQUIRE(s.ok());
-  return *s;
-}
-
-std::vector<Eigen::Quaterniond> key_at(const PoseSpaceFixture& f, const Eigen::Vector2d& ab) {
-  std::vector<Eigen::Quaterniond> k;
-  for (int d : f.driven) k.push_back(f.rotation(d, ab));
-  return k;
-}
 
 int nonzero(std::span<const double> w) {
   int n = 0;
@@ -36,8 +22,8 @@ int nonzero(std::span<const double> w) {
 TEST_CASE("delaunay pose space: sign of a key quaternion does not matter", "[pose_space_delaunay]") {
   const PoseSpaceFixture f = make_pose_space_fixture(20, 4, 12);
   PoseSpaceDelaunay p;
-  REQUIRE(p.build(samples_of(f)).ok());
-  auto key = key_at(f, {0.2, 0.1});
+  REQUIRE(p.build(fixture_samples(f)).ok());
+  auto key = fixture_key(f, {0.2, 0.1});
   const Eigen::Vector2d a = p.project(key);
   for (auto& q : key) q.coeffs() = -q.coeffs();
   CHECK((p.project(key) - a).norm() < 1e-12);
@@ -46,13 +32,16 @@ TEST_CASE("delaunay pose space: sign of a key quaternion does not matter", "[pos
 TEST_CASE("delaunay pose space: inside blends 3 samples, outside 2 on the hull", "[pose_space_delaunay]") {
   const PoseSpaceFixture f = make_pose_space_fixture(20, 4, 30, 2);
   PoseSpaceDelaunay p;
-  REQUIRE(p.build(samples_of(f)).ok());
+  REQUIRE(p.build(fixture_samples(f)).ok());
   REQUIRE(p.triangulation().dimension == 2);
   std::vector<Eigen::Quaterniond> out(20);
-  p.query(key_at(f, {0.05, -0.05}), out);  // the samples fill [-1, 1]^2: the centre is inside
+  p.query(fixture_key(f, {0.05, -0.05}), out);  // the samples fill [-1, 1]^2: the centre is inside
   CHECK(nonzero(p.last_weights()) == 3);
   for (double w : p.last_weights()) CHECK(w >= 0.0);
-  p.query(key_at(f, {6.0, 4.0}), out);  // far away
+  // Far away in (a, b); rotations wrap around, so check that it really projects outside the hull.
+  const auto far = fixture_key(f, {6.0, 4.0});
+  REQUIRE(delaunay_2d_locate_reference(p.triangulation(), {p.project(far)}) == std::vector<int>{-1});
+  p.query(far, out);
   CHECK(nonzero(p.last_weights()) <= 2);
   for (double w : p.last_weights()) CHECK(w >= 0.0);
   // The nearest hull point of a far query is on a hull edge: both samples are hull vertices.
@@ -68,13 +57,13 @@ TEST_CASE("delaunay pose space: inside blends 3 samples, outside 2 on the hull",
 TEST_CASE("delaunay pose space: the projection agrees with CGAL's point location", "[pose_space_delaunay]") {
   const PoseSpaceFixture f = make_pose_space_fixture(20, 4, 30, 8);
   PoseSpaceDelaunay p;
-  REQUIRE(p.build(samples_of(f)).ok());
+  REQUIRE(p.build(fixture_samples(f)).ok());
   std::vector<Eigen::Vector2d> points;
   std::vector<std::vector<double>> weights;
   std::vector<Eigen::Quaterniond> out(20);
   for (int i = 0; i < 100; ++i) {
     const Eigen::Vector2d ab(1.4 * std::sin(0.37 * i), 1.4 * std::cos(0.61 * i));
-    const auto key = key_at(f, ab);
+    const auto key = fixture_key(f, ab);
     points.push_back(p.project(key));
     p.query(key, out);
     weights.emplace_back(p.last_weights().begin(), p.last_weights().end());
@@ -99,7 +88,7 @@ TEST_CASE("delaunay pose space: the projection agrees with CGAL's point location
 
 TEST_CASE("delaunay pose space: degenerate sample sets", "[pose_space_delaunay]") {
   PoseSpaceFixture f = make_pose_space_fixture(15, 3, 3, 9);
-  PoseSpaceSamples all = samples_of(f);
+  PoseSpaceSamples all = fixture_samples(f);
   std::vector<Eigen::Quaterniond> out(15);
   SECTION("one sample: it everywhere") {
     PoseSpaceSamples one = all;
@@ -107,7 +96,7 @@ TEST_CASE("delaunay pose space: degenerate sample sets", "[pose_space_delaunay]"
     one.values.resize(1);
     PoseSpaceDelaunay p;
     REQUIRE(p.build(one).ok());
-    p.query(key_at(f, {0.9, -0.9}), out);
+    p.query(fixture_key(f, {0.9, -0.9}), out);
     for (int j = 0; j < 15; ++j)
       if (one.fill[j]) CHECK(quat_angle(out[j], one.values[0][j]) < 1e-12);
   }

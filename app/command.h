@@ -1,7 +1,7 @@
 // The `tangible` subcommands. Each lives in app/commands/<name>.cpp and registers itself with a static
 // RegisterCommand, so adding a command touches no other file.
 //
-//   static tangible::app::RegisterCommand reg{{"info", "Summarise a rigged glTF character",
+//   static tangible::app::RegisterCommand register_info{{"info", "Summarise a rigged glTF character",
 //       [](CLI::App& cmd) -> tangible::app::Runner {
 //         auto opts = std::make_shared<Options>();
 //         cmd.add_option("file", opts->file, "...")->required();

@@ -16,7 +16,7 @@
 namespace tangible::app {
 
 namespace {
-int fail(const std::string& what) {
+int fail_pipeline(const std::string& what) {
   std::fprintf(stderr, "tangible: %s\n", what.c_str());
   return 1;
 }
@@ -29,7 +29,7 @@ int run_headless_pipeline(const std::string& rig_path, const std::string& out_di
   namespace fs = std::filesystem;
   std::error_code ec;
   fs::create_directories(out_dir, ec);
-  if (ec) return fail(out_dir + ": cannot create: " + ec.message());
+  if (ec) return fail_pipeline(out_dir + ": cannot create: " + ec.message());
   const std::string stem = fs::path(rig_path).stem().string();
   const std::string plan_path = (fs::path(out_dir) / (stem + ".plan.json")).string();
   const std::string booklet_dir = (fs::path(out_dir) / "instructions").string();
@@ -40,12 +40,12 @@ int run_headless_pipeline(const std::string& rig_path, const std::string& out_di
   std::printf("[1/3] reduce %s with the default kit ...\n", rig_path.c_str());
   std::fflush(stdout);
   auto kit = io::read_kit(assets_dir() + "/kits/default.json");
-  if (!kit) return fail(kit.error());
+  if (!kit) return fail_pipeline(kit.error());
   auto rig = io::import_gltf(rig_path);
-  if (!rig) return fail(rig.error());
+  if (!rig) return fail_pipeline(rig.error());
   auto plan = reduce(*rig, *kit, ReductionOptions{});
-  if (!plan) return fail(plan.error());
-  if (Status s = io::write_plan(*plan, *rig, plan_path); !s) return fail(s.error());
+  if (!plan) return fail_pipeline(plan.error());
+  if (Status s = io::write_plan(*plan, *rig, plan_path); !s) return fail_pipeline(s.error());
   std::printf("      plan: %s (%d joints, %zu parts, error ratio %.3f vs rigid; %.1f s)\n", plan_path.c_str(),
               plan->joint_part_count(), plan->parts.size(),
               plan->error_rigid > 0 ? plan->error_total / plan->error_rigid : 0.0, seconds_since(t0));
@@ -59,7 +59,7 @@ int run_headless_pipeline(const std::string& rig_path, const std::string& out_di
     std::printf("      skipped: no offscreen GL context (%s)\n", context.error().c_str());
   } else {
     auto booklet = export_instructions(*plan, &rig.value(), stem, booklet_dir);
-    if (!booklet) return fail(booklet.error());
+    if (!booklet) return fail_pipeline(booklet.error());
     std::printf("      booklet: %s (%d steps, %d pictures; %.1f s)\n", booklet->index_path.c_str(),
                 booklet->steps, booklet->images, seconds_since(t0));
   }
@@ -74,7 +74,7 @@ int run_headless_pipeline(const std::string& rig_path, const std::string& out_di
   req.out_path = take_path;
   req.take_name = "live take";
   auto rec = record_simulated_session(req);
-  if (!rec) return fail(rec.error());
+  if (!rec) return fail_pipeline(rec.error());
   std::printf("      take: %d keys, %.1f s of animation; bound after %.2f simulated s (%.1f s)\n", rec->keys,
               rec->duration, rec->bind_seconds, seconds_since(t0));
   std::printf("      animation: %s (the character with the take added as the glTF animation 'live take')\n",

@@ -2,14 +2,12 @@
 
 #include <cmath>
 #include <fstream>
-#include <nlohmann/json.hpp>
+#include <numbers>
 #include <sstream>
 
-namespace tangible::io {
+#include <nlohmann/json.hpp>
 
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-}
+namespace tangible::io {
 
 std::string calibration_to_json_text(const DeviceCalibration& calibration) {
   nlohmann::json j;
@@ -22,7 +20,7 @@ std::string calibration_to_json_text(const DeviceCalibration& calibration) {
     nlohmann::json p;
     p["id"] = hex;
     for (int i = 0; i < 4; ++i) {
-      p["zero_degrees"].push_back(c.zero[i] * 180.0 / kPi);
+      p["zero_degrees"].push_back(c.zero[i] * 180.0 / std::numbers::pi);
       p["polarity"].push_back(c.polarity[i] < 0 ? -1 : 1);
     }
     j["parts"].push_back(p);
@@ -62,7 +60,7 @@ Result<DeviceCalibration> parse_calibration(const std::string& text, const std::
           if (v != 1 && v != -1) return Error{at + ": polarity/" + std::to_string(i) + " must be 1 or -1"};
           c.polarity[i] = v;
         } else {
-          c.zero[i] = v * kPi / 180.0;
+          c.zero[i] = v * std::numbers::pi / 180.0;
         }
       }
     }

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <numbers>
 #include <set>
 #include <sstream>
 
@@ -18,8 +19,6 @@
 namespace tangible::io {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // Keeps the encoded image bytes (PNG/JPEG/...) instead of decoding them, so textures pass through unchanged.
 bool keep_encoded_image(tinygltf::Image* image, const int, std::string*, std::string*, int, int,
@@ -263,7 +262,7 @@ Result<AnimationExportReport> export_gltf_with_takes(const Rig& rig, const std::
   report.original_animations = static_cast<int>(model.animations.size());
   std::set<std::string> used;
   for (const tinygltf::Animation& a : model.animations) used.insert(a.name);
-  const double tol_rad = options.reduction_tolerance_degrees * kPi / 180.0;
+  const double tol_rad = options.reduction_tolerance_degrees * std::numbers::pi / 180.0;
   const double tol_pos = options.reduction_translation_fraction * bind_diagonal(skel);
   const bool reduce = options.reduction_tolerance_degrees > 0;
 
@@ -336,7 +335,7 @@ Result<AnimationExportReport> export_gltf_with_takes(const Rig& rig, const std::
                              static_cast<double>(all_times[kept[s + 1]] - all_times[kept[s]]);
             report.max_rotation_error_degrees =
                 std::max(report.max_rotation_error_degrees,
-                         quat_angle(q[kept[s]].slerp(u, q[kept[s + 1]]), q[k]) * 180.0 / kPi);
+                         quat_angle(q[kept[s]].slerp(u, q[kept[s + 1]]), q[k]) * 180.0 / std::numbers::pi);
           }
       }
       std::vector<float> values;

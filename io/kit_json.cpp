@@ -9,9 +9,9 @@
 namespace tangible::io {
 namespace {
 
-using json = nlohmann::ordered_json;
+using OrderedJson = nlohmann::ordered_json;  // keeps the documented key order when writing
 
-Result<Kit> kit_from_json(const json& j, const std::string& where) {
+Result<Kit> kit_from_json(const OrderedJson& j, const std::string& where) {
   auto err = [&](const std::string& field, const std::string& what) { return Error{where + ": " + field + ": " + what}; };
   if (!j.is_object()) return Error{where + ": expected a JSON object"};
   if (j.contains("format") && j["format"] != "tangible-kit") return err("format", "expected \"tangible-kit\"");
@@ -32,7 +32,7 @@ Result<Kit> kit_from_json(const json& j, const std::string& where) {
   if (j.contains("splitters")) {
     if (!j["splitters"].is_array()) return err("splitters", "expected an array");
     for (size_t i = 0; i < j["splitters"].size(); ++i) {
-      const json& s = j["splitters"][i];
+      const OrderedJson& s = j["splitters"][i];
       const std::string f = "splitters[" + std::to_string(i) + "]";
       if (!s.is_object()) return err(f, "expected an object");
       SplitterType t;
@@ -49,7 +49,7 @@ Result<Kit> kit_from_json(const json& j, const std::string& where) {
         return err(f + ".outlets", "expected a non-empty array");
       if (s["outlets"].size() > 16) return err(f + ".outlets", "more than 16 outlets");
       for (size_t k = 0; k < s["outlets"].size(); ++k) {
-        const json& o = s["outlets"][k];
+        const OrderedJson& o = s["outlets"][k];
         const std::string g = f + ".outlets[" + std::to_string(k) + "]";
         if (!o.is_object()) return err(g, "expected an object");
         if (!o.contains("direction") || !o["direction"].is_array() || o["direction"].size() != 3)
@@ -78,9 +78,9 @@ Result<Kit> kit_from_json(const json& j, const std::string& where) {
 }  // namespace
 
 Result<Kit> parse_kit(const std::string& text, const std::string& where) {
-  json j;
+  OrderedJson j;
   try {
-    j = json::parse(text);
+    j = OrderedJson::parse(text);
   } catch (const std::exception& e) {
     return Error{where + ": not valid JSON (" + std::string(e.what()) + ")"};
   }
@@ -96,17 +96,17 @@ Result<Kit> read_kit(const std::string& path) {
 }
 
 std::string kit_to_json_text(const Kit& kit) {
-  json j;
+  OrderedJson j;
   j["format"] = "tangible-kit";
   j["version"] = kKitFormatVersion;
   j["name"] = kit.name;
   j["joints"] = kit.joints;
-  j["splitters"] = json::array();
+  j["splitters"] = OrderedJson::array();
   for (const SplitterType& t : kit.splitters) {
-    json s;
+    OrderedJson s;
     s["name"] = t.name;
     s["count"] = t.count;
-    s["outlets"] = json::array();
+    s["outlets"] = OrderedJson::array();
     for (size_t k = 0; k < t.outlet_directions.size(); ++k) {
       const Eigen::Vector3d& d = t.outlet_directions[k];
       s["outlets"].push_back({{"direction", {d.x(), d.y(), d.z()}},

@@ -12,9 +12,9 @@
 namespace tangible::io {
 namespace {
 
-using json = nlohmann::ordered_json;
+using OrderedJson = nlohmann::ordered_json;  // keeps the documented key order when writing
 
-json quat(const Eigen::Quaterniond& q) { return {q.x(), q.y(), q.z(), q.w()}; }
+OrderedJson quat(const Eigen::Quaterniond& q) { return {q.x(), q.y(), q.z(), q.w()}; }
 
 // SHA-256 (FIPS 180-4).
 struct Sha256 {
@@ -95,20 +95,20 @@ std::string plan_to_json_text(const Plan& plan, const Rig& rig) {
   const Skeleton& sk = rig.skeleton;
   auto node = [&](int j) { return j >= 0 && j < sk.joint_count() ? sk.gltf_nodes[j] : -1; };
   auto name = [&](int j) { return j >= 0 && j < sk.joint_count() ? sk.names[j] : std::string(); };
-  json j;
+  OrderedJson j;
   j["format"] = "tangible-plan";
   j["version"] = kPlanFormatVersion;
   std::string sha = plan.rig_sha256;
   if (sha.empty() && !plan.rig_path.empty()) sha = sha256_file(plan.rig_path);
   j["rig"] = {{"path", plan.rig_path}, {"sha256", sha}};
-  j["kit"] = json::parse(kit_to_json_text(plan.kit));
-  json joints = json::array();
+  j["kit"] = OrderedJson::parse(kit_to_json_text(plan.kit));
+  OrderedJson joints = OrderedJson::array();
   for (int i = 0; i < sk.joint_count(); ++i) joints.push_back({{"node", sk.gltf_nodes[i]}, {"name", sk.names[i]}});
   j["skeleton"] = {{"joints", joints}};
-  json parts = json::array();
+  OrderedJson parts = OrderedJson::array();
   for (size_t i = 0; i < plan.parts.size(); ++i) {
     const PlanPart& p = plan.parts[i];
-    json o;
+    OrderedJson o;
     o["id"] = static_cast<int>(i);
     o["node"] = node(p.joint);  // first "node"-named field: the glTF node the part stands for
     o["type"] = p.kind == PartKind::kJoint ? "joint" : "splitter";
@@ -132,24 +132,24 @@ std::string plan_to_json_text(const Plan& plan, const Rig& rig) {
     parts.push_back(o);
   }
   j["parts"] = parts;
-  json att = json::array();
+  OrderedJson att = OrderedJson::array();
   for (const PlanAttachment& a : plan.attachments)
     att.push_back({{"node", node(a.joint)}, {"name", name(a.joint)}, {"joint", a.joint}, {"anchor_node", node(a.anchor)},
                    {"anchor_name", name(a.anchor)}, {"anchor", a.anchor}});
   j["attachments"] = att;
-  json samples = json::array();
+  OrderedJson samples = OrderedJson::array();
   for (const PlanSample& s : plan.samples) {
-    json o;
+    OrderedJson o;
     o["clip"] = s.clip;  // glTF animation index
     o["clip_name"] = s.clip_name;
     o["time"] = s.time;
     o["error"] = s.error;
     o["position_error"] = s.position_error;
-    json rot = json::object();
+    OrderedJson rot = OrderedJson::object();
     for (size_t k = 0; k < s.local_rotations.size(); ++k)
       rot[std::to_string(node(static_cast<int>(k)))] = quat(s.local_rotations[k].normalized());
     o["rotations"] = rot;
-    json dev = json::array();
+    OrderedJson dev = OrderedJson::array();
     for (const Eigen::Quaterniond& q : s.device_rotations) dev.push_back(quat(q));
     o["device_rotations"] = dev;
     samples.push_back(o);
@@ -191,17 +191,17 @@ struct Reader {
     if (error.empty()) error = where + ": " + field + ": " + what;
     return false;
   }
-  bool get_int(const json& o, const char* key, const std::string& f, int* out) {
+  bool get_int(const OrderedJson& o, const char* key, const std::string& f, int* out) {
     if (!o.contains(key) || !o[key].is_number_integer()) return fail(f + "." + key, "expected an integer");
     *out = o[key].get<int>();
     return true;
   }
-  bool get_num(const json& o, const char* key, const std::string& f, double* out) {
+  bool get_num(const OrderedJson& o, const char* key, const std::string& f, double* out) {
     if (!o.contains(key) || !o[key].is_number()) return fail(f + "." + key, "expected a number");
     *out = o[key].get<double>();
     return true;
   }
-  bool get_quat(const json& v, const std::string& f, Eigen::Quaterniond* out) {
+  bool get_quat(const OrderedJson& v, const std::string& f, Eigen::Quaterniond* out) {
     if (!v.is_array() || v.size() != 4) return fail(f, "expected [x, y, z, w]");
     double c[4];
     for (int i = 0; i < 4; ++i) {
@@ -218,9 +218,9 @@ struct Reader {
 }  // namespace
 
 Result<Plan> parse_plan(const std::string& text, const std::string& where) {
-  json j;
+  OrderedJson j;
   try {
-    j = json::parse(text);
+    j = OrderedJson::parse(text);
   } catch (const std::exception& e) {
     return Error{where + ": not valid JSON (" + std::string(e.what()) + ")"};
   }
@@ -243,7 +243,7 @@ Result<Plan> parse_plan(const std::string& text, const std::string& where) {
   plan.kit = *kit;
   if (!j.contains("parts") || !j["parts"].is_array()) return Error{where + ": parts: expected an array"};
   for (size_t i = 0; i < j["parts"].size(); ++i) {
-    const json& o = j["parts"][i];
+    const OrderedJson& o = j["parts"][i];
     const std::string f = "parts[" + std::to_string(i) + "]";
     if (!o.is_object()) return Error{where + ": " + f + ": expected an object"};
     PlanPart p;
@@ -284,10 +284,10 @@ Result<Plan> parse_plan(const std::string& text, const std::string& where) {
     plan.parts.push_back(p);
   }
   if (j.contains("attachments") && j["attachments"].is_array())
-    for (const json& a : j["attachments"]) plan.attachments.push_back({a.value("joint", -1), a.value("anchor", -1)});
+    for (const OrderedJson& a : j["attachments"]) plan.attachments.push_back({a.value("joint", -1), a.value("anchor", -1)});
   if (!j.contains("samples") || !j["samples"].is_array()) return Error{where + ": samples: expected an array"};
   for (size_t i = 0; i < j["samples"].size(); ++i) {
-    const json& o = j["samples"][i];
+    const OrderedJson& o = j["samples"][i];
     const std::string f = "samples[" + std::to_string(i) + "]";
     PlanSample s;
     if (!r.get_int(o, "clip", f, &s.clip) || !r.get_num(o, "time", f, &s.time) || !r.get_num(o, "error", f, &s.error))
@@ -315,7 +315,7 @@ Result<Plan> parse_plan(const std::string& text, const std::string& where) {
   }
   plan.samples_available = j.value("samples_available", static_cast<int>(plan.samples.size()));
   if (j.contains("error") && j["error"].is_object()) {
-    const json& e = j["error"];
+    const OrderedJson& e = j["error"];
     plan.error_total = e.value("total", 0.0);
     plan.error_rigid = e.value("rigid", 0.0);
     plan.position_error_total = e.value("position_total", 0.0);
@@ -325,7 +325,7 @@ Result<Plan> parse_plan(const std::string& text, const std::string& where) {
     plan.local_search_gain = e.value("local_search_gain", 0.0);
   }
   if (j.contains("timings") && j["timings"].is_object()) {
-    const json& t = j["timings"];
+    const OrderedJson& t = j["timings"];
     plan.timings.joints_seconds = t.value("joints_seconds", 0.0);
     plan.timings.local_search_seconds = t.value("local_search_seconds", 0.0);
     plan.timings.splitters_seconds = t.value("splitters_seconds", 0.0);

@@ -124,7 +124,7 @@ int run_curve(const CurveOptions& o) {
   return 0;
 }
 
-RegisterCommand reg{{"curve", "Print device error versus number of joints (CSV), optionally plot it",
+RegisterCommand register_curve{{"curve", "Print device error versus number of joints (CSV), optionally plot it",
                      [](CLI::App& cmd) -> Runner {
                        auto o = std::make_shared<CurveOptions>();
                        cmd.add_option("rig", o->rig, "Rigged character (.glb/.gltf)")->required();

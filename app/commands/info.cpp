@@ -86,7 +86,7 @@ void print_text(const Rig& rig) {
   for (const std::string& note : r.notes) std::printf("  note          %s\n", note.c_str());
 }
 
-const RegisterCommand reg{{"info", "Summarise a rigged glTF character (joints, mesh, clips, fixes)",
+const RegisterCommand register_info{{"info", "Summarise a rigged glTF character (joints, mesh, clips, fixes)",
                            [](CLI::App& cmd) -> Runner {
                              auto opts = std::make_shared<InfoOptions>();
                              cmd.add_option("file", opts->file, "Character (.glb or .gltf)")->required();

@@ -63,7 +63,7 @@ int run_instructions(const InstructionsOptions& o) {
   return 0;
 }
 
-RegisterCommand reg{{"instructions", "Write assembly instructions (PNG per step, overview, index.html) for a plan",
+RegisterCommand register_instructions{{"instructions", "Write assembly instructions (PNG per step, overview, index.html) for a plan",
                      [](CLI::App& cmd) -> Runner {
                        auto o = std::make_shared<InstructionsOptions>();
                        cmd.add_option("plan", o->plan, "Plan file (.json from `tangible reduce`)")->required();

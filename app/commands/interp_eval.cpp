@@ -149,7 +149,7 @@ int run(const InterpEvalOptions& o) {
   return 0;
 }
 
-const RegisterCommand reg{
+const RegisterCommand register_interp_eval{
     {"interp-eval", "Leave-one-out error of pose-space interpolation (rigid, paper, alternatives) on a plan",
      [](CLI::App& cmd) -> Runner {
        auto opts = std::make_shared<InterpEvalOptions>();

@@ -174,7 +174,7 @@ int run_monitor(const MonitorOptions& opt) {
   return 0;
 }
 
-RegisterCommand reg{
+RegisterCommand register_monitor{
     {"monitor", "Connect to a device (or the simulator's pty) and print its topology, rates and counters",
      [](CLI::App& cmd) -> Runner {
        auto opts = std::make_shared<MonitorOptions>();

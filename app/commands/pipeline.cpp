@@ -13,7 +13,7 @@ struct PipelineOptions {
   std::string rig, out = "tangible-out";
 };
 
-RegisterCommand reg{
+RegisterCommand register_pipeline{
     {"pipeline", "Reduce, write instructions and record a simulated take, without a window",
      [](CLI::App& cmd) -> Runner {
        auto o = std::make_shared<PipelineOptions>();

@@ -64,7 +64,7 @@ int run_record(RecordOptions& o) {
   return 0;
 }
 
-RegisterCommand reg{
+RegisterCommand register_record{
     {"record", "Record a take from a (simulated) device and export it as a glTF animation",
      [](CLI::App& cmd) -> Runner {
        auto o = std::make_shared<RecordOptions>();

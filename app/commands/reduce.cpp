@@ -70,7 +70,7 @@ int run_reduce(const ReduceOptions& o) {
   return 0;
 }
 
-RegisterCommand reg{{"reduce", "Design the device (joints and splitters) for a character and a kit",
+RegisterCommand register_reduce{{"reduce", "Design the device (joints and splitters) for a character and a kit",
                      [](CLI::App& cmd) -> Runner {
                        auto o = std::make_shared<ReduceOptions>();
                        cmd.add_option("rig", o->rig, "Rigged character (.glb/.gltf)")->required();

@@ -24,7 +24,7 @@ struct RenderOptions {
   int samples = 4;
 };
 
-int fail(const std::string& message) {
+int fail_render(const std::string& message) {
   std::fprintf(stderr, "tangible: error: %s\n", message.c_str());
   return 1;
 }
@@ -33,43 +33,43 @@ int run_render(const RenderOptions& o) {
   int width = 0, height = 0;
   char tail = 0;
   if (std::sscanf(o.size.c_str(), "%dx%d%c", &width, &height, &tail) != 2 || width <= 0 || height <= 0)
-    return fail("--size " + o.size + ": expected WIDTHxHEIGHT, e.g. 1280x800");
+    return fail_render("--size " + o.size + ": expected WIDTHxHEIGHT, e.g. 1280x800");
   auto rig = io::import_gltf(o.rig);
-  if (!rig) return fail(rig.error());
+  if (!rig) return fail_render(rig.error());
   Pose pose = bind_pose(rig->skeleton);
   if (!o.pose.empty()) {
     const size_t colon = o.pose.rfind(':');  // clip names may contain ':'; the time is after the last one
-    if (colon == std::string::npos) return fail("--pose " + o.pose + ": expected CLIP:TIME, e.g. Walk:0.5");
+    if (colon == std::string::npos) return fail_render("--pose " + o.pose + ": expected CLIP:TIME, e.g. Walk:0.5");
     const std::string name = o.pose.substr(0, colon);
     char* end = nullptr;
     const double time = std::strtod(o.pose.c_str() + colon + 1, &end);
-    if (end == o.pose.c_str() + colon + 1 || *end != '\0') return fail("--pose " + o.pose + ": TIME is not a number");
+    if (end == o.pose.c_str() + colon + 1 || *end != '\0') return fail_render("--pose " + o.pose + ": TIME is not a number");
     int clip = -1;
     for (size_t c = 0; c < rig->clips.size(); ++c)
       if (rig->clips[c].name == name) clip = static_cast<int>(c);
     if (clip < 0) {
       std::string names;
       for (const Clip& c : rig->clips) names += (names.empty() ? "" : ", ") + c.name;
-      return fail(o.rig + ": no clip named '" + name + "' (clips: " + (names.empty() ? "none" : names) + ")");
+      return fail_render(o.rig + ": no clip named '" + name + "' (clips: " + (names.empty() ? "none" : names) + ")");
     }
     pose = sample_clip(rig->skeleton, rig->clips[clip], time);
   }
   auto context = render::OffscreenContext::create();
-  if (!context) return fail(context.error());
+  if (!context) return fail_render(context.error());
   auto scene = render::CharacterScene::create(*rig);
-  if (!scene) return fail(scene.error());
-  if (Status s = (*scene)->set_pose(pose); !s) return fail(s.error());
+  if (!scene) return fail_render(scene.error());
+  if (Status s = (*scene)->set_pose(pose); !s) return fail_render(s.error());
   if (!o.plan.empty()) {
     auto plan = io::read_plan(o.plan);
-    if (!plan) return fail(plan.error());
+    if (!plan) return fail_render(plan.error());
     for (const PlanPart& part : plan->parts)
       if (part.joint >= rig->skeleton.joint_count())
-        return fail(o.plan + ": part " + part.label + " names joint " + std::to_string(part.joint) + " but " + o.rig +
+        return fail_render(o.plan + ": part " + part.label + " names joint " + std::to_string(part.joint) + " but " + o.rig +
                     " has " + std::to_string(rig->skeleton.joint_count()));
     (*scene)->set_marks(render::bone_marks_from_plan(*plan, rig->skeleton.joint_count()));
   }
   auto target = render::RenderTarget::create(width, height, o.samples);
-  if (!target) return fail(target.error());
+  if (!target) return fail_render(target.error());
   render::SceneRenderer renderer;
   (*scene)->add_to(renderer);
   render::OrbitCamera camera;
@@ -78,14 +78,14 @@ int run_render(const RenderOptions& o) {
   (*scene)->frame_camera(camera, static_cast<float>(width) / static_cast<float>(height));
   target->bind();
   renderer.render(camera, width, height, static_cast<float>(height) / 800.0f, 0.0);
-  if (Status s = render::check_gl("render"); !s) return fail(s.error());
-  if (Status s = render::write_png(o.out, target->read_pixels()); !s) return fail(s.error());
+  if (Status s = render::check_gl("render"); !s) return fail_render(s.error());
+  if (Status s = render::write_png(o.out, target->read_pixels()); !s) return fail_render(s.error());
   std::fprintf(stderr, "tangible: wrote %s (%dx%d, %s)\n", o.out.c_str(), width, height,
                (*context)->description().c_str());
   return 0;
 }
 
-const RegisterCommand reg{{"render", "Render a character offscreen to PNG (no display needed)",
+const RegisterCommand register_render{{"render", "Render a character offscreen to PNG (no display needed)",
                            [](CLI::App& cmd) -> Runner {
                              auto o = std::make_shared<RenderOptions>();
                              cmd.add_option("rig", o->rig, "Character (.glb or .gltf)")->required();

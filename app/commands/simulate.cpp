@@ -38,18 +38,18 @@ struct SimulateOptions {
   uint64_t seed = 1;
 };
 
-int fail(const std::string& message) {
+int fail_simulate(const std::string& message) {
   std::fprintf(stderr, "simulate: %s\n", message.c_str());
   return 1;
 }
 
 int run_simulate(const SimulateOptions& opt) {
   auto plan = io::read_plan(opt.plan);
-  if (!plan) return fail(plan.error());
+  if (!plan) return fail_simulate(plan.error());
   auto device = hw::describe_device(*plan);
-  if (!device) return fail(opt.plan + ": " + device.error());
+  if (!device) return fail_simulate(opt.plan + ": " + device.error());
   auto faults = hw::parse_fault_spec(opt.faults);
-  if (!faults) return fail(faults.error());
+  if (!faults) return fail_simulate(faults.error());
   Result<hw::Motion> motion = hw::Motion::still(*device);
   if (opt.motion == "samples")
     motion = hw::Motion::from_samples(*plan, *device);
@@ -58,8 +58,8 @@ int run_simulate(const SimulateOptions& opt) {
   else if (opt.motion == "file")
     motion = hw::Motion::from_file(opt.motion_file, *device);
   else if (opt.motion != "still")
-    return fail("--motion must be samples, random, still or file");
-  if (!motion) return fail(motion.error());
+    return fail_simulate("--motion must be samples, random, still or file");
+  if (!motion) return fail_simulate(motion.error());
   auto sim = std::make_shared<hw::DeviceSimulator>(*device, std::move(motion).value(), *faults);
 
   if (!opt.pty) {
@@ -80,12 +80,12 @@ int run_simulate(const SimulateOptions& opt) {
   }
 
   auto pty = hw::Pty::open();
-  if (!pty) return fail(pty.error());
+  if (!pty) return fail_simulate(pty.error());
   if (!opt.link.empty()) {
     std::error_code ec;
     std::filesystem::remove(opt.link, ec);
     std::filesystem::create_symlink(pty->slave_path(), opt.link, ec);
-    if (ec) return fail(opt.link + ": cannot link to " + pty->slave_path() + ": " + ec.message());
+    if (ec) return fail_simulate(opt.link + ": cannot link to " + pty->slave_path() + ": " + ec.message());
   }
   std::printf("pty: %s\n", pty->slave_path().c_str());
   std::printf("device: %zu parts (%d joints); faults: %s\n", device->parts.size(), device->joint_count(),
@@ -97,7 +97,7 @@ int run_simulate(const SimulateOptions& opt) {
     const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (opt.seconds > 0 && t >= opt.seconds) break;
     auto r = pty->read(buf, sizeof buf, 1);
-    if (!r) return fail(r.error());
+    if (!r) return fail_simulate(r.error());
     if (*r) sim->host_write(buf, *r);
     sim->advance_to(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     const std::vector<uint8_t> out = sim->host_read();
@@ -115,7 +115,7 @@ int run_simulate(const SimulateOptions& opt) {
   return 0;
 }
 
-RegisterCommand reg{
+RegisterCommand register_simulate{
     {"simulate", "Simulate the device a plan prescribes (on a pty, or in-process)",
      [](CLI::App& cmd) -> Runner {
        auto opts = std::make_shared<SimulateOptions>();

@@ -14,6 +14,7 @@
 namespace tangible::gen {
 
 constexpr double kTau = 6.28318530717958647692;  // a full turn, radians
+constexpr double kDegree = kTau / 360.0;         // one degree, radians
 
 // Smoothstep of x clamped to [0, 1]: 0 -> 0, 1 -> 1, zero slope at both ends (clip envelopes).
 inline double smooth(double x) {

@@ -11,8 +11,6 @@
 namespace tangible::gen {
 namespace {
 
-constexpr double kDegree = 3.14159265358979323846 / 180.0;
-
 // Tree distance between every two joints (number of parent/child steps).
 std::vector<std::vector<int>> hop_distances(const std::vector<int>& parents) {
   const int n = static_cast<int>(parents.size());

@@ -7,7 +7,6 @@
 
 namespace tangible::gen {
 namespace {
-constexpr double kDegree = kTau / 360.0;
 using V = Eigen::Vector3d;
 }  // namespace
 

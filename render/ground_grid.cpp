@@ -24,11 +24,15 @@ void GroundGrid::place(const glm::vec3& center, float height, float size) {
   center_ = glm::vec3(std::round(center.x / cell) * cell, height, std::round(center.z / cell) * cell);
   batch_.clear();
   const glm::vec4 minor(0.55f, 0.57f, 0.62f, 0.35f), major(0.70f, 0.72f, 0.78f, 0.6f);
-  for (int i = -half; i <= half; ++i) {
+  // The fade reaches alpha 0 at `extent_` from the centre, so each line is cut to that circle: the same
+  // picture (up to one-pixel shifts of faint far lines) without rasterising the invisible ends, about a
+  // fifth of the length; the outermost lines had nothing visible at all.
+  for (int i = -half + 1; i < half; ++i) {
     const glm::vec4& c = (i % 5 == 0) ? major : minor;
     const float o = i * cell;
-    batch_.line(center_ + glm::vec3(o, 0, -extent_), center_ + glm::vec3(o, 0, extent_), c);
-    batch_.line(center_ + glm::vec3(-extent_, 0, o), center_ + glm::vec3(extent_, 0, o), c);
+    const float h = std::sqrt(extent_ * extent_ - o * o);
+    batch_.line(center_ + glm::vec3(o, 0, -h), center_ + glm::vec3(o, 0, h), c);
+    batch_.line(center_ + glm::vec3(-h, 0, o), center_ + glm::vec3(h, 0, o), c);
   }
 }
 

@@ -17,6 +17,12 @@ option(TANGIBLE_BUILD_APP "Build the tangible application" ON)
 option(TANGIBLE_BUILD_BENCH "Build the benchmarks" ON)
 option(TANGIBLE_BUILD_FIRMWARE "Cross-build the STM32F051 firmware (needs arm-none-eabi-gcc)" ON)
 option(TANGIBLE_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+# Unity build of the libraries, the app and the generator (not the tests): each batch of sources compiles
+# as one translation unit, so the heavy Eigen / JSON / CLI11 instantiations are compiled once per batch
+# instead of once per file (a clean build costs less than half the CPU). build.sh turns it on; it is off by
+# default so that an edit recompiles one file. Names at file scope (also in anonymous namespaces) must
+# therefore be unique within a module.
+option(TANGIBLE_UNITY_BUILD "Compile the modules' sources in batches (unity build)" OFF)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -39,6 +45,7 @@ find_package(CGAL REQUIRED)
 pkg_check_modules(CBC REQUIRED IMPORTED_TARGET cbc)
 find_package(Threads REQUIRED)
 
+set(CMAKE_UNITY_BUILD ${TANGIBLE_UNITY_BUILD})
 add_subdirectory(core)
 add_subdirectory(io)
 add_subdirectory(hw)
@@ -48,6 +55,7 @@ if(TANGIBLE_BUILD_APP)
   add_subdirectory(app)
 endif()
 add_subdirectory(assets)
+set(CMAKE_UNITY_BUILD OFF)  # test files repeat helper names in their anonymous namespaces
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()

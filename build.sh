@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Tangible set-up: install what is missing (Debian 12 / Ubuntu), build, and run.
 #   ./build.sh demo   install, build (Release), run the main job on the bundled demo dragon
-#   ./build.sh test   install, build, run all tests (plus an AddressSanitizer/UBSan build of the tests)
+#   ./build.sh test   install, build, run all tests (plus fuzzing and an AddressSanitizer/UBSan build of the
+#                     library tests)
 # Both are idempotent: a second run installs nothing and rebuilds only what changed.
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -40,7 +41,7 @@ configure() {  # configure <dir> <extra cmake args...>
 }
 
 if [ "$mode" = demo ]; then
-  configure build -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=OFF -DTANGIBLE_BUILD_BENCH=OFF
+  configure build -DCMAKE_BUILD_TYPE=Release -DTANGIBLE_UNITY_BUILD=ON -DBUILD_TESTING=OFF -DTANGIBLE_BUILD_BENCH=OFF
   cmake --build build -j "$jobs" --target tangible
   exec ./build/app/tangible
 fi
@@ -50,7 +51,7 @@ if [ -f tests/validator/package.json ] && [ ! -d tests/validator/node_modules/gl
   (cd tests/validator && npm install --no-audit --no-fund --loglevel=error)
 fi
 echo "== Release build and tests"
-configure build -DCMAKE_BUILD_TYPE=Release
+configure build -DCMAKE_BUILD_TYPE=Release -DTANGIBLE_UNITY_BUILD=ON
 cmake --build build -j "$jobs"
 (cd build && ctest -j "$jobs" --output-on-failure --timeout 600)
 
@@ -76,14 +77,14 @@ fuzz gltf_import tests/fuzz/fuzz_gltf_import -dict=tests/fuzz/gltf.dict -max_len
   -rss_limit_mb=2048 -max_total_time=20 -print_final_stats=1 -artifact_prefix=build-fuzz/ \
   build-fuzz/corpus-gltf build-fuzz/seeds-gltf
 
-echo "== AddressSanitizer + UndefinedBehaviorSanitizer build and tests"
-# Known issue (issue 5 note): three pose-space tests are numerically sensitive and fail when built at -O1
-# (pass at -O3); left out of the sanitizer run until that is understood, still run in the Release suite.
-ASAN_EXCLUDE="core/delaunay pose space: inside blends|core/evaluate_pose_space: interpolation beats rigid|core/rbf pose space rejects bad options"
+echo "== AddressSanitizer + UndefinedBehaviorSanitizer build and tests of the libraries (core, io, hw, render)"
+# The application's own tests (end-to-end runs of the tangible executable, the window under xvfb) run in the
+# Release suite above; the sanitizers check the libraries they drive, where the algorithms and parsers live
+# (the parsers are also fuzzed with the sanitizers on, above). This keeps the whole command within the CI budget.
 configure build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
-  -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g" -DTANGIBLE_SANITIZE=ON -DTANGIBLE_BUILD_BENCH=OFF \
-  -DTANGIBLE_BUILD_FIRMWARE=OFF
-cmake --build build-asan -j "$jobs"
+  -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g" -DTANGIBLE_SANITIZE=ON -DTANGIBLE_UNITY_BUILD=ON \
+  -DTANGIBLE_BUILD_APP=OFF -DTANGIBLE_BUILD_BENCH=OFF -DTANGIBLE_BUILD_FIRMWARE=OFF
+cmake --build build-asan -j "$jobs" --target test_core test_io test_hw test_render
 (cd build-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-   ctest -j "$jobs" --output-on-failure --timeout 900 -LE nosan -E "$ASAN_EXCLUDE")
+   ctest -j "$jobs" --output-on-failure --timeout 900 -LE nosan)
 echo "== all tests passed"

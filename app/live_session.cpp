@@ -54,7 +54,6 @@ int device_angles(const hw::DeviceState& state, const DeviceBinding& binding, co
 namespace {
 
 constexpr double kPollPeriod = 0.005;    // seconds: the host polls the device every 5 ms
-constexpr double kFramePeriod = 0.02;    // seconds: 50 Hz, the device's data rate
 constexpr double kJournalPeriod = 0.25;  // seconds of take (and, in real time, of wall clock)
 constexpr double kBindTimeout = 10.0;    // simulated seconds
 
@@ -99,7 +98,7 @@ Result<RecordingResult> record_simulated_session(const SimulatedRecording& req) 
   RecordingResult result;
   result.journal_path = req.journal.empty() ? req.out_path + ".journal" : req.journal;
   Recorder recorder = Recorder::for_skeleton(rig->skeleton);
-  recorder.min_interval = 0.5 * kFramePeriod;
+  recorder.min_interval = 0.5 * kDeviceFramePeriod;
   auto journal =
       io::TakeJournalWriter::create(result.journal_path, recorder.joint_count(), recorder.root_count());
   if (!journal.ok()) return Error{journal.error()};
@@ -132,7 +131,7 @@ Result<RecordingResult> record_simulated_session(const SimulatedRecording& req) 
   const DeviceCalibration calibration;
 
   // Start on a sample boundary so that sample poses fall on known take times.
-  const double period = req.motion == "samples" ? req.seconds_per_sample : kFramePeriod;
+  const double period = req.motion == "samples" ? req.seconds_per_sample : kDeviceFramePeriod;
   const double t0 = std::ceil((t + 0.1) / period - 1e-9) * period;
   while (t < t0 - 1e-9) step();
   const double length = req.seconds > 0 ? req.seconds : loop;
@@ -147,7 +146,7 @@ Result<RecordingResult> record_simulated_session(const SimulatedRecording& req) 
       const hw::DeviceState state = link.snapshot(t);
       device_angles(state, binding, *plan, calibration, angles);
       live->update_from_angles(angles);
-      if (Status s = recorder.add_key(std::round(take_time / kFramePeriod) * kFramePeriod, live->pose(),
+      if (Status s = recorder.add_key(std::round(take_time / kDeviceFramePeriod) * kDeviceFramePeriod, live->pose(),
                                       live->roots());
           !s)
         return Error{s.error()};

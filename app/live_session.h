@@ -18,6 +18,9 @@
 
 namespace tangible::app {
 
+// Seconds between two angle messages of a joint part: the parts send at 50 Hz (firmware TG_DATA_PERIOD_MS).
+inline constexpr double kDeviceFramePeriod = 0.02;
+
 // Attached parts of a device state as binding input.
 std::vector<PhysicalPart> physical_parts(const hw::DeviceState& state);
 

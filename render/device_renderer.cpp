@@ -12,7 +12,7 @@
 namespace tangible::render {
 namespace {
 
-const char* kVertex = R"(#version 330 core
+const char* kDeviceVertex = R"(#version 330 core
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in float a_tone;
@@ -30,7 +30,7 @@ void main() {
 }
 )";
 
-const char* kFragment = R"(#version 330 core
+const char* kDeviceFragment = R"(#version 330 core
 in vec3 v_world;
 in vec3 v_normal;
 flat in int v_tone;
@@ -118,7 +118,7 @@ float text_pixels(ColorBatch& batch, const std::string& text, float x, float y, 
 Result<std::unique_ptr<DeviceRenderer>> DeviceRenderer::create(const Plan& plan, const PartDimensions& dims) {
   std::unique_ptr<DeviceRenderer> r(new DeviceRenderer());
   r->plan_ = plan;
-  auto program = GlProgram::build("device", kVertex, kFragment);
+  auto program = GlProgram::build("device", kDeviceVertex, kDeviceFragment);
   if (!program) return Error{program.error()};
   r->program_ = std::move(*program);
   auto overlay = ColorBatch::create();

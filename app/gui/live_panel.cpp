@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <numbers>
 
 #include "app/live_session.h"
 #include "hw/device_description.h"
@@ -20,9 +21,6 @@
 namespace tangible::app {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kFramePeriod = 0.02;  // the device's data rate, 50 Hz
 
 void disconnect(LivePanelState& s) {
   if (s.reader) s.reader->stop();
@@ -47,7 +45,7 @@ void rebuild_live(LivePanelState& s, Workspace& ws) {
   s.recovery_checked = false;
   if (!rig) return;
   s.recorder = std::make_unique<Recorder>(Recorder::for_skeleton(rig->skeleton));
-  s.recorder->min_interval = 0.5 * kFramePeriod;
+  s.recorder->min_interval = 0.5 * kDeviceFramePeriod;
   s.journal_path = rig->source_path.empty() ? std::string() : rig->source_path + ".takes.journal";
   if (!plan) return;
   auto lp = LivePose::create(*rig, *plan);
@@ -210,13 +208,13 @@ void draw_virtual_device(LivePanelState& s, Workspace& ws) {
   }
   if (plan.parts[s.selected_part].kind == PartKind::kJoint) {
     JointAngles& a = s.virtual_angles[s.selected_part];
-    float deg[4] = {float(a.twist1 * 180 / kPi), float(a.bend_a * 180 / kPi), float(a.bend_b * 180 / kPi),
-                    float(a.twist2 * 180 / kPi)};
+    float deg[4] = {float(a.twist1 * 180 / std::numbers::pi), float(a.bend_a * 180 / std::numbers::pi), float(a.bend_b * 180 / std::numbers::pi),
+                    float(a.twist2 * 180 / std::numbers::pi)};
     const char* names[4] = {"twist 1", "bend a", "bend b", "twist 2"};
     for (int k = 0; k < 4; ++k)
       ImGui::SliderFloat(names[k], &deg[k], k == 1 || k == 2 ? -120.f : -180.f,
                          k == 1 || k == 2 ? 120.f : 180.f, "%.1f deg");
-    a = {deg[0] * kPi / 180, deg[1] * kPi / 180, deg[2] * kPi / 180, deg[3] * kPi / 180};
+    a = {deg[0] * std::numbers::pi / 180, deg[1] * std::numbers::pi / 180, deg[2] * std::numbers::pi / 180, deg[3] * std::numbers::pi / 180};
     if (ImGui::Button("Straighten part")) a = {};
   }
 }
@@ -242,7 +240,7 @@ void draw_recording(LivePanelState& s, Workspace& ws) {
   if (ImGui::DragFloat3("position", tr, 0.01f))
     s.root_placement.translation = Eigen::Vector3d(tr[0], tr[1], tr[2]);
   if (ImGui::SliderFloat("turn", &s.root_yaw_degrees, -180, 180, "%.0f deg"))
-    s.root_placement.rotation = Eigen::AngleAxisd(s.root_yaw_degrees * kPi / 180, Eigen::Vector3d::UnitY());
+    s.root_placement.rotation = Eigen::AngleAxisd(s.root_yaw_degrees * std::numbers::pi / 180, Eigen::Vector3d::UnitY());
 
   ImGui::Separator();
   const bool live_ok = s.live && s.source != LiveSource::kNone;
@@ -392,7 +390,7 @@ void update_live(LivePanelState& s, Workspace& ws, double dt) {
 
   Recorder* rec = s.recorder.get();
   if (rec && rec->recording() && live_input) {
-    const double t = std::round((s.clock - s.take_start) / kFramePeriod) * kFramePeriod;
+    const double t = std::round((s.clock - s.take_start) / kDeviceFramePeriod) * kDeviceFramePeriod;
     (void)rec->add_key(t, s.live->pose(), s.live->roots());
     if (s.clock - s.last_journal_flush >= 0.25) {
       flush_journal(s);

@@ -7,6 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <unistd.h>
+
 #include "test_support.h"
 
 namespace {
@@ -16,8 +18,10 @@ struct Output {
   std::string out, err;
 };
 
+// Runs `tangible info ARGS`; stderr goes through a file in a scratch folder of this process (ctest runs the
+// test cases of this file in parallel, and a shared folder was wiped by one case under another).
 Output run_info(const std::string& args) {
-  const auto dir = tangible::test::scratch_dir("info_command");
+  static const auto dir = tangible::test::scratch_dir("info_command_" + std::to_string(::getpid()));
   const std::string exe = std::string(TANGIBLE_BINARY_DIR) + "/app/tangible";
   REQUIRE(std::filesystem::exists(exe));
   const std::string cmd = "'" + exe + "' info " + args + " 2>'" + (dir / "err.txt").string() + "'";

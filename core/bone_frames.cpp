@@ -14,7 +14,7 @@ Eigen::Quaterniond shortest_rotation(const Eigen::Vector3d& a, const Eigen::Vect
     if (axis.norm() < 1e-6) axis = an.cross(Eigen::Vector3d::UnitY());
     return Eigen::Quaterniond(Eigen::AngleAxisd(EIGEN_PI, axis.normalized()));
   }
-  return Eigen::Quaterniond::FromTwoVectors(an, bn).normalized();
+  return from_two_vectors(an, bn).normalized();
 }
 
 BoneFrames bone_frames(const Skeleton& sk) {

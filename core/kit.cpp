@@ -1,5 +1,7 @@
 #include "core/kit.h"
 
+#include "core/transform.h"
+
 namespace tangible {
 
 Eigen::Quaterniond outlet_rotation(const SplitterType& type, int outlet) {
@@ -8,7 +10,7 @@ Eigen::Quaterniond outlet_rotation(const SplitterType& type, int outlet) {
   if (d.dot(Eigen::Vector3d::UnitX()) < -1.0 + 1e-12) {
     align = Eigen::Quaterniond(Eigen::AngleAxisd(EIGEN_PI, Eigen::Vector3d::UnitY()));  // +x -> -x
   } else {
-    align = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitX(), d);
+    align = from_two_vectors(Eigen::Vector3d::UnitX(), d);
   }
   const double twist = outlet < static_cast<int>(type.outlet_twists.size()) ? type.outlet_twists[outlet] : 0.0;
   return (align * Eigen::AngleAxisd(twist, Eigen::Vector3d::UnitX())).normalized();

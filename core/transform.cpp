@@ -58,4 +58,12 @@ Eigen::Matrix3d rotation_exp(const Eigen::Vector3d& w) {
   return Eigen::AngleAxisd(angle, w / angle).toRotationMatrix();
 }
 
+Eigen::Quaterniond from_two_vectors(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return Eigen::Quaterniond::FromTwoVectors(a, b);
+}
+
+Eigen::Quaternionf from_two_vectors(const Eigen::Vector3f& a, const Eigen::Vector3f& b) {
+  return Eigen::Quaternionf::FromTwoVectors(a, b);
+}
+
 }  // namespace tangible

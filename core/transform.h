@@ -33,4 +33,10 @@ Eigen::Matrix3d rotation_exp(const Eigen::Vector3d& w);
 // Skew-symmetric cross-product matrix [w]x, so that [w]x v = w x v.
 Eigen::Matrix3d skew(const Eigen::Vector3d& w);
 
+// Exactly Eigen's Quaternion::FromTwoVectors(a, b) (a rotation taking direction a to direction b), compiled
+// once here: its SVD (used for opposite directions) costs about 12 s of compile time at -O3 in every file
+// that instantiates it. For a well-defined choice at opposite directions use shortest_rotation (bone_frames.h).
+Eigen::Quaterniond from_two_vectors(const Eigen::Vector3d& a, const Eigen::Vector3d& b);
+Eigen::Quaternionf from_two_vectors(const Eigen::Vector3f& a, const Eigen::Vector3f& b);
+
 }  // namespace tangible

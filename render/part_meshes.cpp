@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "core/transform.h"
+
 namespace tangible::render {
 namespace {
 
@@ -196,7 +198,7 @@ PartMesh splitter_mesh(const SplitterType& type, const PartDimensions& dims) {
     const Eigen::Vector3f d = type.outlet_directions[k].cast<float>().normalized();
     // Arm frame: origin at the hub centre, +x along the outlet.
     const Eigen::Isometry3f frame = Eigen::Translation3f(hub, 0, 0) *
-                                    Eigen::Quaternionf::FromTwoVectors(Eigen::Vector3f::UnitX(), d);
+                                    from_two_vectors(Eigen::Vector3f::UnitX(), d);
     m.append(cylinder_x(6.0f, arm - 4.6f, 7.0f, PartTone::kBody), frame);
     m.append(cylinder_x(arm - 4.6f, arm, 6.0f, PartTone::kOutlet), frame);
     // Outlet number on the arm's side: a flat white-rimmed tag facing away from the inlet where possible.

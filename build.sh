@@ -81,8 +81,9 @@ echo "== AddressSanitizer + UndefinedBehaviorSanitizer build and tests of the li
 # The application's own tests (end-to-end runs of the tangible executable, the window under xvfb) run in the
 # Release suite above; the sanitizers check the libraries they drive, where the algorithms and parsers live
 # (the parsers are also fuzzed with the sanitizers on, above). This keeps the whole command within the CI budget.
-configure build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
-  -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g" -DTANGIBLE_SANITIZE=ON -DTANGIBLE_UNITY_BUILD=ON \
+# -g1: line tables only, enough for the sanitizers' stack traces, and cheaper to compile than full debug info.
+configure build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
+  -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1" -DTANGIBLE_SANITIZE=ON -DTANGIBLE_UNITY_BUILD=ON \
   -DTANGIBLE_BUILD_APP=OFF -DTANGIBLE_BUILD_BENCH=OFF -DTANGIBLE_BUILD_FIRMWARE=OFF
 cmake --build build-asan -j "$jobs" --target test_core test_io test_hw test_render
 (cd build-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \

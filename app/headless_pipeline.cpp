@@ -7,7 +7,7 @@
 #include "app/command.h"
 #include "app/instructions_export.h"
 #include "app/live_session.h"
-#include "core/reduction.h"
+#include "core/reduction/reduction.h"
 #include "io/gltf_import.h"
 #include "io/kit_json.h"
 #include "io/plan_json.h"

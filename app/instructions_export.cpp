@@ -5,7 +5,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "core/device_layout.h"
+#include "core/device/device_layout.h"
 #include "io/booklet_html.h"
 #include "render/character_scene.h"
 #include "render/device_renderer.h"

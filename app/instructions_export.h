@@ -6,10 +6,10 @@
 
 #include <string>
 
-#include "core/assembly_steps.h"
-#include "core/plan.h"
-#include "core/result.h"
-#include "core/rig.h"
+#include "core/device/assembly_steps.h"
+#include "core/device/plan.h"
+#include "core/common/result.h"
+#include "core/rig/rig.h"
 
 namespace tangible::app {
 

@@ -7,8 +7,8 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
-#include "core/live_pose.h"
-#include "core/recorder.h"
+#include "core/live/live_pose.h"
+#include "core/live/recorder.h"
 #include "hw/device_description.h"
 #include "hw/device_simulator.h"
 #include "hw/fault_spec.h"

@@ -8,12 +8,12 @@
 #include <string>
 #include <vector>
 
-#include "core/calibration.h"
-#include "core/device_binding.h"
-#include "core/joint_angles.h"
-#include "core/plan.h"
-#include "core/result.h"
-#include "core/rig.h"
+#include "core/device/calibration.h"
+#include "core/device/device_binding.h"
+#include "core/device/joint_angles.h"
+#include "core/device/plan.h"
+#include "core/common/result.h"
+#include "core/rig/rig.h"
 #include "hw/device_state.h"
 
 namespace tangible::app {

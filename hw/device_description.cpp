@@ -3,7 +3,7 @@
 #include <map>
 #include <set>
 
-#include "core/kit.h"
+#include "core/device/kit.h"
 
 namespace tangible::hw {
 

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "core/plan.h"
-#include "core/result.h"
+#include "core/device/plan.h"
+#include "core/common/result.h"
 
 namespace tangible::hw {
 

@@ -17,7 +17,7 @@
 #include <unordered_set>
 #include <vector>
 
-#include "core/joint_angles.h"
+#include "core/device/joint_angles.h"
 #include "firmware/board/host/tg_host_board.h"
 #include "firmware/part/tg_part.h"
 #include "hw/device_description.h"

@@ -22,7 +22,7 @@ struct PartState {
   int attach_count = 0;          // > 1: re-plugged since the link came up
   double last_heard = -1.0;      // host seconds
   // Newest DATA message (joints): raw 14-bit sensor angles and the same in radians, [-pi, pi), before
-  // calibration (core/joint_angles.h applies zero offsets and polarity).
+  // calibration (core/device/joint_angles.h applies zero offsets and polarity).
   bool has_angles = false;
   std::array<uint16_t, 4> raw_angles{};
   std::array<double, 4> angles{};

@@ -9,7 +9,7 @@
 #include <cstdint>
 #include <string>
 
-#include "core/result.h"
+#include "core/common/result.h"
 
 namespace tangible::hw {
 

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "core/joint_angles.h"
-#include "core/plan.h"
-#include "core/result.h"
+#include "core/device/joint_angles.h"
+#include "core/device/plan.h"
+#include "core/common/result.h"
 #include "hw/device_description.h"
 
 namespace tangible::hw {

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "core/assembly_steps.h"
-#include "core/result.h"
+#include "core/device/assembly_steps.h"
+#include "core/common/result.h"
 
 namespace tangible::io {
 

@@ -1,12 +1,12 @@
-// calibration_json: DeviceCalibration (core/calibration.h) as JSON, for the project file or on its own:
+// calibration_json: DeviceCalibration (core/device/calibration.h) as JSON, for the project file or on its own:
 //   {"format": "tangible-calibration", "version": 1,
 //    "parts": [{"id": "1a2b3c4d", "zero_degrees": [t1, a, b, t2], "polarity": [1, 1, -1, 1]}, ...]}
 #pragma once
 
 #include <string>
 
-#include "core/calibration.h"
-#include "core/result.h"
+#include "core/device/calibration.h"
+#include "core/common/result.h"
 
 namespace tangible::io {
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "core/result.h"
+#include "core/common/result.h"
 #include "io/gltf_document.h"
 
 namespace tangible::io {

@@ -12,8 +12,8 @@
 #include <set>
 #include <sstream>
 
-#include "core/forward_kinematics.h"
-#include "core/transform.h"
+#include "core/rig/forward_kinematics.h"
+#include "core/rig/transform.h"
 #include "io/gltf_export.h"
 
 namespace tangible::io {

@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
-#include "core/recorder.h"
-#include "core/result.h"
-#include "core/rig.h"
+#include "core/live/recorder.h"
+#include "core/common/result.h"
+#include "core/rig/rig.h"
 
 namespace tangible::io {
 

@@ -5,7 +5,7 @@
 #include <map>
 #include <set>
 
-#include "core/transform.h"
+#include "core/rig/transform.h"
 #include "io/gltf_accessor.h"
 
 namespace tangible::io {

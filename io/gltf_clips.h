@@ -3,7 +3,7 @@
 // become tracks; channels on other nodes and morph-weight channels are reported in the notes and ignored.
 #pragma once
 
-#include "core/rig.h"
+#include "core/rig/rig.h"
 #include "io/gltf_document.h"
 #include "io/gltf_skeleton.h"
 

@@ -9,7 +9,7 @@
 
 #include <tiny_gltf.h>
 
-#include "core/result.h"
+#include "core/common/result.h"
 
 namespace tangible::io {
 

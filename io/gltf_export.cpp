@@ -9,7 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/forward_kinematics.h"
+#include "core/rig/forward_kinematics.h"
 
 namespace tangible::io {
 namespace {

@@ -2,7 +2,7 @@
 // -> meshes and deforming joints (gltf_mesh) -> clips (gltf_clips) -> sample poses (core/sample_poses).
 #include "io/gltf_import.h"
 
-#include "core/sample_poses.h"
+#include "core/rig/sample_poses.h"
 #include "io/gltf_clips.h"
 #include "io/gltf_document.h"
 #include "io/gltf_mesh.h"

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "core/result.h"
-#include "core/rig.h"
+#include "core/common/result.h"
+#include "core/rig/rig.h"
 
 namespace tangible::io {
 

@@ -4,7 +4,7 @@
 // on the nearest joint at or above them. Marks deforming joints (weight > 0, or a rigid mesh).
 #pragma once
 
-#include "core/rig.h"
+#include "core/rig/rig.h"
 #include "io/gltf_document.h"
 #include "io/gltf_import.h"
 #include "io/gltf_skeleton.h"

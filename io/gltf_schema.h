@@ -5,7 +5,7 @@
 
 #include <nlohmann/json_fwd.hpp>
 
-#include "core/result.h"
+#include "core/common/result.h"
 
 namespace tangible::io {
 

@@ -7,7 +7,7 @@
 #include <Eigen/LU>
 #include <Eigen/SVD>
 
-#include "core/transform.h"
+#include "core/rig/transform.h"
 #include "io/gltf_accessor.h"
 
 namespace tangible::io {

@@ -8,7 +8,7 @@
 #include <Eigen/Core>
 #include <Eigen/StdVector>
 
-#include "core/rig.h"
+#include "core/rig/rig.h"
 #include "io/gltf_document.h"
 
 namespace tangible::io {

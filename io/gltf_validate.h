@@ -5,7 +5,7 @@
 // out of range) even when it would also fail later for another reason (no skin).
 #pragma once
 
-#include "core/result.h"
+#include "core/common/result.h"
 #include "io/gltf_document.h"
 
 namespace tangible::io {

@@ -5,8 +5,8 @@
 #include <string>
 
 
-#include "core/kit.h"
-#include "core/result.h"
+#include "core/device/kit.h"
+#include "core/common/result.h"
 
 namespace tangible::io {
 

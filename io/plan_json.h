@@ -4,9 +4,9 @@
 
 #include <string>
 
-#include "core/plan.h"
-#include "core/result.h"
-#include "core/rig.h"
+#include "core/device/plan.h"
+#include "core/common/result.h"
+#include "core/rig/rig.h"
 
 namespace tangible::io {
 

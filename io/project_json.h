@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "core/kit.h"
-#include "core/result.h"
+#include "core/device/kit.h"
+#include "core/common/result.h"
 
 namespace tangible::io {
 

@@ -1,4 +1,4 @@
-// take_journal: the recorder's crash journal. An append-only binary file of RecorderEvents (core/recorder.h),
+// take_journal: the recorder's crash journal. An append-only binary file of RecorderEvents (core/live/recorder.h),
 // so that takes survive a crash: the app appends the drained events at least once per second, and on restart
 // reads the journal back and replays it.
 //
@@ -17,8 +17,8 @@
 #include <string>
 #include <vector>
 
-#include "core/recorder.h"
-#include "core/result.h"
+#include "core/live/recorder.h"
+#include "core/common/result.h"
 
 namespace tangible::io {
 

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "core/skinning.h"
+#include "core/rig/skinning.h"
 
 namespace tangible::render {
 

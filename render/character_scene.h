@@ -8,11 +8,11 @@
 
 #include <glm/glm.hpp>
 
-#include "core/forward_kinematics.h"
-#include "core/plan.h"
-#include "core/pose.h"
-#include "core/result.h"
-#include "core/rig.h"
+#include "core/rig/forward_kinematics.h"
+#include "core/device/plan.h"
+#include "core/rig/pose.h"
+#include "core/common/result.h"
+#include "core/rig/rig.h"
 #include "render/ground_grid.h"
 #include "render/orbit_camera.h"
 #include "render/scene_renderer.h"

@@ -7,7 +7,7 @@
 
 #include <glm/glm.hpp>
 
-#include "core/result.h"
+#include "core/common/result.h"
 #include "render/gl_program.h"
 
 namespace tangible::render {

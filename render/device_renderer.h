@@ -11,9 +11,9 @@
 
 #include <glm/glm.hpp>
 
-#include "core/device_layout.h"
-#include "core/plan.h"
-#include "core/result.h"
+#include "core/device/device_layout.h"
+#include "core/device/plan.h"
+#include "core/common/result.h"
 #include "render/color_batch.h"
 #include "render/gl_program.h"
 #include "render/part_meshes.h"

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "core/result.h"
+#include "core/common/result.h"
 #include "render/gl.h"
 
 namespace tangible::render {

@@ -1,7 +1,7 @@
 // GroundGrid: a draw pass with grid lines on the horizontal plane y = height, fading out with distance.
 #pragma once
 
-#include "core/result.h"
+#include "core/common/result.h"
 #include "render/color_batch.h"
 #include "render/scene_renderer.h"
 

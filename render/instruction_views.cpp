@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "core/forward_kinematics.h"
+#include "core/rig/forward_kinematics.h"
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "render/color_batch.h"

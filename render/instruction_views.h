@@ -10,9 +10,9 @@
 
 #include <string>
 
-#include "core/assembly_steps.h"
-#include "core/device_layout.h"
-#include "core/rig.h"
+#include "core/device/assembly_steps.h"
+#include "core/device/device_layout.h"
+#include "core/rig/rig.h"
 #include "render/device_renderer.h"
 #include "render/orbit_camera.h"
 #include "render/render_target.h"

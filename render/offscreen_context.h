@@ -6,7 +6,7 @@
 #include <memory>
 #include <string>
 
-#include "core/result.h"
+#include "core/common/result.h"
 
 namespace tangible::render {
 

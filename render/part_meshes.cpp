@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "core/transform.h"
+#include "core/rig/transform.h"
 
 namespace tangible::render {
 namespace {

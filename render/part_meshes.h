@@ -1,5 +1,5 @@
 // part_meshes: procedural triangle meshes of the physical parts, to scale (millimetres), built on the CPU.
-// Frames are those of core/device_layout.h, so a mesh drawn with the matching PartPlacement transform
+// Frames are those of core/device/device_layout.h, so a mesh drawn with the matching PartPlacement transform
 // sits where the part is:
 //   joint inlet half   (PartPlacement::inlet_half): inlet socket at x = 0, twist ring 1, the fork that
 //                       holds bend hinge A (pins along z) around the pivot at x = joint_inlet_to_pivot;
@@ -18,8 +18,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include "core/device_layout.h"
-#include "core/kit.h"
+#include "core/device/device_layout.h"
+#include "core/device/kit.h"
 
 namespace tangible::render {
 

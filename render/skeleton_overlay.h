@@ -8,9 +8,9 @@
 
 #include <Eigen/Core>
 
-#include "core/plan.h"
-#include "core/result.h"
-#include "core/skeleton.h"
+#include "core/device/plan.h"
+#include "core/common/result.h"
+#include "core/rig/skeleton.h"
 #include "render/color_batch.h"
 #include "render/scene_renderer.h"
 

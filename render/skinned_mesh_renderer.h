@@ -2,7 +2,7 @@
 //
 // The mesh is uploaded once (positions and normals in world bind space, up to kMaxInfluences joint
 // indices and weights per vertex); each frame only the #J skinning matrices change (world frame,
-// skin[j] = world[j] * inverse(bind_world[j]), see core/skinning.h). They live in a texture buffer (4 RGBA32F
+// skin[j] = world[j] * inverse(bind_world[j]), see core/rig/skinning.h). They live in a texture buffer (4 RGBA32F
 // texels per joint), so any joint count fits. Shading: the part's base colour, a key light from above the
 // camera and a hemisphere ambient, lit on both sides (some files have inconsistent winding). Triangles of
 // closed pieces are drawn with back faces culled when opaque (render/closed_surface.h): the same picture
@@ -15,9 +15,9 @@
 #include <Eigen/Core>
 #include <glm/glm.hpp>
 
-#include "core/forward_kinematics.h"
-#include "core/result.h"
-#include "core/skinned_mesh.h"
+#include "core/rig/forward_kinematics.h"
+#include "core/common/result.h"
+#include "core/rig/skinned_mesh.h"
 #include "render/gl_program.h"
 
 namespace tangible::render {

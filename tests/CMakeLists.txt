@@ -27,7 +27,7 @@ target_compile_definitions(tangible_test_main PUBLIC
 
 # tangible_add_test_module(<module> <libraries...>): one executable from tests/<module>/*.cpp.
 function(tangible_add_test_module module)
-  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp)
   if(NOT sources)
     return()
   endif()

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <string>
 
-#include "core/plan.h"
+#include "core/device/plan.h"
 
 namespace tangible::test {
 

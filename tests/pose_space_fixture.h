@@ -10,9 +10,9 @@
 #include <random>
 #include <vector>
 
-#include "core/plan.h"
-#include "core/rig.h"
-#include "core/transform.h"
+#include "core/device/plan.h"
+#include "core/rig/rig.h"
+#include "core/rig/transform.h"
 
 namespace tangible::test {
 

@@ -10,7 +10,7 @@
 #include <stb_image_write.h>  // via tangible_render (PkgConfig::STB)
 
 #include "app/command.h"
-#include "core/reduction.h"
+#include "core/reduction/reduction.h"
 #include "io/gltf_import.h"
 #include "io/kit_json.h"
 

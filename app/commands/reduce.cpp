@@ -5,7 +5,7 @@
 #include <string>
 
 #include "app/command.h"
-#include "core/reduction.h"
+#include "core/reduction/reduction.h"
 #include "io/gltf_import.h"
 #include "io/kit_json.h"
 #include "io/plan_json.h"

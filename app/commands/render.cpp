@@ -7,7 +7,7 @@
 #include <string>
 
 #include "app/command.h"
-#include "core/clip_sampling.h"
+#include "core/rig/clip_sampling.h"
 #include "io/gltf_import.h"
 #include "io/plan_json.h"
 #include "render/character_scene.h"

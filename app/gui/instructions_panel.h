@@ -14,8 +14,8 @@
 #include <string>
 
 #include "app/gui/workspace.h"
-#include "core/assembly_steps.h"
-#include "core/device_layout.h"
+#include "core/device/assembly_steps.h"
+#include "core/device/device_layout.h"
 
 namespace tangible::app {
 

@@ -13,12 +13,12 @@
 #include <vector>
 
 #include "app/gui/workspace.h"
-#include "core/calibration.h"
-#include "core/device_binding.h"
-#include "core/joint_angles.h"
-#include "core/live_pose.h"
-#include "core/recorder.h"
-#include "core/transform.h"
+#include "core/device/calibration.h"
+#include "core/device/device_binding.h"
+#include "core/device/joint_angles.h"
+#include "core/live/live_pose.h"
+#include "core/live/recorder.h"
+#include "core/rig/transform.h"
 
 namespace tangible::hw {
 class SerialReader;

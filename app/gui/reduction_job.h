@@ -11,10 +11,10 @@
 #include <thread>
 #include <vector>
 
-#include "core/kit.h"
-#include "core/plan.h"
-#include "core/reduction.h"
-#include "core/rig.h"
+#include "core/device/kit.h"
+#include "core/device/plan.h"
+#include "core/reduction/reduction.h"
+#include "core/rig/rig.h"
 
 namespace tangible::app {
 

@@ -4,8 +4,8 @@
 #include <filesystem>
 
 #include "app/command.h"
-#include "core/clip_sampling.h"
-#include "core/forward_kinematics.h"
+#include "core/rig/clip_sampling.h"
+#include "core/rig/forward_kinematics.h"
 #include "io/calibration_json.h"
 #include "io/gltf_import.h"
 #include "io/kit_json.h"

@@ -2,7 +2,7 @@
 // and skinned body plus membranes, one MeshPart per material, and the clips sampled at their keys.
 #pragma once
 
-#include "core/rig.h"
+#include "core/rig/rig.h"
 #include "creature.h"
 
 namespace tangible::gen {

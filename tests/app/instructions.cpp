@@ -8,7 +8,7 @@
 #include <set>
 #include <sstream>
 
-#include "core/plan.h"
+#include "core/device/plan.h"
 #include "io/plan_json.h"
 #include "test_support.h"
 

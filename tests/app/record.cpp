@@ -7,8 +7,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "core/clip_sampling.h"
-#include "core/transform.h"
+#include "core/rig/clip_sampling.h"
+#include "core/rig/transform.h"
 #include "io/gltf_import.h"
 #include "io/gltf_validator_support.h"
 #include "io/plan_json.h"

@@ -1,12 +1,12 @@
 // Per-frame cost of the live path on the demo dragon: joint angles -> joint rotations -> retargeting ->
-// pose-space interpolation -> full pose -> world and skinning matrices (core/live_pose.h). Target: < 0.2 ms.
+// pose-space interpolation -> full pose -> world and skinning matrices (core/live/live_pose.h). Target: < 0.2 ms.
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
 #include <cstdlib>
 
-#include "core/live_pose.h"
-#include "core/reduction.h"
+#include "core/live/live_pose.h"
+#include "core/reduction/reduction.h"
 #include "io/gltf_import.h"
 #include "io/kit_json.h"
 

@@ -9,10 +9,10 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "core/pose_interpolator.h"
-#include "core/pose_space_samples.h"
-#include "core/reduction.h"
-#include "core/retarget.h"
+#include "core/pose_space/pose_interpolator.h"
+#include "core/pose_space/pose_space_samples.h"
+#include "core/reduction/reduction.h"
+#include "core/device/retarget.h"
 #include "io/gltf_import.h"
 #include "io/kit_json.h"
 #include "pose_space_fixture.h"

@@ -4,9 +4,9 @@
 
 #include <benchmark/benchmark.h>
 
-#include "core/node_weights.h"
-#include "core/pose_fit.h"
-#include "core/reduction.h"
+#include "core/reduction/node_weights.h"
+#include "core/reduction/pose_fit.h"
+#include "core/reduction/reduction.h"
 #include "io/gltf_import.h"
 #include "io/kit_json.h"
 

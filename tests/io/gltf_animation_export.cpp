@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "core/clip_sampling.h"
-#include "core/transform.h"
+#include "core/rig/clip_sampling.h"
+#include "core/rig/transform.h"
 #include "gltf_validator_support.h"
 #include "io/gltf_import.h"
 #include "test_support.h"

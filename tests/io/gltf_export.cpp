@@ -12,7 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <sys/wait.h>
 
-#include "core/forward_kinematics.h"
+#include "core/rig/forward_kinematics.h"
 #include "io/gltf_import.h"
 #include "test_support.h"
 

@@ -4,9 +4,9 @@
 #include <fstream>
 #include <limits>
 
-#include "core/clip_sampling.h"
-#include "core/forward_kinematics.h"
-#include "core/skinning.h"
+#include "core/rig/clip_sampling.h"
+#include "core/rig/forward_kinematics.h"
+#include "core/rig/skinning.h"
 #include "gltf_test_file.h"
 #include "io/gltf_import.h"
 #include "test_support.h"

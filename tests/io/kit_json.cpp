@@ -2,7 +2,7 @@
 
 #include <fstream>
 
-#include "core/kit.h"
+#include "core/device/kit.h"
 #include "test_support.h"
 
 using namespace tangible;

@@ -5,7 +5,7 @@
 #include <regex>
 #include <sstream>
 
-#include "core/reduction.h"
+#include "core/reduction/reduction.h"
 #include "io/gltf_import.h"
 #include "io/kit_json.h"
 #include "test_support.h"

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "core/clip_sampling.h"
+#include "core/rig/clip_sampling.h"
 #include "io/gltf_import.h"
 #include "render/character_scene.h"
 #include "render/offscreen_context.h"

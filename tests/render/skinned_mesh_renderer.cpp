@@ -2,8 +2,8 @@
 // built in code and (tagged [corpus]) on every corpus model; and offscreen drawing.
 #include "render/skinned_mesh_renderer.h"
 
-#include "core/clip_sampling.h"
-#include "core/skinning.h"
+#include "core/rig/clip_sampling.h"
+#include "core/rig/skinning.h"
 #include "io/gltf_import.h"
 #include "render/character_scene.h"
 #include "render/image_io.h"

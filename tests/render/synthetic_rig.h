@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "core/rig.h"
+#include "core/rig/rig.h"
 
 namespace tangible::test {
 

@@ -1,0 +1,49 @@
+// pose_space_samples: the data a pose interpolator is built from, taken from a device plan and the rig's
+// sample poses. A plan sample is matched to the rig sample with the same clip and time; its key is the
+// device pose the plan fitted for it, retargeted to the driven bones (core/device/retarget.h), and its value is
+// per `options` below.
+#pragma once
+
+#include <vector>
+
+#include "core/device/plan.h"
+#include "core/rig/pose.h"
+#include "core/pose_space/pose_interpolator.h"
+#include "core/common/result.h"
+#include "core/device/retarget.h"
+#include "core/rig/skeleton.h"
+
+namespace tangible {
+
+// What an interpolated joint is given at each sample (docs/pose-space.md):
+//   kSample: the true sample rotation (the paper);
+//   kRefit:  the rotation that best completes the device pose: the plan fitted the device with the other
+//            bones rigid, so the device's rotations already compensate for them; a Gauss-Newton fit
+//            (pose_fit.h) of the filled joints with the controlled joints held at the device's rotations
+//            gives values consistent with that device pose.
+enum class PoseSpaceValues { kSample, kRefit };
+// Which joints interpolation fills: kAll every joint the device does not drive (the paper); kLeaves
+// only joints with no driven joint below them (bones between device joints stay rigid, as fitted).
+enum class PoseSpaceFill { kAll, kLeaves };
+
+struct PoseSpaceSampleOptions {
+  PoseSpaceValues values = PoseSpaceValues::kRefit;
+  PoseSpaceFill fill = PoseSpaceFill::kLeaves;
+  bool attach_satellites = false;  // kRefit: satellite roots follow their anchors (pose_error.h)
+};
+
+// Inputs:  plan, retarget (make_retarget(plan, skeleton)), skeleton, rig_samples (Rig::samples)
+// Output:  #S = plan.samples.size() samples, in plan order; *rig_sample (optional) #S: the index into
+//          rig_samples of each plan sample.
+// Errors:  a plan sample with no rig sample of the same clip and time (|dt| <= 1e-6 s), device rotations
+//          of the wrong size, sample poses with the wrong joint count.
+Result<PoseSpaceSamples> pose_space_samples(const Plan& plan, const Retarget& retarget,
+                                            const Skeleton& skeleton,
+                                            const std::vector<SamplePose>& rig_samples,
+                                            std::vector<int>* rig_sample = nullptr,
+                                            const PoseSpaceSampleOptions& options = {});
+
+// The subset of `samples` without sample `left_out` (for leave-one-out).
+PoseSpaceSamples without_sample(const PoseSpaceSamples& samples, int left_out);
+
+}  // namespace tangible

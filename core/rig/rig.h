@@ -1,0 +1,35 @@
+// Rig: a loaded character, as plain data: skeleton, skinned mesh, clips, sample poses and what the
+// importer noticed. Made by io/ (glTF import) or by the demo generator; read by everything else.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/rig/clip.h"
+#include "core/rig/pose.h"
+#include "core/rig/skeleton.h"
+#include "core/rig/skinned_mesh.h"
+
+namespace tangible {
+
+// What the importer found odd and fixed or reported; shown by `tangible info`.
+struct ImportReport {
+  int renormalised_weights = 0;        // vertices whose weights did not sum to 1
+  int dropped_duplicate_poses = 0;     // sample poses within the duplicate threshold of an earlier one
+  int rigid_mesh_vertices = 0;         // vertices of meshes parented to a joint
+  int computed_normals = 0;            // vertices whose normals were computed
+  double bind_vs_default_max_angle = 0;  // radians: largest local rotation difference bind vs default
+  int bind_vs_default_joints = 0;      // joints whose default node pose differs from the bind pose
+  std::vector<std::string> notes;      // one line each, user-facing
+};
+
+struct Rig {
+  std::string source_path;  // the file it came from ("" when generated)
+  Skeleton skeleton;
+  SkinnedMesh mesh;
+  std::vector<Clip> clips;
+  std::vector<SamplePose> samples;  // keyframes of all clips, near-duplicates removed
+  ImportReport report;
+};
+
+}  // namespace tangible

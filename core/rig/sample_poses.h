@@ -1,0 +1,33 @@
+// sample_poses: the rig's sample poses, one per distinct key time of each clip (the clip sampled at that
+// time over the default pose), without near-duplicates. Used by the reduction and by pose-space
+// interpolation.
+#pragma once
+
+#include <vector>
+
+#include "core/rig/clip.h"
+#include "core/rig/pose.h"
+#include "core/rig/skeleton.h"
+
+namespace tangible {
+
+// Two poses are near-duplicates when, at EVERY joint, the local rotations differ by less than `rotation`
+// (radians, sign-invariant angle), the local translations by less than `translation` (file units: the
+// importer passes a fraction of the bind diagonal) and the local scales by less than `scale` (max abs
+// component difference, unitless).
+struct DuplicateThresholds {
+  double rotation = 0.5 * 3.14159265358979323846 / 180.0;
+  double translation = 1e-3;
+  double scale = 1e-3;
+};
+
+bool near_duplicate(const Pose& a, const Pose& b, const DuplicateThresholds& thresholds);
+
+// Inputs:  skeleton  #J joints (its default pose is what clips play over)
+//          clips     each with sorted key_times
+// Output:  samples in clip order then time order; a pose that is a near-duplicate of any EARLIER kept
+//          sample (of any clip) is dropped and counted in *dropped (may be null).
+std::vector<SamplePose> sample_poses(const Skeleton& skeleton, const std::vector<Clip>& clips,
+                                     const DuplicateThresholds& thresholds, int* dropped);
+
+}  // namespace tangible

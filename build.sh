@@ -35,13 +35,27 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 jobs=$(nproc)
-configure() {  # configure <dir> <extra cmake args...>
+# Every option a mode relies on is set by its preset (CMakePresets.json), never left to the cache: the demo
+# and the test mode share build/, and an option cached by one must not leak into the other.
+configure() {  # configure <preset>
+  cmake --preset "$1" >/dev/null
+}
+# run_ctest <dir> <modules...> [-- ctest args]: fails when no test is found, a test fails, or ctest ran fewer
+# tests than the module binaries hold (tests/check_test_count.py asks each binary for its own list).
+run_ctest() {
   local dir=$1; shift
-  cmake -S . -B "$dir" -G Ninja "$@" >/dev/null
+  local modules=()
+  while [ $# -gt 0 ] && [ "$1" != -- ]; do modules+=("$1"); shift; done
+  [ $# -gt 0 ] && shift
+  local status=0
+  (cd "$dir" && ctest -j "$jobs" --no-tests=error --output-on-failure --output-junit ctest-junit.xml "$@") ||
+    status=$?
+  python3 tests/check_test_count.py "$dir/ctest-junit.xml" "$dir" "${modules[@]}" || status=1
+  return $status
 }
 
 if [ "$mode" = demo ]; then
-  configure build -DCMAKE_BUILD_TYPE=Release -DTANGIBLE_UNITY_BUILD=ON -DBUILD_TESTING=OFF -DTANGIBLE_BUILD_BENCH=OFF
+  configure demo
   cmake --build build -j "$jobs" --target tangible
   exec ./build/app/tangible
 fi
@@ -51,13 +65,12 @@ if [ -f tests/validator/package.json ] && [ ! -d tests/validator/node_modules/gl
   (cd tests/validator && npm install --no-audit --no-fund --loglevel=error)
 fi
 echo "== Release build and tests"
-configure build -DCMAKE_BUILD_TYPE=Release -DTANGIBLE_UNITY_BUILD=ON
+configure test
 cmake --build build -j "$jobs"
-(cd build && ctest -j "$jobs" --output-on-failure --timeout 600)
+run_ctest build core io hw render app -- --timeout 600
 
 echo "== short fuzz runs (libFuzzer): protocol decoder and glTF importer, 20 s each"
-CC=clang CXX=clang++ configure build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTANGIBLE_FUZZ=ON \
-  -DBUILD_TESTING=OFF -DTANGIBLE_BUILD_APP=OFF -DTANGIBLE_BUILD_BENCH=OFF -DTANGIBLE_BUILD_FIRMWARE=OFF
+configure fuzz
 cmake --build build-fuzz -j "$jobs" --target fuzz_decoder fuzz_gltf_import
 mkdir -p build-fuzz/corpus-decoder build-fuzz/corpus-gltf build-fuzz/seeds-gltf
 fuzz() {  # fuzz <name> <libFuzzer arguments...>: the log goes to build-fuzz/<name>.log, its tail to the terminal
@@ -82,10 +95,8 @@ echo "== AddressSanitizer + UndefinedBehaviorSanitizer build and tests of the li
 # Release suite above; the sanitizers check the libraries they drive, where the algorithms and parsers live
 # (the parsers are also fuzzed with the sanitizers on, above). This keeps the whole command within the CI budget.
 # -g1: line tables only, enough for the sanitizers' stack traces, and cheaper to compile than full debug info.
-configure build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
-  -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1" -DTANGIBLE_SANITIZE=ON -DTANGIBLE_UNITY_BUILD=ON \
-  -DTANGIBLE_BUILD_APP=OFF -DTANGIBLE_BUILD_BENCH=OFF -DTANGIBLE_BUILD_FIRMWARE=OFF
+configure asan
 cmake --build build-asan -j "$jobs" --target test_core test_io test_hw test_render
-(cd build-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-   ctest -j "$jobs" --output-on-failure --timeout 900 -LE nosan)
+ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 run_ctest build-asan core io hw render -- \
+  --timeout 900 -LE nosan
 echo "== all tests passed"

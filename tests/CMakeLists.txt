@@ -6,14 +6,8 @@ set(TANGIBLE_CORPUS_DIR "${PROJECT_SOURCE_DIR}/../shared/corpus" CACHE PATH "Thi
 get_filename_component(TANGIBLE_CORPUS_DIR "${TANGIBLE_CORPUS_DIR}" ABSOLUTE)
 set(TANGIBLE_SHARED_TOOLS_DIR "${PROJECT_SOURCE_DIR}/../shared/tools")
 get_filename_component(TANGIBLE_SHARED_TOOLS_DIR "${TANGIBLE_SHARED_TOOLS_DIR}" ABSOLUTE)
-if(EXISTS "${TANGIBLE_CORPUS_DIR}/README.md")
-  set(TANGIBLE_HAVE_CORPUS ON)
-else()
-  set(TANGIBLE_HAVE_CORPUS OFF)
-  message(STATUS "Corpus ${TANGIBLE_CORPUS_DIR} absent: tests tagged [corpus] are skipped")
-  add_test(NAME corpus_tests_skipped
-           COMMAND ${CMAKE_COMMAND} -E echo "SKIPPED: ${TANGIBLE_CORPUS_DIR} is absent, [corpus] tests not run")
-  set_tests_properties(corpus_tests_skipped PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED")
+if(NOT EXISTS "${TANGIBLE_CORPUS_DIR}/README.md")
+  message(STATUS "Corpus ${TANGIBLE_CORPUS_DIR} absent: tests tagged [corpus] will report themselves skipped")
 endif()
 
 add_library(tangible_test_main STATIC catch_main.cpp)
@@ -33,12 +27,11 @@ function(tangible_add_test_module module)
   endif()
   add_executable(test_${module} ${sources})
   target_link_libraries(test_${module} PRIVATE tangible_test_main ${ARGN})
-  set(extra)
-  if(NOT TANGIBLE_HAVE_CORPUS)
-    set(extra TEST_SPEC "~[corpus]")
-  endif()
-  catch_discover_tests(test_${module} TEST_PREFIX "${module}/" ${extra}
-                       PROPERTIES ENVIRONMENT "TANGIBLE_TEST_TMP=${CMAKE_CURRENT_BINARY_DIR}/tmp")
+  # Every test of the binary is registered (none filtered), so that tests/check_test_count.py can compare
+  # what ctest ran with what the binary holds; a test that skips prints the marker of test_support.h.
+  catch_discover_tests(test_${module} TEST_PREFIX "${module}/"
+                       PROPERTIES ENVIRONMENT "TANGIBLE_TEST_TMP=${CMAKE_CURRENT_BINARY_DIR}/tmp"
+                                  SKIP_REGULAR_EXPRESSION "TANGIBLE-TEST-SKIPPED")
 endfunction()
 
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
@@ -58,3 +51,10 @@ endif()
 if(TANGIBLE_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+
+# The README's two commands in their order leave the tests enabled (issue 13: the demo's cached
+# BUILD_TESTING=OFF once survived into the test mode, and ctest then found no tests).
+add_test(NAME build/demo_then_test_enables_tests
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/build/demo_then_test.sh ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/tmp/demo_then_test_build)
+set_tests_properties(build/demo_then_test_enables_tests PROPERTIES LABELS "nosan" TIMEOUT 300)

@@ -3,6 +3,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <iostream>
 #include <string>
 
 #include <catch2/catch.hpp>
@@ -26,12 +27,21 @@ inline std::filesystem::path scratch_dir(const std::string& name) {
 
 }  // namespace tangible::test
 
-// Tests that read ../shared/corpus are tagged [corpus] (left out of ctest when it is absent) and begin
-// with this, so that running the executable by hand also says why it did nothing.
-#define TANGIBLE_REQUIRE_CORPUS()                                                         \
-  do {                                                                                    \
-    if (!::tangible::test::have_corpus()) {                                               \
-      WARN("SKIPPED: corpus " << ::tangible::test::corpus_dir() << " is absent");         \
-      return;                                                                             \
-    }                                                                                     \
+// A skipped test prints this marker and returns; ctest's SKIP_REGULAR_EXPRESSION (tests/CMakeLists.txt)
+// matches it, so the summary lists the test as skipped (never as passed) and the count can be checked.
+// Catch2 2.13 has no SKIP(). Skip only at the start of a test, before any check: ctest reports a test
+// whose output holds the marker as skipped whatever its exit code, so a later failure would be hidden.
+#define TANGIBLE_TEST_SKIP_MARKER "TANGIBLE-TEST-SKIPPED"
+#define TANGIBLE_SKIP(why)                                                     \
+  do {                                                                         \
+    std::cout << TANGIBLE_TEST_SKIP_MARKER ": " << why << std::endl;           \
+    return;                                                                    \
+  } while (0)
+
+// Tests that read ../shared/corpus are tagged [corpus] and begin with this: without the corpus they are
+// reported as skipped (a fresh clone passes, and says what it did not run).
+#define TANGIBLE_REQUIRE_CORPUS()                                                            \
+  do {                                                                                       \
+    if (!::tangible::test::have_corpus())                                                    \
+      TANGIBLE_SKIP("corpus " << ::tangible::test::corpus_dir() << " is absent");            \
   } while (0)

@@ -64,8 +64,7 @@ TEST_CASE("tangible_generate reproduces the committed creatures byte for byte", 
 TEST_CASE("the creatures pass the Khronos glTF-Validator with no errors", "[assets][validator]") {
   const auto modules = test::source_dir() / "tests/validator/node_modules/gltf-validator";
   if (run("node --version > /dev/null 2>&1") != 0 || !std::filesystem::exists(modules)) {
-    WARN("SKIPPED: node or " << modules << " missing (run npm install in tests/validator)");
-    return;
+    TANGIBLE_SKIP("node or " << modules << " missing (run npm install in tests/validator)");
   }
   const auto script = test::source_dir() / "tests/validator/validate.js";
   for (const Expected& e : creatures()) {

@@ -191,8 +191,7 @@ TEST_CASE("instructions for every corpus model", "[instructions][corpus]") {
 
 TEST_CASE("the booklet opens in headless Chromium with every image loaded", "[instructions][chromium]") {
   if (std::system("command -v chromium > /dev/null 2>&1") != 0) {
-    WARN("SKIPPED: chromium is not installed (Debian package `chromium`)");
-    return;
+    TANGIBLE_SKIP("chromium is not installed (Debian package `chromium`)");
   }
   const fs::path dir = export_for(test::source_dir() / "assets" / "dragon.glb", "chromium");
   const fs::path booklet = dir / "booklet";

@@ -49,7 +49,7 @@ double record_and_check(const std::filesystem::path& rig_path, const std::string
     INFO(v.output);
     CHECK(v.errors == 0);
   } else {
-    WARN("SKIPPED validation: tests/validator/node_modules/gltf-validator is absent");
+    FAIL("tests/validator/node_modules/gltf-validator is absent (./build.sh test installs it)");
   }
 
   auto original = io::import_gltf(rig_path.string());
@@ -113,8 +113,7 @@ TEST_CASE("headless record of the demo characters", "[record]") {
   for (const char* name : {"dragon", "horse", "scorpion", "dancer"}) {
     const auto path = test::source_dir() / "assets" / (std::string(name) + ".glb");
     if (!std::filesystem::exists(path)) {
-      WARN("SKIPPED: " << path << " is not built");
-      continue;
+      FAIL(path << " is missing");
     }
     record_and_check(path, name);
   }

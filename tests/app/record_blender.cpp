@@ -10,8 +10,7 @@ using namespace tangible;
 
 TEST_CASE("Blender imports the recorded take as an action with every keyframe", "[record][blender]") {
   if (std::system("command -v blender > /dev/null 2>&1") != 0) {
-    WARN("SKIPPED: blender is not installed (Debian package blender 3.4 + python3-numpy)");
-    return;
+    TANGIBLE_SKIP("blender is not installed (Debian package blender 3.4 + python3-numpy)");
   }
   REQUIRE(std::filesystem::exists(test::tangible_exe()));
   const auto dir = test::scratch_dir("record_blender");

@@ -67,8 +67,7 @@ void check_window_image(const fs::path& png) {
 
 TEST_CASE("window: a missing character shows the error and the screenshot still works", "[app][window]") {
   if (!have_xvfb()) {
-    WARN("SKIPPED: xvfb-run is not installed");
-    return;
+    TANGIBLE_SKIP("xvfb-run is not installed");
   }
   const fs::path dir = test::scratch_dir("window_missing");
   const fs::path png = dir / "missing.png";
@@ -92,8 +91,7 @@ TEST_CASE("window: a missing character shows the error and the screenshot still 
 
 TEST_CASE("window: demo dragon, reduced through the UI", "[app][window]") {
   if (!have_xvfb()) {
-    WARN("SKIPPED: xvfb-run is not installed");
-    return;
+    TANGIBLE_SKIP("xvfb-run is not installed");
   }
   const fs::path dragon = test::source_dir() / "assets/dragon.glb";
   REQUIRE(fs::exists(dragon));
@@ -104,8 +102,7 @@ TEST_CASE("window: demo dragon, reduced through the UI", "[app][window]") {
 TEST_CASE("window: a corpus model, reduced through the UI", "[app][window][corpus]") {
   TANGIBLE_REQUIRE_CORPUS();
   if (!have_xvfb()) {
-    WARN("SKIPPED: xvfb-run is not installed");
-    return;
+    TANGIBLE_SKIP("xvfb-run is not installed");
   }
   const fs::path horse = test::corpus_dir() / "QuaterniusHorse/Horse.glb";
   const fs::path png = screenshot(horse, "horse", "--auto-reduce");

@@ -101,7 +101,7 @@ TEST_CASE("takes are added to the original file's content, valid and faithful",
         CHECK(v.errors == original.errors);
         if (std::string(file) == "KhronosFox/Fox.glb") CHECK(v.errors == 0);
       } else {
-        WARN("SKIPPED validation: tests/validator/node_modules/gltf-validator is absent");
+        FAIL("tests/validator/node_modules/gltf-validator is absent (./build.sh test installs it)");
       }
 
       auto back = io::import_gltf(out.string());

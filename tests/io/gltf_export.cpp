@@ -317,8 +317,7 @@ TEST_CASE("export_gltf without mesh writes skeleton and clips only", "[io][expor
 
 TEST_CASE("exported rigs pass the Khronos glTF-Validator", "[io][export][validator]") {
   if (!have_validator()) {
-    WARN("SKIPPED: node or tests/validator/node_modules/gltf-validator missing (run npm install in tests/validator)");
-    return;
+    TANGIBLE_SKIP("node or tests/validator/node_modules/gltf-validator missing (run npm install in tests/validator)");
   }
   const auto dir = test::scratch_dir("gltf_export_validator");
   for (const char* name : {"small.glb", "small.gltf"}) {

@@ -85,8 +85,7 @@ TEST_CASE("splitter meshes reach every outlet and number it", "[part_meshes]") {
 TEST_CASE("a step picture shows the highlighted part and the faded device", "[part_meshes][gl]") {
   auto context = OffscreenContext::create();
   if (!context) {
-    WARN("SKIPPED: no EGL context: " << context.error());
-    return;
+    TANGIBLE_SKIP("no EGL context: " << context.error());
   }
   const Plan plan = test::branching_test_plan();
   auto steps = assembly_steps(plan);

@@ -9,11 +9,12 @@
 //       }}};
 #pragma once
 
+#include <CLI/CLI.hpp>
 #include <functional>
 #include <string>
 #include <vector>
 
-#include <CLI/CLI.hpp>
+#include "app/assets_dir.h"  // most commands default to the bundled data
 
 namespace tangible::app {
 
@@ -30,9 +31,5 @@ std::vector<CommandSpec>& command_registry();
 struct RegisterCommand {
   explicit RegisterCommand(CommandSpec spec) { command_registry().push_back(std::move(spec)); }
 };
-
-// Paths of the bundled data (assets/ in the source tree, or next to the installed executable).
-std::string assets_dir();
-std::string demo_character_path();  // the demo dragon
 
 }  // namespace tangible::app

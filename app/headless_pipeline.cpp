@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "app/command.h"
+#include "app/assets_dir.h"
 #include "app/instructions_export.h"
 #include "app/live_session.h"
 #include "core/reduction/reduction.h"

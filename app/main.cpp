@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <map>
 
+#include "app/assets_dir.h"
 #include "app/command.h"
 #include "app/main_job.h"
 
@@ -15,36 +16,27 @@ std::vector<CommandSpec>& command_registry() {
   return registry;
 }
 
-std::string assets_dir() {
-  if (const char* env = std::getenv("TANGIBLE_ASSETS")) return env;
-  std::error_code ec;
-  const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-  if (!ec) {
-    const auto beside = exe.parent_path() / "assets";
-    if (std::filesystem::exists(beside / "dragon.glb")) return beside.string();
-  }
-  return TANGIBLE_ASSETS_DIR;
-}
-
-std::string demo_character_path() { return assets_dir() + "/dragon.glb"; }
-
 }  // namespace tangible::app
 
 int main(int argc, char** argv) {
   using namespace tangible::app;
-  CLI::App cli{"Tangible: animate a rigged glTF character with a small modular physical controller.\n"
-               "Without a command, opens the window on FILE (default: the bundled demo dragon)."};
+  CLI::App cli{
+      "Tangible: animate a rigged glTF character with a small modular physical controller.\n"
+      "Without a command, opens the window on FILE (default: the bundled demo dragon)."};
   cli.set_version_flag("--version", "tangible 0.1.0");
   MainJobOptions main_opts;
   cli.add_option("file", main_opts.file, "Character (.glb/.gltf) or project (.tangible.json) to open");
-  cli.add_option("--screenshot", main_opts.screenshot, "Save the window as PNG after --frames frames, then exit");
+  cli.add_option("--screenshot", main_opts.screenshot,
+                 "Save the window as PNG after --frames frames, then exit");
   cli.add_option("--frames", main_opts.frames, "Frames to run before --screenshot (default 30)");
   cli.add_option("--bench-frames", main_opts.bench_frames, "Render N frames and print the median frame time");
-  cli.add_flag("--auto-reduce", main_opts.auto_reduce, "Window: run the reduction once open (with --screenshot: wait)");
+  cli.add_flag("--auto-reduce", main_opts.auto_reduce,
+               "Window: run the reduction once open (with --screenshot: wait)");
   cli.add_option("--tab", main_opts.tab, "Window: tab to show once ready")
       ->check(CLI::IsMember({"inspect", "kit", "reduce", "instructions", "live"}));
   cli.add_flag("--headless", main_opts.headless, "Run the headless main job even when a display exists");
-  cli.add_option("--out", main_opts.out_dir, "Output folder of the headless main job (default ./tangible-out)");
+  cli.add_option("--out", main_opts.out_dir,
+                 "Output folder of the headless main job (default ./tangible-out)");
 
   std::map<const CLI::App*, Runner> runners;
   for (const CommandSpec& spec : command_registry()) {

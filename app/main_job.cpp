@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "app/command.h"
+#include "app/assets_dir.h"
 #include "app/gui/gui_app.h"
 #include "app/headless_pipeline.h"
 

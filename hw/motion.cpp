@@ -5,11 +5,11 @@
 #include <fstream>
 #include <random>
 #include <sstream>
+#include <numbers>
 
 namespace tangible::hw {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 double& at(JointAngles& a, int i) {
   return i == 0 ? a.twist1 : i == 1 ? a.bend_a : i == 2 ? a.bend_b : a.twist2;
 }
@@ -68,7 +68,7 @@ Motion Motion::random(const DeviceDescription& device, uint64_t seed, double sec
                       double bend_limit, double duration) {
   Motion m;
   std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> bend(-bend_limit, bend_limit), twist(-kPi, kPi);
+  std::uniform_real_distribution<double> bend(-bend_limit, bend_limit), twist(-std::numbers::pi, std::numbers::pi);
   const int n = std::max(2, static_cast<int>(duration / seconds_per_pose));
   for (int k = 0; k < n; ++k) {
     std::vector<JointAngles> key(device.parts.size());
@@ -105,7 +105,7 @@ Result<Motion> Motion::from_file(const std::string& path, const DeviceDescriptio
     int j = 0;
     for (size_t i = 0; i < device.parts.size(); ++i) {
       if (device.parts[i].kind != PartKind::kJoint) continue;
-      for (int a = 0; a < 4; ++a) at(key[i], a) = v[1 + 4 * j + a] * kPi / 180.0;
+      for (int a = 0; a < 4; ++a) at(key[i], a) = v[1 + 4 * j + a] * std::numbers::pi / 180.0;
       ++j;
     }
     m.times_.push_back(v[0]);

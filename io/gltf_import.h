@@ -5,6 +5,7 @@
 
 #include <string>
 #include <vector>
+#include <numbers>
 
 #include "core/common/result.h"
 #include "core/rig/rig.h"
@@ -14,7 +15,7 @@ namespace tangible::io {
 struct ImportOptions {
   // Two sample poses are duplicates when every joint's local rotation differs by less than this angle
   // (radians) and every local translation by less than this fraction of the bind diagonal.
-  double duplicate_rotation = 0.5 * 3.14159265358979323846 / 180.0;
+  double duplicate_rotation = 0.5 * std::numbers::pi / 180.0;
   double duplicate_translation = 1e-3;
   bool load_mesh = true;  // false: skeleton, clips and samples only (faster for the reduction)
 };

@@ -6,6 +6,7 @@
 
 #include <Eigen/LU>
 #include <Eigen/SVD>
+#include <numbers>
 
 #include "core/rig/transform.h"
 #include "io/gltf_accessor.h"
@@ -220,7 +221,7 @@ Status import_gltf_skeleton(const GltfDocument& doc, Rig& rig, GltfRigFrames& fr
   if (report.bind_vs_default_joints > 0) {
     std::string note = std::to_string(report.bind_vs_default_joints) + " of " + std::to_string(nj) +
                        " joints have a default node pose that differs from the bind pose (largest rotation " +
-                       fmt("%.1f", report.bind_vs_default_max_angle * 180.0 / M_PI) + " deg, largest translation " +
+                       fmt("%.1f", report.bind_vs_default_max_angle * 180.0 / std::numbers::pi) + " deg, largest translation " +
                        fmt("%.3g", worst_translation) + " file units); the rest pose is the bind pose, clips play over the default pose";
     report.notes.push_back(note);
   }

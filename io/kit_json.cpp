@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include <nlohmann/json.hpp>
+#include <numbers>
 
 namespace tangible::io {
 namespace {
@@ -64,7 +65,7 @@ Result<Kit> kit_from_json(const OrderedJson& j, const std::string& where) {
         if (o.contains("twist_deg")) {
           if (!o["twist_deg"].is_number() || !std::isfinite(o["twist_deg"].get<double>()))
             return err(g + ".twist_deg", "expected a number (degrees)");
-          twist = o["twist_deg"].get<double>() * EIGEN_PI / 180.0;
+          twist = o["twist_deg"].get<double>() * std::numbers::pi / 180.0;
         }
         t.outlet_directions.push_back(d.normalized());
         t.outlet_twists.push_back(twist);
@@ -110,7 +111,7 @@ std::string kit_to_json_text(const Kit& kit) {
     for (size_t k = 0; k < t.outlet_directions.size(); ++k) {
       const Eigen::Vector3d& d = t.outlet_directions[k];
       s["outlets"].push_back({{"direction", {d.x(), d.y(), d.z()}},
-                              {"twist_deg", (k < t.outlet_twists.size() ? t.outlet_twists[k] : 0.0) * 180.0 / EIGEN_PI}});
+                              {"twist_deg", (k < t.outlet_twists.size() ? t.outlet_twists[k] : 0.0) * 180.0 / std::numbers::pi}});
     }
     j["splitters"].push_back(s);
   }

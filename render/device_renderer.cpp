@@ -8,6 +8,7 @@
 
 // stb_easy_font is all static functions: including it here is its intended use (no implementation macro).
 #include <stb/stb_easy_font.h>
+#include <numbers>
 
 namespace tangible::render {
 namespace {
@@ -82,7 +83,7 @@ PartMesh marker_mesh() {
   PartMesh m;
   const int n = 20;
   for (int i = 0; i < n; ++i) {
-    const float t = 2.0f * 3.14159265f * i / n;
+    const float t = 2.0f * std::numbers::pi_v<float> * i / n;
     m.append(box_mesh({-0.6f, 10.0f, -1.4f}, {1.6f, 12.5f, 1.4f}, PartTone::kBody),
              Eigen::Isometry3f(Eigen::AngleAxisf(t, Eigen::Vector3f::UnitX())));
   }

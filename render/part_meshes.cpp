@@ -1,13 +1,13 @@
 #include "render/part_meshes.h"
 
 #include <cmath>
+#include <numbers>
 
 #include "core/rig/transform.h"
 
 namespace tangible::render {
 namespace {
 
-constexpr float kPi = 3.14159265358979f;
 
 void add_vertex(PartMesh& m, const Eigen::Vector3f& p, const Eigen::Vector3f& n, PartTone tone) {
   m.positions.push_back(p);
@@ -25,7 +25,7 @@ void add_cap(PartMesh& m, float x, float radius, float nx, PartTone tone, int se
   const Eigen::Vector3f n(nx, 0, 0);
   add_vertex(m, {x, 0, 0}, n, tone);
   for (int i = 0; i <= segments; ++i) {
-    const float t = 2 * kPi * i / segments;
+    const float t = 2 * std::numbers::pi_v<float> * i / segments;
     add_vertex(m, {x, radius * std::cos(t), radius * std::sin(t)}, n, tone);
   }
   for (int i = 0; i < segments; ++i) {
@@ -40,7 +40,7 @@ PartMesh twist_ring(float x0, float x1, float radius) {
   PartMesh ring = cylinder_x(x0, x1, radius, PartTone::kAccent);
   const int ridges = 12;
   for (int i = 0; i < ridges; ++i) {
-    const float t = 2 * kPi * i / ridges;
+    const float t = 2 * std::numbers::pi_v<float> * i / ridges;
     const Eigen::Isometry3f place(Eigen::AngleAxisf(t, Eigen::Vector3f::UnitX()));
     ring.append(box_mesh({x0 + 1.0f, radius - 0.5f, -0.9f}, {x1 - 1.0f, radius + 1.0f, 0.9f}, PartTone::kAccent),
                 place);
@@ -74,7 +74,7 @@ Eigen::AlignedBox3f PartMesh::bounds() const {
 PartMesh cylinder_x(float x0, float x1, float radius, PartTone tone, int segments) {
   PartMesh m;
   for (int i = 0; i <= segments; ++i) {
-    const float t = 2 * kPi * i / segments;
+    const float t = 2 * std::numbers::pi_v<float> * i / segments;
     const Eigen::Vector3f n(0, std::cos(t), std::sin(t));
     add_vertex(m, {x0, radius * n.y(), radius * n.z()}, n, tone);
     add_vertex(m, {x1, radius * n.y(), radius * n.z()}, n, tone);
@@ -115,9 +115,9 @@ PartMesh sphere_mesh(float radius, PartTone tone, int segments) {
   PartMesh m;
   const int rings = segments / 2;
   for (int r = 0; r <= rings; ++r) {
-    const float phi = kPi * r / rings;
+    const float phi = std::numbers::pi_v<float> * r / rings;
     for (int s = 0; s <= segments; ++s) {
-      const float t = 2 * kPi * s / segments;
+      const float t = 2 * std::numbers::pi_v<float> * s / segments;
       const Eigen::Vector3f n(std::cos(phi), std::sin(phi) * std::cos(t), std::sin(phi) * std::sin(t));
       add_vertex(m, radius * n, n, tone);
     }
@@ -161,22 +161,22 @@ JointMeshes joint_meshes(const PartDimensions& dims) {
                        PartTone::kBody));
     // Hinge A pin boss, a short cylinder along z through the pivot.
     const Eigen::Isometry3f along_z = Eigen::Translation3f(pivot, 0, 0) *
-                                      Eigen::AngleAxisf(side * -kPi / 2, Eigen::Vector3f::UnitY());
+                                      Eigen::AngleAxisf(side * -std::numbers::pi_v<float> / 2, Eigen::Vector3f::UnitY());
     in.append(cylinder_x(7.0f, 11.5f, 4.5f, PartTone::kAccent, 20), along_z);
   }
   // Cross at the pivot: arm along z (hinge A) and arm along y (hinge B).
   PartMesh& cross = j.cross;
   cross.append(box_mesh({-3.2f, -3.2f, -3.2f}, {3.2f, 3.2f, 3.2f}, PartTone::kAccent));
   cross.append(cylinder_x(-7.5f, 7.5f, 2.4f, PartTone::kAccent, 16),
-               Eigen::Isometry3f(Eigen::AngleAxisf(kPi / 2, Eigen::Vector3f::UnitY())));
+               Eigen::Isometry3f(Eigen::AngleAxisf(std::numbers::pi_v<float> / 2, Eigen::Vector3f::UnitY())));
   cross.append(cylinder_x(-7.5f, 7.5f, 2.4f, PartTone::kAccent, 16),
-               Eigen::Isometry3f(Eigen::AngleAxisf(kPi / 2, Eigen::Vector3f::UnitZ())));
+               Eigen::Isometry3f(Eigen::AngleAxisf(std::numbers::pi_v<float> / 2, Eigen::Vector3f::UnitZ())));
   // Outlet half, pivot frame after both bends: fork on hinge B (pins along y), twist ring 2, outlet plug.
   PartMesh& o = j.outlet_half;
   for (float side : {-1.0f, 1.0f}) {
     o.append(box_mesh({-4.5f, side > 0 ? 7.5f : -10.5f, -4.5f}, {6.6f, side > 0 ? 10.5f : -7.5f, 4.5f},
                       PartTone::kBody));
-    const Eigen::Isometry3f along_y(Eigen::AngleAxisf(side * kPi / 2, Eigen::Vector3f::UnitZ()));
+    const Eigen::Isometry3f along_y(Eigen::AngleAxisf(side * std::numbers::pi_v<float> / 2, Eigen::Vector3f::UnitZ()));
     o.append(cylinder_x(7.0f, 11.5f, 4.5f, PartTone::kAccent, 20), along_y);
   }
   o.append(box_mesh({6.6f, -10.5f, -6.0f}, {9.6f, 10.5f, 6.0f}, PartTone::kBody));

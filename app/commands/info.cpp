@@ -7,13 +7,14 @@
 #include <string>
 
 #include <nlohmann/json.hpp>
+#include <numbers>
 
 #include "app/command.h"
 #include "io/gltf_import.h"
 
 namespace tangible::app {
 
-int run_info_command(const std::string& file, bool json);  // also used by app/main_job.cpp
+int run_info_command(const std::string& file, bool json);  // defined below the registration
 
 namespace {
 
@@ -62,7 +63,7 @@ nlohmann::json to_json(const Rig& rig) {
                 {"computed_normals", r.computed_normals},
                 {"rigid_mesh_vertices", r.rigid_mesh_vertices},
                 {"bind_vs_default_joints", r.bind_vs_default_joints},
-                {"bind_vs_default_max_angle_deg", r.bind_vs_default_max_angle * 180.0 / M_PI}};
+                {"bind_vs_default_max_angle_deg", r.bind_vs_default_max_angle * 180.0 / std::numbers::pi}};
   j["notes"] = r.notes;
   return j;
 }

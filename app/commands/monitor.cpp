@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 #include <thread>
+#include <numbers>
 
 #include "app/command.h"
 #include "hw/serial_port.h"
@@ -66,7 +67,7 @@ std::string format_device_state(const hw::DeviceState& s, const std::vector<hw::
       q["port"] = p.port == TG_PORT_EMPTY ? -1 : p.port;
       if (p.has_angles) {
         nlohmann::json a = nlohmann::json::array();
-        for (double x : p.angles) a.push_back(x * 180.0 / M_PI);
+        for (double x : p.angles) a.push_back(x * 180.0 / std::numbers::pi);
         q["angles_deg"] = a;
       }
       q["rates"] = {{"data", p.data_rate}, {"type", p.type_rate}, {"child", p.child_rate}};
@@ -107,7 +108,7 @@ std::string format_device_state(const hw::DeviceState& s, const std::vector<hw::
     if (p.has_angles)
       for (double x : p.angles) {
         char a[16];
-        std::snprintf(a, sizeof a, " %7.2f", x * 180.0 / M_PI);
+        std::snprintf(a, sizeof a, " %7.2f", x * 180.0 / std::numbers::pi);
         angles += a;
       }
     std::snprintf(line, sizeof line,

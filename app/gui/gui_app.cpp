@@ -2,11 +2,12 @@
 // frame-time benchmark. See README.md in this folder for the panel layout.
 #include "app/gui/gui_app.h"
 
+#include <malloc.h>
+#include <sys/resource.h>
+
 #include <algorithm>
 #include <chrono>
-#include <sys/resource.h>
 #include <cstdio>
-#include <malloc.h>
 #include <ctime>
 #include <string>
 #include <vector>
@@ -17,7 +18,7 @@
 #include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
 
-#include "app/command.h"
+#include "app/assets_dir.h"
 #include "app/gui/panels.h"
 #include "app/gui/workspace.h"
 #include "render/gl.h"
@@ -34,7 +35,9 @@ void on_drop(GLFWwindow*, int count, const char** paths) {
   for (int i = 0; i < count; ++i) g_dropped.emplace_back(paths[i]);
 }
 
-void on_glfw_error(int code, const char* message) { std::fprintf(stderr, "tangible: GLFW %d: %s\n", code, message); }
+void on_glfw_error(int code, const char* message) {
+  std::fprintf(stderr, "tangible: GLFW %d: %s\n", code, message);
+}
 
 // Mouse and keys over the 3D view: left drag orbits, right/middle (or shift+left) drag pans, wheel zooms,
 // F frames the character, arrow keys orbit.
@@ -42,8 +45,10 @@ void viewport_input(Workspace& ws, float view_height_points) {
   const ImGuiIO& io = ImGui::GetIO();
   if (!io.WantCaptureMouse) {
     const bool pan = ImGui::IsMouseDown(1) || ImGui::IsMouseDown(2) || (ImGui::IsMouseDown(0) && io.KeyShift);
-    if (pan) ws.camera.pan(io.MouseDelta.x, io.MouseDelta.y, view_height_points);
-    else if (ImGui::IsMouseDown(0)) ws.camera.orbit(io.MouseDelta.x, io.MouseDelta.y);
+    if (pan)
+      ws.camera.pan(io.MouseDelta.x, io.MouseDelta.y, view_height_points);
+    else if (ImGui::IsMouseDown(0))
+      ws.camera.orbit(io.MouseDelta.x, io.MouseDelta.y);
     if (io.MouseWheel != 0.0f) ws.camera.zoom(io.MouseWheel);
   }
   if (!io.WantCaptureKeyboard) {
@@ -142,7 +147,9 @@ int run_gui(const MainJobOptions& options) {
                                                      "UI draw calls", "raster+swap"};
     std::vector<double> phase_ms[kPhases];
     const auto phase_clock = [] { return std::chrono::steady_clock::now(); };
-    const auto ms_between = [](auto a, auto b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
+    const auto ms_between = [](auto a, auto b) {
+      return std::chrono::duration<double, std::milli>(b - a).count();
+    };
     const int warmup = 10;
     int frame = 0, frames_since_ready = 0;
     bool reduction_started = false;
@@ -213,7 +220,8 @@ int run_gui(const MainJobOptions& options) {
       const auto t_present = phase_clock();
 
       // Screenshot: after `frames` frames (counted once an --auto-reduce reduction has finished).
-      const bool ready = !options.auto_reduce || (reduction_started && !ws.job.running() && !ws.job.finished());
+      const bool ready =
+          !options.auto_reduce || (reduction_started && !ws.job.running() && !ws.job.finished());
       if (ready) ++frames_since_ready;
       if (!options.screenshot.empty() && frames_since_ready >= std::max(options.frames, 1)) {
         glFinish();
@@ -260,12 +268,14 @@ int run_gui(const MainJobOptions& options) {
       const double cpu_ms = 1000.0 * (cpu_seconds() - cpu_at_warmup) / static_cast<double>(sorted.size());
       const double main_cpu_ms =
           1000.0 * (thread_cpu_seconds() - main_cpu_at_warmup) / static_cast<double>(sorted.size());
-      std::printf("median frame time %.2f ms (%.0f fps) over %zu frames at %dx%d; %.2f ms CPU per frame (all "
-                  "threads); renderer %s\n",
-                  median, 1000.0 / median, sorted.size(), fb_w, fb_h, cpu_ms,
-                  reinterpret_cast<const char*>(glGetString(GL_RENDERER)));
+      std::printf(
+          "median frame time %.2f ms (%.0f fps) over %zu frames at %dx%d; %.2f ms CPU per frame (all "
+          "threads); renderer %s\n",
+          median, 1000.0 / median, sorted.size(), fb_w, fb_h, cpu_ms,
+          reinterpret_cast<const char*>(glGetString(GL_RENDERER)));
       // Where the time goes: medians of each phase (they need not add up to the median frame exactly).
-      // llvmpipe shades vertices inside the draw calls on this thread and rasterises at swap on its own threads.
+      // llvmpipe shades vertices inside the draw calls on this thread and rasterises at swap on its own
+      // threads.
       std::printf("  per frame: %.2f ms CPU on the UI thread, %.2f ms on llvmpipe's threads; median wall ms:",
                   main_cpu_ms, std::max(cpu_ms - main_cpu_ms, 0.0));
       for (int p = 0; p < kPhases; ++p) {

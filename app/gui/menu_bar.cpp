@@ -1,10 +1,11 @@
 // Menu bar: File (open, recent, save project, quit) and View (overlays, camera).
-// Keyboard shortcuts use GLFW key codes, which the ImGui 1.86 GLFW backend puts in io.KeysDown ('O' == GLFW_KEY_O).
-#include <filesystem>
-
+// Keyboard shortcuts use GLFW key codes, which the ImGui 1.86 GLFW backend puts in io.KeysDown ('O' ==
+// GLFW_KEY_O).
 #include <imgui.h>
 
-#include "app/command.h"
+#include <filesystem>
+
+#include "app/assets_dir.h"
 #include "app/gui/panels.h"
 
 namespace tangible::app {
@@ -32,7 +33,8 @@ void draw_menu_bar(Workspace& ws, UiState& ui) {
     }
     if (ImGui::BeginMenu("View")) {
       ImGui::MenuItem("Skeleton", nullptr, &ui.show_skeleton);
-      if (ws.has_character()) ImGui::MenuItem("Control bones", nullptr, &ws.scene().skeleton_pass().show_control_bones);
+      if (ws.has_character())
+        ImGui::MenuItem("Control bones", nullptr, &ws.scene().skeleton_pass().show_control_bones);
       ImGui::MenuItem("Ground grid", nullptr, &ui.show_grid);
       ImGui::SetNextItemWidth(120 * ui.ui_scale);
       ImGui::SliderFloat("Mesh opacity", &ui.mesh_opacity, 0.0f, 1.0f);
@@ -46,12 +48,12 @@ void draw_menu_bar(Workspace& ws, UiState& ui) {
     ImGui::EndMainMenuBar();
   }
   const ImGuiIO& io = ImGui::GetIO();
-  if (!io.WantTextInput && io.KeyCtrl && ImGui::IsKeyPressed('O'))
-    open_browser = true;
+  if (!io.WantTextInput && io.KeyCtrl && ImGui::IsKeyPressed('O')) open_browser = true;
   if (!io.WantTextInput && io.KeyCtrl && ImGui::IsKeyPressed('S') && ws.has_character()) ws.save_project();
   if (!io.WantTextInput && io.KeyCtrl && ImGui::IsKeyPressed('Q')) ui.quit = true;
   if (open_browser) {
-    std::string start = ws.has_character() ? std::filesystem::path(ws.rig().source_path).parent_path().string() : "";
+    std::string start =
+        ws.has_character() ? std::filesystem::path(ws.rig().source_path).parent_path().string() : "";
     ui.browser.open(start);
   }
   if (ui.browser.draw("Open a character or project")) ws.open(ui.browser.picked());

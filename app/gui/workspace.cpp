@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 
-#include "app/command.h"
+#include "app/assets_dir.h"
 #include "core/rig/clip_sampling.h"
 #include "core/rig/forward_kinematics.h"
 #include "io/calibration_json.h"
@@ -20,8 +20,9 @@ namespace tangible::app {
 namespace {
 
 bool ends_with(const std::string& s, const std::string& tail) {
-  return s.size() >= tail.size() && std::equal(tail.rbegin(), tail.rend(), s.rbegin(),
-                                                [](char a, char b) { return std::tolower(a) == std::tolower(b); });
+  return s.size() >= tail.size() && std::equal(tail.rbegin(), tail.rend(), s.rbegin(), [](char a, char b) {
+           return std::tolower(a) == std::tolower(b);
+         });
 }
 
 std::string plan_path_for(const std::string& character_path) {
@@ -40,15 +41,19 @@ Workspace::Workspace() {
   std::sort(files.begin(), files.end());
   for (const auto& f : files) {
     auto kit = io::read_kit(f.string());
-    if (kit) shipped_kits.push_back({f.filename().string(), f.string(), std::move(kit.value())});
-    else status_line = kit.error();
+    if (kit)
+      shipped_kits.push_back({f.filename().string(), f.string(), std::move(kit.value())});
+    else
+      status_line = kit.error();
   }
   // The shipped default kit first, if there is one.
   for (size_t i = 0; i < shipped_kits.size(); ++i)
-    if (shipped_kits[i].name == "default.json") std::rotate(shipped_kits.begin(), shipped_kits.begin() + i,
-                                                           shipped_kits.begin() + i + 1);
-  if (!shipped_kits.empty()) choose_kit(0);
-  else kit = Kit{"manual", 6, {}};
+    if (shipped_kits[i].name == "default.json")
+      std::rotate(shipped_kits.begin(), shipped_kits.begin() + i, shipped_kits.begin() + i + 1);
+  if (!shipped_kits.empty())
+    choose_kit(0);
+  else
+    kit = Kit{"manual", 6, {}};
 }
 
 Workspace::~Workspace() = default;
@@ -91,7 +96,8 @@ bool Workspace::open_character(const std::string& path, const std::vector<std::s
   clip_used.assign(rig_->clips.size(), 1);
   if (sample_clips && !sample_clips->empty())
     for (size_t c = 0; c < rig_->clips.size(); ++c)
-      clip_used[c] = std::find(sample_clips->begin(), sample_clips->end(), rig_->clips[c].name) != sample_clips->end();
+      clip_used[c] =
+          std::find(sample_clips->begin(), sample_clips->end(), rig_->clips[c].name) != sample_clips->end();
   playback = {};
   playback.clip = rig_->clips.empty() ? -1 : 0;
   playback.playing = !rig_->clips.empty();
@@ -198,8 +204,10 @@ void Workspace::poll_reduction() {
 
 void Workspace::apply_plan_marks() {
   if (!scene_) return;
-  if (plan) scene_->set_marks(render::bone_marks_from_plan(*plan, rig_->skeleton.joint_count()));
-  else scene_->clear_marks();
+  if (plan)
+    scene_->set_marks(render::bone_marks_from_plan(*plan, rig_->skeleton.joint_count()));
+  else
+    scene_->clear_marks();
 }
 
 void Workspace::update(double dt) {
@@ -207,7 +215,9 @@ void Workspace::update(double dt) {
   const Skeleton& skeleton = rig_->skeleton;
   Pose pose;
   switch (source) {
-    case PoseSource::kBind: pose = bind_pose(skeleton); break;
+    case PoseSource::kBind:
+      pose = bind_pose(skeleton);
+      break;
     case PoseSource::kClip: {
       if (playback.clip < 0 || playback.clip >= static_cast<int>(rig_->clips.size())) {
         pose = bind_pose(skeleton);
@@ -217,8 +227,10 @@ void Workspace::update(double dt) {
       if (playback.playing) {
         playback.time += dt * playback.speed;
         if (clip.duration > 0 && playback.time > clip.duration) {
-          if (playback.loop) playback.time = std::fmod(playback.time, clip.duration);
-          else playback.time = clip.duration, playback.playing = false;
+          if (playback.loop)
+            playback.time = std::fmod(playback.time, clip.duration);
+          else
+            playback.time = clip.duration, playback.playing = false;
         }
       }
       pose = sample_clip(skeleton, clip, playback.time);

@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <numbers>
 
 namespace tangible::gen {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 // A joint chain as a polyline: point and joint weights at arc-length fraction u in [0, 1].
 struct Chain {
@@ -56,7 +56,7 @@ void add_membrane(const Creature& c, const Membrane& m, double cell, WeightedMes
   const int nv = std::max(3, static_cast<int>(std::ceil(width / step)));
   auto param = [&](int i, int j, double& u, double& v) {
     v = double(j) / nv;
-    u = double(i) / nu * (1.0 - m.sag * std::sin(kPi * v));
+    u = double(i) / nu * (1.0 - m.sag * std::sin(std::numbers::pi * v));
   };
   auto surface = [&](double u, double v) { return Eigen::Vector3d((1 - v) * a.at(u) + v * b.at(u)); };
 

@@ -4,13 +4,14 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <numbers>
 
 namespace tangible {
 namespace {
 
 std::string degrees(double radians) {
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.0f°", radians * 180.0 / 3.14159265358979323846);
+  std::snprintf(buf, sizeof buf, "%.0f°", radians * 180.0 / std::numbers::pi);
   return std::string(buf) == "-0°" ? "0°" : buf;
 }
 

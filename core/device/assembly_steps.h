@@ -9,6 +9,7 @@
 
 #include <string>
 #include <vector>
+#include <numbers>
 
 #include "core/device/device_layout.h"
 #include "core/device/plan.h"
@@ -45,7 +46,7 @@ struct AssemblyInstructions {
 };
 
 struct AssemblyOptions {
-  double rest_tolerance = 1.0 * 3.14159265358979323846 / 180.0;  // radians: smaller angles are "0"
+  double rest_tolerance = 1.0 * std::numbers::pi / 180.0;  // radians: smaller angles are "0"
 };
 
 // Fails (naming the part) when the plan's structure is broken. `skeleton` may be null; when given, steps

@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <numbers>
 
 namespace tangible {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 
 Eigen::Quaterniond rx(double t) { return Eigen::Quaterniond(Eigen::AngleAxisd(t, Eigen::Vector3d::UnitX())); }
 Eigen::Quaterniond ry(double t) { return Eigen::Quaterniond(Eigen::AngleAxisd(t, Eigen::Vector3d::UnitY())); }
@@ -36,9 +36,9 @@ double refine(F&& cost, double lo, double hi) {
 }  // namespace
 
 double wrap_angle(double radians) {
-  double a = std::fmod(radians + kPi, 2 * kPi);
-  if (a < 0) a += 2 * kPi;
-  return a - kPi;
+  double a = std::fmod(radians + std::numbers::pi, 2 * std::numbers::pi);
+  if (a < 0) a += 2 * std::numbers::pi;
+  return a - std::numbers::pi;
 }
 
 Eigen::Quaterniond joint_rotation(const JointAngles& a) {
@@ -97,10 +97,10 @@ JointAngles joint_angles_from_rotation(const Eigen::Quaterniond& r, const JointA
   }
   // Coarse scan over twist1 (the cost is not convex), then refine around the best sample.
   const int steps = 720;
-  const double h = 2 * kPi / steps;
-  double best_t = -kPi, best_c = cost(-kPi);
+  const double h = 2 * std::numbers::pi / steps;
+  double best_t = -std::numbers::pi, best_c = cost(-std::numbers::pi);
   for (int i = 1; i < steps; ++i) {
-    const double t = -kPi + i * h;
+    const double t = -std::numbers::pi + i * h;
     const double c = cost(t);
     if (c < best_c) best_c = c, best_t = t;
   }

@@ -2,13 +2,15 @@
 
 #include "core/rig/transform.h"
 
+#include <numbers>
+
 namespace tangible {
 
 Eigen::Quaterniond outlet_rotation(const SplitterType& type, int outlet) {
   const Eigen::Vector3d d = type.outlet_directions.at(outlet).normalized();
   Eigen::Quaterniond align;
   if (d.dot(Eigen::Vector3d::UnitX()) < -1.0 + 1e-12) {
-    align = Eigen::Quaterniond(Eigen::AngleAxisd(EIGEN_PI, Eigen::Vector3d::UnitY()));  // +x -> -x
+    align = Eigen::Quaterniond(Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitY()));  // +x -> -x
   } else {
     align = from_two_vectors(Eigen::Vector3d::UnitX(), d);
   }

@@ -4,12 +4,9 @@
 #include <cmath>
 #include <string>
 
+#include "core/rig/transform.h"
+
 namespace tangible {
-namespace {
-
-bool usable(const Eigen::Quaterniond& q) { return q.coeffs().allFinite() && q.coeffs().norm() > 1e-9; }
-
-}  // namespace
 
 Result<Retarget> make_retarget(const Plan& plan, const Skeleton& skeleton) {
   Retarget r;
@@ -28,7 +25,7 @@ Result<Retarget> make_retarget(const Plan& plan, const Skeleton& skeleton) {
     if (driver[part.joint] >= 0)
       return Error{where + ": joint " + skeleton.names[part.joint] + " is already driven by parts/" +
                    std::to_string(driver[part.joint])};
-    if (!usable(part.pre) || !usable(part.post))
+    if (!usable_rotation(part.pre) || !usable_rotation(part.post))
       return Error{where + ": pre/post rotation is not a rotation"};
     driver[part.joint] = i;
     r.parts.push_back(i);
@@ -68,7 +65,7 @@ Status check_device_rotations(const Retarget& r, std::span<const Eigen::Quaterni
     return Error{what + ": " + std::to_string(device_rotations.size()) + " device rotations for a plan of " +
                  std::to_string(r.part_count) + " parts"};
   for (int p : r.parts)
-    if (!usable(device_rotations[p]))
+    if (!usable_rotation(device_rotations[p]))
       return Error{what + ": rotation of part " + std::to_string(p) + " is not a rotation"};
   return {};
 }

@@ -6,11 +6,10 @@
 #include "core/pose_space/pose_space_idw.h"
 #include "core/pose_space/pose_space_rbf.h"
 #include "core/pose_space/rotation_blend.h"
+#include "core/rig/transform.h"
 
 namespace tangible {
 namespace {
-
-bool usable(const Eigen::Quaterniond& q) { return q.coeffs().allFinite() && q.coeffs().norm() > 1e-9; }
 
 // No interpolation: every joint that is not controlled keeps its rest rotation.
 class RigidInterpolator final : public PoseInterpolator {
@@ -42,7 +41,7 @@ Status validate(const PoseSpaceSamples& s) {
     return Error{what + ": " + std::to_string(s.rest.size()) + " rest rotations for " +
                  std::to_string(s.joint_count) + " joints"};
   for (int j = 0; j < s.joint_count; ++j)
-    if (!usable(s.rest[j]))
+    if (!usable_rotation(s.rest[j]))
       return Error{what + ": rest rotation of joint " + std::to_string(j) + " is not a rotation"};
   std::vector<uint8_t> seen(s.joint_count, 0);
   for (size_t k = 0; k < s.controlled.size(); ++k) {
@@ -68,10 +67,10 @@ Status validate(const PoseSpaceSamples& s) {
       return Error{where + ": " + std::to_string(s.values[i].size()) + " rotations for " +
                    std::to_string(s.joint_count) + " joints"};
     for (size_t k = 0; k < s.keys[i].size(); ++k)
-      if (!usable(s.keys[i][k]))
+      if (!usable_rotation(s.keys[i][k]))
         return Error{where + ": key rotation " + std::to_string(k) + " is not a rotation"};
     for (int j = 0; j < s.joint_count; ++j)
-      if (!usable(s.values[i][j]))
+      if (!usable_rotation(s.values[i][j]))
         return Error{where + ": rotation of joint " + std::to_string(j) + " is not a rotation"};
   }
   return {};

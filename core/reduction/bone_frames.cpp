@@ -1,6 +1,7 @@
 #include "core/reduction/bone_frames.h"
 
 #include <cmath>
+#include <numbers>
 
 #include "core/rig/forward_kinematics.h"
 #include "core/rig/transform.h"
@@ -12,7 +13,7 @@ Eigen::Quaterniond shortest_rotation(const Eigen::Vector3d& a, const Eigen::Vect
   if (an.dot(bn) < -1.0 + 1e-12) {
     Eigen::Vector3d axis = an.cross(Eigen::Vector3d::UnitX());
     if (axis.norm() < 1e-6) axis = an.cross(Eigen::Vector3d::UnitY());
-    return Eigen::Quaterniond(Eigen::AngleAxisd(EIGEN_PI, axis.normalized()));
+    return Eigen::Quaterniond(Eigen::AngleAxisd(std::numbers::pi, axis.normalized()));
   }
   return from_two_vectors(an, bn).normalized();
 }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <numbers>
 
 #include "core/reduction/bone_frames.h"
 #include "core/reduction/device_objective.h"
@@ -98,7 +99,7 @@ Result<std::vector<int>> splitter_pass(Context& c, const Kit& kit, Device& dev) 
   const Skeleton& sk = c.rig->skeleton;
   const ReductionOptions& o = *c.options;
   dev.nodes = find_branching_nodes(sk, c.frames, dev.driven, c.model.device_root);
-  dev.candidates = splitter_candidates(dev.nodes, kit, o.max_splitter_angle_deg * EIGEN_PI / 180.0);
+  dev.candidates = splitter_candidates(dev.nodes, kit, o.max_splitter_angle_deg * std::numbers::pi / 180.0);
   dev.chosen.assign(dev.nodes.size(), -1);
   if (dev.nodes.empty()) return std::vector<int>{};
   // Branch gains: the error rise when a branch's bones go rigid.

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <string>
+#include <numbers>
 
 #include "core/reduction/ilp_solver.h"
 
@@ -46,7 +47,7 @@ Result<SplitterAssignment> assign_splitters(const Skeleton& sk, const std::vecto
   for (const SplitterCandidate& c : cands) scale = std::max(scale, c.gain);
   const double tie = 1e-7 * (scale > 0.0 ? scale : 1.0);
   for (const SplitterCandidate& c : cands) {
-    const double bonus = c.type < 0 ? tie : 0.5 * tie * (1.0 - c.mean_angle / EIGEN_PI);
+    const double bonus = c.type < 0 ? tie : 0.5 * tie * (1.0 - c.mean_angle / std::numbers::pi);
     p.objective.push_back(std::max(0.0, c.gain) + bonus);
   }
   // (3) per splitter type.

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <vector>
+#include <numbers>
 
 #include "core/rig/clip.h"
 #include "core/rig/pose.h"
@@ -16,7 +17,7 @@ namespace tangible {
 // importer passes a fraction of the bind diagonal) and the local scales by less than `scale` (max abs
 // component difference, unitless).
 struct DuplicateThresholds {
-  double rotation = 0.5 * 3.14159265358979323846 / 180.0;
+  double rotation = 0.5 * std::numbers::pi / 180.0;
   double translation = 1e-3;
   double scale = 1e-3;
 };

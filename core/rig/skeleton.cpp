@@ -2,12 +2,6 @@
 
 namespace tangible {
 
-int Skeleton::find_gltf_node(int node) const {
-  for (int i = 0; i < joint_count(); ++i)
-    if (gltf_nodes[i] == node) return i;
-  return -1;
-}
-
 int Skeleton::find_name(const std::string& name) const {
   for (int i = 0; i < joint_count(); ++i)
     if (names[i] == name) return i;

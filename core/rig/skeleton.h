@@ -28,8 +28,6 @@ struct Skeleton {
                                       // mesh below it); 0 for control bones (IK targets, poles, helpers)
 
   int joint_count() const { return static_cast<int>(parents.size()); }
-  // Index of the joint whose glTF node is `node`, or -1.
-  int find_gltf_node(int node) const;
   // Index of the first joint named `name`, or -1.
   int find_name(const std::string& name) const;
   std::vector<int> roots() const;

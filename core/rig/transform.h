@@ -25,6 +25,11 @@ Trs decompose(const Eigen::Matrix4d& m, double* shear_residual = nullptr);
 double quat_angle(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b);
 
 // q or -q, whichever has a non-negative dot product with `reference` (for blending and keyframes).
+// A quaternion that can be normalised into a rotation: finite, and not (near) zero length.
+inline bool usable_rotation(const Eigen::Quaterniond& q) {
+  return q.coeffs().allFinite() && q.coeffs().norm() > 1e-9;
+}
+
 Eigen::Quaterniond quat_align(const Eigen::Quaterniond& q, const Eigen::Quaterniond& reference);
 
 // Exponential map: rotation by |w| radians about w / |w| (w in radians, any frame).
@@ -35,7 +40,8 @@ Eigen::Matrix3d skew(const Eigen::Vector3d& w);
 
 // Exactly Eigen's Quaternion::FromTwoVectors(a, b) (a rotation taking direction a to direction b), compiled
 // once here: its SVD (used for opposite directions) costs about 12 s of compile time at -O3 in every file
-// that instantiates it. For a well-defined choice at opposite directions use shortest_rotation (bone_frames.h).
+// that instantiates it. For a well-defined choice at opposite directions use shortest_rotation
+// (bone_frames.h).
 Eigen::Quaterniond from_two_vectors(const Eigen::Vector3d& a, const Eigen::Vector3d& b);
 Eigen::Quaternionf from_two_vectors(const Eigen::Vector3f& a, const Eigen::Vector3f& b);
 

@@ -7,6 +7,7 @@
 #include <map>
 #include <set>
 #include <sys/wait.h>
+#include <numbers>
 
 #include "io/gltf_import.h"
 #include "test_support.h"
@@ -125,7 +126,7 @@ TEST_CASE("the creatures' clips stay in range and loops close", "[assets]") {
         INFO("joint " << rig->skeleton.names[t.joint]);
         if (t.path == TrackPath::kRotation)
           for (const Eigen::Vector4d& q : t.values)
-            REQUIRE(quat_angle(Eigen::Quaterniond(q), rig->skeleton.bind_local[t.joint].rotation) < 130.0 * M_PI / 180.0);
+            REQUIRE(quat_angle(Eigen::Quaterniond(q), rig->skeleton.bind_local[t.joint].rotation) < 130.0 * std::numbers::pi / 180.0);
         if (e.loops.count(clip.name)) REQUIRE((t.values.front() - t.values.back()).norm() < 1e-6);
       }
     }

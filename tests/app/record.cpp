@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <numbers>
 
 #include "core/rig/clip_sampling.h"
 #include "core/rig/transform.h"
@@ -18,7 +19,7 @@ using namespace tangible;
 
 namespace {
 
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
+constexpr double kDeg = std::numbers::pi / 180.0;
 
 const Clip* find_clip(const Rig& rig, const std::string& name) {
   for (const Clip& c : rig.clips)

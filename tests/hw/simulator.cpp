@@ -1,6 +1,7 @@
 // DeviceSimulator, DeviceDescription, Motion and FaultSpec without a pty (in memory, simulated clock).
 #include <cmath>
 #include <fstream>
+#include <numbers>
 
 #include "plan_fixtures.h"
 #include "hw/device_description.h"
@@ -92,9 +93,9 @@ TEST_CASE("fault spec and motion parsing", "[hw][simulator]") {
   REQUIRE(m.ok());
   std::vector<JointAngles> a;
   m->evaluate(0.5, a);
-  CHECK(a[0].bend_a == Approx(5.0 * M_PI / 180));
+  CHECK(a[0].bend_a == Approx(5.0 * std::numbers::pi / 180));
   m->evaluate(0.75, a);
-  CHECK(a[0].twist2 == Approx(10.0 * M_PI / 180 * 0.84375));  // smoothstep(0.75)
+  CHECK(a[0].twist2 == Approx(10.0 * std::numbers::pi / 180 * 0.84375));  // smoothstep(0.75)
   CHECK(a[1].bend_a == 0.0);                                  // the splitter
   // Samples: rotations become angles that reproduce them.
   Plan ps = plan;

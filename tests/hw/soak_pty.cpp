@@ -8,6 +8,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <numbers>
 
 #include "plan_fixtures.h"
 #include "hw/device_simulator.h"
@@ -139,7 +140,7 @@ TEST_CASE("soak: 10-part device over a real pty, 1% corrupt + 1% drop, random un
           bool all = truth.raw == m.raw_angles;
           for (int a = 0; a < 4; ++a)
             all = all && std::abs(wrap_angle(raw_to_radians(m.raw_angles[a]) - truth.sensor[a])) <=
-                             0.5 * 2 * M_PI / 16384 + 1e-9;
+                             0.5 * 2 * std::numbers::pi / 16384 + 1e-9;
           match |= all;
         }
         wrong_angles += !match;

@@ -1,6 +1,7 @@
 #include "io/gltf_animation_export.h"
 
 #include <cmath>
+#include <numbers>
 
 #include "core/rig/clip_sampling.h"
 #include "core/rig/transform.h"
@@ -12,7 +13,7 @@ using namespace tangible;
 
 namespace {
 
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
+constexpr double kDeg = std::numbers::pi / 180.0;
 
 // A smooth synthetic take: every joint swings about a per-joint axis around its default rotation.
 Take wave_take(const Skeleton& s, const std::string& name, int keys, double rate, double amplitude_deg) {

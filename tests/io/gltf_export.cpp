@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 #include <sys/wait.h>
+#include <numbers>
 
 #include "core/rig/forward_kinematics.h"
 #include "io/gltf_import.h"
@@ -28,7 +29,7 @@ Trs trs(const Eigen::Vector3d& t, const Eigen::Quaterniond& r = Eigen::Quaternio
 }
 
 Eigen::Quaterniond axis_angle(double degrees, const Eigen::Vector3d& axis) {
-  return Eigen::Quaterniond(Eigen::AngleAxisd(degrees * M_PI / 180.0, axis.normalized()));
+  return Eigen::Quaterniond(Eigen::AngleAxisd(degrees * std::numbers::pi / 180.0, axis.normalized()));
 }
 
 // A three-joint chain above a non-joint parent, with a default pose that differs from the bind pose; a

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <numbers>
 
 #include "core/rig/clip_sampling.h"
 #include "core/rig/forward_kinematics.h"
@@ -338,7 +339,7 @@ TEST_CASE("import_gltf handles valid but odd files", "[gltf_import]") {
     bend.translation = Eigen::Vector3d(0, 0.5, 0);
     bend.rotation = Eigen::Quaterniond(s, s, 0, 0);
     knee_local.translation = Eigen::Vector3d(0, 1, 0);
-    knee_local.rotation = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 4, Eigen::Vector3d::UnitZ()));
+    knee_local.rotation = Eigen::Quaterniond(Eigen::AngleAxisd(std::numbers::pi / 4, Eigen::Vector3d::UnitZ()));
     const Eigen::Matrix4d expected = hip.matrix() * bend.matrix() * knee_local.matrix();
     CHECK((world[knee] - expected).cwiseAbs().maxCoeff() < 1e-9);
   }

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cmath>
+#include <numbers>
 
 #include "core/rig/rig.h"
 
@@ -35,7 +36,7 @@ inline Rig make_tube_rig(int joints = 10, int rings = 40, int segments = 16) {
     const double y = 0.1 + height * r / (rings - 1);
     for (int k = 0; k < segments; ++k) {
       const int v = r * segments + k;
-      const double a = 2 * M_PI * k / segments;
+      const double a = 2 * std::numbers::pi * k / segments;
       m.positions.row(v) << float(0.08 * std::cos(a)), float(y), float(0.08 * std::sin(a));
       m.normals.row(v) << float(std::cos(a)), 0.0f, float(std::sin(a));
       // Gaussian falloff over the nearest joints; up to 8 influences.

@@ -1,6 +1,7 @@
 #include "core/device/assembly_steps.h"
 
 #include <cmath>
+#include <numbers>
 
 #include "plan_fixtures.h"
 #include "test_support.h"
@@ -81,11 +82,11 @@ TEST_CASE("assembly_steps: one step per physical part, base outward, phantoms sk
 TEST_CASE("assembly_steps names bones and the rest angles that matter", "[assembly_steps]") {
   Plan plan = test::branching_test_plan();
   JointAngles a;
-  a.bend_a = 35.0 * EIGEN_PI / 180.0;
-  a.twist2 = -90.0 * EIGEN_PI / 180.0;
+  a.bend_a = 35.0 * std::numbers::pi / 180.0;
+  a.twist2 = -90.0 * std::numbers::pi / 180.0;
   plan.parts[5].rest_rotation = joint_rotation(a);
   a = {};
-  a.bend_b = 0.5 * EIGEN_PI / 180.0;  // under the 1 degree tolerance
+  a.bend_b = 0.5 * std::numbers::pi / 180.0;  // under the 1 degree tolerance
   plan.parts[7].rest_rotation = joint_rotation(a);
 
   Skeleton sk;

@@ -1,6 +1,7 @@
 #include "core/device/calibration.h"
 
 #include <cmath>
+#include <numbers>
 
 #include "core/rig/transform.h"
 #include "test_support.h"
@@ -22,8 +23,8 @@ TEST_CASE("hold straight and calibrate: the straight device reads identity", "[c
   CHECK(quat_angle(joint_rotation(zero), Eigen::Quaterniond::Identity()) < 1e-12);
   // A bend of 20 degrees from straight reads as 20 degrees, across the +-pi wrap too.
   std::array<double, 4> bent = straight;
-  bent[2] = wrap_angle(bent[2] + 20 * 3.14159265358979323846 / 180);
-  CHECK(calibrated_angles(c, 7, bent).bend_b == Approx(20 * 3.14159265358979323846 / 180));
+  bent[2] = wrap_angle(bent[2] + 20 * std::numbers::pi / 180);
+  CHECK(calibrated_angles(c, 7, bent).bend_b == Approx(20 * std::numbers::pi / 180));
   // Uncalibrated parts pass through.
   CHECK(calibrated_angles(c, 8, straight).bend_a == Approx(-1.2));
   // Polarity is kept on re-calibration.

@@ -1,6 +1,7 @@
 #include "core/device/device_layout.h"
 
 #include <cmath>
+#include <numbers>
 
 #include "plan_fixtures.h"
 #include "test_support.h"
@@ -34,7 +35,7 @@ TEST_CASE("device_layout of a straight chain adds the part lengths", "[device_la
 TEST_CASE("device_layout bends joints about their pivot and follows splitter outlets", "[device_layout]") {
   Plan plan = test::branching_test_plan();
   JointAngles bend;
-  bend.bend_a = EIGEN_PI / 2;  // J1 turns its outlet from +x to +y about the pivot
+  bend.bend_a = std::numbers::pi / 2;  // J1 turns its outlet from +x to +y about the pivot
   plan.parts[0].rest_rotation = joint_rotation(bend);
   auto r = device_layout(plan);
   REQUIRE(r.ok());
@@ -55,7 +56,7 @@ TEST_CASE("device_layout bends joints about their pivot and follows splitter out
   // Y splitter outlets are 60 degrees off its axis.
   const Eigen::Vector3d axis = L.parts[6].inlet.linear() * Eigen::Vector3d::UnitX();
   for (const Eigen::Isometry3d& o : L.parts[6].outlets)
-    CHECK(std::acos(axis.dot(o.linear() * Eigen::Vector3d::UnitX())) == Approx(EIGEN_PI / 3));
+    CHECK(std::acos(axis.dot(o.linear() * Eigen::Vector3d::UnitX())) == Approx(std::numbers::pi / 3));
 }
 
 TEST_CASE("device_layout matches the plan.h frame chain for any rotations", "[device_layout]") {

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <random>
+#include <numbers>
 
 #include "test_support.h"
 
@@ -13,11 +14,11 @@ double dist(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) { return a
 }  // namespace
 
 TEST_CASE("joint angles: calibration wraps, and handles polarity and zero offsets", "[core][joint_angles]") {
-  CHECK(wrap_angle(M_PI) == Approx(-M_PI));
-  CHECK(wrap_angle(3 * M_PI + 0.1) == Approx(-M_PI + 0.1));
+  CHECK(wrap_angle(std::numbers::pi) == Approx(-std::numbers::pi));
+  CHECK(wrap_angle(3 * std::numbers::pi + 0.1) == Approx(-std::numbers::pi + 0.1));
   CHECK(wrap_angle(-0.2) == Approx(-0.2));
   JointCalibration cal;
-  cal.zero = {0.0, M_PI / 2, -M_PI / 2, 3.0};  // the original's 90-degree bend offsets are calibration
+  cal.zero = {0.0, std::numbers::pi / 2, -std::numbers::pi / 2, 3.0};  // the original's 90-degree bend offsets are calibration
   cal.polarity = {1, -1, 1, -1};
   const JointAngles a{0.4, -0.3, 1.2, 2.9};
   const auto sensor = uncalibrate(a, cal);
@@ -26,7 +27,7 @@ TEST_CASE("joint angles: calibration wraps, and handles polarity and zero offset
   CHECK(back.bend_a == Approx(a.bend_a));
   CHECK(back.bend_b == Approx(a.bend_b));
   CHECK(back.twist2 == Approx(a.twist2));
-  CHECK(sensor[1] == Approx(M_PI / 2 + 0.3));  // polarity -1 then the zero offset
+  CHECK(sensor[1] == Approx(std::numbers::pi / 2 + 0.3));  // polarity -1 then the zero offset
   const JointAngles id = calibrate({0, 0, 0, 0}, JointCalibration{});
   CHECK((id.twist1 == 0 && id.bend_a == 0 && id.bend_b == 0 && id.twist2 == 0));
 }
@@ -38,19 +39,19 @@ TEST_CASE("joint angles: the rotation is Rx(t1) Rz(a) Ry(b) Rx(t2) with the bone
   const auto t = joint_rotation({0.3, 0, 0, 0.5});
   CHECK(dist(t, Eigen::Quaterniond(Eigen::AngleAxisd(0.8, Eigen::Vector3d::UnitX()))) < 1e-12);
   // Bend a about z takes the bone towards +y; bend b about y takes it towards -z.
-  CHECK((joint_rotation({0, M_PI / 2, 0, 0}) * Eigen::Vector3d::UnitX() - Eigen::Vector3d::UnitY()).norm() <
+  CHECK((joint_rotation({0, std::numbers::pi / 2, 0, 0}) * Eigen::Vector3d::UnitX() - Eigen::Vector3d::UnitY()).norm() <
         1e-12);
-  CHECK((joint_rotation({0, 0, M_PI / 2, 0}) * Eigen::Vector3d::UnitX() + Eigen::Vector3d::UnitZ()).norm() <
+  CHECK((joint_rotation({0, 0, std::numbers::pi / 2, 0}) * Eigen::Vector3d::UnitX() + Eigen::Vector3d::UnitZ()).norm() <
         1e-12);
   // Twist 1 turns the bend plane: t1 = 90 deg makes bend a point the bone towards +z.
-  CHECK((joint_rotation({M_PI / 2, M_PI / 4, 0, 0}) * Eigen::Vector3d::UnitX() -
+  CHECK((joint_rotation({std::numbers::pi / 2, std::numbers::pi / 4, 0, 0}) * Eigen::Vector3d::UnitX() -
          Eigen::Vector3d(std::sqrt(0.5), 0, std::sqrt(0.5)))
             .norm() < 1e-12);
 }
 
 TEST_CASE("joint angles: the inverse reproduces any rotation and splits the twist", "[core][joint_angles]") {
   std::mt19937 rng(7);
-  std::uniform_real_distribution<double> u(-M_PI, M_PI), bend(-1.4, 1.4);
+  std::uniform_real_distribution<double> u(-std::numbers::pi, std::numbers::pi), bend(-1.4, 1.4);
   for (int i = 0; i < 200; ++i) {
     const JointAngles a{u(rng), bend(rng), bend(rng), u(rng)};
     const Eigen::Quaterniond r = joint_rotation(a);
@@ -59,8 +60,8 @@ TEST_CASE("joint angles: the inverse reproduces any rotation and splits the twis
     REQUIRE(std::abs(wrap_angle(fixed.bend_a - a.bend_a)) < 1e-7);
     const JointAngles even = joint_angles_from_rotation(r);
     REQUIRE(dist(joint_rotation(even), r) < 1e-9);
-    REQUIRE(std::abs(even.bend_a) <= M_PI / 2 + 1e-9);
-    REQUIRE(std::abs(even.bend_b) <= M_PI / 2 + 1e-9);
+    REQUIRE(std::abs(even.bend_a) <= std::numbers::pi / 2 + 1e-9);
+    REQUIRE(std::abs(even.bend_b) <= std::numbers::pi / 2 + 1e-9);
   }
   // Pure twist: split evenly between the two rings.
   const JointAngles tw = joint_angles_from_rotation(joint_rotation({0.0, 0.0, 0.0, 1.0}));
@@ -84,5 +85,5 @@ TEST_CASE("joint angles: with a previous pose the inverse is continuous, also th
   CHECK(max_jump < 0.1);
   // The nearest solution need not be the one that produced R (the twists are redundant), but it is
   // unwrapped: the twist kept turning past pi instead of jumping back by 2 pi.
-  CHECK(std::abs(prev.twist1) + std::abs(prev.twist2) > M_PI);
+  CHECK(std::abs(prev.twist1) + std::abs(prev.twist2) > std::numbers::pi);
 }

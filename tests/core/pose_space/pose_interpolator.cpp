@@ -2,6 +2,7 @@
 #include "core/pose_space/pose_interpolator.h"
 
 #include <algorithm>
+#include <numbers>
 
 #include "pose_space_helpers.h"
 #include "test_support.h"
@@ -26,7 +27,7 @@ double max_jump(const PoseInterpolator& interp, const PoseSpaceFixture& f, int s
   std::vector<Eigen::Quaterniond> prev(J), cur(J);
   double jump = 0;
   for (int i = 0; i <= steps; ++i) {
-    const double t = 2 * EIGEN_PI * i / steps;
+    const double t = 2 * std::numbers::pi * i / steps;
     // A loop that leaves the samples' hull (radius 1.3 > the samples' box) and comes back inside.
     const Eigen::Vector2d ab(1.3 * std::cos(t), 0.9 * std::sin(2 * t));
     interp.query(fixture_key(f, ab), cur);

@@ -2,6 +2,7 @@
 
 #include <functional>
 #include <random>
+#include <numbers>
 
 #include "core/reduction/bone_frames.h"
 #include "core/reduction/ilp_solver.h"
@@ -68,7 +69,7 @@ TEST_CASE("ilp_solver: a knapsack is solved to optimality", "[ilp_solver]") {
 TEST_CASE("splitter_candidates: a 5-way fork gets the right outlet assignment", "[splitter_candidates]") {
   for (double twist_deg : {0.0, 30.0, -50.0}) {
     INFO("twist " << twist_deg);
-    const Rig rig = fork_rig(twist_deg * EIGEN_PI / 180.0);
+    const Rig rig = fork_rig(twist_deg * std::numbers::pi / 180.0);
     const Skeleton& sk = rig.skeleton;
     std::vector<uint8_t> driven(sk.joint_count(), 0);
     driven[1] = 1;
@@ -80,7 +81,7 @@ TEST_CASE("splitter_candidates: a 5-way fork gets the right outlet assignment", 
     CHECK(nodes[0].inlet_joint == 1);
     REQUIRE(nodes[0].branches == std::vector<int>({3, 5, 7, 9, 11}));
     const Kit kit = published_kit(8, 1, 1, 1);
-    std::vector<SplitterCandidate> cands = splitter_candidates(nodes, kit, 60.0 * EIGEN_PI / 180.0);
+    std::vector<SplitterCandidate> cands = splitter_candidates(nodes, kit, 60.0 * std::numbers::pi / 180.0);
     for (SplitterCandidate& c : cands) c.gain = c.covered();
     Result<SplitterAssignment> a = assign_splitters(sk, nodes, cands, kit, driven);
     REQUIRE(a);
@@ -89,10 +90,10 @@ TEST_CASE("splitter_candidates: a 5-way fork gets the right outlet assignment", 
     CHECK(c.type == 0);
     CHECK(c.outlet_of_branch == std::vector<int>({0, 1, 2, 3, 4}));
     CHECK(c.max_angle < 1e-9);
-    CHECK(std::abs(Eigen::AngleAxisd(c.orientation).angle() - std::abs(twist_deg) * EIGEN_PI / 180.0) < 1e-9);
+    CHECK(std::abs(Eigen::AngleAxisd(c.orientation).angle() - std::abs(twist_deg) * std::numbers::pi / 180.0) < 1e-9);
     CHECK(a->pruned.empty());
     // Every candidate respects the 60-degree filter.
-    for (const SplitterCandidate& k : cands) CHECK(k.max_angle <= 60.0 * EIGEN_PI / 180.0 + 1e-12);
+    for (const SplitterCandidate& k : cands) CHECK(k.max_angle <= 60.0 * std::numbers::pi / 180.0 + 1e-12);
   }
 }
 
@@ -130,7 +131,7 @@ TEST_CASE("splitter_candidates: a splitter fed by the joint at its node or by th
     CHECK(nodes[0].free_orientation);
     CHECK((nodes[0].inlet_frame * nodes[0].incoming - r * Eigen::Vector3d::UnitX()).norm() < 1e-9);
     bool full = false;
-    for (const SplitterCandidate& c : splitter_candidates(nodes, kit, 60.0 * EIGEN_PI / 180.0))
+    for (const SplitterCandidate& c : splitter_candidates(nodes, kit, 60.0 * std::numbers::pi / 180.0))
       if (c.covered() == 5) {
         full = true;
         CHECK(c.outlet_of_branch == std::vector<int>({0, 1, 2, 3, 4}));
@@ -146,7 +147,7 @@ TEST_CASE("splitter_candidates: a splitter fed by the joint at its node or by th
     REQUIRE(fixed.size() == 1);
     CHECK(fixed[0].inlet_joint == 1);
     CHECK_FALSE(fixed[0].free_orientation);
-    for (const SplitterCandidate& c : splitter_candidates(fixed, kit, 60.0 * EIGEN_PI / 180.0))
+    for (const SplitterCandidate& c : splitter_candidates(fixed, kit, 60.0 * std::numbers::pi / 180.0))
       if (c.type >= 0)
         CHECK(Eigen::AngleAxisd(c.orientation).axis().cross(Eigen::Vector3d::UnitX()).norm() < 1e-9);
   }
@@ -163,7 +164,7 @@ TEST_CASE("splitter_candidates: a splitter fed by the joint at its node or by th
     CHECK(nodes[0].free_orientation);
     CHECK(nodes[0].incoming.norm() == 0.0);
     double best = 10.0;
-    for (const SplitterCandidate& c : splitter_candidates(nodes, kit, 60.0 * EIGEN_PI / 180.0))
+    for (const SplitterCandidate& c : splitter_candidates(nodes, kit, 60.0 * std::numbers::pi / 180.0))
       if (c.covered() == 4) best = std::min(best, c.max_angle);
     CHECK(best < 1e-9);
   }
@@ -184,7 +185,7 @@ TEST_CASE("splitter_assignment: ILP solutions respect every constraint and the k
     REQUIRE(nodes.size() == 2);  // root (3 branches) and the head (2 branches)
     for (const Kit& kit : {published_kit(8, 0, 0, 0), published_kit(8, 1, 1, 1), published_kit(8, 0, 1, 0),
                            published_kit(8, 2, 2, 2)}) {
-      std::vector<SplitterCandidate> cands = splitter_candidates(nodes, kit, 60.0 * EIGEN_PI / 180.0);
+      std::vector<SplitterCandidate> cands = splitter_candidates(nodes, kit, 60.0 * std::numbers::pi / 180.0);
       std::vector<double> branch_gain;
       for (SplitterCandidate& c : cands) c.gain = 0.0;
       std::vector<std::vector<double>> g(nodes.size());

@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include <catch2/catch.hpp>
+#include <numbers>
 
 #include "core/rig/clip_sampling.h"
 #include "core/rig/forward_kinematics.h"
@@ -65,13 +66,13 @@ TEST_CASE("sample_track LINEAR: lerp for translation, clamped outside the keys",
 TEST_CASE("sample_track LINEAR: slerp along the shorter arc for rotation", "[clip_sampling]") {
   // Keys 0 and 120 degrees about z, the second stored with the opposite sign: the shorter arc passes 60.
   const Track t = make_track(TrackPath::kRotation, Interpolation::kLinear, {0.0, 1.0},
-                             {quat(about_z(0.0)), -quat(about_z(2.0 * M_PI / 3.0))});
+                             {quat(about_z(0.0)), -quat(about_z(2.0 * std::numbers::pi / 3.0))});
   const Eigen::Vector4d q = sample_track(t, 0.5);
   CHECK(std::abs(q.norm() - 1.0) < 1e-12);
-  CHECK(quat_angle(Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z()), about_z(M_PI / 3.0)) < 1e-9);
+  CHECK(quat_angle(Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z()), about_z(std::numbers::pi / 3.0)) < 1e-9);
   // A quarter of the way: 30 degrees (constant angular speed, not a normalised lerp).
   const Eigen::Vector4d q4 = sample_track(t, 0.25);
-  CHECK(quat_angle(Eigen::Quaterniond(q4.w(), q4.x(), q4.y(), q4.z()), about_z(M_PI / 6.0)) < 1e-9);
+  CHECK(quat_angle(Eigen::Quaterniond(q4.w(), q4.x(), q4.y(), q4.z()), about_z(std::numbers::pi / 6.0)) < 1e-9);
 }
 
 TEST_CASE("sample_track STEP: the last key at or before t", "[clip_sampling]") {

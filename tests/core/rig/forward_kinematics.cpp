@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include <catch2/catch.hpp>
+#include <numbers>
 
 #include "core/rig/forward_kinematics.h"
 
@@ -29,7 +30,7 @@ Skeleton small_rig() {
   s.default_local = s.bind_local;
   s.default_local[2].rotation = Eigen::Quaterniond::Identity();
   Eigen::Matrix4d above = Eigen::Matrix4d::Identity();
-  above.block<3, 3>(0, 0) = 100.0 * Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  above.block<3, 3>(0, 0) = 100.0 * Eigen::AngleAxisd(-std::numbers::pi / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
   above.block<3, 1>(0, 3) = Eigen::Vector3d(5, 0, -2);
   s.root_parent_world.assign(5, Eigen::Matrix4d::Identity());
   s.root_parent_world[0] = above;

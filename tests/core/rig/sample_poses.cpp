@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include <catch2/catch.hpp>
+#include <numbers>
 
 #include "core/rig/sample_poses.h"
 
@@ -29,7 +30,7 @@ Clip turning(const std::vector<double>& degrees) {
   t.path = TrackPath::kRotation;
   for (size_t k = 0; k < degrees.size(); ++k) {
     t.times.push_back(double(k));
-    const Eigen::Quaterniond q(Eigen::AngleAxisd(degrees[k] * M_PI / 180.0, Eigen::Vector3d::UnitZ()));
+    const Eigen::Quaterniond q(Eigen::AngleAxisd(degrees[k] * std::numbers::pi / 180.0, Eigen::Vector3d::UnitZ()));
     t.values.push_back(Eigen::Vector4d(q.x(), q.y(), q.z(), q.w()));
   }
   c.tracks.push_back(t);

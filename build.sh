@@ -9,15 +9,18 @@ cd "$(dirname "$0")"
 mode=${1:-}
 case "$mode" in demo|test) ;; *) echo "usage: $0 demo|test" >&2; exit 2 ;; esac
 
-# Packages: build tools, libraries, offscreen GL, firmware toolchain and emulator, test tools.
+# Packages: build tools, libraries (glTF decoders: Draco, meshoptimizer), the UI font, offscreen GL, firmware
+# toolchains and emulators (STM32: arm-none-eabi + qemu; DIY AVR part: gcc-avr + simavr), test tools.
 PACKAGES=(
   build-essential cmake ninja-build pkg-config ccache git
   libeigen3-dev libcgal-dev coinor-libcbc-dev
   libtinygltf-dev nlohmann-json3-dev libglm-dev libstb-dev
   libglfw3-dev libimgui-dev libgl-dev libegl-dev libegl-mesa0 libgl1-mesa-dri
   libserialport-dev libcli11-dev catch2 libbenchmark-dev
+  libdraco-dev libmeshoptimizer-dev fonts-dejavu-core
   clang libclang-rt-14-dev
   gcc-arm-none-eabi libnewlib-arm-none-eabi binutils-arm-none-eabi qemu-system-arm
+  gcc-avr avr-libc simavr libsimavr-dev
   xvfb xauth python3 python3-numpy chromium
 )
 missing=()

@@ -12,7 +12,8 @@ set(src ${PROJECT_SOURCE_DIR})
 add_executable(fuzz_gltf_import
   gltf_import_fuzzer.cpp
   ${src}/io/gltf_import.cpp ${src}/io/gltf_document.cpp ${src}/io/gltf_schema.cpp ${src}/io/gltf_accessor.cpp
-  ${src}/io/gltf_validate.cpp ${src}/io/gltf_skeleton.cpp ${src}/io/gltf_mesh.cpp ${src}/io/gltf_clips.cpp
+  ${src}/io/gltf_validate.cpp ${src}/io/gltf_skeleton.cpp ${src}/io/gltf_mesh.cpp ${src}/io/gltf_skin_weights.cpp
+  ${src}/io/gltf_clips.cpp
   ${src}/core/rig/transform.cpp ${src}/core/rig/skeleton.cpp ${src}/core/rig/forward_kinematics.cpp
   ${src}/core/rig/clip_sampling.cpp ${src}/core/rig/sample_poses.cpp)
 target_include_directories(fuzz_gltf_import PRIVATE ${src})

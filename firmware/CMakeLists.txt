@@ -68,3 +68,61 @@ if(TANGIBLE_BUILD_FIRMWARE AND TANGIBLE_ARM_GCC AND TANGIBLE_ARM_SIZE)
 elseif(TANGIBLE_BUILD_FIRMWARE)
   message(STATUS "arm-none-eabi-gcc not found: STM32F051 firmware and its emulated test are not built")
 endif()
+
+# The DIY part (docs/hardware-diy.md): ATmega2560 at 16 MHz, cross-built by avr-gcc (target
+# tangible_firmware_avr: ELF + Intel HEX for avrdude, size budget flash 64 KB of 256, RAM 6 KB of 8 with
+# a 1 KB stack), and its emulated-chip test in simavr (ctest firmware/simavr_diy: three chips wired to
+# the host decoder), registered as skipped where simavr or its library is missing.
+find_program(TANGIBLE_AVR_GCC avr-gcc)
+find_program(TANGIBLE_AVR_SIZE avr-size)
+find_program(TANGIBLE_AVR_OBJCOPY avr-objcopy)
+if(TANGIBLE_BUILD_FIRMWARE AND TANGIBLE_AVR_GCC AND TANGIBLE_AVR_SIZE AND TANGIBLE_AVR_OBJCOPY)
+  set(fw ${CMAKE_CURRENT_SOURCE_DIR})
+  set(avr_flags -mmcu=atmega2560 -DF_CPU=16000000UL -Os -g -std=gnu99 -Wall -Wextra -Werror
+                -ffunction-sections -fdata-sections -Wl,--gc-sections)
+  set(avr_sources ${TANGIBLE_FW_PORTABLE} ${fw}/board/avr_mega2560/board.c)
+  set(avr_elf ${CMAKE_CURRENT_BINARY_DIR}/tangible_part_mega2560.elf)
+  set(avr_hex ${CMAKE_CURRENT_BINARY_DIR}/tangible_part_mega2560.hex)
+  set(avr_budget -DSIZE=${TANGIBLE_AVR_SIZE} -DELF=${avr_elf} -DFLASH_MAX=65536 -DRAM_MAX=6144 -DSTACK=1024)
+  add_custom_command(
+    OUTPUT ${avr_elf} ${avr_hex}
+    COMMAND ${TANGIBLE_AVR_GCC} ${avr_flags} -Wl,-Map=${CMAKE_CURRENT_BINARY_DIR}/tangible_part_mega2560.map
+            ${avr_sources} -o ${avr_elf}
+    COMMAND ${CMAKE_COMMAND} ${avr_budget} -P ${fw}/cmake/check_size_avr.cmake
+    COMMAND ${TANGIBLE_AVR_OBJCOPY} -O ihex -R .eeprom ${avr_elf} ${avr_hex}
+    DEPENDS ${avr_sources} ${fw}/cmake/check_size_avr.cmake ${fw}/protocol/tg_protocol.h ${fw}/part/tg_part.h
+            ${fw}/part/tg_queue.h
+    COMMENT "Cross-building the DIY part firmware for the ATmega2560 (size budget: flash 64 KB, RAM 6 KB)"
+    VERBATIM)
+  add_custom_target(tangible_firmware_avr ALL DEPENDS ${avr_elf} ${avr_hex})
+
+  find_path(TANGIBLE_SIMAVR_INCLUDE simavr/sim_avr.h)
+  find_library(TANGIBLE_SIMAVR_LIB NAMES libsimavr.a simavr)
+  find_library(TANGIBLE_LIBELF NAMES elf libelf.so.1)
+  if(BUILD_TESTING)
+    add_test(NAME firmware/avr_size_budget COMMAND ${CMAKE_COMMAND} ${avr_budget} -P ${fw}/cmake/check_size_avr.cmake)
+    set_tests_properties(firmware/avr_size_budget PROPERTIES LABELS "firmware;nosan" TIMEOUT 30)
+    if(TANGIBLE_SIMAVR_INCLUDE AND TANGIBLE_SIMAVR_LIB AND TANGIBLE_LIBELF)
+      add_executable(tangible_simavr_diy_test ${fw}/test/simavr_diy_test.cpp)
+      target_include_directories(tangible_simavr_diy_test PRIVATE ${TANGIBLE_SIMAVR_INCLUDE})
+      target_link_libraries(tangible_simavr_diy_test PRIVATE tangible_hw ${TANGIBLE_SIMAVR_LIB} ${TANGIBLE_LIBELF})
+      add_dependencies(tangible_simavr_diy_test tangible_firmware_avr)
+      add_test(NAME firmware/simavr_diy COMMAND timeout 60 $<TARGET_FILE:tangible_simavr_diy_test> ${avr_elf})
+      set_tests_properties(firmware/simavr_diy PROPERTIES LABELS "firmware;nosan" TIMEOUT 90
+                           FAIL_REGULAR_EXPRESSION "FAIL")
+    else()
+      add_test(NAME firmware/simavr_diy COMMAND ${CMAKE_COMMAND} -E echo
+               "TANGIBLE-TEST-SKIPPED: simavr (libsimavr-dev, libelf) not found; ./build.sh installs it")
+      set_tests_properties(firmware/simavr_diy PROPERTIES LABELS "firmware;nosan" SKIP_REGULAR_EXPRESSION
+                           "TANGIBLE-TEST-SKIPPED")
+    endif()
+  endif()
+elseif(TANGIBLE_BUILD_FIRMWARE)
+  message(STATUS "avr-gcc not found: the DIY part firmware and its emulated test are not built")
+  if(BUILD_TESTING)
+    add_test(NAME firmware/simavr_diy COMMAND ${CMAKE_COMMAND} -E echo
+             "TANGIBLE-TEST-SKIPPED: avr-gcc (gcc-avr, avr-libc) not found; ./build.sh installs it")
+    set_tests_properties(firmware/simavr_diy PROPERTIES LABELS "firmware;nosan" SKIP_REGULAR_EXPRESSION
+                         "TANGIBLE-TEST-SKIPPED")
+  endif()
+endif()

@@ -96,6 +96,10 @@ void tg_part_rx(tg_part* p, uint8_t port, uint8_t byte, uint32_t now_ms) {
     return;
   }
   if (port >= p->cfg.type.outlets) return;
+  /* An answer still arriving keeps the turn: it ends with END or after TG_POLL_TIMEOUT_MS of silence
+   * (at 250 kbaud a long answer takes longer than that; polling the next outlet meanwhile would talk
+   * over it on a shared UART). */
+  if (p->polling == (int8_t)port) p->turn_deadline_ms = now_ms + TG_POLL_TIMEOUT_MS;
   const int n = tg_framer_push(&p->down_rx[port], byte, m);
   if (n == 0) return;
   if (n < 0) {

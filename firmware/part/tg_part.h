@@ -7,7 +7,8 @@
  *     TG_BOOT_INFO_PERIOD_MS during the first TG_BOOT_PHASE_MS after boot, so that a re-plugged part is
  *     recognised quickly even on a lossy link;
  *   - every TG_POLL_PERIOD_MS a poll cycle: the outlets are polled one after the other (half-duplex
- *     links may share a UART); an outlet's turn ends with its END frame or after TG_POLL_TIMEOUT_MS.
+ *     links may share a UART); an outlet's turn ends with its END frame or after TG_POLL_TIMEOUT_MS
+ *     without a byte from that outlet.
  * Relaying: a frame from an outlet is checked (COBS, length, both CRCs); bad frames are dropped and
  * counted; a message with an empty parent gets this part's id and the outlet; it is queued (tg_queue).
  * A POLL from the inlet is answered with up to `budget` queued messages and an END frame. */

@@ -58,3 +58,19 @@ add_test(NAME build/demo_then_test_enables_tests
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/build/demo_then_test.sh ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/tmp/demo_then_test_build)
 set_tests_properties(build/demo_then_test_enables_tests PROPERTIES LABELS "nosan" TIMEOUT 300)
+
+# The module arrows of docs/architecture.md, checked on the includes.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME build/module_layering COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/build/module_layering.py
+                                           ${PROJECT_SOURCE_DIR})
+set_tests_properties(build/module_layering PROPERTIES LABELS "nosan" TIMEOUT 60)
+
+# The window's state logic, tested without a window (tests/app/window_state.cpp).
+if(TARGET test_app)
+  target_sources(test_app PRIVATE
+    ${PROJECT_SOURCE_DIR}/app/gui/unsaved_work.cpp ${PROJECT_SOURCE_DIR}/app/gui/reduction_progress_view.cpp
+    ${PROJECT_SOURCE_DIR}/app/part_names.cpp ${PROJECT_SOURCE_DIR}/app/output_location.cpp
+    ${PROJECT_SOURCE_DIR}/app/assets_dir.cpp ${PROJECT_SOURCE_DIR}/app/ui_font_file.cpp
+    ${PROJECT_SOURCE_DIR}/app/caption_text.cpp)
+  target_compile_definitions(test_app PRIVATE TANGIBLE_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+endif()

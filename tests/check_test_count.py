@@ -41,6 +41,9 @@ def main():
         held = binary_tests(build_dir, module)
         held_total += len(held)
         missing = sorted(n for n in held if f"{module}/{n}" not in ran)
+        for n in sorted(held):
+            if ";" in n:  # CMake splits lists on ';': catch_discover_tests registers such a test as two
+                print(f"test_{module}: the name {n!r} holds a ';', which ctest cannot register", file=sys.stderr)
         if not held:
             print(f"test_{module}: holds no tests", file=sys.stderr)
             ok = False

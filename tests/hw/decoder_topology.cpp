@@ -45,7 +45,7 @@ TEST_CASE("decoder: garbage and corrupted frames are counted, never accepted", "
   CHECK(d.parts().at(9).crc_errors == 1);
 }
 
-TEST_CASE("decoder: sequence gaps count losses; reboots and long silences resynchronise", "[hw][decoder]") {
+TEST_CASE("decoder: sequence gaps count losses, reboots and long silences resynchronise", "[hw][decoder]") {
   FrameDecoder d;
   std::vector<Message> out;
   for (uint16_t s : {0, 1, 2, 5, 6}) {

@@ -32,7 +32,7 @@ TEST_CASE("serial: bad paths are errors naming the path", "[hw][serial]") {
   CHECK(list_serial_ports().ok());  // may be empty in a container; must not fail
 }
 
-TEST_CASE("serial: bytes cross a pty both ways, raw (0x00, 0x0D, 0x11 intact); closing is seen",
+TEST_CASE("serial: bytes cross a pty both ways, raw (0x00, 0x0D, 0x11 intact), closing is seen",
           "[hw][serial]") {
   auto pty = Pty::open();
   REQUIRE(pty.ok());

@@ -51,7 +51,7 @@ TEST_CASE("continuous takes sample at most at the device rate", "[recorder]") {
   CHECK_FALSE(r.recording());
 }
 
-TEST_CASE("keyframe takes insert and replace by time; delete key, rename, delete take", "[recorder]") {
+TEST_CASE("keyframe takes insert and replace by time, delete key, rename, delete take", "[recorder]") {
   Recorder r(1, 1);
   auto id = r.begin_take("", TakeMode::kKeyframe);
   REQUIRE(id.ok());

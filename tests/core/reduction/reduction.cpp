@@ -9,17 +9,6 @@ using namespace tangible;
 
 namespace {
 
-Kit kit_of(int joints, int five, int y, int h) {
-  Kit k;
-  k.name = "test";
-  k.joints = joints;
-  k.splitters = {
-      {"5-way", five, {{1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}}, {0, 0, 0, 0, 0}},
-      {"Y", y, {{0.5, 0.8660254037844386, 0}, {0.5, -0.8660254037844386, 0}}, {0, 0}},
-      {"H", h, {{1, 0, 0}, {0, 0.8660254037844386, 0.5}, {0, -0.8660254037844386, 0.5}}, {0, 0, 0}}};
-  return k;
-}
-
 void check_plan(const Rig& rig, const Kit& kit, const Plan& plan) {
   const Skeleton& sk = rig.skeleton;
   CHECK(plan.joint_part_count() <= kit.joints);
@@ -77,39 +66,43 @@ void check_plan(const Rig& rig, const Kit& kit, const Plan& plan) {
 TEST_CASE("reduce: invalid inputs are errors", "[reduction]") {
   Rig empty;
   empty.source_path = "x.glb";
-  CHECK(reduce(empty, kit_of(8, 1, 1, 1), {}).error() == "x.glb: the rig has no joints: nothing to reduce");
+  CHECK(reduce(empty, test::kit_with_splitters(8, 1, 1, 1), {}).error() ==
+        "x.glb: the rig has no joints: nothing to reduce");
   Rig no_samples = test::make_chain_rig(4, 0, 1);
-  CHECK(reduce(no_samples, kit_of(8, 1, 1, 1), {}).error().find("no sample poses") != std::string::npos);
+  CHECK(reduce(no_samples, test::kit_with_splitters(8, 1, 1, 1), {}).error().find("no sample poses") !=
+        std::string::npos);
   Rig rig = test::make_chain_rig(4, 2, 1);
-  CHECK(reduce(rig, kit_of(-1, 1, 1, 1), {}).error() == "kit test: joints must be >= 0");
-  CHECK(reduce(rig, kit_of(3, -1, 1, 1), {}).error() == "kit test: splitter 5-way: count must be >= 0");
+  CHECK(reduce(rig, test::kit_with_splitters(-1, 1, 1, 1), {}).error() == "kit test: joints must be >= 0");
+  CHECK(reduce(rig, test::kit_with_splitters(3, -1, 1, 1), {}).error() ==
+        "kit test: splitter 5-way: count must be >= 0");
   std::atomic<bool> cancel{true};
   ReductionOptions o;
   o.cancel = &cancel;
-  CHECK(reduce(rig, kit_of(3, 1, 1, 1), o).error() == "reduction cancelled");
+  CHECK(reduce(rig, test::kit_with_splitters(3, 1, 1, 1), o).error() == "reduction cancelled");
 }
 
 TEST_CASE("reduce: a chain needs no splitter and uses the joints it can", "[reduction]") {
   const Rig rig = test::make_chain_rig(6, 5, 2);
   for (int joints : {0, 2, 4, 8}) {
-    Result<Plan> plan = reduce(rig, kit_of(joints, 1, 1, 1), {});
+    Result<Plan> plan = reduce(rig, test::kit_with_splitters(joints, 1, 1, 1), {});
     REQUIRE(plan);
     CHECK(plan->joint_part_count() == std::min(joints, 5));
     for (const PlanPart& p : plan->parts) CHECK(p.kind == PartKind::kJoint);
-    check_plan(rig, kit_of(joints, 1, 1, 1), *plan);
+    check_plan(rig, test::kit_with_splitters(joints, 1, 1, 1), *plan);
   }
 }
 
 TEST_CASE("reduce: never exceeds the kit and builds a consistent device", "[reduction]") {
   const Rig rig = test::make_branching_rig(6, 4);
-  for (const Kit& kit : {kit_of(3, 0, 0, 0), kit_of(6, 0, 1, 0), kit_of(8, 1, 1, 1), kit_of(10, 0, 0, 1),
-                         kit_of(10, 2, 2, 2)}) {
+  for (const Kit& kit : {test::kit_with_splitters(3, 0, 0, 0), test::kit_with_splitters(6, 0, 1, 0),
+                         test::kit_with_splitters(8, 1, 1, 1), test::kit_with_splitters(10, 0, 0, 1),
+                         test::kit_with_splitters(10, 2, 2, 2)}) {
     Result<Plan> plan = reduce(rig, kit, {});
     REQUIRE(plan);
     check_plan(rig, kit, *plan);
   }
   // No splitters at all: the device is one chain.
-  Result<Plan> chain = reduce(rig, kit_of(10, 0, 0, 0), {});
+  Result<Plan> chain = reduce(rig, test::kit_with_splitters(10, 0, 0, 0), {});
   REQUIRE(chain);
   std::vector<int> children(chain->parts.size(), 0);
   for (const PlanPart& p : chain->parts)
@@ -122,8 +115,8 @@ TEST_CASE("reduce: the same plan with 1 and 2 threads", "[reduction][threads]") 
   ReductionOptions one, two;
   one.threads = 1;
   two.threads = 2;
-  Result<Plan> a = reduce(rig, kit_of(8, 1, 1, 1), one);
-  Result<Plan> b = reduce(rig, kit_of(8, 1, 1, 1), two);
+  Result<Plan> a = reduce(rig, test::kit_with_splitters(8, 1, 1, 1), one);
+  Result<Plan> b = reduce(rig, test::kit_with_splitters(8, 1, 1, 1), two);
   REQUIRE(a);
   REQUIRE(b);
   REQUIRE(a->parts.size() == b->parts.size());
@@ -142,11 +135,11 @@ TEST_CASE("reduce: a bigger kit never does worse", "[reduction]") {
   for (unsigned seed : {4u, 6u, 9u}) {
     INFO("seed " << seed);
     const Rig rig = test::make_branching_rig(6, seed);
-    Result<Plan> small = reduce(rig, kit_of(8, 1, 1, 1), {});
-    Result<Plan> big = reduce(rig, kit_of(18, 3, 2, 2), {});
+    Result<Plan> small = reduce(rig, test::kit_with_splitters(8, 1, 1, 1), {});
+    Result<Plan> big = reduce(rig, test::kit_with_splitters(18, 3, 2, 2), {});
     REQUIRE(small);
     REQUIRE(big);
-    check_plan(rig, kit_of(18, 3, 2, 2), *big);
+    check_plan(rig, test::kit_with_splitters(18, 3, 2, 2), *big);
     CHECK(big->error_total <= small->error_total * (1.0 + 1e-6));
     CHECK(big->joint_part_count() >= small->joint_part_count());
   }
@@ -155,7 +148,7 @@ TEST_CASE("reduce: a bigger kit never does worse", "[reduction]") {
 TEST_CASE("reduce: a joint at a branching node carries the splitter it feeds straight on", "[reduction]") {
   const Rig rig = test::make_branching_rig(6, 4);
   int seen = 0;
-  for (const Kit& kit : {kit_of(8, 1, 1, 1), kit_of(10, 2, 2, 2)}) {
+  for (const Kit& kit : {test::kit_with_splitters(8, 1, 1, 1), test::kit_with_splitters(10, 2, 2, 2)}) {
     Result<Plan> plan = reduce(rig, kit, {});
     REQUIRE(plan);
     for (const PlanPart& p : plan->parts) {
@@ -172,7 +165,7 @@ TEST_CASE("reduce: a joint at a branching node carries the splitter it feeds str
 
 TEST_CASE("error_curve: error never increases with more joints", "[reduction]") {
   const Rig rig = test::make_branching_rig(5, 6);
-  Result<std::vector<CurvePoint>> c = error_curve(rig, kit_of(0, 1, 1, 1), 8, {});
+  Result<std::vector<CurvePoint>> c = error_curve(rig, test::kit_with_splitters(0, 1, 1, 1), 8, {});
   REQUIRE(c);
   REQUIRE(c->size() == 9);
   CHECK((*c)[0].ratio == Approx(1.0));

@@ -2,11 +2,11 @@
 // rotations random or identity, and random sample poses (seeded, so every run sees the same rigs).
 #pragma once
 
+#include <Eigen/Geometry>
 #include <random>
 #include <vector>
 
-#include <Eigen/Geometry>
-
+#include "core/device/kit.h"
 #include "core/rig/rig.h"
 
 namespace tangible::test {
@@ -19,8 +19,8 @@ inline Eigen::Quaterniond random_rotation(std::mt19937& rng, double max_angle) {
 }
 
 // parents[i] < i; offsets[i]: bind translation of joint i in its parent's frame.
-inline Rig make_test_rig(const std::vector<int>& parents, const std::vector<Eigen::Vector3d>& offsets, int samples,
-                         unsigned seed, double max_angle = 0.8, bool random_bind = true) {
+inline Rig make_test_rig(const std::vector<int>& parents, const std::vector<Eigen::Vector3d>& offsets,
+                         int samples, unsigned seed, double max_angle = 0.8, bool random_bind = true) {
   std::mt19937 rng(seed);
   Rig rig;
   rig.source_path = "synthetic";
@@ -48,7 +48,8 @@ inline Rig make_test_rig(const std::vector<int>& parents, const std::vector<Eige
     sp.pose.local = sk.bind_local;
     for (int i = 0; i < n; ++i)
       if (parents[i] >= 0)
-        sp.pose.local[i].rotation = (sk.bind_local[i].rotation * random_rotation(rng, max_angle)).normalized();
+        sp.pose.local[i].rotation =
+            (sk.bind_local[i].rotation * random_rotation(rng, max_angle)).normalized();
     rig.samples.push_back(sp);
   }
   return rig;
@@ -68,10 +69,22 @@ inline Rig make_chain_rig(int n, int samples, unsigned seed) {
 // A small creature: spine of 3 from the root, two 2-bone legs off the root, a 2-bone neck off the top.
 inline Rig make_branching_rig(int samples, unsigned seed) {
   const std::vector<int> parents = {-1, 0, 1, 2, 0, 4, 0, 6, 3, 8, 8};
-  const std::vector<Eigen::Vector3d> offsets = {
-      {0, 0, 0},  {0, 0, 1},    {0, 0, 1},    {0, 0, 1}, {0.5, -1, 0}, {0, -1, 0},
-      {-0.5, -1, 0}, {0, -1, 0}, {0, 0.7, 0.5}, {0.3, 0.5, 0}, {-0.3, 0.5, 0}};
+  const std::vector<Eigen::Vector3d> offsets = {{0, 0, 0},     {0, 0, 1},     {0, 0, 1},     {0, 0, 1},
+                                                {0.5, -1, 0},  {0, -1, 0},    {-0.5, -1, 0}, {0, -1, 0},
+                                                {0, 0.7, 0.5}, {0.3, 0.5, 0}, {-0.3, 0.5, 0}};
   return make_test_rig(parents, offsets, samples, seed);
+}
+
+// The published splitter types (5-way, Y, H) in the given numbers, with `joints` joint parts.
+inline Kit kit_with_splitters(int joints, int five, int y, int h) {
+  Kit k;
+  k.name = "test";
+  k.joints = joints;
+  k.splitters = {
+      {"5-way", five, {{1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}}, {0, 0, 0, 0, 0}},
+      {"Y", y, {{0.5, 0.8660254037844386, 0}, {0.5, -0.8660254037844386, 0}}, {0, 0}},
+      {"H", h, {{1, 0, 0}, {0, 0.8660254037844386, 0.5}, {0, -0.8660254037844386, 0.5}}, {0, 0, 0}}};
+  return k;
 }
 
 }  // namespace tangible::test

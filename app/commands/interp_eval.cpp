@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "app/command.h"
-#include "core/pose_space/pose_interpolator.h"
+#include "core/pose_space/pose_interpolator_factory.h"
 #include "core/pose_space/pose_space_evaluation.h"
 #include "io/gltf_import.h"
 #include "io/plan_json.h"

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <memory>
 
-#include "core/pose_space/pose_interpolator.h"
+#include "core/pose_space/pose_interpolator_factory.h"
 #include "core/pose_space/pose_space_samples.h"
 #include "core/device/retarget.h"
 

@@ -5,8 +5,51 @@
 
 #include "core/reduction/pose_error.h"
 #include "core/reduction/pose_fit.h"
+#include "core/rig/transform.h"
 
 namespace tangible {
+
+Status validate(const PoseSpaceSamples& s) {
+  const std::string what = "pose-space samples";
+  if (s.joint_count < 0) return Error{what + ": negative joint count"};
+  if (static_cast<int>(s.rest.size()) != s.joint_count)
+    return Error{what + ": " + std::to_string(s.rest.size()) + " rest rotations for " +
+                 std::to_string(s.joint_count) + " joints"};
+  for (int j = 0; j < s.joint_count; ++j)
+    if (!usable_rotation(s.rest[j]))
+      return Error{what + ": rest rotation of joint " + std::to_string(j) + " is not a rotation"};
+  std::vector<uint8_t> seen(s.joint_count, 0);
+  for (size_t k = 0; k < s.controlled.size(); ++k) {
+    const int c = s.controlled[k];
+    if (c < 0 || c >= s.joint_count)
+      return Error{what + ": controlled joint " + std::to_string(k) + " is " + std::to_string(c) +
+                   ", outside 0.." + std::to_string(s.joint_count - 1)};
+    if (seen[c]) return Error{what + ": joint " + std::to_string(c) + " is controlled twice"};
+    seen[c] = 1;
+  }
+  if (!s.fill.empty() && static_cast<int>(s.fill.size()) != s.joint_count)
+    return Error{what + ": " + std::to_string(s.fill.size()) + " fill flags for " +
+                 std::to_string(s.joint_count) + " joints"};
+  if (s.values.size() != s.keys.size())
+    return Error{what + ": " + std::to_string(s.keys.size()) + " keys but " +
+                 std::to_string(s.values.size()) + " values"};
+  for (size_t i = 0; i < s.keys.size(); ++i) {
+    const std::string where = what + ": sample " + std::to_string(i);
+    if (s.keys[i].size() != s.controlled.size())
+      return Error{where + ": " + std::to_string(s.keys[i].size()) + " key rotations for " +
+                   std::to_string(s.controlled.size()) + " controlled joints"};
+    if (static_cast<int>(s.values[i].size()) != s.joint_count)
+      return Error{where + ": " + std::to_string(s.values[i].size()) + " rotations for " +
+                   std::to_string(s.joint_count) + " joints"};
+    for (size_t k = 0; k < s.keys[i].size(); ++k)
+      if (!usable_rotation(s.keys[i][k]))
+        return Error{where + ": key rotation " + std::to_string(k) + " is not a rotation"};
+    for (int j = 0; j < s.joint_count; ++j)
+      if (!usable_rotation(s.values[i][j]))
+        return Error{where + ": rotation of joint " + std::to_string(j) + " is not a rotation"};
+  }
+  return {};
+}
 
 Result<PoseSpaceSamples> pose_space_samples(const Plan& plan, const Retarget& retarget,
                                             const Skeleton& skeleton,

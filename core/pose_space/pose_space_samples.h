@@ -1,19 +1,43 @@
-// pose_space_samples: the data a pose interpolator is built from, taken from a device plan and the rig's
-// sample poses. A plan sample is matched to the rig sample with the same clip and time; its key is the
-// device pose the plan fitted for it, retargeted to the driven bones (core/device/retarget.h), and its value is
-// per `options` below.
+// pose_space_samples: the data a pose interpolator is built from (PoseSpaceSamples), and its making from a
+// device plan and the rig's sample poses. A plan sample is matched to the rig sample with the same clip and
+// time; its key is the device pose the plan fitted for it, retargeted to the driven bones
+// (core/device/retarget.h), and its value is per `options` below.
 #pragma once
 
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cstdint>
 #include <vector>
 
-#include "core/device/plan.h"
-#include "core/rig/pose.h"
-#include "core/pose_space/pose_interpolator.h"
 #include "core/common/result.h"
+#include "core/device/plan.h"
 #include "core/device/retarget.h"
+#include "core/rig/pose.h"
 #include "core/rig/skeleton.h"
 
 namespace tangible {
+
+// What an interpolator is built from (editable data; pose_space_samples() below makes it from a plan).
+struct PoseSpaceSamples {
+  int joint_count = 0;                   // #J
+  std::vector<int> controlled;           // #C distinct joints the device drives (Retarget::bones order)
+  std::vector<Eigen::Quaterniond> rest;  // #J local rotation a joint keeps without information (bind)
+  // #J: 1 = interpolation fills the joint; 0 = it keeps its rest rotation (controlled joints are never
+  // filled). Empty = fill every joint that is not controlled. pose_space_samples() fills only joints
+  // with no controlled joint below them: the plan fitted the device with the bones between device
+  // joints rigid, so changing those would undo the fit (docs/pose-space.md).
+  std::vector<uint8_t> fill;
+  // #S x #C: local rotation of each controlled joint that the device reaches at sample s (the key).
+  std::vector<std::vector<Eigen::Quaterniond>> keys;
+  // #S x #J: local rotation of every joint in the true sample pose s (the value).
+  std::vector<std::vector<Eigen::Quaterniond>> values;
+
+  int sample_count() const { return static_cast<int>(keys.size()); }
+};
+
+// Errors: sizes that disagree (naming the sample), a controlled joint out of range or repeated,
+// non-finite or zero quaternions.
+Status validate(const PoseSpaceSamples& samples);
 
 // What an interpolated joint is given at each sample (docs/pose-space.md):
 //   kSample: the true sample rotation (the paper);

@@ -8,7 +8,7 @@
 #include <span>
 #include <vector>
 
-#include "core/pose_space/pose_interpolator.h"
+#include "core/pose_space/pose_space_samples.h"
 
 namespace tangible {
 

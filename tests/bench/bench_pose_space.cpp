@@ -9,7 +9,7 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "core/pose_space/pose_interpolator.h"
+#include "core/pose_space/pose_interpolator_factory.h"
 #include "core/pose_space/pose_space_samples.h"
 #include "core/reduction/reduction.h"
 #include "core/device/retarget.h"

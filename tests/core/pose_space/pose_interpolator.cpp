@@ -1,5 +1,5 @@
 // Behaviour every pose interpolator shares (core/pose_space/pose_interpolator.h), checked for each method.
-#include "core/pose_space/pose_interpolator.h"
+#include "core/pose_space/pose_interpolator_factory.h"
 
 #include <algorithm>
 #include <numbers>

@@ -91,9 +91,6 @@ void DeviceSimulator::start_fault(FaultEvent::Kind kind, int part, double second
 }
 
 void DeviceSimulator::unplug(int part, double seconds) { start_fault(FaultEvent::kUnplug, part, seconds); }
-void DeviceSimulator::power_loss(int part, double seconds) {
-  start_fault(FaultEvent::kPowerLoss, part, seconds);
-}
 
 void DeviceSimulator::schedule_random_faults() {
   const int n = static_cast<int>(device_.parts.size());

@@ -62,10 +62,9 @@ class DeviceSimulator {
   void advance_to(double t);
   double now() const { return now_ms_ / 1000.0; }
 
-  // Faults on demand (besides the random ones of the FaultSpec): the subtree of `part` loses power /
-  // is unplugged for `seconds` from now.
+  // A fault on demand (besides the random ones of the FaultSpec): the subtree of `part` is unplugged for
+  // `seconds` from now.
   void unplug(int part, double seconds);
-  void power_loss(int part, double seconds);
 
   // --- ground truth ---
   const DeviceDescription& device() const { return device_; }

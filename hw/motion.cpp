@@ -2,9 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <random>
-#include <sstream>
 #include <numbers>
 
 namespace tangible::hw {
@@ -81,39 +79,25 @@ Motion Motion::random(const DeviceDescription& device, uint64_t seed, double sec
   return m;
 }
 
-Result<Motion> Motion::from_file(const std::string& path, const DeviceDescription& device) {
-  std::ifstream in(path);
-  if (!in) return Error{path + ": cannot open"};
+Result<Motion> Motion::from_keys(const DeviceDescription& device, const JointAngleKeys& keys) {
   const int joints = device.joint_count();
+  if (keys.poses.empty() || keys.times.size() != keys.poses.size())
+    return Error{"motion: " + std::to_string(keys.times.size()) + " times for " +
+                 std::to_string(keys.poses.size()) + " poses"};
   Motion m;
-  std::string line;
-  for (int lineno = 1; std::getline(in, line); ++lineno) {
-    if (auto hash = line.find('#'); hash != std::string::npos) line.resize(hash);
-    std::replace(line.begin(), line.end(), ',', ' ');
-    std::istringstream ls(line);
-    std::vector<double> v;
-    for (double x; ls >> x;) v.push_back(x);
-    if (!ls.eof()) return Error{path + ":" + std::to_string(lineno) + ": not a number"};
-    if (v.empty()) continue;
-    if (static_cast<int>(v.size()) != 1 + 4 * joints)
-      return Error{path + ":" + std::to_string(lineno) + ": " + std::to_string(v.size()) +
-                   " values, expected 1 + 4 x " + std::to_string(joints) + " joints"};
-    if (!m.times_.empty() && v[0] <= m.times_.back())
-      return Error{path + ":" + std::to_string(lineno) + ": time " + std::to_string(v[0]) +
-                   " does not increase"};
+  for (size_t k = 0; k < keys.poses.size(); ++k) {
+    if (static_cast<int>(keys.poses[k].size()) != joints)
+      return Error{"motion: key " + std::to_string(k) + ": " + std::to_string(keys.poses[k].size()) +
+                   " joints, the device has " + std::to_string(joints)};
+    if (k > 0 && keys.times[k] <= keys.times[k - 1])
+      return Error{"motion: key " + std::to_string(k) + ": time does not increase"};
     std::vector<JointAngles> key(device.parts.size());
     int j = 0;
-    for (size_t i = 0; i < device.parts.size(); ++i) {
-      if (device.parts[i].kind != PartKind::kJoint) continue;
-      for (int a = 0; a < 4; ++a) at(key[i], a) = v[1 + 4 * j + a] * std::numbers::pi / 180.0;
-      ++j;
-    }
-    m.times_.push_back(v[0]);
+    for (size_t i = 0; i < device.parts.size(); ++i)
+      if (device.parts[i].kind == PartKind::kJoint) key[i] = keys.poses[k][j++];
+    m.times_.push_back(keys.times[k] - keys.times.front());
     m.keys_.push_back(std::move(key));
   }
-  if (m.keys_.empty()) return Error{path + ": no poses"};
-  const double t0 = m.times_.front();
-  for (double& t : m.times_) t -= t0;
   if (m.keys_.size() == 1) close_loop(m.times_, m.keys_, 1.0);
   return m;
 }
@@ -135,16 +119,6 @@ void Motion::evaluate(double t, std::vector<JointAngles>& out) const {
   for (size_t i = 0; i < out.size(); ++i)
     for (int a = 0; a < 4; ++a)
       at(out[i], a) = at(keys_[k0][i], a) + s * (at(keys_[k][i], a) - at(keys_[k0][i], a));
-}
-
-double Motion::max_speed() const {
-  double v = 0;
-  for (size_t k = 1; k < keys_.size(); ++k)
-    for (size_t i = 0; i < keys_[k].size(); ++i)
-      for (int a = 0; a < 4; ++a)
-        v = std::max(
-            v, 1.5 * std::abs(at(keys_[k][i], a) - at(keys_[k - 1][i], a)) / (times_[k] - times_[k - 1]));
-  return v;
 }
 
 }  // namespace tangible::hw

@@ -21,7 +21,6 @@ class Pty {
   ~Pty();
 
   const std::string& slave_path() const { return slave_path_; }
-  int master_fd() const { return master_; }
   // Reads what the client wrote, waiting at most timeout_ms; returns the count (0 on timeout).
   Result<size_t> read(uint8_t* buf, size_t cap, int timeout_ms);
   // Writes everything to the client (waits for room).

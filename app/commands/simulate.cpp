@@ -22,6 +22,7 @@
 #include "hw/pty.h"
 #include "hw/serial_reader.h"
 #include "hw/simulated_port.h"
+#include "io/motion_file.h"
 #include "io/plan_json.h"
 
 namespace tangible::app {
@@ -56,7 +57,10 @@ int run_simulate(const SimulateOptions& opt) {
   else if (opt.motion == "random")
     motion = hw::Motion::random(*device, opt.seed);
   else if (opt.motion == "file")
-    motion = hw::Motion::from_file(opt.motion_file, *device);
+  {
+    auto keys = io::read_motion_file(opt.motion_file, device->joint_count());
+    motion = keys.ok() ? hw::Motion::from_keys(*device, *keys) : Result<hw::Motion>(Error{keys.error()});
+  }
   else if (opt.motion != "still")
     return fail_simulate("--motion must be samples, random, still or file");
   if (!motion) return fail_simulate(motion.error());

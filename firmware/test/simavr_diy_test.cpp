@@ -294,18 +294,15 @@ int main(int argc, char** argv) {
     if (i == S) p.outlet_rotations = y_outlets;
     desc.parts.push_back(p);
   }
-  const std::string motion_path = "/tmp/tangible_simavr_diy_motion_" + std::to_string(::getpid()) + ".txt";
-  {
-    std::ofstream m(motion_path);
-    auto line = [&](double time, const std::array<double, 3>& k) {
-      m << time << "  " << j_deg[0] << ' ' << j_deg[1] << ' ' << j_deg[2] << " 0  " << k[0] << ' ' << k[1]
-        << ' ' << k[2] << " 0\n";  // four angles per joint part, in device order
-    };
-    line(0.0, k_deg1);
-    line(10.0, k_deg1);
-  }
-  auto motion = tangible::hw::Motion::from_file(motion_path, desc);
-  std::remove(motion_path.c_str());
+  // Hold the poses: J as set, K at its moved angles (four angles per joint part, in device order).
+  auto radians = [](const std::array<double, 3>& d) {
+    constexpr double kRad = std::numbers::pi / 180.0;
+    return tangible::JointAngles{d[0] * kRad, d[1] * kRad, d[2] * kRad, 0.0};
+  };
+  tangible::JointAngleKeys keys;
+  keys.times = {0.0, 10.0};
+  keys.poses.assign(2, {radians(j_deg), radians(k_deg1)});
+  auto motion = tangible::hw::Motion::from_keys(desc, keys);
   if (!motion) {
     std::printf("FAIL: motion file: %s\n", motion.error().c_str());
     return 1;

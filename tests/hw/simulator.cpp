@@ -73,23 +73,20 @@ TEST_CASE("fault spec and motion parsing", "[hw][simulator]") {
   const Plan plan = test::ten_part_plan();
   auto d = describe_device(plan);
   REQUIRE(d.ok());
-  const auto dir = test::scratch_dir("motion");
   {
-    std::ofstream(dir / "short.txt") << "0 1 2 3\n";
-    auto m = Motion::from_file((dir / "short.txt").string(), *d);
+    JointAngleKeys wrong;
+    wrong.times = {0.0};
+    wrong.poses = {std::vector<JointAngles>(3)};
+    auto m = Motion::from_keys(*d, wrong);
     REQUIRE(!m.ok());
-    CHECK(m.error().find("short.txt:1") != std::string::npos);
+    CHECK(m.error().find("3 joints") != std::string::npos);
+    CHECK(!Motion::from_keys(*d, JointAngleKeys{}).ok());
   }
-  {
-    std::ofstream o(dir / "ok.txt");
-    o << "# t, then 4 angles per joint\n";
-    for (int k = 0; k < 2; ++k) {
-      o << k;
-      for (int j = 0; j < 8 * 4; ++j) o << " " << (k ? 10 : 0);
-      o << "\n";
-    }
-  }
-  auto m = Motion::from_file((dir / "ok.txt").string(), *d);
+  constexpr double kTenDegrees = 10.0 * std::numbers::pi / 180;
+  JointAngleKeys keys;
+  keys.times = {0.0, 1.0};
+  keys.poses = {std::vector<JointAngles>(8), std::vector<JointAngles>(8, JointAngles{kTenDegrees, kTenDegrees, kTenDegrees, kTenDegrees})};
+  auto m = Motion::from_keys(*d, keys);
   REQUIRE(m.ok());
   std::vector<JointAngles> a;
   m->evaluate(0.5, a);

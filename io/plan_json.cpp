@@ -2,10 +2,11 @@
 
 #include <array>
 #include <cstdint>
+#include <filesystem>
 #include <fstream>
-#include <sstream>
-
+#include <map>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "io/kit_json.h"
 
@@ -36,8 +37,8 @@ struct Sha256 {
         0x748f82ee, 0x78a5636f, 0x84c87814, 0x8cc70208, 0x90befffa, 0xa4506ceb, 0xbef9a3f7, 0xc67178f2};
     uint32_t w[64];
     for (int i = 0; i < 16; ++i)
-      w[i] = uint32_t(block[4 * i]) << 24 | uint32_t(block[4 * i + 1]) << 16 | uint32_t(block[4 * i + 2]) << 8 |
-             uint32_t(block[4 * i + 3]);
+      w[i] = uint32_t(block[4 * i]) << 24 | uint32_t(block[4 * i + 1]) << 16 |
+             uint32_t(block[4 * i + 2]) << 8 | uint32_t(block[4 * i + 3]);
     for (int i = 16; i < 64; ++i) {
       const uint32_t s0 = rotr(w[i - 15], 7) ^ rotr(w[i - 15], 18) ^ (w[i - 15] >> 3);
       const uint32_t s1 = rotr(w[i - 2], 17) ^ rotr(w[i - 2], 19) ^ (w[i - 2] >> 10);
@@ -103,7 +104,8 @@ std::string plan_to_json_text(const Plan& plan, const Rig& rig) {
   j["rig"] = {{"path", plan.rig_path}, {"sha256", sha}};
   j["kit"] = OrderedJson::parse(kit_to_json_text(plan.kit));
   OrderedJson joints = OrderedJson::array();
-  for (int i = 0; i < sk.joint_count(); ++i) joints.push_back({{"node", sk.gltf_nodes[i]}, {"name", sk.names[i]}});
+  for (int i = 0; i < sk.joint_count(); ++i)
+    joints.push_back({{"node", sk.gltf_nodes[i]}, {"name", sk.names[i]}});
   j["skeleton"] = {{"joints", joints}};
   OrderedJson parts = OrderedJson::array();
   for (size_t i = 0; i < plan.parts.size(); ++i) {
@@ -134,8 +136,12 @@ std::string plan_to_json_text(const Plan& plan, const Rig& rig) {
   j["parts"] = parts;
   OrderedJson att = OrderedJson::array();
   for (const PlanAttachment& a : plan.attachments)
-    att.push_back({{"node", node(a.joint)}, {"name", name(a.joint)}, {"joint", a.joint}, {"anchor_node", node(a.anchor)},
-                   {"anchor_name", name(a.anchor)}, {"anchor", a.anchor}});
+    att.push_back({{"node", node(a.joint)},
+                   {"name", name(a.joint)},
+                   {"joint", a.joint},
+                   {"anchor_node", node(a.anchor)},
+                   {"anchor_name", name(a.anchor)},
+                   {"anchor", a.anchor}});
   j["attachments"] = att;
   OrderedJson samples = OrderedJson::array();
   for (const PlanSample& s : plan.samples) {
@@ -217,6 +223,49 @@ struct Reader {
 
 }  // namespace
 
+namespace {
+
+// The redundant fields of the file (a part's node and name, a splitter's name, an attachment's nodes) must
+// agree with the indices they repeat; checked after validate_plan, so every index is in range.
+Status cross_check_plan_fields(const OrderedJson& j, const Plan& plan,
+                               const std::vector<std::string>& joint_names) {
+  auto node_of = [&](int joint) { return joint >= 0 ? plan.joint_nodes[joint] : -1; };
+  auto fail = [](const std::string& field, const std::string& what) { return Error{field + ": " + what}; };
+  for (size_t i = 0; i < plan.parts.size(); ++i) {
+    const OrderedJson& o = j["parts"][i];
+    const PlanPart& p = plan.parts[i];
+    const std::string f = "parts[" + std::to_string(i) + "]";
+    if (!o.contains("node") || !o["node"].is_number_integer())
+      return fail(f + ".node", "expected an integer");
+    const long long node = o["node"].get<long long>();
+    if (node != node_of(p.joint))
+      return fail(f + ".node",
+                  std::to_string(node) + " is not the node of joint " + std::to_string(p.joint) + " (" +
+                      (p.joint >= 0 ? "node " + std::to_string(node_of(p.joint)) : std::string("none")) +
+                      ")");
+    if (o.contains("name") && p.joint >= 0 && o["name"] != joint_names[p.joint])
+      return fail(f + ".name", o["name"].dump() + " is not the name of joint " + std::to_string(p.joint) +
+                                   " (\"" + joint_names[p.joint] + "\")");
+    if (p.kind == PartKind::kSplitter && p.splitter_type >= 0 && o.contains("splitter") &&
+        o["splitter"] != plan.kit.splitters[p.splitter_type].name)
+      return fail(f + ".splitter", o["splitter"].dump() + " is not the name of splitter_index " +
+                                       std::to_string(p.splitter_type) + " (\"" +
+                                       plan.kit.splitters[p.splitter_type].name + "\")");
+  }
+  for (size_t a = 0; a < plan.attachments.size(); ++a) {
+    const OrderedJson& o = j["attachments"][a];
+    const std::string f = "attachments[" + std::to_string(a) + "]";
+    for (auto [key, joint] : {std::pair<const char*, int>{"node", plan.attachments[a].joint},
+                              {"anchor_node", plan.attachments[a].anchor}})
+      if (o.contains(key) && o[key] != node_of(joint))
+        return fail(f + "." + key, o[key].dump() + " is not the node of joint " + std::to_string(joint) +
+                                       " (node " + std::to_string(node_of(joint)) + ")");
+  }
+  return {};
+}
+
+}  // namespace
+
 Result<Plan> parse_plan(const std::string& text, const std::string& where) {
   OrderedJson j;
   try {
@@ -225,13 +274,17 @@ Result<Plan> parse_plan(const std::string& text, const std::string& where) {
     return Error{where + ": not valid JSON (" + std::string(e.what()) + ")"};
   }
   Reader r{where, ""};
+  auto fail = [&](const std::string& field, const std::string& what) {
+    return Error{where + ": " + field + ": " + what};
+  };
   if (!j.is_object()) return Error{where + ": expected a JSON object"};
-  if (!j.contains("format") || j["format"] != "tangible-plan") return Error{where + ": format: expected \"tangible-plan\""};
+  if (!j.contains("format") || j["format"] != "tangible-plan")
+    return Error{where + ": format: expected \"tangible-plan\""};
   int version = 0;
   if (!r.get_int(j, "version", "plan", &version)) return Error{r.error};
   if (version > kPlanFormatVersion || version < 1)
-    return Error{where + ": version: " + std::to_string(version) + " is not a plan version this program reads (1.." +
-                 std::to_string(kPlanFormatVersion) + ")"};
+    return Error{where + ": version: " + std::to_string(version) +
+                 " is not a plan version this program reads (1.." + std::to_string(kPlanFormatVersion) + ")"};
   Plan plan;
   if (j.contains("rig") && j["rig"].is_object()) {
     plan.rig_path = j["rig"].value("path", "");
@@ -241,12 +294,42 @@ Result<Plan> parse_plan(const std::string& text, const std::string& where) {
   Result<Kit> kit = parse_kit(j["kit"].dump(), where + ": kit");
   if (!kit) return Error{kit.error()};
   plan.kit = *kit;
+
+  // The skeleton block: joint order and glTF nodes, which parts, attachments and samples refer to.
+  if (!j.contains("skeleton") || !j["skeleton"].is_object() || !j["skeleton"].contains("joints") ||
+      !j["skeleton"]["joints"].is_array() || j["skeleton"]["joints"].empty())
+    return fail("skeleton.joints", "expected a non-empty array");
+  std::vector<std::string> joint_names;
+  std::map<int, int> joint_of_node;
+  for (size_t i = 0; i < j["skeleton"]["joints"].size(); ++i) {
+    const OrderedJson& o = j["skeleton"]["joints"][i];
+    const std::string f = "skeleton.joints[" + std::to_string(i) + "]";
+    if (!o.is_object()) return fail(f, "expected an object");
+    int node = -1;
+    if (!r.get_int(o, "node", f, &node)) return Error{r.error};
+    if (node < 0) return fail(f + ".node", std::to_string(node) + " is not a glTF node index");
+    if (const auto [it, fresh] = joint_of_node.emplace(node, static_cast<int>(i)); !fresh)
+      return fail(f + ".node",
+                  std::to_string(node) + " is also joint " + std::to_string(it->second) + "'s node");
+    plan.joint_nodes.push_back(node);
+    joint_names.push_back(o.value("name", ""));
+  }
+
   if (!j.contains("parts") || !j["parts"].is_array()) return Error{where + ": parts: expected an array"};
+  std::map<int, size_t> part_with_id;
   for (size_t i = 0; i < j["parts"].size(); ++i) {
     const OrderedJson& o = j["parts"][i];
     const std::string f = "parts[" + std::to_string(i) + "]";
     if (!o.is_object()) return Error{where + ": " + f + ": expected an object"};
     PlanPart p;
+    int id = -1;
+    if (!r.get_int(o, "id", f, &id)) return Error{r.error};
+    if (const auto [it, fresh] = part_with_id.emplace(id, i); !fresh)
+      return fail(f + ".id",
+                  std::to_string(id) + " is also the id of parts[" + std::to_string(it->second) + "]");
+    if (id != static_cast<int>(i))
+      return fail(f + ".id", std::to_string(id) + " is not the part's position " + std::to_string(i) +
+                                 " (parent refers to parts by position)");
     const std::string type = o.value("type", "");
     if (type == "joint") {
       p.kind = PartKind::kJoint;
@@ -259,47 +342,68 @@ Result<Plan> parse_plan(const std::string& text, const std::string& where) {
     if (!r.get_int(o, "joint", f, &p.joint) || !r.get_int(o, "parent", f, &p.parent) ||
         !r.get_int(o, "parent_outlet", f, &p.parent_outlet))
       return Error{r.error};
-    if (p.parent < -1 || p.parent >= static_cast<int>(i))
-      return Error{where + ": " + f + ".parent: " + std::to_string(p.parent) + " is not an earlier part"};
     if (p.kind == PartKind::kJoint) {
       if (!o.contains("pre") || !r.get_quat(o["pre"], f + ".pre", &p.pre) || !o.contains("post") ||
           !r.get_quat(o["post"], f + ".post", &p.post) || !o.contains("rest_rotation") ||
           !r.get_quat(o["rest_rotation"], f + ".rest_rotation", &p.rest_rotation))
-        return Error{r.error.empty() ? where + ": " + f + ": pre, post and rest_rotation are required" : r.error};
+        return Error{r.error.empty() ? where + ": " + f + ": pre, post and rest_rotation are required"
+                                     : r.error};
     } else {
       if (!r.get_int(o, "splitter_index", f, &p.splitter_type)) return Error{r.error};
-      if (p.splitter_type < -1 || p.splitter_type >= static_cast<int>(plan.kit.splitters.size()))
-        return Error{where + ": " + f + ".splitter_index: no such splitter type in the kit"};
       p.phantom = o.value("phantom", false);
       if (!o.contains("orientation") || !r.get_quat(o["orientation"], f + ".orientation", &p.orientation))
         return Error{r.error.empty() ? where + ": " + f + ".orientation: missing" : r.error};
     }
-    if (p.parent >= 0 && plan.parts[p.parent].kind == PartKind::kSplitter) {
-      const int st = plan.parts[p.parent].splitter_type;
-      const int outlets = st >= 0 ? static_cast<int>(plan.kit.splitters[st].outlet_directions.size()) : 1;
-      if (p.parent_outlet < 0 || p.parent_outlet >= outlets)
-        return Error{where + ": " + f + ".parent_outlet: " + std::to_string(p.parent_outlet) + " is not an outlet of part " +
-                     std::to_string(p.parent)};
-    }
     plan.parts.push_back(p);
   }
-  if (j.contains("attachments") && j["attachments"].is_array())
-    for (const OrderedJson& a : j["attachments"]) plan.attachments.push_back({a.value("joint", -1), a.value("anchor", -1)});
-  if (!j.contains("samples") || !j["samples"].is_array()) return Error{where + ": samples: expected an array"};
+  if (j.contains("attachments")) {
+    if (!j["attachments"].is_array()) return fail("attachments", "expected an array");
+    for (size_t i = 0; i < j["attachments"].size(); ++i) {
+      const std::string f = "attachments[" + std::to_string(i) + "]";
+      PlanAttachment a;
+      if (!r.get_int(j["attachments"][i], "joint", f, &a.joint) ||
+          !r.get_int(j["attachments"][i], "anchor", f, &a.anchor))
+        return Error{r.error};
+      plan.attachments.push_back(a);
+    }
+  }
+  if (!j.contains("samples") || !j["samples"].is_array())
+    return Error{where + ": samples: expected an array"};
   for (size_t i = 0; i < j["samples"].size(); ++i) {
     const OrderedJson& o = j["samples"][i];
     const std::string f = "samples[" + std::to_string(i) + "]";
     PlanSample s;
-    if (!r.get_int(o, "clip", f, &s.clip) || !r.get_num(o, "time", f, &s.time) || !r.get_num(o, "error", f, &s.error))
+    if (!r.get_int(o, "clip", f, &s.clip) || !r.get_num(o, "time", f, &s.time) ||
+        !r.get_num(o, "error", f, &s.error))
       return Error{r.error};
     s.clip_name = o.value("clip_name", "");
     s.position_error = o.value("position_error", 0.0);
-    if (!o.contains("rotations") || !o["rotations"].is_object()) return Error{where + ": " + f + ".rotations: expected an object"};
+    if (!o.contains("rotations") || !o["rotations"].is_object())
+      return Error{where + ": " + f + ".rotations: expected an object"};
+    // Keyed by glTF node: every skeleton joint, each once, stored in joint order.
+    s.local_rotations.assign(plan.joint_nodes.size(), Eigen::Quaterniond::Identity());
+    std::vector<bool> seen(plan.joint_nodes.size(), false);
     for (auto it = o["rotations"].begin(); it != o["rotations"].end(); ++it) {
-      Eigen::Quaterniond q;
-      if (!r.get_quat(it.value(), f + ".rotations." + it.key(), &q)) return Error{r.error};
-      s.local_rotations.push_back(q);
+      const std::string field = f + ".rotations." + it.key();
+      size_t used = 0;
+      int node = -1;
+      try {
+        node = std::stoi(it.key(), &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used != it.key().size() || !joint_of_node.count(node))
+        return fail(field, "\"" + it.key() + "\" is not the node of a joint in skeleton.joints");
+      const int joint = joint_of_node[node];
+      if (seen[joint]) return fail(field, "a second rotation for joint " + std::to_string(joint));
+      if (!r.get_quat(it.value(), field, &s.local_rotations[joint])) return Error{r.error};
+      seen[joint] = true;
     }
+    for (size_t joint = 0; joint < seen.size(); ++joint)
+      if (!seen[joint])
+        return fail(f + ".rotations", "no rotation for joint " + std::to_string(joint) + " (node " +
+                                          std::to_string(plan.joint_nodes[joint]) + ", \"" +
+                                          joint_names[joint] + "\"); every joint needs one");
     if (o.contains("device_rotations") && o["device_rotations"].is_array()) {
       for (size_t k = 0; k < o["device_rotations"].size(); ++k) {
         Eigen::Quaterniond q;
@@ -307,9 +411,6 @@ Result<Plan> parse_plan(const std::string& text, const std::string& where) {
           return Error{r.error};
         s.device_rotations.push_back(q);
       }
-      if (s.device_rotations.size() != plan.parts.size())
-        return Error{where + ": " + f + ".device_rotations: " + std::to_string(s.device_rotations.size()) +
-                     " rotations for " + std::to_string(plan.parts.size()) + " parts"};
     }
     plan.samples.push_back(s);
   }
@@ -331,6 +432,8 @@ Result<Plan> parse_plan(const std::string& text, const std::string& where) {
     plan.timings.splitters_seconds = t.value("splitters_seconds", 0.0);
     plan.timings.total_seconds = t.value("total_seconds", 0.0);
   }
+  if (Status st = validate_plan(plan); !st) return Error{where + ": " + st.error()};
+  if (Status st = cross_check_plan_fields(j, plan, joint_names); !st) return Error{where + ": " + st.error()};
   return plan;
 }
 
@@ -339,7 +442,21 @@ Result<Plan> read_plan(const std::string& path) {
   if (!in) return Error{path + ": cannot open the plan file"};
   std::stringstream ss;
   ss << in.rdbuf();
-  return parse_plan(ss.str(), path);
+  Result<Plan> plan = parse_plan(ss.str(), path);
+  if (!plan || plan->rig_path.empty() || plan->rig_sha256.empty()) return plan;
+  // The rig may have been re-exported since (a warning, not an error). A relative rig path is tried from the
+  // working folder, then from the plan's folder.
+  std::filesystem::path rig = plan->rig_path;
+  std::error_code ec;
+  if (rig.is_relative() && !std::filesystem::exists(rig, ec))
+    rig = std::filesystem::path(path).parent_path() / plan->rig_path;
+  const std::string actual = sha256_file(rig.string());
+  if (!actual.empty() && actual != plan->rig_sha256)
+    plan->warnings.push_back(path + ": rig.sha256: " + plan->rig_path +
+                             " is not the file the plan was made for (its SHA-256 is " +
+                             actual.substr(0, 12) + "..., the plan says " + plan->rig_sha256.substr(0, 12) +
+                             "...); if its joints changed, make the plan again");
+  return plan;
 }
 
 }  // namespace tangible::io

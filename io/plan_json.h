@@ -1,11 +1,15 @@
 // plan_json: the device plan file (docs/plan-format.md, schema versioned). write_plan fills in the rig's
-// sha256 when the plan has none; read_plan checks the version and every field it needs.
+// sha256 when the plan has none. parse_plan checks the version and the type of every field, then the
+// plan's rules (validate_plan, core/device/plan.h), then that the redundant fields agree with what they
+// repeat (a part's node and name with its joint, a sample's rotations with skeleton.joints); every error
+// names the field. read_plan also compares rig.sha256 with the rig file: a mismatch is a warning
+// (Plan::warnings), since the character may have been re-exported.
 #pragma once
 
 #include <string>
 
-#include "core/device/plan.h"
 #include "core/common/result.h"
+#include "core/device/plan.h"
 #include "core/rig/rig.h"
 
 namespace tangible::io {

@@ -32,12 +32,11 @@ std::string part_kind_name(const Plan& plan, int part) {
 
 Result<AssemblyInstructions> assembly_steps(const Plan& plan, const Skeleton* skeleton,
                                             const AssemblyOptions& options) {
-  if (Status s = validate_plan_structure(plan); !s) return Error{s.error()};
   const int n = static_cast<int>(plan.parts.size());
   if (skeleton) {
     for (int i = 0; i < n; ++i)
       if (plan.parts[i].joint >= skeleton->joint_count())
-        return Error{"plan: parts/" + std::to_string(i) + " (" + plan.parts[i].label + "): skeleton joint " +
+        return Error{"plan: parts[" + std::to_string(i) + "].joint (" + plan.parts[i].label + "): joint " +
                      std::to_string(plan.parts[i].joint) + " is not in the rig (" +
                      std::to_string(skeleton->joint_count()) + " joints)"};
   }
@@ -59,20 +58,10 @@ Result<AssemblyInstructions> assembly_steps(const Plan& plan, const Skeleton* sk
     if (plan.parts[i].phantom) continue;
     (phys_parent[i] < 0 ? bases : children[phys_parent[i]]).push_back(i);
   }
-  if (bases.size() != 1)
-    return Error{"plan: the device has " + std::to_string(bases.size()) +
-                 " base parts once phantoms are removed (needs exactly 1)"};
-  // Two physical parts cannot share one outlet (possible when a phantom and a real part compete).
-  for (int i = 0; i < n; ++i) {
-    for (size_t a = 0; a < children[i].size(); ++a)
-      for (size_t b = a + 1; b < children[i].size(); ++b)
-        if (phys_outlet[children[i][a]] == phys_outlet[children[i][b]])
-          return Error{"plan: parts " + fallback_label(plan, children[i][a]) + " and " +
-                       fallback_label(plan, children[i][b]) + " both plug into outlet " +
-                       std::to_string(phys_outlet[children[i][a]] + 1) + " of " + fallback_label(plan, i)};
+  // validate_plan guarantees one physical base and one physical part per outlet.
+  for (int i = 0; i < n; ++i)
     std::stable_sort(children[i].begin(), children[i].end(),
                      [&](int a, int b) { return phys_outlet[a] < phys_outlet[b]; });
-  }
 
   AssemblyInstructions out;
   for (const PlanPart& p : plan.parts) out.phantom_count += p.phantom;
@@ -91,11 +80,11 @@ Result<AssemblyInstructions> assembly_steps(const Plan& plan, const Skeleton* sk
     } else {
       const PlanPart& q = plan.parts[s.parent_part];
       s.parent_label = fallback_label(plan, s.parent_part);
-      const std::string where =
-          q.kind == PartKind::kJoint
-              ? "the outlet of joint " + s.parent_label
-              : "outlet " + std::to_string(s.parent_outlet + 1) + " of " + plan.kit.splitters[q.splitter_type].name +
-                    " splitter " + s.parent_label;
+      const std::string where = q.kind == PartKind::kJoint
+                                    ? "the outlet of joint " + s.parent_label
+                                    : "outlet " + std::to_string(s.parent_outlet + 1) + " of " +
+                                          plan.kit.splitters[q.splitter_type].name + " splitter " +
+                                          s.parent_label;
       s.text = "Plug " + s.kind_name + " " + s.label + " into " + where + ".";
     }
     if (p.kind == PartKind::kJoint) {
@@ -122,7 +111,8 @@ Result<AssemblyInstructions> assembly_steps(const Plan& plan, const Skeleton* sk
 
   BillLine joints{"joint", 0, plan.kit.joints, {}};
   std::vector<BillLine> splitters;
-  for (const SplitterType& t : plan.kit.splitters) splitters.push_back({t.name + " splitter", 0, t.count, {}});
+  for (const SplitterType& t : plan.kit.splitters)
+    splitters.push_back({t.name + " splitter", 0, t.count, {}});
   for (const AssemblyStep& s : out.steps) {
     const PlanPart& p = plan.parts[s.part];
     BillLine& line = p.kind == PartKind::kJoint ? joints : splitters[p.splitter_type];

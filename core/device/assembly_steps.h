@@ -7,13 +7,13 @@
 // user (outlet k of SplitterType::outlet_directions is "outlet k+1", the number moulded on the part).
 #pragma once
 
+#include <numbers>
 #include <string>
 #include <vector>
-#include <numbers>
 
+#include "core/common/result.h"
 #include "core/device/device_layout.h"
 #include "core/device/plan.h"
-#include "core/common/result.h"
 #include "core/rig/skeleton.h"
 
 namespace tangible {
@@ -49,8 +49,9 @@ struct AssemblyOptions {
   double rest_tolerance = 1.0 * std::numbers::pi / 180.0;  // radians: smaller angles are "0"
 };
 
-// Fails (naming the part) when the plan's structure is broken. `skeleton` may be null; when given, steps
-// name the bones their joints drive.
+// `plan` obeys validate_plan (core/device/plan.h; io::read_plan and the reduction guarantee it). `skeleton`
+// may be null; when given, steps name the bones their joints drive, and a part naming a joint the skeleton
+// does not have is an error.
 Result<AssemblyInstructions> assembly_steps(const Plan& plan, const Skeleton* skeleton = nullptr,
                                             const AssemblyOptions& options = {});
 

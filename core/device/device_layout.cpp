@@ -18,50 +18,16 @@ Eigen::Isometry3d translation_x(double mm) {
   return t;
 }
 
-std::string part_name(const Plan& plan, int i) {
-  const std::string& label = plan.parts[i].label;
-  return "parts/" + std::to_string(i) + (label.empty() ? "" : " (" + label + ")");
-}
-
 }  // namespace
 
 JointAngles drawn_joint_angles(const Eigen::Quaterniond& R) { return joint_angles_with_twist1(R, 0.0); }
 
-Status validate_plan_structure(const Plan& plan) {
-  const int n = static_cast<int>(plan.parts.size());
-  if (n == 0) return Error{"plan: has no parts"};
-  for (int i = 0; i < n; ++i) {
-    const PlanPart& p = plan.parts[i];
-    if (p.parent < -1 || p.parent >= i)
-      return Error{"plan: " + part_name(plan, i) + ": parent " + std::to_string(p.parent) +
-                   " is not an earlier part"};
-    if (p.parent == -1 && i != 0) return Error{"plan: " + part_name(plan, i) + ": a second base part"};
-    if (p.kind == PartKind::kSplitter && !p.phantom &&
-        (p.splitter_type < 0 || p.splitter_type >= static_cast<int>(plan.kit.splitters.size())))
-      return Error{"plan: " + part_name(plan, i) + ": splitter type " + std::to_string(p.splitter_type) +
-                   " is not in kit '" + plan.kit.name + "'"};
-    if (p.kind == PartKind::kJoint && p.phantom)
-      return Error{"plan: " + part_name(plan, i) + ": a joint cannot be a phantom"};
-    if (p.parent >= 0) {
-      const PlanPart& q = plan.parts[p.parent];
-      int outlets = 1;
-      if (q.kind == PartKind::kSplitter && !q.phantom)
-        outlets = static_cast<int>(plan.kit.splitters[q.splitter_type].outlet_directions.size());
-      if (p.parent_outlet < 0 || p.parent_outlet >= outlets)
-        return Error{"plan: " + part_name(plan, i) + ": outlet " + std::to_string(p.parent_outlet) + " of " +
-                     part_name(plan, p.parent) + " does not exist (it has " + std::to_string(outlets) + ")"};
-    }
-  }
-  return {};
-}
-
 Result<DeviceLayout> device_layout(const Plan& plan, const std::vector<Eigen::Quaterniond>& rotations,
                                    const Eigen::Isometry3d& base, const PartDimensions& dims) {
-  if (Status s = validate_plan_structure(plan); !s) return Error{s.error()};
   const int n = static_cast<int>(plan.parts.size());
   if (!rotations.empty() && static_cast<int>(rotations.size()) != n)
-    return Error{"device_layout: " + std::to_string(rotations.size()) + " rotations for " + std::to_string(n) +
-                 " parts"};
+    return Error{"device_layout: " + std::to_string(rotations.size()) + " rotations for " +
+                 std::to_string(n) + " parts"};
   DeviceLayout layout;
   layout.parts.resize(n);
   for (int i = 0; i < n; ++i) {
@@ -94,7 +60,8 @@ Result<DeviceLayout> device_layout(const Plan& plan, const std::vector<Eigen::Qu
         place.centre = centre.translation();
         for (int k = 0; k < static_cast<int>(type.outlet_directions.size()); ++k) {
           Eigen::Isometry3d out = place.inlet * rotation_about_origin(outlet_rotation(type, k));
-          out.translation() = centre * (type.outlet_directions[k].normalized() * dims.splitter_centre_to_outlet);
+          out.translation() =
+              centre * (type.outlet_directions[k].normalized() * dims.splitter_centre_to_outlet);
           place.outlets.push_back(out);
         }
       }

@@ -9,27 +9,26 @@
 // Phantom splitters have no size: the part below one plugs where the phantom's parent outlet is.
 #pragma once
 
-#include <vector>
-
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <Eigen/StdVector>
+#include <vector>
 
+#include "core/common/result.h"
 #include "core/device/joint_angles.h"
 #include "core/device/plan.h"
-#include "core/common/result.h"
 
 namespace tangible {
 
 struct PartDimensions {
-  double joint_inlet_to_pivot = 34.6;    // mm
-  double joint_pivot_to_outlet = 31.6;   // mm
+  double joint_inlet_to_pivot = 34.6;       // mm
+  double joint_pivot_to_outlet = 31.6;      // mm
   double splitter_inlet_to_centre = 19.0;   // mm
   double splitter_centre_to_outlet = 21.5;  // mm
 };
 
-// Joints are drawn with the angles joint_angles_with_twist1(R, 0) (core/device/joint_angles.h): twist ring 1 at
-// zero, the whole twist on ring 2, which is also what the assembly steps ask the user to set.
+// Joints are drawn with the angles joint_angles_with_twist1(R, 0) (core/device/joint_angles.h): twist ring 1
+// at zero, the whole twist on ring 2, which is also what the assembly steps ask the user to set.
 JointAngles drawn_joint_angles(const Eigen::Quaterniond& R);
 
 using IsometryVector = std::vector<Eigen::Isometry3d, Eigen::aligned_allocator<Eigen::Isometry3d>>;
@@ -53,14 +52,12 @@ struct DeviceLayout {
   Eigen::AlignedBox3d bounds;        // of inlets, centres and outlets of the physical parts, mm
 };
 
-// Checks the plan's structure (parents before children, outlets in range, splitter types in the kit) and
-// places every part. `rotations`: #parts joint rotations R (identity for splitters), or empty for the
-// rest configuration (each joint at its rest_rotation). `base`: the base part's inlet frame.
+// Places every part. `plan` obeys validate_plan (core/device/plan.h; io::read_plan and the reduction
+// guarantee it). `rotations`: #parts joint rotations R (identity for splitters), or empty for the rest
+// configuration (each joint at its rest_rotation); any other count is an error. `base`: the base part's
+// inlet frame.
 Result<DeviceLayout> device_layout(const Plan& plan, const std::vector<Eigen::Quaterniond>& rotations = {},
                                    const Eigen::Isometry3d& base = Eigen::Isometry3d::Identity(),
                                    const PartDimensions& dims = {});
-
-// Structural check shared by device_layout and assembly_steps; the message names the part.
-Status validate_plan_structure(const Plan& plan);
 
 }  // namespace tangible

@@ -8,37 +8,15 @@
 
 using namespace tangible;
 
-TEST_CASE("assembly_steps rejects broken plans", "[assembly_steps]") {
-  Plan empty;
-  CHECK_FALSE(assembly_steps(empty).ok());
-
-  Plan plan = test::branching_test_plan();
-  plan.parts[4].parent = 7;  // a parent after the child
-  auto r = assembly_steps(plan);
-  REQUIRE_FALSE(r.ok());
-  CHECK(r.error().find("J3") != std::string::npos);
-
-  plan = test::branching_test_plan();
-  plan.parts[2].parent_outlet = 5;  // the 5-way has outlets 0..4
-  r = assembly_steps(plan);
-  REQUIRE_FALSE(r.ok());
-  CHECK(r.error().find("outlet 5") != std::string::npos);
-
-  plan = test::branching_test_plan();
-  plan.parts[6].splitter_type = 3;  // not in the kit
-  CHECK_FALSE(assembly_steps(plan).ok());
-
-  plan = test::branching_test_plan();
-  plan.parts[8].parent_outlet = 1;  // J5 and J6 on the same outlet of S2
-  r = assembly_steps(plan);
-  REQUIRE_FALSE(r.ok());
-  CHECK(r.error().find("both plug into outlet 2 of S2") != std::string::npos);
-
-  plan = test::branching_test_plan();
+TEST_CASE("assembly_steps rejects a skeleton without the plan's joints", "[assembly_steps]") {
+  // The plan's rules are validate_plan's (tests/core/device/plan.cpp); this is the plan against a rig.
+  const Plan plan = test::branching_test_plan();
   Skeleton small;
   small.parents = {-1, 0};
   small.names = {"a", "b"};
-  CHECK_FALSE(assembly_steps(plan, &small).ok());  // parts name joints up to 8
+  auto r = assembly_steps(plan, &small);  // parts name joints up to 8
+  REQUIRE_FALSE(r.ok());
+  CHECK(r.error() == "plan: parts[2].joint (J2): joint 2 is not in the rig (2 joints)");
 }
 
 TEST_CASE("assembly_steps: one step per physical part, base outward, phantoms skipped", "[assembly_steps]") {

@@ -8,12 +8,9 @@
 
 using namespace tangible;
 
-TEST_CASE("device_layout rejects broken plans and wrong rotation counts", "[device_layout]") {
-  CHECK_FALSE(device_layout(Plan{}).ok());
-  Plan plan = test::branching_test_plan();
-  plan.parts[1].parent = -1;  // two bases
-  CHECK_FALSE(device_layout(plan).ok());
-  plan = test::branching_test_plan();
+TEST_CASE("device_layout rejects wrong rotation counts", "[device_layout]") {
+  // The plan's rules are validate_plan's (tests/core/device/plan.cpp).
+  const Plan plan = test::branching_test_plan();
   auto r = device_layout(plan, std::vector<Eigen::Quaterniond>(3, Eigen::Quaterniond::Identity()));
   REQUIRE_FALSE(r.ok());
   CHECK(r.error().find("3 rotations for 9 parts") != std::string::npos);
@@ -75,9 +72,12 @@ TEST_CASE("device_layout matches the plan.h frame chain for any rotations", "[de
     Eigen::Quaterniond plug = Eigen::Quaterniond::Identity();
     if (p.parent >= 0) {
       const PlanPart& q = plan.parts[p.parent];
-      if (q.kind == PartKind::kJoint) plug = F[p.parent] * R[p.parent];
-      else if (q.phantom) plug = F[p.parent];
-      else plug = F[p.parent] * outlet_rotation(plan.kit.splitters[q.splitter_type], p.parent_outlet);
+      if (q.kind == PartKind::kJoint)
+        plug = F[p.parent] * R[p.parent];
+      else if (q.phantom)
+        plug = F[p.parent];
+      else
+        plug = F[p.parent] * outlet_rotation(plan.kit.splitters[q.splitter_type], p.parent_outlet);
     }
     F[i] = p.kind == PartKind::kSplitter ? plug * p.orientation : plug;
     CHECK(Eigen::Quaterniond(r->parts[i].inlet.linear()).angularDistance(F[i]) < 1e-9);

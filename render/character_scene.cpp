@@ -4,6 +4,7 @@
 
 #include "core/rig/skinning.h"
 
+
 namespace tangible::render {
 
 void MeshPass::draw(const FrameContext& frame) {
@@ -29,8 +30,9 @@ Result<std::unique_ptr<CharacterScene>> CharacterScene::create(const Rig& rig) {
   if (!grid) return Error{grid.error()};
   scene->grid_ = std::move(*grid);
 
-  forward_kinematics(skeleton, bind_pose(skeleton), scene->bind_world_);
-  const Eigen::MatrixX3d joints = joint_positions(scene->bind_world_);
+  forward_kinematics(skeleton, bind_pose(skeleton), scene->inverse_bind_world_);
+  const Eigen::MatrixX3d joints = joint_positions(scene->inverse_bind_world_);
+  for (Eigen::Matrix4d& m : scene->inverse_bind_world_) m = m.inverse().eval();
   Eigen::Vector3d lo = joints.colwise().minCoeff().transpose(), hi = joints.colwise().maxCoeff().transpose();
   if (rig.mesh.vertex_count() > 0) {
     lo = lo.cwiseMin(rig.mesh.positions.colwise().minCoeff().transpose().cast<double>());
@@ -64,10 +66,24 @@ Status CharacterScene::set_pose(const Pose& pose) {
     return Error{"character scene: pose has " + std::to_string(pose.local.size()) + " joints, the skeleton " +
                  std::to_string(skeleton.joint_count())};
   forward_kinematics(skeleton, pose, world_);
-  skinning_matrices(world_, bind_world_, skin_);
+  skin_.resize(world_.size());
+  for (size_t j = 0; j < world_.size(); ++j) skin_[j].noalias() = world_[j] * inverse_bind_world_[j];
   if (mesh_->mesh.vertex_count() > 0)
     if (Status s = mesh_->mesh.set_skin(skin_); !s) return s;
   skeleton_->update(skeleton, joint_positions(world_), marks_, bone_scale_);
+  return {};
+}
+
+Status CharacterScene::set_skinned_pose(const Matrix4dVector& world, const Matrix4dVector& skin) {
+  const size_t joints = static_cast<size_t>(rig_->skeleton.joint_count());
+  if (world.size() != joints || skin.size() != joints)
+    return Error{"character scene: " + std::to_string(world.size()) + " world and " + std::to_string(skin.size()) +
+                 " skinning matrices, the skeleton has " + std::to_string(joints) + " joints"};
+  world_ = world;
+  skin_ = skin;
+  if (mesh_->mesh.vertex_count() > 0)
+    if (Status s = mesh_->mesh.set_skin(skin_); !s) return s;
+  skeleton_->update(rig_->skeleton, joint_positions(world_), marks_, bone_scale_);
   return {};
 }
 

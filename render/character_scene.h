@@ -39,6 +39,9 @@ class CharacterScene {
 
   // Poses mesh and skeleton (#J local transforms). Invalid sizes leave the pose unchanged.
   Status set_pose(const Pose& pose);
+  // The same from a pose whose forward kinematics and skinning are already done (LivePose): #J world
+  // matrices and #J skinning matrices (world * inverse bind world), so a frame runs that pass once.
+  Status set_skinned_pose(const Matrix4dVector& world, const Matrix4dVector& skin);
   void set_marks(const BoneMarks& marks);  // from bone_marks_from_plan, or {} to clear
   void clear_marks() { set_marks({}); }
 
@@ -59,7 +62,7 @@ class CharacterScene {
   std::shared_ptr<MeshPass> mesh_;
   std::shared_ptr<SkeletonOverlay> skeleton_;
   std::shared_ptr<GroundGrid> grid_;
-  Matrix4dVector bind_world_, world_, skin_;
+  Matrix4dVector inverse_bind_world_, world_, skin_;  // inverses of the bind pose computed once
   BoneMarks marks_;
   glm::vec3 bounds_min_{-1.0f}, bounds_max_{1.0f};
   float bone_scale_ = 0.01f;

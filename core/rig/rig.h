@@ -21,6 +21,10 @@ struct ImportReport {
   double bind_vs_default_max_angle = 0;  // radians: largest local rotation difference bind vs default
   int bind_vs_default_joints = 0;      // joints whose default node pose differs from the bind pose
   std::vector<std::string> notes;      // one line each, user-facing
+  // Things that could not be read and were left out without failing the load (e.g. a texture whose image
+  // is missing or corrupt: the part shows its base colour factor). One line each, user-facing, naming the
+  // file and the glTF element; shown highlighted on the Inspect tab.
+  std::vector<std::string> warnings;
 };
 
 struct Rig {

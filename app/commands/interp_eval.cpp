@@ -2,7 +2,9 @@
 // measurement of pose-space interpolation (docs/pose-space.md). For every sample of the plan, each method
 // is built from the other samples and fed the device pose the plan fitted for it; the full pose is
 // compared with the true sample by the plan's position error (RMS joint distance over deforming joints /
-// bind diagonal). "rigid" (no interpolation) is always measured as the baseline.
+// bind diagonal). "rigid" (no interpolation) and the default ("auto", chosen without the held-out sample)
+// are always measured.
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <memory>
@@ -32,6 +34,14 @@ nlohmann::json by_method(const std::vector<std::string>& methods, const std::vec
   return j;
 }
 
+// The configuration "auto" chose without each sample (only the methods that choose).
+nlohmann::json chosen_json(const std::vector<std::string>& methods, const std::vector<std::string>& chosen) {
+  nlohmann::json j = nlohmann::json::object();
+  for (size_t m = 0; m < methods.size() && m < chosen.size(); ++m)
+    if (!chosen[m].empty()) j[methods[m]] = chosen[m];
+  return j;
+}
+
 nlohmann::json report_json(const InterpEvalOptions& o, const PoseSpaceEvalReport& r) {
   nlohmann::json j;
   j["rig"] = o.rig;
@@ -45,6 +55,10 @@ nlohmann::json report_json(const InterpEvalOptions& o, const PoseSpaceEvalReport
   j["total"] = by_method(r.methods, r.total);
   j["total_filled"] = by_method(r.methods, r.total_filled);
   j["rigid_vs_plan_max_difference"] = r.rigid_vs_plan;
+  if (!r.chosen.empty())
+    j["auto_from_all_samples"] = {{"configuration", r.chosen},
+                                  {"loo_error", r.chosen_loo_error},
+                                  {"sample_residual_rad", r.chosen_residual}};
   nlohmann::json samples = nlohmann::json::array();
   for (const PoseSpaceEvalSample& s : r.samples)
     samples.push_back({{"plan_sample", s.plan_sample},
@@ -52,7 +66,8 @@ nlohmann::json report_json(const InterpEvalOptions& o, const PoseSpaceEvalReport
                        {"time", s.time},
                        {"plan_position_error", s.plan_position_error},
                        {"error", by_method(r.methods, s.error)},
-                       {"error_filled", by_method(r.methods, s.error_filled)}});
+                       {"error_filled", by_method(r.methods, s.error_filled)},
+                       {"chosen", chosen_json(r.methods, s.chosen)}});
   j["samples"] = samples;
   return j;
 }
@@ -107,6 +122,11 @@ void print_text(const InterpEvalOptions& o, const PoseSpaceEvalReport& r) {
               r.filled_deforming);
   std::printf("\nrigid vs the plan's own error: max difference %.2g; default method: %s\n", r.rigid_vs_plan,
               std::string(default_pose_interpolator()).c_str());
+  if (!r.chosen.empty())
+    std::printf(
+        "auto, chosen from all samples: %s (its leave-one-out error %.4f %%, residual at the samples "
+        "%.2g rad); above, auto chose without each held-out sample\n",
+        r.chosen.c_str(), 100 * r.chosen_loo_error, r.chosen_residual);
 }
 
 int run(const InterpEvalOptions& o) {
@@ -125,7 +145,11 @@ int run(const InterpEvalOptions& o) {
   PoseSpaceEvalOptions eval;
   eval.attach_satellites = o.attach;
   if (!o.methods.empty()) {
+    // rigid (the baseline) and the default are always measured: default_method names a key of total.
+    const std::string fallback(default_pose_interpolator());
     eval.methods = {"rigid"};
+    if (std::find(o.methods.begin(), o.methods.end(), fallback) == o.methods.end())
+      eval.methods.push_back(fallback);
     for (const std::string& m : o.methods)
       if (m != "rigid") eval.methods.push_back(m);
   }
@@ -157,10 +181,10 @@ const RegisterCommand register_interp_eval{
        cmd.add_option("plan", opts->plan, "Device plan (.json) from `tangible reduce`")->required();
        std::string names;
        for (const std::string& m : pose_interpolator_methods()) names += (names.empty() ? "" : ", ") + m;
-       cmd.add_option(
-           "--method", opts->methods,
-           "Method(s) to measure besides rigid, METHOD[:sample|refit[:all|leaves]] with METHOD one of " +
-               names + " (default: the paper's delaunay:sample:all and the alternatives)");
+       cmd.add_option("--method", opts->methods,
+                      "Method(s) to measure besides rigid and auto, METHOD[:sample|refit[:all|leaves]] (or "
+                      "auto:seen) with METHOD one of " +
+                          names + " (default: the paper's delaunay:sample:all and the alternatives)");
        cmd.add_flag("--json", opts->json, "Print JSON instead of a table");
        cmd.add_option("--poses-out", opts->poses_out,
                       "Write the produced poses (per sample and method) as JSON");

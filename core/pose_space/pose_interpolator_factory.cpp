@@ -1,5 +1,9 @@
 #include "core/pose_space/pose_interpolator_factory.h"
 
+#include <cmath>
+#include <cstdlib>
+
+#include "core/pose_space/pose_space_auto.h"
 #include "core/pose_space/pose_space_delaunay.h"
 #include "core/pose_space/pose_space_idw.h"
 #include "core/pose_space/pose_space_rbf.h"
@@ -16,13 +20,27 @@ std::unique_ptr<PoseInterpolator> make_pose_interpolator(std::string_view method
   if (method == "rbf-gaussian")
     return std::make_unique<PoseSpaceRbf>(RbfOptions{RbfKernel::kGaussian}, "rbf-gaussian");
   if (method == "idw") return std::make_unique<PoseSpaceIdw>();
+  if (method == "auto") return std::make_unique<PoseSpaceAuto>();
+  // "rbf-smooth-L": the linear RBF regularised by L times its largest kernel entry (smoothing).
+  constexpr std::string_view smooth = "rbf-smooth-";
+  if (method.starts_with(smooth) && method.size() > smooth.size()) {
+    const std::string number(method.substr(smooth.size()));
+    char* end = nullptr;
+    const double l = std::strtod(number.c_str(), &end);
+    if (end == number.c_str() + number.size() && std::isfinite(l) && l > 0)
+      return std::make_unique<PoseSpaceRbf>(RbfOptions{RbfKernel::kLinear, 2.0, l}, std::string(method));
+  }
   return nullptr;
 }
 
-std::vector<std::string> pose_interpolator_methods() {
-  return {"rigid", "delaunay", "rbf", "rbf-cubic", "rbf-gaussian", "idw"};
+bool pose_interpolator_smooths(std::string_view method) {
+  return method.starts_with("rbf-smooth-") && make_pose_interpolator(method) != nullptr;
 }
 
-std::string_view default_pose_interpolator() { return "rbf"; }
+std::vector<std::string> pose_interpolator_methods() {
+  return {"rigid", "delaunay", "rbf", "rbf-cubic", "rbf-gaussian", "idw", "rbf-smooth-0.01", "auto"};
+}
+
+std::string_view default_pose_interpolator() { return "auto"; }
 
 }  // namespace tangible

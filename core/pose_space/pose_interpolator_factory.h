@@ -11,10 +11,17 @@
 
 namespace tangible {
 
-// A method by name (pose_interpolator_methods()); nullptr for an unknown name.
+// A method by name (pose_interpolator_methods(); "rbf-smooth-L" for any L > 0, the linear RBF regularised
+// by L times its largest kernel entry); nullptr for an unknown name.
 std::unique_ptr<PoseInterpolator> make_pose_interpolator(std::string_view method);
 std::vector<std::string> pose_interpolator_methods();
-// The method the leave-one-out measurement found best (docs/pose-space.md).
+// Whether a method smooths instead of interpolating: its output at a sample's own key differs from the
+// value it was given there by a residual it should state ("rbf-smooth-L"). The other methods that blend
+// samples reproduce them to rounding; "rigid" blends nothing; "auto" is whatever it chose
+// (PoseSpaceChoice::smoothing).
+bool pose_interpolator_smooths(std::string_view method);
+// The default: "auto", the configuration chosen per character by leave-one-out (pose_space_choice.h,
+// docs/pose-space.md).
 std::string_view default_pose_interpolator();
 
 }  // namespace tangible

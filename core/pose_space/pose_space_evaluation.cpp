@@ -3,9 +3,10 @@
 #include <cmath>
 #include <memory>
 
-#include "core/pose_space/pose_interpolator_factory.h"
-#include "core/pose_space/pose_space_samples.h"
 #include "core/device/retarget.h"
+#include "core/pose_space/pose_interpolator_factory.h"
+#include "core/pose_space/pose_space_choice.h"
+#include "core/pose_space/pose_space_samples.h"
 
 namespace tangible {
 namespace {
@@ -30,6 +31,18 @@ Result<PoseSpaceEvalMethod> parse_eval_method(const std::string& text) {
   }
   if (parts.size() > 3) return Error{"method '" + text + "': expected METHOD[:sample|refit[:all|leaves]]"};
   m.interpolator = parts[0];
+  if (m.interpolator == "auto") {
+    // The choice makes its own values and fill set; "auto:seen" is the choice made once from ALL samples
+    // (the held-out one included) and then measured as a fixed configuration: a yardstick, not a result.
+    m.data.measure = true;
+    if (parts.size() == 2 && parts[1] == "seen") {
+      m.seen = true;
+      return m;
+    }
+    if (parts.size() > 1) return Error{"method '" + text + "': auto takes no value source (auto, auto:seen)"};
+    return m;
+  }
+  m.data.measure = false;
   if (!make_pose_interpolator(m.interpolator))
     return Error{"method '" + text + "': unknown interpolator '" + parts[0] + "'"};
   if (parts.size() > 1) {
@@ -53,6 +66,8 @@ Result<PoseSpaceEvalMethod> parse_eval_method(const std::string& text) {
 
 std::vector<std::string> default_eval_methods() {
   return {"rigid",
+          "auto",
+          "auto:seen",
           "delaunay:sample:all",
           "delaunay:sample:leaves",
           "delaunay:refit:leaves",
@@ -60,7 +75,10 @@ std::vector<std::string> default_eval_methods() {
           "rbf:refit:leaves",
           "rbf:refit:all",
           "rbf-gaussian:refit:leaves",
-          "idw:refit:leaves"};
+          "rbf-gaussian:refit:all",
+          "idw:refit:leaves",
+          "idw:refit:all",
+          "rbf-smooth-0.01:refit:all"};
 }
 
 Result<PoseSpaceEvalReport> evaluate_pose_space(const Plan& plan, const Rig& rig,
@@ -84,7 +102,8 @@ Result<PoseSpaceEvalReport> evaluate_pose_space(const Plan& plan, const Rig& rig
   for (int m = 0; m < M; ++m) {
     bool reused = false;
     for (int k = 0; k < m && !reused; ++k)
-      if (specs[k].data.values == specs[m].data.values && specs[k].data.fill == specs[m].data.fill)
+      if (specs[k].data.values == specs[m].data.values && specs[k].data.fill == specs[m].data.fill &&
+          specs[k].data.measure == specs[m].data.measure)
         data[m] = data[k], reused = true;
     if (reused) continue;
     Result<PoseSpaceSamples> all =
@@ -105,6 +124,7 @@ Result<PoseSpaceEvalReport> evaluate_pose_space(const Plan& plan, const Rig& rig
   PoseSpaceSampleOptions leaves;
   leaves.fill = PoseSpaceFill::kLeaves;
   leaves.values = PoseSpaceValues::kSample;
+  leaves.measure = false;
   Result<PoseSpaceSamples> leaf_data = pose_space_samples(plan, *retarget, sk, rig.samples, nullptr, leaves);
   if (!leaf_data) return Error{leaf_data.error()};
   ErrorModel filled_model = model;
@@ -116,7 +136,23 @@ Result<PoseSpaceEvalReport> evaluate_pose_space(const Plan& plan, const Rig& rig
   std::vector<std::vector<double>> errors(M), errors_filled(M);
   Matrix4dVector truth, produced;
   std::vector<std::unique_ptr<PoseInterpolator>> methods;
-  for (const PoseSpaceEvalMethod& spec : specs) methods.push_back(make_pose_interpolator(spec.interpolator));
+  // "auto:seen": the choice from all samples, then its configuration rebuilt without each held-out sample.
+  std::vector<PoseSpaceSamples> seen_data(M);
+  for (int m = 0; m < M; ++m) {
+    if (specs[m].interpolator == "auto") {
+      Result<PoseSpaceChoice> c = choose_pose_space(data[m]);
+      if (!c) return Error{"interp-eval: auto: " + c.error()};
+      report.chosen = c->label;
+      report.chosen_loo_error = c->loo_error;
+      report.chosen_residual = c->sample_residual;
+      if (specs[m].seen) {
+        seen_data[m] = c->data;
+        methods.push_back(make_pose_interpolator(c->method));
+        continue;
+      }
+    }
+    methods.push_back(make_pose_interpolator(specs[m].interpolator));
+  }
   for (int s = 0; s < S; ++s) {
     const Pose& sample = rig.samples[rig_sample[s]].pose;
     const PlanSample& ps = plan.samples[s];
@@ -129,10 +165,12 @@ Result<PoseSpaceEvalReport> evaluate_pose_space(const Plan& plan, const Rig& rig
     for (int j = 0; j < sk.joint_count(); ++j) true_rotations[j] = sample.local[j].rotation;
     device_pose_world(sk, model, sample, true_rotations, options.attach_satellites, truth);
     for (int m = 0; m < M; ++m) {
-      const PoseSpaceSamples others = without_sample(data[m], s);
+      const PoseSpaceSamples others = without_sample(specs[m].seen ? seen_data[m] : data[m], s);
       if (Status st = methods[m]->build(others); !st)
         return Error{"interp-eval: " + options.methods[m] + " without sample " + std::to_string(s) + ": " +
                      st.error()};
+      const PoseSpaceChoice* held_out_choice = pose_space_choice_of(*methods[m]);
+      row.chosen.push_back(held_out_choice ? held_out_choice->label : std::string());
       std::vector<Eigen::Quaterniond> q(sk.joint_count());
       methods[m]->query(data[m].keys[s], q);
       // Roots take their placement from the sample (pose_error.h): say so in the produced pose too, so

@@ -10,11 +10,11 @@
 #include <string>
 #include <vector>
 
+#include "core/common/result.h"
 #include "core/device/plan.h"
-#include "core/reduction/pose_error.h"
 #include "core/pose_space/pose_interpolator.h"
 #include "core/pose_space/pose_space_samples.h"
-#include "core/common/result.h"
+#include "core/reduction/pose_error.h"
 #include "core/rig/rig.h"
 
 namespace tangible {
@@ -26,6 +26,7 @@ struct PoseSpaceEvalMethod {
   std::string label;         // as written
   std::string interpolator;  // make_pose_interpolator name
   PoseSpaceSampleOptions data;
+  bool seen = false;  // "auto:seen"
 };
 // Errors: an unknown method, value source or fill set (naming it).
 Result<PoseSpaceEvalMethod> parse_eval_method(const std::string& text);
@@ -46,6 +47,7 @@ struct PoseSpaceEvalSample {
   double plan_position_error = 0.0;  // as stored in the plan
   std::vector<double> error;         // #M position error of each method (all deforming joints)
   std::vector<double> error_filled;  // #M the same over the deforming joints interpolation fills
+  std::vector<std::string> chosen;   // #M the configuration "auto" chose without this sample ("" for others)
   std::vector<std::vector<Eigen::Quaterniond>> rotations;  // #M x #J produced local rotations (roots: the
                                                            // sample's, as the error places them)
 };
@@ -60,6 +62,11 @@ struct PoseSpaceEvalReport {
   // Largest |rigid error - plan's position_error| over samples (0 when "rigid" is not among the methods):
   // shows that the evaluation measures what the reduction measured.
   double rigid_vs_plan = 0.0;
+  // With "auto" among the methods: the choice from all samples (what the window and `record` use), its
+  // leave-one-out error as the choice measured it, and its residual at the samples (radians).
+  std::string chosen;
+  double chosen_loo_error = 0.0;
+  double chosen_residual = 0.0;
 };
 
 // Errors: an unknown method, a plan that does not fit the rig (pose_space_samples.h), fewer than 2

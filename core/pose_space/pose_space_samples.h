@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "core/common/result.h"
@@ -16,6 +17,8 @@
 #include "core/rig/skeleton.h"
 
 namespace tangible {
+
+struct PoseSpaceMeasure;  // core/pose_space/pose_space_measure.h
 
 // What an interpolator is built from (editable data; pose_space_samples() below makes it from a plan).
 struct PoseSpaceSamples {
@@ -31,13 +34,23 @@ struct PoseSpaceSamples {
   std::vector<std::vector<Eigen::Quaterniond>> keys;
   // #S x #J: local rotation of every joint in the true sample pose s (the value).
   std::vector<std::vector<Eigen::Quaterniond>> values;
+  // Optional: what the "auto" interpolator measures its choice with (pose_space_measure.h, shared and
+  // read-only; made by pose_space_samples() with options.measure), and measure_index #S: sample s is
+  // sample measure_index[s] of it. without_sample() drops the left-out sample from measure_index too, so
+  // a choice made from a subset never sees the samples left out. Interpolators other than "auto" ignore it.
+  std::shared_ptr<const PoseSpaceMeasure> measure;
+  std::vector<int> measure_index;
 
   int sample_count() const { return static_cast<int>(keys.size()); }
 };
 
 // Errors: sizes that disagree (naming the sample), a controlled joint out of range or repeated,
-// non-finite or zero quaternions.
+// non-finite or zero quaternions. The measuring data is not looked at: only "auto" reads it (below).
 Status validate(const PoseSpaceSamples& samples);
+// validate(), and measuring data (if any) that fits the samples: one index per sample, inside the
+// measuring data, whose sizes agree with the joints. What choose_pose_space() ("auto") requires; an
+// edit of keys and values alone (as a test or tool makes) leaves the other interpolators valid.
+Status validate_measure(const PoseSpaceSamples& samples);
 
 // What an interpolated joint is given at each sample (docs/pose-space.md):
 //   kSample: the true sample rotation (the paper);
@@ -54,6 +67,9 @@ struct PoseSpaceSampleOptions {
   PoseSpaceValues values = PoseSpaceValues::kRefit;
   PoseSpaceFill fill = PoseSpaceFill::kLeaves;
   bool attach_satellites = false;  // kRefit: satellite roots follow their anchors (pose_error.h)
+  // Also make the measuring data of the "auto" interpolator (PoseSpaceSamples::measure): the true poses
+  // and the candidate values refit:leaves, refit:all and sample (one more refit per sample).
+  bool measure = true;
 };
 
 // Inputs:  plan, retarget (make_retarget(plan, skeleton)), skeleton, rig_samples (Rig::samples)

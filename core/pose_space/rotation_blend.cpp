@@ -23,22 +23,29 @@ Result<RotationBlend> make_rotation_blend(const PoseSpaceSamples& samples) {
   const int S = samples.sample_count();
   b.sample_count = S;
   b.values.resize(4, static_cast<Eigen::Index>(b.filled.size()) * S);
+  Eigen::Matrix4Xd q(4, S);
   for (size_t u = 0; u < b.filled.size(); ++u) {
     const int j = b.filled[u];
-    // Align to the first sample, then to the normalised mean of those (a reference inside the cluster).
-    Eigen::Vector4d mean = Eigen::Vector4d::Zero();
-    for (int s = 0; s < S; ++s) {
-      const Eigen::Vector4d q = samples.values[s][j].normalized().coeffs();
-      mean += q.dot(samples.values[0][j].coeffs()) < 0 ? Eigen::Vector4d(-q) : q;
-    }
-    if (mean.norm() < 1e-12)
-      mean = samples.values.empty() ? Eigen::Vector4d(0, 0, 0, 1) : samples.values[0][j].coeffs();
-    for (int s = 0; s < S; ++s) {
-      const Eigen::Vector4d q = samples.values[s][j].normalized().coeffs();
-      b.values.col(static_cast<Eigen::Index>(u) * S + s) = q.dot(mean) < 0 ? Eigen::Vector4d(-q) : q;
-    }
+    for (int s = 0; s < S; ++s) q.col(s) = samples.values[s][j].normalized().coeffs();
+    const Eigen::Vector4d reference = rotation_blend_reference(q);
+    for (int s = 0; s < S; ++s)
+      b.values.col(static_cast<Eigen::Index>(u) * S + s) =
+          q.col(s).dot(reference) < 0 ? Eigen::Vector4d(-q.col(s)) : Eigen::Vector4d(q.col(s));
   }
   return b;
+}
+
+Eigen::Vector4d rotation_blend_reference(const Eigen::Ref<const Eigen::Matrix4Xd>& q, int skip) {
+  const int S = static_cast<int>(q.cols());
+  const int first = skip == 0 ? 1 : 0;
+  if (first >= S) return Eigen::Vector4d(0, 0, 0, 1);
+  Eigen::Vector4d mean = Eigen::Vector4d::Zero();
+  for (int s = 0; s < S; ++s) {
+    if (s == skip) continue;
+    mean += q.col(s).dot(q.col(first)) < 0 ? Eigen::Vector4d(-q.col(s)) : Eigen::Vector4d(q.col(s));
+  }
+  const double n = mean.norm();
+  return n < 1e-12 ? Eigen::Vector4d(q.col(first).normalized()) : Eigen::Vector4d(mean / n);
 }
 
 namespace {

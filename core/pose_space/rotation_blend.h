@@ -26,6 +26,14 @@ struct RotationBlend {
 // Errors: validate(samples).
 Result<RotationBlend> make_rotation_blend(const PoseSpaceSamples& samples);
 
+// The reference a set of samples' rotations of one joint is sign-aligned to before they are blended: each
+// aligned to the first of the set, then their normalised mean (a reference inside the cluster; the first
+// itself where that mean vanishes). q: 4 x #S unit quaternions (x, y, z, w), one column per sample;
+// column `skip` (if >= 0) is not in the set. Returns a unit vector; (0, 0, 0, 1) for an empty set. The
+// one alignment of make_rotation_blend and of the choice's held-out predictions (pose_space_choice.h),
+// which must compute the same rotations as the interpolators they stand for.
+Eigen::Vector4d rotation_blend_reference(const Eigen::Ref<const Eigen::Matrix4Xd>& q, int skip = -1);
+
 // Copies `controlled` into their joints, the rest rotations into the fixed joints, and blends the filled
 // joints with `weights` (#S, any sign). With no samples, or weights summing to a zero quaternion, a joint
 // keeps its rest rotation.

@@ -1,9 +1,9 @@
 // Behaviour every pose interpolator shares (core/pose_space/pose_interpolator.h), checked for each method.
-#include "core/pose_space/pose_interpolator_factory.h"
-
 #include <algorithm>
 #include <numbers>
 
+#include "core/pose_space/pose_interpolator_factory.h"
+#include "core/pose_space/pose_space_choice.h"
 #include "pose_space_helpers.h"
 #include "test_support.h"
 
@@ -41,12 +41,20 @@ double max_jump(const PoseInterpolator& interp, const PoseSpaceFixture& f, int s
 
 TEST_CASE("pose interpolators: factory names", "[pose_interpolator]") {
   CHECK(make_pose_interpolator("nope") == nullptr);
+  CHECK(make_pose_interpolator("rbf-smooth-") == nullptr);
+  CHECK(make_pose_interpolator("rbf-smooth-x") == nullptr);
+  CHECK(make_pose_interpolator("rbf-smooth--1") == nullptr);
+  REQUIRE(make_pose_interpolator("rbf-smooth-0.5"));
+  CHECK(make_pose_interpolator("rbf-smooth-0.5")->name() == "rbf-smooth-0.5");
   for (const std::string& m : pose_interpolator_methods()) {
     auto p = make_pose_interpolator(m);
     REQUIRE(p);
     CHECK(p->name() == m);
   }
   CHECK(make_pose_interpolator(default_pose_interpolator()) != nullptr);
+  CHECK(default_pose_interpolator() == "auto");
+  // The paper's method stays available by name.
+  CHECK(make_pose_interpolator("delaunay") != nullptr);
 }
 
 TEST_CASE("pose interpolators reject invalid samples", "[pose_interpolator]") {
@@ -121,12 +129,26 @@ TEST_CASE("pose interpolators with no samples give the rest rotations", "[pose_i
 
 TEST_CASE("pose interpolators reproduce every sample at its own device pose", "[pose_interpolator]") {
   const PoseSpaceFixture f = make_pose_space_fixture(40, 5, 25, 3);
-  const PoseSpaceSamples s = fixture_samples(f);
+  const PoseSpaceSamples given = fixture_samples(f);
   for (const std::string& m : pose_interpolator_methods()) {
-    if (m == "rigid") continue;
+    // rigid does not interpolate; the smoothing RBF states its residual (pose_space_choice tests).
+    if (m == "rigid" || pose_interpolator_smooths(m)) continue;
     INFO(m);
     auto p = make_pose_interpolator(m);
-    REQUIRE(p->build(s).ok());
+    REQUIRE(p->build(given).ok());
+    // "auto" reproduces the values it chose to give its interpolator: to rounding when it chose an
+    // interpolating method, else within the residual it states (issue 17: the leave-one-out may prefer a
+    // regularised RBF), which must be the residual measured here.
+    const PoseSpaceChoice* chosen = pose_space_choice_of(*p);
+    const PoseSpaceSamples& s = chosen ? chosen->data : given;
+    const bool smoothing = chosen && chosen->smoothing;
+    if (chosen) {
+      INFO("auto chose " << chosen->label << ", stated residual " << chosen->sample_residual);
+      CHECK(chosen->smoothing == pose_interpolator_smooths(chosen->method));
+      if (!smoothing) CHECK(chosen->sample_residual < 1e-6);
+    }
+    const double tolerance = smoothing ? chosen->sample_residual + 1e-12 : 1e-6;
+    double residual = 0;  // largest angle over filled joints and samples
     std::vector<Eigen::Quaterniond> out(40);
     for (int i = 0; i < s.sample_count(); ++i) {
       p->query(s.keys[i], out);
@@ -137,7 +159,9 @@ TEST_CASE("pose interpolators reproduce every sample at its own device pose", "[
         if (it != s.controlled.end())
           CHECK(out[j].coeffs() == s.keys[i][it - s.controlled.begin()].coeffs());
         else if (s.fill[j]) {
-          CHECK(quat_angle(out[j], s.values[i][j]) < 1e-6);
+          const double angle = quat_angle(out[j], s.values[i][j]);
+          CHECK(angle < tolerance);
+          residual = std::max(residual, angle);
           ++filled;
         } else
           CHECK(quat_angle(out[j], s.rest[j]) < 1e-12);
@@ -147,6 +171,7 @@ TEST_CASE("pose interpolators reproduce every sample at its own device pose", "[
       for (double w : p->last_weights()) sum += w;
       CHECK(sum == Approx(1.0).margin(1e-9));
     }
+    if (chosen) CHECK(residual == Approx(chosen->sample_residual).margin(1e-12));
   }
 }
 

@@ -3,6 +3,8 @@
 pkg_check_modules(SERIALPORT REQUIRED IMPORTED_TARGET libserialport)
 file(GLOB TANGIBLE_HW_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(tangible_hw STATIC ${TANGIBLE_HW_SOURCES} ${PROJECT_SOURCE_DIR}/core/common/result.h)
+# <asm/termbits.h> (termios2) clashes with <termios.h>: never batched with the other sources.
+set_source_files_properties(custom_baud.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 target_include_directories(tangible_hw PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tangible_hw PUBLIC tangible_core Threads::Threads PRIVATE PkgConfig::SERIALPORT)
 # Defined in firmware/ (added after hw/ at the top level; CMake resolves the name at generate time).

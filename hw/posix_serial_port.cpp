@@ -8,9 +8,16 @@
 #include <cerrno>
 #include <cstring>
 
+#include "hw/custom_baud.h"
+
 namespace tangible::hw {
 
 namespace {
+bool is_pseudo_terminal(int fd) {
+  char name[64];
+  return ttyname_r(fd, name, sizeof name) == 0 && std::strncmp(name, "/dev/pts/", 9) == 0;
+}
+
 speed_t speed_of(int baud) {
   switch (baud) {
     case 9600:
@@ -30,7 +37,7 @@ speed_t speed_of(int baud) {
     case 921600:
       return B921600;
     default:
-      return B230400;
+      return B0;  // no constant: set through termios2 (custom_baud.h)
   }
 }
 }  // namespace
@@ -43,9 +50,13 @@ bool set_raw_mode(int fd, int baud) {
   t.c_cflag &= ~(CSTOPB | CRTSCTS);
   t.c_cc[VMIN] = 0;
   t.c_cc[VTIME] = 0;
-  cfsetispeed(&t, speed_of(baud));
-  cfsetospeed(&t, speed_of(baud));
-  return tcsetattr(fd, TCSANOW, &t) == 0;
+  const speed_t speed = speed_of(baud);
+  cfsetispeed(&t, speed == B0 ? B230400 : speed);
+  cfsetospeed(&t, speed == B0 ? B230400 : speed);
+  if (tcsetattr(fd, TCSANOW, &t) != 0) return false;
+  // E.g. 250000 baud (the DIY kit's link): a real tty takes it through termios2; a pseudo-terminal has
+  // no speed at all, so a refusal there is no failure.
+  return speed != B0 || set_custom_baud(fd, baud) || !isatty(fd) || is_pseudo_terminal(fd);
 }
 
 Result<std::unique_ptr<SerialPort>> PosixSerialPort::open(const std::string& path, int baud) {

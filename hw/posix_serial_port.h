@@ -20,7 +20,8 @@ class PosixSerialPort final : public SerialPort {
   std::string path_;
 };
 
-// Puts a tty fd in raw 8N1 mode at `baud` (ignored by pseudo-terminals). Returns false on failure.
+// Puts a tty fd in raw 8N1 mode at `baud` (ignored by pseudo-terminals): the standard termios speeds, or
+// any other one (250000 for the DIY kit) through termios2 on Linux. Returns false on failure.
 bool set_raw_mode(int fd, int baud);
 
 }  // namespace tangible::hw

@@ -3,25 +3,45 @@
 // splitter's inlet frame.
 #pragma once
 
-#include <string>
-#include <vector>
-
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <array>
+#include <limits>
+#include <string>
+#include <vector>
 
 namespace tangible {
 
 struct SplitterType {
-  std::string name;  // "5-way", "Y", "H"
-  int count = 0;     // how many the kit holds
+  std::string name;                                // "5-way", "Y", "H"
+  int count = 0;                                   // how many the kit holds
   std::vector<Eigen::Vector3d> outlet_directions;  // unit vectors, splitter inlet frame
   std::vector<double> outlet_twists;               // radians about each outlet direction (same size)
 };
+
+// What the joint parts of a kit can do, in the angles of joint_angles.h (twist1, bend a, bend b, twist2).
+// The paper's joint senses all four, endlessly. A DIY joint may lack an angle (held at 0) or have end
+// stops (a potentiometer, a cable that winds up): the reduction and the retargeting keep its rotations
+// reachable (joint_limits.h).
+struct JointType {
+  static constexpr double kEndless = std::numeric_limits<double>::infinity();
+  std::array<bool, 4> has_angle{true, true, true, true};  // false: that angle is always 0
+  std::array<double, 4> min_angle{-kEndless, -kEndless, -kEndless, -kEndless};  // radians
+  std::array<double, 4> max_angle{kEndless, kEndless, kEndless, kEndless};      // radians
+  // Whether every rotation is reachable with the paper's four endless angles (no projection needed).
+  bool unrestricted() const;
+};
+
+// The link of the kit's parts: a UART speed the parts' clock reaches exactly (230400 baud from the
+// STM32F051's 8 MHz; 250000 from a 16 MHz AVR).
+inline constexpr int kPaperLinkBaud = 230400;
 
 struct Kit {
   std::string name;
   int joints = 0;
   std::vector<SplitterType> splitters;
+  JointType joint;                 // the same for every joint part of the kit
+  int link_baud = kPaperLinkBaud;  // serial speed the host opens the base part's port at
 };
 
 // Rotation of outlet `outlet` of `type` in the splitter's frame: the shortest rotation taking +x to the

@@ -1,9 +1,10 @@
 #include "core/reduction/pose_fit.h"
 
+#include <Eigen/Cholesky>
+#include <algorithm>
 #include <cmath>
 
-#include <Eigen/Cholesky>
-
+#include "core/device/joint_limits.h"
 #include "core/rig/transform.h"
 
 namespace tangible {
@@ -11,14 +12,15 @@ namespace {
 
 // A rigid piece of the compressed tree: a driven bone, a root, or an attached satellite root.
 struct Segment {
-  int parent = -1;            // segment index; -1 for a root placed by the sample
-  bool variable = false;      // a driven bone: R is optimised
-  Eigen::Matrix3d c_lin;      // offset from the parent's frame to this pre-rotation frame
+  int parent = -1;        // segment index; -1 for a root placed by the sample
+  bool variable = false;  // a driven bone: R is optimised
+  Eigen::Matrix3d c_lin;  // offset from the parent's frame to this pre-rotation frame
   Eigen::Vector3d c_t;
   Eigen::Vector3d scale = Eigen::Vector3d::Ones();  // S of the driven bone
   Eigen::Matrix3d R = Eigen::Matrix3d::Identity();  // local rotation (variable segments)
-  int var = -1;               // block index of the variable
-  int chain_begin = 0, chain_end = 0;  // variable segments at or above this one, in ws.chain
+  int var = -1;                                     // block index of the variable
+  int reach = -1;                                   // index into PoseFitOptions::reach->bones, -1: free
+  int chain_begin = 0, chain_end = 0;               // variable segments at or above this one, in ws.chain
   // Per evaluation: world position and linear part; H = G R (before S), Hinv its inverse.
   Eigen::Vector3d p;
   Eigen::Matrix3d A, H, Hinv;
@@ -33,10 +35,10 @@ struct Point {
 
 struct Moments {
   double m0 = 0.0;
-  Eigen::Vector3d m1 = Eigen::Vector3d::Zero();   // sum w x
-  Eigen::Matrix3d m2 = Eigen::Matrix3d::Zero();   // sum w x x^T
-  Eigen::Vector3d r = Eigen::Vector3d::Zero();    // sum w r
-  Eigen::Vector3d xr = Eigen::Vector3d::Zero();   // sum w x cross r
+  Eigen::Vector3d m1 = Eigen::Vector3d::Zero();  // sum w x
+  Eigen::Matrix3d m2 = Eigen::Matrix3d::Zero();  // sum w x x^T
+  Eigen::Vector3d r = Eigen::Vector3d::Zero();   // sum w r
+  Eigen::Vector3d xr = Eigen::Vector3d::Zero();  // sum w x cross r
 };
 
 struct Workspace {
@@ -54,6 +56,15 @@ struct Workspace {
   Eigen::VectorXd g, delta;
   Eigen::LDLT<Eigen::MatrixXd> ldlt;
 };
+
+// The local rotation of a restricted bone moved to the nearest one its joint part reaches.
+void project_to_reach(const JointReach& reach, Segment& s) {
+  const Eigen::Quaterniond q(s.R);
+  const Eigen::Quaterniond part = reach.pre[s.reach].conjugate() * q * reach.post[s.reach].conjugate();
+  const Eigen::Quaterniond reached =
+      reach.pre[s.reach] * reachable_joint_rotation(part, reach.type) * reach.post[s.reach];
+  s.R = reached.normalized().toRotationMatrix();
+}
 
 double evaluate(Workspace& ws) {
   for (Segment& s : ws.segs) {
@@ -144,7 +155,8 @@ void build_normal_equations_similar(Workspace& ws) {
       const Segment& c = ws.segs[ci];
       // K = sum w ((u . v) I - v u^T), u = x - p_a, v = x - p_c, over the subtree of a.
       const double uv = tr - a.p.dot(m.m1) - c.p.dot(m.m1) + m.m0 * a.p.dot(c.p);
-      const Eigen::Matrix3d vu = m.m2 - m.m1 * a.p.transpose() - c.p * m.m1.transpose() + m.m0 * c.p * a.p.transpose();
+      const Eigen::Matrix3d vu =
+          m.m2 - m.m1 * a.p.transpose() - c.p * m.m1.transpose() + m.m0 * c.p * a.p.transpose();
       const Eigen::Matrix3d k_ac = uv * Eigen::Matrix3d::Identity() - vu;
       const Eigen::Matrix3d qc = ci == static_cast<int>(k) ? qa : ws.rot[ci];
       const Eigen::Matrix3d block = qa.transpose() * k_ac * qc;
@@ -157,7 +169,8 @@ void build_normal_equations_similar(Workspace& ws) {
 bool is_similarity(const Eigen::Matrix3d& h) {
   const Eigen::Matrix3d g = h.transpose() * h;
   const double s2 = g.trace() / 3.0;
-  return s2 > 0.0 && (g - s2 * Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() <= 1e-9 * s2 && h.determinant() > 0.0;
+  return s2 > 0.0 && (g - s2 * Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() <= 1e-9 * s2 &&
+         h.determinant() > 0.0;
 }
 
 void build_normal_equations(Workspace& ws, int nvar) {
@@ -175,7 +188,8 @@ void build_normal_equations(Workspace& ws, int nvar) {
 
 }  // namespace
 
-SampleTargets make_sample_targets(const Skeleton& sk, const ErrorModel& model, const Pose& sample, bool attach) {
+SampleTargets make_sample_targets(const Skeleton& sk, const ErrorModel& model, const Pose& sample,
+                                  bool attach) {
   SampleTargets t;
   t.pose = &sample;
   t.attach = attach;
@@ -232,6 +246,14 @@ PoseFitResult fit_pose(const Skeleton& sk, const ErrorModel& model, const Sample
       s.c_t = qp.block<3, 1>(0, 3) + qp.block<3, 3>(0, 0) * pose.local[j].translation;
       s.scale = pose.local[j].scale;
       s.R = (initial ? (*initial)[j] : pose.local[j].rotation).normalized().toRotationMatrix();
+      if (options.reach && !options.reach->type.unrestricted()) {
+        const std::vector<int>& bones = options.reach->bones;
+        const auto it = std::find(bones.begin(), bones.end(), j);
+        if (it != bones.end()) {
+          s.reach = static_cast<int>(it - bones.begin());
+          project_to_reach(*options.reach, s);
+        }
+      }
     } else {
       ws.seg_of[j] = ws.seg_of[p];
       ws.q[j] = ws.q[p] * targets.bind_rotated[j];
@@ -294,11 +316,12 @@ PoseFitResult fit_pose(const Skeleton& sk, const ErrorModel& model, const Sample
         if (!seg.variable) continue;
         ws.saved_r[s] = seg.R;
         seg.R = seg.R * rotation_exp(ws.delta.segment<3>(3 * seg.var));
+        if (seg.reach >= 0) project_to_reach(*options.reach, seg);
       }
       const double e_new = evaluate(ws);
       if (e_new < e) {
-        const bool stop = std::abs(e - e_new) <= std::abs(e_new) * options.relative_tolerance +
-                                                     options.absolute_tolerance;
+        const bool stop =
+            std::abs(e - e_new) <= std::abs(e_new) * options.relative_tolerance + options.absolute_tolerance;
         e = e_new;
         lambda = lambda < 1e-6 ? 0.0 : lambda * 0.1;
         need_build = true;

@@ -11,13 +11,13 @@
 // rotations only, with no allocation after the first call on a thread.
 #pragma once
 
-#include <vector>
-
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <vector>
 
-#include "core/rig/pose.h"
+#include "core/device/kit.h"
 #include "core/reduction/pose_error.h"
+#include "core/rig/pose.h"
 #include "core/rig/skeleton.h"
 
 namespace tangible {
@@ -31,20 +31,34 @@ struct SampleTargets {
   Matrix4dVector root_world;    // #J for roots: world from the sample; identity otherwise
 };
 
-SampleTargets make_sample_targets(const Skeleton& skeleton, const ErrorModel& model, const Pose& sample, bool attach);
+SampleTargets make_sample_targets(const Skeleton& skeleton, const ErrorModel& model, const Pose& sample,
+                                  bool attach);
+
+// Joint parts that cannot take every rotation (kit.h JointType): the local rotation of bone bones[k] is
+// q = pre[k] * R * post[k] (plan.h) with R restricted to what `type` reaches (joint_limits.h).
+struct JointReach {
+  JointType type;
+  std::vector<int> bones;                // skeleton joints driven by a restricted part
+  std::vector<Eigen::Quaterniond> pre;   // same size as bones
+  std::vector<Eigen::Quaterniond> post;  // same size as bones
+};
 
 struct PoseFitOptions {
-  int max_iterations = 40;           // accepted or rejected steps
-  double relative_tolerance = 1e-6;  // Eq. (15): |E_k+1 - E_k| <= |E_k+1| rel + abs
-  double absolute_tolerance = 1e-12; // Eq. (15)'s absolute term in our normalised units
-  bool general_jacobian = false;     // always the per-point Jacobian (tests compare it with the moment form)
+  int max_iterations = 40;            // accepted or rejected steps
+  double relative_tolerance = 1e-6;   // Eq. (15): |E_k+1 - E_k| <= |E_k+1| rel + abs
+  double absolute_tolerance = 1e-12;  // Eq. (15)'s absolute term in our normalised units
+  bool general_jacobian = false;      // always the per-point Jacobian (tests compare it with the moment form)
+  // Optional (not owned): restricted joints. Each Gauss-Newton step is followed by the projection of
+  // their rotations onto what the joint reaches, and a step counts only if the projected pose descends
+  // (a projected Gauss-Newton: the optimum within the end stops for the usual, mildly active limits).
+  const JointReach* reach = nullptr;
 };
 
 struct PoseFitResult {
   double objective = 0.0;          // E at the end (pose_error.h), dimensionless
   double initial_objective = 0.0;  // E at the start
   int iterations = 0;
-  bool converged = false;          // Eq. (15) met before the cap
+  bool converged = false;  // Eq. (15) met before the cap
 };
 
 // Inputs:  skeleton, model; targets from make_sample_targets for this sample;

@@ -48,6 +48,8 @@ struct Context {
   DeviceObjective objective;
   std::vector<uint8_t> candidates;  // #J bones that may carry a joint
   const ReductionOptions* options = nullptr;
+  int round = 0;  // for progress reports (ReductionProgress)
+  double device_error = -1.0;
 };
 
 void build_context(const Rig& rig, const ReductionOptions& options, ThreadPool* pool, Context& c) {
@@ -79,8 +81,9 @@ void build_context(const Rig& rig, const ReductionOptions& options, ThreadPool* 
     c.candidates[j] = sk.parents[j] >= 0 && sk.deforming[j] && moves[j] && root_of[j] == c.model.device_root;
 }
 
-void report(const ReductionOptions& o, const char* phase, int done, int total, double error) {
-  if (o.progress) o.progress(ReductionProgress{done, total, error, phase});
+void report(const Context& c, const char* phase, int done, int total, double error) {
+  if (c.options->progress)
+    c.options->progress(ReductionProgress{done, total, error, phase, c.round, c.device_error});
 }
 
 // The device after the phases: driven bones and the splitter at each branching node.
@@ -112,9 +115,10 @@ Result<std::vector<int>> splitter_pass(Context& c, const Kit& kit, Device& dev) 
       which.push_back({ni, b});
     }
   const double base = c.objective.total(dev.driven);
+  report(c, "splitters", 0, static_cast<int>(sets.size()), base);  // the phase starts
   const std::vector<double> e = c.objective.totals(sets);
   if (c.objective.cancelled()) return Error{"reduction cancelled"};
-  report(o, "splitters", static_cast<int>(sets.size()), static_cast<int>(sets.size()), base);
+  report(c, "splitters", static_cast<int>(sets.size()), static_cast<int>(sets.size()), base);
   std::vector<std::vector<double>> gain(dev.nodes.size());
   for (size_t ni = 0; ni < dev.nodes.size(); ++ni) gain[ni].assign(dev.nodes[ni].branches.size(), 0.0);
   for (size_t i = 0; i < which.size(); ++i)
@@ -150,6 +154,7 @@ Result<Device> design(Context& c, const Kit& kit, bool with_splitters) {
   bool reopened = false;
   std::vector<uint8_t> previous;
   for (int round = 0; round < std::max(1, o.max_rounds); ++round) {
+    c.round = round + 1;
     // Joint phase.
     auto t0 = Clock::now();
     int have = 0, free_candidates = 0;
@@ -162,7 +167,7 @@ Result<Device> design(Context& c, const Kit& kit, bool with_splitters) {
         assign_joints_greedy(c.objective, dev.driven, allowed, kit.joints, [&](int step, int, double err) {
           done += last;
           last = free_candidates - step;
-          report(o, "joints", done, planned, err);
+          report(c, "joints", done, planned, err);
         });
     if (c.objective.cancelled()) return Error{"reduction cancelled"};
     const bool added = ja.driven != dev.driven;
@@ -171,11 +176,12 @@ Result<Device> design(Context& c, const Kit& kit, bool with_splitters) {
     // Local search.
     if (o.local_search) {
       t0 = Clock::now();
+      report(c, "local search", 0, 1, ja.error_after.empty() ? ja.error_start : ja.error_after.back());
       LocalSearchResult ls = local_search(c.objective, dev.driven, allowed, o.local_search_radius);
       dev.driven = ls.driven;
       dev.local_search_gain += ls.error_before - ls.error_after;
       dev.local_search_seconds += seconds_since(t0);
-      report(o, "local search", ls.evaluations, ls.evaluations, ls.error_after);
+      report(c, "local search", ls.evaluations, ls.evaluations, ls.error_after);
       if (c.objective.cancelled()) return Error{"reduction cancelled"};
     }
     if (!with_splitters) return dev;
@@ -205,6 +211,7 @@ Result<Device> design(Context& c, const Kit& kit, bool with_splitters) {
       best_error = err;
       best = dev;
     }
+    c.device_error = best_error;
     previous = dev.driven;
     int count = 0, left = 0;
     for (int j = 0; j < n; ++j) count += dev.driven[j], left += allowed[j] && !dev.driven[j];
@@ -418,7 +425,9 @@ Result<Plan> reduce(const Rig& rig, const Kit& kit, const ReductionOptions& opti
   plan.timings.splitters_seconds = dev->splitters_seconds;
   plan.timings.local_search_seconds = dev->local_search_seconds;
   plan.timings.total_seconds = seconds_since(t_start);
-  report(options, "done", 1, 1, plan.error_total);
+  c.round = 0;
+  c.device_error = plan.error_total;
+  report(c, "done", 1, 1, plan.error_total);
   return plan;
 }
 

@@ -25,7 +25,11 @@ namespace tangible {
 struct ReductionProgress {
   int done = 0, total = 0;     // candidate evaluations done / planned in the current phase
   double current_error = 0.0;  // best total objective so far
-  std::string phase;           // "joints", "local search", "splitters", "samples"
+  std::string phase;           // "joints", "local search", "splitters", "done"; error_curve: "curve"
+  int round = 0;               // joint/splitter alternation round, from 1 (0 in "done" and "curve")
+  double device_error = -1.0;  // objective of the best complete device (joints and splitters) so far;
+                               // < 0 until the first round's device is complete; in "done" the plan's
+                               // error_total
 };
 
 struct ReductionOptions {

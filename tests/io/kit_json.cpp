@@ -1,6 +1,7 @@
 #include "io/kit_json.h"
 
 #include <fstream>
+#include <numbers>
 
 #include "core/device/kit.h"
 #include "test_support.h"
@@ -19,11 +20,15 @@ TEST_CASE("kit_json: bad kit files give an error naming the field", "[kit_json]"
   CHECK(error_of("[1]") == "kit.json: expected a JSON object");
   CHECK(error_of(R"({"joints": 8})") == "kit.json: version: missing");
   CHECK(error_of(R"({"version": 9, "joints": 8})").find("kit.json: version: 9 is newer") == 0);
-  CHECK(error_of(R"({"version": 1, "format": "x", "joints": 8})") == "kit.json: format: expected \"tangible-kit\"");
+  CHECK(error_of(R"({"version": 1, "format": "x", "joints": 8})") ==
+        "kit.json: format: expected \"tangible-kit\"");
   CHECK(error_of(R"({"version": 1})") == "kit.json: joints: missing");
-  CHECK(error_of(R"({"version": 1, "joints": -2})") == "kit.json: joints: expected an integer from 0 to 1000");
-  CHECK(error_of(R"({"version": 1, "joints": 2.5})") == "kit.json: joints: expected an integer from 0 to 1000");
-  CHECK(error_of(R"({"version": 1, "joints": 2, "splitters": {}})") == "kit.json: splitters: expected an array");
+  CHECK(error_of(R"({"version": 1, "joints": -2})") ==
+        "kit.json: joints: expected an integer from 0 to 1000");
+  CHECK(error_of(R"({"version": 1, "joints": 2.5})") ==
+        "kit.json: joints: expected an integer from 0 to 1000");
+  CHECK(error_of(R"({"version": 1, "joints": 2, "splitters": {}})") ==
+        "kit.json: splitters: expected an array");
   CHECK(error_of(R"({"version": 1, "joints": 2, "splitters": [{"count": 1}]})") ==
         "kit.json: splitters[0].name: expected a non-empty string");
   CHECK(error_of(R"({"version": 1, "joints": 2, "splitters": [{"name": "Y", "outlets": []}]})") ==
@@ -39,9 +44,11 @@ TEST_CASE("kit_json: bad kit files give an error naming the field", "[kit_json]"
   CHECK(error_of(R"({"version": 1, "joints": 2, "splitters": [{"name": "Y", "count": 1,
         "outlets": [{"direction": [1, 0, 0], "twist_deg": "a"}]}]})") ==
         "kit.json: splitters[0].outlets[0].twist_deg: expected a number (degrees)");
-  CHECK(error_of(R"({"version": 1, "joints": 2, "splitters": [{"name": "Y", "count": 1, "outlets": [{"direction": [1,0,0]}]},
+  CHECK(
+      error_of(
+          R"({"version": 1, "joints": 2, "splitters": [{"name": "Y", "count": 1, "outlets": [{"direction": [1,0,0]}]},
         {"name": "Y", "count": 1, "outlets": [{"direction": [1,0,0]}]}]})") ==
-        "kit.json: splitters[1].name: \"Y\" appears twice");
+      "kit.json: splitters[1].name: \"Y\" appears twice");
   Result<Kit> missing = io::read_kit("/nonexistent/kit.json");
   REQUIRE_FALSE(missing);
   CHECK(missing.error() == "/nonexistent/kit.json: cannot open the kit file");
@@ -65,7 +72,8 @@ TEST_CASE("kit_json: the shipped kits load and round-trip", "[kit_json]") {
   int splitters = 0;
   for (const SplitterType& t : paper->splitters) splitters += t.count;
   CHECK(splitters == 7);
-  for (const char* name : {"small-5.json", "bench-8-2.json", "joints-only.json"}) CHECK(io::read_kit((dir / name).string()));
+  for (const char* name : {"small-5.json", "bench-8-2.json", "joints-only.json"})
+    CHECK(io::read_kit((dir / name).string()));
 
   const auto tmp = test::scratch_dir("kit_json") / "kit.json";
   REQUIRE(io::write_kit(*def, tmp.string()));
@@ -79,4 +87,53 @@ TEST_CASE("kit_json: the shipped kits load and round-trip", "[kit_json]") {
       CHECK(back->splitters[t].outlet_directions[k].isApprox(def->splitters[t].outlet_directions[k]));
       CHECK(back->splitters[t].outlet_twists[k] == Approx(def->splitters[t].outlet_twists[k]).margin(1e-12));
     }
+}
+
+TEST_CASE("kit_json: the DIY kit's joint angles, end stops and link speed", "[kit_json]") {
+  auto joint_error = [](const std::string& joint) {
+    return error_of(R"({"version": 1, "joints": 2, "joint": )" + joint + "}");
+  };
+  CHECK(joint_error("[]") == "kit.json: joint: expected an object");
+  CHECK(joint_error(R"({"angles": []})") ==
+        "kit.json: joint.angles: expected a non-empty array of angle names");
+  CHECK(joint_error(R"({"angles": ["twist3"]})") ==
+        "kit.json: joint.angles[0]: expected one of \"twist1\", \"bend_a\", \"bend_b\", \"twist2\"");
+  CHECK(joint_error(R"({"angles": ["bend_a", "bend_a"]})") ==
+        "kit.json: joint.angles[1]: \"bend_a\" appears twice");
+  CHECK(joint_error(R"({"angles": ["bend_a"], "limits_deg": {"bend_b": [-1, 1]}})") ==
+        "kit.json: joint.limits_deg.bend_b: the joint has no such angle (joint.angles)");
+  CHECK(joint_error(R"({"limits_deg": {"bend_b": [1]}})") ==
+        "kit.json: joint.limits_deg.bend_b: expected [min, max] in degrees");
+  CHECK(joint_error(R"({"limits_deg": {"bend_b": [10, 20]}})") ==
+        "kit.json: joint.limits_deg.bend_b: expected -180 <= min <= 0 <= max <= 180 degrees");
+  CHECK(joint_error(R"({"limits_deg": {"spin": [-1, 1]}})") ==
+        "kit.json: joint.limits_deg.spin: not an angle (twist1, bend_a, bend_b, twist2)");
+  CHECK(error_of(R"({"version": 1, "joints": 2, "link": {"baud": 250000.5}})") ==
+        "kit.json: link.baud: expected an integer from 1200 to 4000000");
+  CHECK(error_of(R"({"version": 1, "joints": 2, "link": 3})") == "kit.json: link: expected an object");
+
+  const auto dir = test::source_dir() / "assets" / "kits";
+  Result<Kit> def = io::read_kit((dir / "default.json").string());
+  REQUIRE(def);
+  CHECK(def->joint.unrestricted());
+  CHECK(def->link_baud == 230400);
+  Result<Kit> diy = io::read_kit((dir / "diy.json").string());
+  REQUIRE(diy);
+  CHECK(diy->link_baud == 250000);
+  CHECK(diy->joint.has_angle == std::array<bool, 4>{true, true, true, false});
+  CHECK(diy->joint.max_angle[1] == Approx(75.0 * std::numbers::pi / 180.0));
+  CHECK(diy->joint.min_angle[0] == Approx(-170.0 * std::numbers::pi / 180.0));
+  for (const SplitterType& t : diy->splitters) CHECK(t.outlet_directions.size() <= 3);  // USART1..3
+
+  const auto tmp = test::scratch_dir("kit_json_diy") / "diy.json";
+  REQUIRE(io::write_kit(*diy, tmp.string()));
+  Result<Kit> back = io::read_kit(tmp.string());
+  REQUIRE(back);
+  CHECK(back->link_baud == 250000);
+  CHECK(back->joint.has_angle == diy->joint.has_angle);
+  for (int k = 0; k < 3; ++k) {
+    CHECK(back->joint.min_angle[k] == Approx(diy->joint.min_angle[k]));
+    CHECK(back->joint.max_angle[k] == Approx(diy->joint.max_angle[k]));
+  }
+  CHECK(io::kit_to_json_text(*def).find("\"joint\"") == std::string::npos);  // paper kits stay as they were
 }

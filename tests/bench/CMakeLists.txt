@@ -23,3 +23,9 @@ target_compile_definitions(bench_reduction PRIVATE TANGIBLE_SOURCE_DIR="${PROJEC
 add_executable(bench_decoder bench_decoder.cpp)
 target_include_directories(bench_decoder PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(bench_decoder PRIVATE tangible_hw benchmark::benchmark)
+
+# Mouse puppet (issue 14): one IK update for all effectors of the dragon's plan plus the fill (target < 1 ms).
+add_executable(bench_puppet bench_puppet.cpp)
+target_include_directories(bench_puppet PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(bench_puppet PRIVATE tangible_core tangible_io benchmark::benchmark)
+target_compile_definitions(bench_puppet PRIVATE TANGIBLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,77 @@
+// Pose tab: the reduced rig as a mouse puppet (issue 14) and the keyframe timeline of the take being edited.
+//
+// In the 3D view, while the tab is shown: an orange handle at the middle of every driven bone (drag: the bone
+// turns about its joint so that the handle follows the mouse; Shift+drag: twist about the bone), a cyan
+// diamond at every effector (the tip of a device chain, core/live/puppet_effectors.h; drag: the chain reaches
+// in the view plane; right-click: pin/unpin, pinned ones are red), and a white ring at the root (drag: move
+// in the view plane; Shift+drag: turn about the vertical). Ctrl+Z / Ctrl+Shift+Z undo and redo every pose and
+// key edit; K sets a key at the current time. Keys go into a keyframe take of the live panel's recorder
+// (LivePanelState::recorder), where the sliders' and the device's keys land too; export is the live panel's
+// (or this tab's Export button, the same io::export_gltf_with_takes).
+//
+// Script hooks (app/gui/ui_script.h): points "J3 wing_upper_R" (rotate handles), "tip J5 foot_L" (effectors),
+// "root"; values puppet.*; actions puppet.pin, puppet.unpin, puppet.time, puppet.export (see the .cpp).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/gui/workspace.h"
+#include "core/live/puppet_session.h"
+#include "core/live/recorder.h"
+
+namespace tangible::app {
+
+struct LivePanelState;
+
+struct PuppetPanelState {
+  // What the session was built for (rebuilt when the rig or plan changes).
+  const Rig* built_rig = nullptr;
+  const Plan* built_plan = nullptr;
+  size_t built_plan_parts = 0;
+  std::optional<PuppetSession> session;
+  std::string error;
+  std::vector<int> bone_end;  // per driven bone: the joint at its far end (its handle sits halfway), or -1
+  std::vector<std::string> handle_names;  // per driven bone: "J3 wing_upper_R"
+  double ground_y = 0.0;                  // lowest bind joint height (the root ring sits there)
+
+  // The drag in progress.
+  enum class Drag { kNone, kRotate, kTwist, kReach, kMoveRoot, kTurnRoot };
+  Drag drag = Drag::kNone;
+  int drag_index = -1;      // driven bone (Retarget index) or effector index
+  float drag_depth = 0.0f;  // NDC depth of the grabbed point (the view plane it moves in)
+  float drag_start_x = 0.0f, drag_start_y = 0.0f, drag_last_x = 0.0f;
+  Eigen::Vector3d drag_start_world = Eigen::Vector3d::Zero();
+  Eigen::Vector3d reach_target = Eigen::Vector3d::Zero();
+  Trs placement_at_start;
+  Eigen::Quaterniond rotate_start = Eigen::Quaterniond::Identity();  // local rotation of the dragged bone
+  double last_rotate_degrees = 0.0;          // how far the last rotate/twist drag turned its bone
+  double last_reach_error = 0.0;             // |effector - target| / D at the end of the last reach
+  int hovered_kind = 0, hovered_index = -1;  // 1 rotate, 2 effector, 3 root
+
+  // Keyframes.
+  int take_id = -1;       // keyframe take being edited (in the live panel's recorder)
+  double time = 0.0;      // seconds: the cursor
+  double key_step = 0.5;  // seconds the cursor moves after K
+  bool playing = false;
+  bool loop = true;
+  int selected_key = -1;
+  float move_to = 0.0f;  // "Move key to" field
+  char export_path[512] = {};
+  std::string message;
+
+  // Undo order across pose edits (session) and key edits (take keys before the edit).
+  struct KeyEdit {
+    int take_id = -1;
+    std::vector<TakeKey> keys;
+  };
+  std::vector<char> undo_kinds, redo_kinds;  // 'p' pose (PuppetSession's stack), 'k' keys (below)
+  std::vector<KeyEdit> key_undo, key_redo;
+};
+
+// Draws the tab (and, over the 3D view, the handles) and handles the mouse and keys; poses the scene.
+void draw_puppet_panel(PuppetPanelState& state, LivePanelState& live, Workspace& ws, float side_panel_width,
+                       float timeline_height, float ui_scale, double dt_seconds);
+
+}  // namespace tangible::app

@@ -1,0 +1,243 @@
+#include "core/live/puppet_ik.h"
+
+#include <Eigen/Cholesky>
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "core/rig/transform.h"
+
+namespace tangible {
+
+namespace {
+
+// Rotation vector of a unit quaternion (log map), radians.
+Eigen::Vector3d puppet_rotation_log(const Eigen::Quaterniond& q_in) {
+  Eigen::Quaterniond q = q_in;
+  if (q.w() < 0) q.coeffs() = -q.coeffs();
+  const Eigen::Vector3d v = q.vec();
+  const double s = v.norm();
+  if (s < 1e-12) return 2.0 * v;
+  return (2.0 * std::atan2(s, q.w()) / s) * v;
+}
+
+Eigen::Quaterniond puppet_rotation_exp(const Eigen::Vector3d& w) {
+  const double a = w.norm();
+  if (a < 1e-12) return Eigen::Quaterniond(1.0, 0.5 * w.x(), 0.5 * w.y(), 0.5 * w.z()).normalized();
+  const Eigen::Vector3d axis = w / a;
+  return Eigen::Quaterniond(Eigen::AngleAxisd(a, axis));
+}
+
+}  // namespace
+
+Result<PuppetIk> PuppetIk::create(const Skeleton& skeleton, double diagonal, IkFill fill) {
+  if (!(diagonal > 0) || !std::isfinite(diagonal))
+    return Error("puppet ik: the bind diagonal must be positive");
+  const int J = skeleton.joint_count();
+  for (int c : fill.controlled)
+    if (c < 0 || c >= J) return Error("puppet ik: controlled joint " + std::to_string(c) + " out of range");
+  PuppetIk ik;
+  ik.skeleton_ = &skeleton;
+  ik.diagonal_ = diagonal;
+  ik.roots_ = skeleton.roots();
+  if (!fill.keep_roots && fill.root_prefix.size() != ik.roots_.size())
+    fill.root_prefix.assign(ik.roots_.size(), Eigen::Quaterniond::Identity());
+  ik.fill_ = std::move(fill);
+  ik.world_.resize(J);
+  ik.controlled_.resize(ik.fill_.controlled.size());
+  ik.filled_.resize(J);
+  ik.perturbed_controlled_.resize(ik.fill_.controlled.size());
+  ik.perturbed_filled_.resize(J);
+  ik.free_slot_.assign(J, -1);
+  ik.controlled_flag_.assign(J, 0);
+  for (int c : ik.fill_.controlled) ik.controlled_flag_[c] = 1;
+  return ik;
+}
+
+Status PuppetIk::set_free(std::span<const int> free_joints) {
+  const int J = skeleton_->joint_count();
+  std::vector<int> free(free_joints.begin(), free_joints.end());
+  for (size_t i = 0; i < free.size(); ++i) {
+    if (free[i] < 0 || free[i] >= J)
+      return Error("puppet ik: free joint " + std::to_string(free[i]) + " out of range");
+    if (std::find(free.begin(), free.begin() + i, free[i]) != free.begin() + i)
+      return Error("puppet ik: free joint " + std::to_string(free[i]) + " repeated");
+    if (fill_.interpolator &&
+        std::find(fill_.controlled.begin(), fill_.controlled.end(), free[i]) == fill_.controlled.end())
+      return Error("puppet ik: free joint " + skeleton_->names[free[i]] + " is not driven by the device");
+  }
+  free_ = std::move(free);
+  const int n = 3 * static_cast<int>(free_.size());
+  // Where each free joint sits among the interpolator's controlled joints (its input to perturb).
+  std::fill(free_slot_.begin(), free_slot_.end(), -1);
+  for (size_t f = 0; f < free_.size(); ++f) {
+    const auto it = std::find(fill_.controlled.begin(), fill_.controlled.end(), free_[f]);
+    free_slot_[free_[f]] = it == fill_.controlled.end() ? -1 : static_cast<int>(it - fill_.controlled.begin());
+  }
+  joint_rates_.resize(3 * J, n);
+  normal_.resize(n, n);
+  gradient_.resize(n);
+  step_.resize(n);
+  return {};
+}
+
+void PuppetIk::fill(Pose& pose) {
+  if (fill_.interpolator) {
+    for (size_t c = 0; c < fill_.controlled.size(); ++c)
+      controlled_[c] = pose.local[fill_.controlled[c]].rotation;
+    fill_.interpolator->query(controlled_, filled_);
+    const int J = skeleton_->joint_count();
+    for (int j = 0; j < J; ++j)
+      if (skeleton_->parents[j] >= 0) pose.local[j].rotation = filled_[j];
+    if (!fill_.keep_roots)
+      for (size_t k = 0; k < roots_.size(); ++k)
+        pose.local[roots_[k]].rotation = (fill_.root_prefix[k] * filled_[roots_[k]]).normalized();
+  }
+  forward_kinematics(*skeleton_, pose, world_);
+}
+
+void PuppetIk::joint_rates(const Pose& pose) {
+  joint_rates_.setZero();
+  const int F = static_cast<int>(free_.size());
+  for (int f = 0; f < F; ++f) joint_rates_.block<3, 3>(3 * free_[f], 3 * f).setIdentity();
+  if (!fill_.interpolator) return;
+  // The fill's part, by forward differences through the interpolator: each unknown turned by a small
+  // angle, the filled joints' local rotations compared (R' = R exp(rate * h)). Controlled joints are the
+  // interpolator's inputs: their rates are the identity blocks above.
+  constexpr double h = 1e-6;
+  const int J = skeleton_->joint_count();
+  for (size_t c = 0; c < fill_.controlled.size(); ++c)
+    controlled_[c] = pose.local[fill_.controlled[c]].rotation;
+  fill_.interpolator->query(controlled_, filled_);
+  for (int f = 0; f < F; ++f) {
+    const int slot = free_slot_[free_[f]];
+    if (slot < 0) continue;
+    for (int k = 0; k < 3; ++k) {
+      std::copy(controlled_.begin(), controlled_.end(), perturbed_controlled_.begin());
+      perturbed_controlled_[slot] =
+          (controlled_[slot] * puppet_rotation_exp(h * Eigen::Vector3d::Unit(k))).normalized();
+      fill_.interpolator->query(perturbed_controlled_, perturbed_filled_);
+      for (int j = 0; j < J; ++j) {
+        if (controlled_flag_[j]) continue;
+        if (skeleton_->parents[j] < 0 && fill_.keep_roots) continue;  // roots keep the pose's rotation
+        joint_rates_.block<3, 1>(3 * j, 3 * f + k) =
+            puppet_rotation_log(filled_[j].conjugate() * perturbed_filled_[j]) / h;
+      }
+    }
+  }
+}
+
+double PuppetIk::target_objective(std::span<const IkTarget> targets, double* max_error) const {
+  double e = 0.0, worst = 0.0;
+  const double inv_d2 = 1.0 / (diagonal_ * diagonal_);
+  for (const IkTarget& t : targets) {
+    const double d2 = (world_[t.joint].block<3, 1>(0, 3) - t.position).squaredNorm() * inv_d2;
+    e += t.weight * d2;
+    worst = std::max(worst, d2);
+  }
+  if (max_error) *max_error = std::sqrt(worst);
+  return e;
+}
+
+IkResult PuppetIk::solve(Pose& pose, std::span<const Eigen::Quaterniond> reference,
+                         std::span<const IkTarget> targets, const IkOptions& options) {
+  IkResult result;
+  const int F = static_cast<int>(free_.size());
+  const int T = static_cast<int>(targets.size());
+  const int n = 3 * F;
+  const double inv_d = 1.0 / diagonal_;
+  const double lambda = options.regularization;
+  const auto regularisation = [&](const Pose& p) {
+    double r = 0.0;
+    for (int f = 0; f < F; ++f)
+      r += puppet_rotation_log(reference[free_[f]].conjugate() * p.local[free_[f]].rotation).squaredNorm();
+    return lambda * r;
+  };
+  fill(pose);
+  double max_error = 0.0;
+  double e = target_objective(targets, &max_error) + regularisation(pose);
+  result.objective_start = e;
+  result.objective = e;
+  result.max_error = max_error;
+  if (F == 0 || T == 0 || max_error <= options.stop_error) {
+    result.converged = true;
+    return result;
+  }
+  jacobian_.resize(3 * T, n);
+  residual_.resize(3 * T);
+  double mu = 1e-3;
+  for (int it = 0; it < options.max_iterations; ++it) {
+    ++result.iterations;
+    // Linearise at the current (filled) pose: how every joint's rotation moves per unknown, then how the
+    // targets move with those rotations.
+    // The step's acceptance is always judged on the filled pose, so slightly old fill rates only slow the
+    // convergence a little; recomputing them costs 3 #F interpolator queries.
+    if (it % std::max(1, options.fill_rate_refresh) == 0) joint_rates(pose);
+    jacobian_.setZero();
+    for (int t = 0; t < T; ++t) {
+      const IkTarget& tg = targets[t];
+      const double s = std::sqrt(tg.weight) * inv_d;
+      const Eigen::Vector3d p = world_[tg.joint].block<3, 1>(0, 3);
+      residual_.segment<3>(3 * t) = s * (p - tg.position);
+      // Every joint strictly above the target turns it about that joint's origin (a joint's own rotation
+      // does not move its origin).
+      for (int j = skeleton_->parents[tg.joint]; j >= 0; j = skeleton_->parents[j]) {
+        const auto rates = joint_rates_.middleRows(3 * static_cast<Eigen::Index>(j), 3);
+        if (rates.isZero(0.0)) continue;
+        const Eigen::Matrix4d& w = world_[j];
+        const Eigen::Vector3d& scale = pose.local[j].scale;
+        Eigen::Matrix3d a = w.block<3, 3>(0, 0);
+        for (int k = 0; k < 3; ++k) a.col(k) /= (scale[k] != 0 ? scale[k] : 1.0);
+        const Eigen::Vector3d y = a.inverse() * (p - w.block<3, 1>(0, 3));
+        const Eigen::Matrix3d turn = -s * a * skew(y);
+        jacobian_.middleRows(3 * t, 3).noalias() += turn.lazyProduct(rates);
+      }
+    }
+    normal_.noalias() = jacobian_.transpose() * jacobian_;
+    gradient_.noalias() = jacobian_.transpose() * residual_;
+    for (int f = 0; f < F; ++f) {
+      const Eigen::Vector3d g =
+          puppet_rotation_log(reference[free_[f]].conjugate() * pose.local[free_[f]].rotation);
+      gradient_.segment<3>(3 * f) += lambda * g;
+      normal_.block<3, 3>(3 * f, 3 * f).diagonal().array() += lambda;
+    }
+    // Damped steps until one descends on the filled pose.
+    bool accepted = false;
+    while (mu < 1e10) {
+      for (int i = 0; i < n; ++i) normal_(i, i) += mu;
+      step_ = normal_.ldlt().solve(-gradient_);
+      for (int i = 0; i < n; ++i) normal_(i, i) -= mu;
+      trial_ = pose;
+      for (int f = 0; f < F; ++f) {
+        Eigen::Quaterniond& q = trial_.local[free_[f]].rotation;
+        q = (q * puppet_rotation_exp(step_.segment<3>(3 * f))).normalized();
+      }
+      fill(trial_);
+      double trial_max = 0.0;
+      const double e_trial = target_objective(targets, &trial_max) + regularisation(trial_);
+      if (e_trial < e) {
+        const double decrease = e - e_trial;
+        std::swap(pose.local, trial_.local);
+        e = e_trial;
+        max_error = trial_max;
+        mu = std::max(mu * 0.3, 1e-9);
+        accepted = true;
+        if (max_error <= options.stop_error || decrease <= options.relative_tolerance * e)
+          result.converged = true;
+        break;
+      }
+      mu *= 10.0;
+    }
+    if (!accepted) {
+      result.converged = true;  // no descent left at any damping: a local minimum
+      break;
+    }
+    if (result.converged) break;
+  }
+  fill(pose);  // world_ of the returned pose
+  result.objective = e;
+  result.max_error = max_error;
+  return result;
+}
+
+}  // namespace tangible

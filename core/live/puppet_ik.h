@@ -1,0 +1,118 @@
+// PuppetIk: inverse kinematics of world-position targets over a chosen set of free joints, with the
+// pose-space fill inside the solve (issue 14: the mouse puppet and `tangible pose-eval`).
+//
+// Unknowns: the local rotations of the free joints, updated on the right, R_f <- R_f exp([w_f]x) (w_f in the
+// joint's own rotated frame, radians). Objective (dimensionless, D = the bind diagonal):
+//   E = sum_t weight_t |p_t - target_t|^2 / D^2  +  lambda sum_f |log(R_ref_f^-1 R_f)|^2
+// where p_t is the world position of target joint t on the FILLED pose: after every step the joints the
+// interpolator fills are recomputed from the controlled rotations (PoseInterpolator::query), so targets and
+// pins hold on the pose the user sees. lambda regularises toward the reference pose (the pose when the drag
+// began, or the start pose) so that nothing jumps.
+// Method: Levenberg-Marquardt. The Jacobian is analytic (the same first-order term as pose_fit's, derived
+// in docs/reduction.md): for target t below free joint f,
+//   dp_t / dw_f = -A_f [A_f^-1 (p_t - o_f)]x,   A_f = world linear map of f's frame without its scale,
+// summed over every joint above t whose rotation moves with w_f: the free joints themselves and the
+// joints the interpolator fills from them (chain rule: dp_t / dw_f = sum_j dp_t / dtheta_j dtheta_j / dw_f,
+// dtheta_j / dw_f by forward differences through the interpolator's query, 3 #F queries each time they
+// are refreshed: every IkOptions::fill_rate_refresh iterations, as they change slowly with the pose). A
+// target below a filled joint (an effector past a filled wrist) so moves as the solve expects, and the
+// solve converges on the filled pose instead of stalling where the fill undoes the step.
+// Built once (allocates); solve() allocates nothing once the free set is set.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "core/common/result.h"
+#include "core/pose_space/pose_interpolator.h"
+#include "core/rig/forward_kinematics.h"
+#include "core/rig/pose.h"
+#include "core/rig/skeleton.h"
+
+namespace tangible {
+
+struct IkTarget {
+  int joint = -1;                                      // skeleton joint whose world origin should reach...
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // ...this world point (file units)
+  double weight = 1.0;                                 // relative weight (pins use more)
+};
+
+struct IkOptions {
+  int max_iterations = 30;           // accepted or rejected steps
+  double regularization = 1e-4;      // lambda above (per rad^2, in units of D^2)
+  double stop_error = 1e-5;          // stop when every target is within this fraction of D...
+  double relative_tolerance = 1e-9;  // ...or when E decreases by less than this fraction
+  int fill_rate_refresh = 8;         // the fill's rates are recomputed every this many iterations (1 = always)
+};
+
+struct IkResult {
+  double objective_start = 0.0;  // E at the start
+  double objective = 0.0;        // E at the end
+  double max_error = 0.0;        // largest |p_t - target_t| / D at the end
+  int iterations = 0;
+  bool converged = false;  // stopped by stop_error or the tolerance, not the cap
+};
+
+// How the joints that are not free get their rotations.
+struct IkFill {
+  const PoseInterpolator* interpolator = nullptr;  // nullptr: they keep the rotations the pose has
+  std::vector<int> controlled;                     // #C the interpolator's controlled joints (its order)
+  // true: roots keep the pose's local transform (placed from outside); false: a root's rotation is
+  // root_prefix[k] * filled rotation, as live mode composes the root placement (LivePose).
+  bool keep_roots = true;
+  std::vector<Eigen::Quaterniond> root_prefix;  // Skeleton::roots() order (used when keep_roots is false)
+};
+
+class PuppetIk {
+ public:
+  // Errors: a free joint out of range, repeated, or (with an interpolator) not among its controlled joints;
+  // a controlled joint out of range; a non-positive diagonal.
+  static Result<PuppetIk> create(const Skeleton& skeleton, double diagonal, IkFill fill);
+
+  // Chooses the unknowns (#F distinct skeleton joints). Same errors as create. Allocates.
+  Status set_free(std::span<const int> free_joints);
+  const std::vector<int>& free_joints() const { return free_; }
+  // Sets every root's prefix rotation (IkFill::root_prefix; used when keep_roots is false).
+  void set_root_prefix(const Eigen::Quaterniond& q) { fill_.root_prefix.assign(roots_.size(), q); }
+
+  // Recomputes the filled joints of `pose` from its controlled rotations (no-op without an interpolator)
+  // and its world matrices (world()).
+  void fill(Pose& pose);
+  // Inputs:  pose       #J local transforms: start of the solve; on return the solved, filled pose
+  //          reference  #J local rotations the regularisation pulls toward (only free joints read)
+  //          targets    world-position targets (joints in range)
+  // world() holds the returned pose's world matrices.
+  IkResult solve(Pose& pose, std::span<const Eigen::Quaterniond> reference, std::span<const IkTarget> targets,
+                 const IkOptions& options = {});
+
+  const Matrix4dVector& world() const { return world_; }
+  double diagonal() const { return diagonal_; }
+  const Skeleton& skeleton() const { return *skeleton_; }
+
+ private:
+  // joint_rates_ at `pose` (filled): d(local rotation of joint j) / d(unknowns), the free joints' own
+  // identity blocks plus, with an interpolator, what the fill does with them.
+  void joint_rates(const Pose& pose);
+  // sum_t weight_t |p_t - target_t|^2 / D^2 on world(); *max_error = max |p_t - target_t| / D.
+  double target_objective(std::span<const IkTarget> targets, double* max_error) const;
+  const Skeleton* skeleton_ = nullptr;  // outlives the solver
+  double diagonal_ = 1.0;
+  IkFill fill_;
+  std::vector<int> roots_;
+  std::vector<int> free_;
+  // scratch
+  Matrix4dVector world_;
+  std::vector<Eigen::Quaterniond> controlled_, filled_;
+  std::vector<Eigen::Quaterniond> perturbed_controlled_, perturbed_filled_;  // the fill's differences
+  std::vector<int> free_slot_;           // #J: index among fill_.controlled of a free joint, else -1
+  std::vector<uint8_t> controlled_flag_;  // #J: 1 for the interpolator's controlled joints
+  Eigen::MatrixXd joint_rates_;  // 3#J x 3#F: rotation-vector rate of every joint's local rotation
+  Pose trial_;
+  Eigen::MatrixXd jacobian_, normal_;
+  Eigen::VectorXd residual_, gradient_, step_;
+};
+
+}  // namespace tangible

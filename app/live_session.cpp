@@ -1,13 +1,12 @@
 #include "app/live_session.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <nlohmann/json.hpp>
 #include <thread>
 
-#include "core/live/live_pose.h"
+#include "core/live/live_session.h"
 #include "core/live/recorder.h"
 #include "hw/device_description.h"
 #include "hw/device_simulator.h"
@@ -16,8 +15,10 @@
 #include "hw/motion.h"
 #include "io/gltf_animation_export.h"
 #include "io/gltf_import.h"
+#include "io/motion_file.h"
 #include "io/plan_json.h"
 #include "io/take_journal.h"
+#include "io/take_sample_times.h"
 
 namespace tangible::app {
 
@@ -37,25 +38,29 @@ std::vector<PhysicalPart> physical_parts(const hw::DeviceState& state) {
   return out;
 }
 
-int device_angles(const hw::DeviceState& state, const DeviceBinding& binding, const Plan& plan,
-                  const DeviceCalibration& calibration, std::vector<JointAngles>& out) {
-  out.resize(plan.parts.size());
-  int known = 0;
-  for (size_t i = 0; i < plan.parts.size(); ++i) {
-    if (plan.parts[i].kind != PartKind::kJoint || i >= binding.part_ids.size()) continue;
-    const hw::PartState* p = state.find(binding.part_ids[i]);
-    if (!p || !p->has_angles) continue;  // keeps the last angles in `out`
-    out[i] = calibrated_angles(calibration, p->id, p->angles);
-    ++known;
+DeviceFrame device_frame(const hw::DeviceState& state) {
+  DeviceFrame f;
+  f.time = state.time;
+  f.connected = state.connected;
+  f.parts = physical_parts(state);
+  for (const hw::PartState& p : state.parts) {
+    if (!p.attached || !p.has_angles) continue;
+    f.samples.push_back({p.id, p.data_seq, p.data_time, p.angles});
   }
-  return known;
+  return f;
+}
+
+LiveSessionOptions live_session_options(const std::string& method) {
+  LiveSessionOptions o;
+  o.frame_period = hw::kDataPeriodSeconds;
+  o.poll_period = hw::kPollPeriodSeconds;
+  o.method = method;
+  return o;
 }
 
 namespace {
 
-constexpr double kPollPeriod = 0.005;    // seconds: the host polls the device every 5 ms
-constexpr double kJournalPeriod = 0.25;  // seconds of take (and, in real time, of wall clock)
-constexpr double kBindTimeout = 10.0;    // simulated seconds
+constexpr double kBindTimeout = 10.0;  // simulated seconds
 
 Result<RecordingResult> export_takes(const Rig& rig, const Recorder& recorder, const std::string& out_path,
                                      double tolerance, RecordingResult result) {
@@ -66,6 +71,7 @@ Result<RecordingResult> export_takes(const Rig& rig, const Recorder& recorder, c
   result.out_path = out_path;
   result.keys_written = static_cast<int>(rep->keys_written);
   result.reduction_error_degrees = rep->max_rotation_error_degrees;
+  for (const Take& t : recorder.takes()) result.gaps.insert(result.gaps.end(), t.gaps.begin(), t.gaps.end());
   return result;
 }
 
@@ -76,19 +82,24 @@ Result<RecordingResult> record_simulated_session(const SimulatedRecording& req) 
   if (!rig.ok()) return Error{rig.error()};
   auto plan = io::read_plan(req.plan_path);
   if (!plan.ok()) return Error{plan.error()};
-  auto live = LivePose::create(*rig, *plan, req.method);
-  if (!live.ok()) return Error{req.plan_path + ": does not fit " + req.rig_path + ": " + live.error()};
+  Recorder recorder = Recorder::for_skeleton(rig->skeleton);
+  auto session = LiveSession::create(*rig, *plan, recorder, live_session_options(req.method));
+  if (!session.ok()) return Error{req.plan_path + ": does not fit " + req.rig_path + ": " + session.error()};
+  LiveSession& live = **session;
   auto device = hw::describe_device(*plan);
   if (!device.ok()) return Error{req.plan_path + ": " + device.error()};
   auto faults = hw::parse_fault_spec(req.faults);
   if (!faults.ok()) return Error{faults.error()};
   Result<hw::Motion> motion = Error{"--motion must be samples, random or file"};
-  if (req.motion == "samples")
+  if (req.motion == "samples") {
     motion = hw::Motion::from_samples(*plan, *device, req.seconds_per_sample);
-  else if (req.motion == "random")
+  } else if (req.motion == "random") {
     motion = hw::Motion::random(*device, 1);
-  else if (req.motion == "file")
-    motion = hw::Motion::from_file(req.motion_file, *device);
+  } else if (req.motion == "file") {
+    auto keys = io::read_motion_file(req.motion_file, device->joint_count());
+    motion = keys.ok() ? hw::Motion::from_keys(*device, std::move(keys).value())
+                       : Result<hw::Motion>(Error{keys.error()});
+  }
   if (!motion.ok()) return Error{motion.error()};
   const double loop = motion->duration();
   hw::DeviceSimulator sim(*device, std::move(motion).value(), *faults);
@@ -97,71 +108,72 @@ Result<RecordingResult> record_simulated_session(const SimulatedRecording& req) 
 
   RecordingResult result;
   result.journal_path = req.journal.empty() ? req.out_path + ".journal" : req.journal;
-  Recorder recorder = Recorder::for_skeleton(rig->skeleton);
-  recorder.min_interval = 0.5 * kDeviceFramePeriod;
   auto journal =
       io::TakeJournalWriter::create(result.journal_path, recorder.joint_count(), recorder.root_count());
   if (!journal.ok()) return Error{journal.error()};
+  double t = 0, t0 = 0;  // simulated host seconds: now, and the take's start
+  double journaled_to = 0;  // take time of the latest key on disk (keys carry device sample times)
+  live.journal_sink = [&](std::vector<RecorderEvent> events) -> Status {
+    if (Status s = journal->append(events); !s) return s;
+    for (const RecorderEvent& e : events)
+      for (const TakeKey& k : e.keys) journaled_to = std::max(journaled_to, k.time);
+    if (req.on_journal_flush) req.on_journal_flush(journaled_to);
+    return {};
+  };
+  // The simulated device is exact: identity calibration. (The GUI's Calibrate button fills this in.)
+  const DeviceCalibration calibration;
 
   const auto wall0 = std::chrono::steady_clock::now();
-  double t = 0;
-  auto step = [&] {  // one poll period of the simulated device and the host
+  auto step = [&] {  // one poll period of the simulated device and the host, then one session step
     sim.host_write(poll.data(), poll.size());
-    t += kPollPeriod;
+    t += hw::kPollPeriodSeconds;
     sim.advance_to(t);
     const std::vector<uint8_t> bytes = sim.host_read();
     link.feed(bytes.data(), bytes.size(), t);
     link.tick(t);
     if (req.realtime) std::this_thread::sleep_until(wall0 + std::chrono::duration<double>(t));
+    live.step(device_frame(link.snapshot(t)), calibration);
   };
 
   // Bind: wait until the topology matches the plan.
-  DeviceBinding binding;
-  while (!binding.bound) {
-    for (int k = 0; k < 4; ++k) step();
-    binding = bind_device(*plan, physical_parts(link.snapshot(t)));
+  while (!live.bound()) {
+    step();
     if (t > kBindTimeout) {
       std::string why = req.plan_path + ": the device did not bind within 10 s:";
-      for (const std::string& d : binding.differences) why += "\n  " + d;
+      for (const std::string& d : live.binding().differences) why += "\n  " + d;
       return Error{why};
     }
   }
   result.bind_seconds = t;
-  // The simulated device is exact: identity calibration. (The GUI's Calibrate button fills this in.)
-  const DeviceCalibration calibration;
 
-  // Start on a sample boundary so that sample poses fall on known take times.
-  const double period = req.motion == "samples" ? req.seconds_per_sample : kDeviceFramePeriod;
-  const double t0 = std::ceil((t + 0.1) / period - 1e-9) * period;
+  // Start `lead` before a sample boundary so that sample poses fall on known take times with genuine keys
+  // on both sides (a take's first key comes with the parts' first samples after its start).
+  const double period = req.motion == "samples" ? req.seconds_per_sample : hw::kDataPeriodSeconds;
+  const double lead = req.motion == "samples" ? 0.1 : 0.0;
+  t0 = std::ceil((t + 0.1 + lead) / period - 1e-9) * period - lead;
   while (t < t0 - 1e-9) step();
   const double length = req.seconds > 0 ? req.seconds : loop;
-  auto take = recorder.begin_take(req.take_name, TakeMode::kContinuous);
-  if (!take.ok()) return Error{take.error()};
-  std::vector<JointAngles> angles(plan->parts.size());
-  double last_flush = 0;
-  int polls = 0;
-  for (;;) {
-    const double take_time = t - t0;
-    if (polls % 4 == 0) {
-      const hw::DeviceState state = link.snapshot(t);
-      device_angles(state, binding, *plan, calibration, angles);
-      live->update_from_angles(angles);
-      if (Status s = recorder.add_key(std::round(take_time / kDeviceFramePeriod) * kDeviceFramePeriod, live->pose(),
-                                      live->roots());
-          !s)
-        return Error{s.error()};
-      if (take_time - last_flush >= kJournalPeriod - 1e-9) {
-        if (Status s = journal->append(recorder.drain_events()); !s) return Error{s.error()};
-        last_flush = take_time;
-        if (req.on_journal_flush) req.on_journal_flush(take_time);
-      }
+  std::vector<uint64_t> data_before;
+  auto data_counts = [&] {
+    std::vector<uint64_t> out;
+    for (size_t i = 0; i < plan->parts.size(); ++i) {
+      if (plan->parts[i].kind != PartKind::kJoint) continue;
+      auto it = link.decoder().parts().find(live.binding().part_ids[i]);
+      out.push_back(it == link.decoder().parts().end() ? 0 : it->second.data);
     }
-    if (take_time >= length - 1e-9) break;
+    return out;
+  };
+  data_before = data_counts();
+  auto take = live.begin_take(req.take_name, t);
+  if (!take.ok()) return Error{take.error()};
+  while (t - t0 < length - 1e-9) {
     step();
-    ++polls;
+    if (!live.last_error().empty()) return Error{result.journal_path + ": " + live.last_error()};
   }
-  recorder.end_take();
-  if (Status s = journal->append(recorder.drain_events()); !s) return Error{s.error()};
+  if (Status s = live.end_take(t); !s) return Error{s.error()};
+  result.data_messages = data_counts();
+  for (size_t k = 0; k < result.data_messages.size(); ++k) result.data_messages[k] -= data_before[k];
+  result.link = live.link_quality();
 
   const Take& recorded = recorder.takes().back();
   result.keys = static_cast<int>(recorded.keys.size());
@@ -169,24 +181,19 @@ Result<RecordingResult> record_simulated_session(const SimulatedRecording& req) 
 
   if (req.motion == "samples" && !plan->samples.empty()) {
     // Where each sample pose is in the take: motion time m * T is sample m mod #samples.
-    nlohmann::json j;
-    j["take"] = recorded.name;
-    j["seconds_per_sample"] = req.seconds_per_sample;
-    j["samples"] = nlohmann::json::array();
+    std::vector<io::TakeSampleTime> times;
     const int n = static_cast<int>(plan->samples.size());
-    for (double tt = 0; tt <= result.duration + 1e-9; tt += req.seconds_per_sample) {
+    for (double tt = lead; tt <= result.duration + 1e-9; tt += req.seconds_per_sample) {
       const long m = std::lround((t0 + tt) / req.seconds_per_sample);
       const int s = static_cast<int>(m % n);
-      j["samples"].push_back({{"sample", s},
-                              {"take_time", tt},
-                              {"clip", plan->samples[s].clip_name},
-                              {"clip_time", plan->samples[s].time}});
+      times.push_back({s, tt, plan->samples[s].clip_name, plan->samples[s].time});
     }
     std::filesystem::path p(req.out_path);
     result.samples_path = (p.parent_path() / (p.stem().string() + ".samples.json")).string();
-    std::ofstream f(result.samples_path);
-    f << j.dump(2) << "\n";
-    if (!f) return Error{result.samples_path + ": cannot write"};
+    if (Status s =
+            io::write_take_sample_times(result.samples_path, recorded.name, req.seconds_per_sample, times);
+        !s)
+      return Error{s.error()};
   }
 
   auto exported = export_takes(*rig, recorder, req.out_path, req.reduction_tolerance_degrees, result);
@@ -223,7 +230,7 @@ Result<RecordingResult> recover_journal(const std::string& rig_path, const std::
   if (skipped) result.notes.push_back(std::to_string(skipped) + " journal events did not apply");
   result.notes.push_back(std::to_string(recorder.takes().size()) + " take(s) recovered");
   if (recorder.takes().empty()) return Error{journal + ": no takes to recover"};
-  return export_takes(*rig, recorder, out_path, 0, result);
+  return export_takes(*rig, recorder, out_path, kDefaultKeyToleranceDegrees, result);
 }
 
 }  // namespace tangible::app

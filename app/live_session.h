@@ -1,33 +1,31 @@
 // live_session: the host side of live mode shared by the GUI panel, `tangible record` and the headless
-// pipeline: topology -> binding input, device state -> calibrated joint angles, and a complete simulated
-// recording session (simulator over the real protocol -> decoder -> topology -> binding -> live pose ->
-// recorder + journal -> animated glTF export).
+// pipeline: hw::DeviceState -> core's DeviceFrame (the input of core/live/live_session.h, the one session
+// step both drive), and a complete simulated recording session (simulator over the real protocol ->
+// decoder -> topology -> LiveSession (binding, genuine samples, live pose, recorder, journal) -> animated
+// glTF export).
 #pragma once
 
 #include <functional>
 #include <string>
 #include <vector>
 
+#include "core/common/result.h"
 #include "core/device/calibration.h"
 #include "core/device/device_binding.h"
 #include "core/device/joint_angles.h"
 #include "core/device/plan.h"
-#include "core/common/result.h"
+#include "core/live/live_session.h"
 #include "core/rig/rig.h"
 #include "hw/device_state.h"
 
 namespace tangible::app {
 
-// Seconds between two angle messages of a joint part: the parts send at 50 Hz (firmware TG_DATA_PERIOD_MS).
-inline constexpr double kDeviceFramePeriod = 0.02;
-
 // Attached parts of a device state as binding input.
 std::vector<PhysicalPart> physical_parts(const hw::DeviceState& state);
-
-// Calibrated model angles of every plan part (#parts; splitters and unheard joints stay zero). Returns the
-// number of joint parts whose angles were known.
-int device_angles(const hw::DeviceState& state, const DeviceBinding& binding, const Plan& plan,
-                  const DeviceCalibration& calibration, std::vector<JointAngles>& out);
+// The session step's input: attached parts and the newest DATA of every part that sent one.
+DeviceFrame device_frame(const hw::DeviceState& state);
+// Session options with the firmware's timing (hw/host_link.h) and pose interpolator `method`.
+LiveSessionOptions live_session_options(const std::string& method = "");
 
 struct SimulatedRecording {
   std::string rig_path, plan_path, out_path;  // out: .glb or .gltf
@@ -41,8 +39,9 @@ struct SimulatedRecording {
   std::string journal;    // "" = out_path + ".journal"
   bool realtime = false;  // pace the simulated clock to the wall clock
   bool keep_journal = false;
-  double reduction_tolerance_degrees = 0;                     // keyframe reduction on export (0 = every key)
-  std::function<void(double take_seconds)> on_journal_flush;  // after every journal append
+  double reduction_tolerance_degrees = kDefaultKeyToleranceDegrees;  // on export; 0 = every key
+  // After every journal append, with the take time of the latest key now on disk (seconds).
+  std::function<void(double take_seconds)> on_journal_flush;
 };
 
 struct RecordingResult {
@@ -52,6 +51,11 @@ struct RecordingResult {
   double bind_seconds = 0;  // simulated seconds until the device was bound
   int keys_written = 0;
   double reduction_error_degrees = 0;
+  std::vector<TakeGap> gaps;  // of the recorded take
+  LinkQuality link;           // samples received / missed
+  // Accepted DATA messages of each bound joint part during the take, and the keys (each key of a part
+  // is a distinct message of it: keys <= every part's count).
+  std::vector<uint64_t> data_messages;
   std::vector<std::string> notes;
 };
 

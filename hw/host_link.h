@@ -9,11 +9,16 @@
 #include <unordered_map>
 #include <vector>
 
+#include "firmware/part/tg_part.h"
 #include "hw/device_state.h"
 #include "hw/frame_decoder.h"
 #include "hw/topology.h"
 
 namespace tangible::hw {
+
+// Part timing from the firmware's single definition (firmware/part/tg_part.h), in seconds.
+inline constexpr double kDataPeriodSeconds = TG_DATA_PERIOD_MS / 1000.0;  // a joint's DATA messages
+inline constexpr double kPollPeriodSeconds = TG_POLL_PERIOD_MS / 1000.0;  // the host's (and relays') polls
 
 class HostLink {
  public:

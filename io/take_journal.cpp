@@ -15,7 +15,7 @@ namespace tangible::io {
 namespace {
 
 constexpr char kMagic[4] = {'T', 'G', 'J', '1'};
-constexpr uint32_t kVersion = 1;
+constexpr uint32_t kVersion = 2;  // 2: gap records (kind 7); version 1 journals are still read
 constexpr size_t kHeaderBytes = 16;
 constexpr uint32_t kMaxPayload = 256u << 20;  // 256 MB: anything larger is garbage
 constexpr int kMaxJoints = 65536;
@@ -78,7 +78,31 @@ std::vector<uint8_t> encode_payload(const RecorderEvent& e) {
     for (const Eigen::Vector3d& t : k.root_translations)
       for (int i = 0; i < 3; ++i) o.put<float>(static_cast<float>(t[i]));
   }
+  if (e.kind == RecorderEvent::Kind::kGap) {
+    o.put<double>(e.gap.start);
+    o.put<double>(e.gap.end);
+    o.put<uint32_t>(static_cast<uint32_t>(e.gap.parts.size()));
+    for (const std::string& part : e.gap.parts) {
+      o.put<uint32_t>(static_cast<uint32_t>(part.size()));
+      o.b.insert(o.b.end(), part.begin(), part.end());
+    }
+  }
   return std::move(o.b);
+}
+
+// The tail of a gap record: f64 start  f64 end  u32 part_count  part_count x (u32 bytes, label).
+bool decode_gap(In& in, TakeGap& gap) {
+  uint32_t parts = 0;
+  if (!in.get(gap.start) || !in.get(gap.end) || !in.get(parts)) return false;
+  if (parts > (in.n - in.at) / 4) return false;
+  gap.parts.resize(parts);
+  for (std::string& label : gap.parts) {
+    uint32_t bytes = 0;
+    if (!in.get(bytes) || bytes > in.n - in.at) return false;
+    label.assign(reinterpret_cast<const char*>(in.p + in.at), bytes);
+    in.at += bytes;
+  }
+  return in.at == in.n;
 }
 
 bool decode_payload(const uint8_t* p, size_t n, int joints, int roots, RecorderEvent& e) {
@@ -87,7 +111,7 @@ bool decode_payload(const uint8_t* p, size_t n, int joints, int roots, RecorderE
   int32_t take = 0, key = 0;
   uint32_t name_bytes = 0, key_count = 0;
   if (!in.get(kind) || !in.get(take) || !in.get(mode) || !in.get(key) || !in.get(name_bytes)) return false;
-  if (kind < 1 || kind > 6 || mode > 1 || name_bytes > n - in.at) return false;
+  if (kind < 1 || kind > 7 || mode > 1 || name_bytes > n - in.at) return false;
   e.kind = static_cast<RecorderEvent::Kind>(kind);
   e.take = take;
   e.mode = static_cast<TakeMode>(mode);
@@ -95,6 +119,7 @@ bool decode_payload(const uint8_t* p, size_t n, int joints, int roots, RecorderE
   e.name.assign(reinterpret_cast<const char*>(p + in.at), name_bytes);
   in.at += name_bytes;
   if (!in.get(key_count)) return false;
+  if (e.kind == RecorderEvent::Kind::kGap) return key_count == 0 && decode_gap(in, e.gap);
   const size_t key_bytes = 8 + 16 * static_cast<size_t>(joints) + 12 * static_cast<size_t>(roots);
   if (key_count > (n - in.at) / key_bytes || (n - in.at) != key_count * key_bytes) return false;
   e.keys.resize(key_count);
@@ -152,8 +177,8 @@ Result<TakeJournalContents> parse_take_journal(const uint8_t* data, size_t size,
   in.get(version);
   in.get(joints);
   in.get(roots);
-  if (version != kVersion)
-    return Error{name + ": journal version " + std::to_string(version) + " (expected 1)"};
+  if (version < 1 || version > kVersion)
+    return Error{name + ": journal version " + std::to_string(version) + " (expected 1 or 2)"};
   if (joints == 0 || joints > kMaxJoints || roots > joints)
     return Error{name + ": header: bad joint/root count " + std::to_string(joints) + "/" +
                  std::to_string(roots)};
@@ -209,11 +234,11 @@ Result<TakeJournalWriter> TakeJournalWriter::create(const std::string& path, int
     return Error{path + ": cannot rename the new journal into place: " + errno_text()};
   fd = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
   if (fd < 0) return Error{path + ": cannot reopen the take journal: " + errno_text()};
-  return TakeJournalWriter(path, fd, bytes.size());
+  return TakeJournalWriter(path, fd);
 }
 
 TakeJournalWriter::TakeJournalWriter(TakeJournalWriter&& other) noexcept
-    : path_(std::move(other.path_)), fd_(other.fd_), bytes_(other.bytes_) {
+    : path_(std::move(other.path_)), fd_(other.fd_) {
   other.fd_ = -1;
 }
 
@@ -222,7 +247,6 @@ TakeJournalWriter& TakeJournalWriter::operator=(TakeJournalWriter&& other) noexc
     if (fd_ >= 0) ::close(fd_);
     path_ = std::move(other.path_);
     fd_ = other.fd_;
-    bytes_ = other.bytes_;
     other.fd_ = -1;
   }
   return *this;
@@ -238,7 +262,6 @@ Status TakeJournalWriter::append(const std::vector<RecorderEvent>& events) {
   const std::vector<uint8_t> bytes = encode_journal_records(events);
   if (Status s = write_all(fd_, bytes.data(), bytes.size(), path_); !s) return s;
   if (::fdatasync(fd_) != 0) return Error{path_ + ": fdatasync failed: " + errno_text()};
-  bytes_ += bytes.size();
   return {};
 }
 

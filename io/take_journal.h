@@ -3,10 +3,11 @@
 // reads the journal back and replays it.
 //
 // Format (little-endian; docs in this header only):
-//   header  "TGJ1" u32 version(=1) u32 joint_count u32 root_count
+//   header  "TGJ1" u32 version(=2; 1 is read too) u32 joint_count u32 root_count
 //   record  u32 payload_bytes  u32 crc32(payload)  payload
 //   payload u8 kind  i32 take  u8 mode  i32 key  u32 name_bytes name  u32 key_count
 //           key_count x ( f64 time  #J x f32[4] quaternion xyzw  #roots x f32[3] translation )
+//           gap records (kind 7, key_count 0) then: f64 start  f64 end  u32 parts  parts x (u32 bytes, label)
 // Every append is written with one write() and fsync()ed, so a crash leaves whole records plus at most one
 // partial record at the tail; the reader stops at the first record that is truncated or fails its CRC and
 // reports how many tail bytes it dropped.
@@ -53,14 +54,11 @@ class TakeJournalWriter {
   // Appends the events as one write and fsyncs. No-op for an empty list.
   Status append(const std::vector<RecorderEvent>& events);
   const std::string& path() const { return path_; }
-  size_t bytes_written() const { return bytes_; }
 
  private:
-  TakeJournalWriter(std::string path, int fd, size_t bytes)
-      : path_(std::move(path)), fd_(fd), bytes_(bytes) {}
+  TakeJournalWriter(std::string path, int fd) : path_(std::move(path)), fd_(fd) {}
   std::string path_;
   int fd_ = -1;
-  size_t bytes_ = 0;
 };
 
 }  // namespace tangible::io

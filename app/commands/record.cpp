@@ -44,7 +44,7 @@ int run_record(RecordOptions& o) {
   }
   if (o.progress)
     o.req.on_journal_flush = [](double t) {
-      std::printf("journaled %.3f s\n", t);
+      std::printf("journaled %.6f s\n", t);  // the take time of the latest key on disk
       std::fflush(stdout);
     };
   auto r = record_simulated_session(o.req);
@@ -83,7 +83,7 @@ RegisterCommand register_record{
        cmd.add_flag("--keep-journal", o->req.keep_journal, "Keep the journal after exporting");
        cmd.add_flag("--realtime", o->req.realtime, "Run the simulated device at wall-clock speed");
        cmd.add_option("--reduce", o->req.reduction_tolerance_degrees,
-                      "Keyframe reduction tolerance in degrees (default 0: every key)");
+                      "Keyframe reduction tolerance in degrees (default 0.25; 0 writes every key)");
        cmd.add_flag("--progress", o->progress, "Print each journal flush");
        cmd.add_option("--recover", o->recover, "Export the takes of a crashed session's journal");
        cmd.add_option("-o,--output", o->req.out_path, "Output .glb or .gltf")->required();

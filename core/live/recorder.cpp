@@ -85,6 +85,12 @@ bool Recorder::apply(const RecorderEvent& e) {
       t->keys.erase(t->keys.begin() + e.key);
       return true;
     }
+    case Kind::kGap: {
+      Take* t = find(e.take);
+      if (!t || !std::isfinite(e.gap.start) || !std::isfinite(e.gap.end) || e.gap.end < e.gap.start) return false;
+      t->gaps.push_back(e.gap);
+      return true;
+    }
     case Kind::kDeleteTake: {
       auto it = std::find_if(takes_.begin(), takes_.end(), [&](const Take& t) { return t.id == e.take; });
       if (it == takes_.end()) return false;
@@ -151,6 +157,19 @@ Status Recorder::add_key(TakeKey key) {
   e.kind = RecorderEvent::Kind::kKeys;
   e.take = current_;
   e.keys.push_back(std::move(key));
+  apply(e);
+  emit(std::move(e));
+  return {};
+}
+
+Status Recorder::add_gap(TakeGap gap) {
+  if (current_ < 0) return Error{"recorder: no take is being recorded"};
+  if (!std::isfinite(gap.start) || !std::isfinite(gap.end) || gap.end < gap.start)
+    return Error{"recorder: a gap must end after it starts"};
+  RecorderEvent e;
+  e.kind = RecorderEvent::Kind::kGap;
+  e.take = current_;
+  e.gap = std::move(gap);
   apply(e);
   emit(std::move(e));
   return {};
@@ -233,6 +252,13 @@ std::vector<RecorderEvent> Recorder::snapshot() const {
       k.take = t.id;
       k.keys = t.keys;
       out.push_back(std::move(k));
+    }
+    for (const TakeGap& g : t.gaps) {
+      RecorderEvent e;
+      e.kind = RecorderEvent::Kind::kGap;
+      e.take = t.id;
+      e.gap = g;
+      out.push_back(std::move(e));
     }
     if (t.id != current_) {
       RecorderEvent e;

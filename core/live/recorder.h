@@ -21,6 +21,11 @@
 
 namespace tangible {
 
+// Default keyframe reduction of exported takes, degrees: every dropped key is reproduced by the linear
+// interpolation of its kept neighbours within this bound (0 keeps every key). With the device's own error
+// (< 0.2 degrees at the sample poses) the driven bones stay within 0.5 degrees of the plan.
+inline constexpr double kDefaultKeyToleranceDegrees = 0.25;
+
 enum class TakeMode : uint8_t { kKeyframe = 0, kContinuous = 1 };
 
 struct TakeKey {
@@ -29,11 +34,19 @@ struct TakeKey {
   std::vector<Eigen::Vector3d> root_translations;  // #roots local translations, Skeleton::roots() order
 };
 
+// A stretch of a continuous take without genuine device samples for longer than the interpolation between
+// keys can be trusted (the link lost messages, a part was unplugged). Written to the export's extras.
+struct TakeGap {
+  double start = 0.0, end = 0.0;   // seconds from the take's start: the keys on either side
+  std::vector<std::string> parts;  // plan labels of the parts that were silent ("J2", "S1")
+};
+
 struct Take {
   int id = -1;  // stable id (indices shift when takes are deleted; ids never do)
   std::string name;
   TakeMode mode = TakeMode::kContinuous;
   std::vector<TakeKey> keys;  // strictly increasing times
+  std::vector<TakeGap> gaps;  // continuous takes: increasing, not overlapping
   double duration() const { return keys.empty() ? 0.0 : keys.back().time; }
 };
 
@@ -46,6 +59,7 @@ struct RecorderEvent {
     kRenameTake = 4,  // take, name
     kDeleteKey = 5,   // take, key (index)
     kDeleteTake = 6,  // take
+    kGap = 7,         // take, gap
   };
   Kind kind = Kind::kBeginTake;
   int take = -1;
@@ -53,6 +67,7 @@ struct RecorderEvent {
   TakeMode mode = TakeMode::kContinuous;
   int key = -1;
   std::vector<TakeKey> keys;
+  TakeGap gap;
 };
 
 class Recorder {
@@ -76,6 +91,8 @@ class Recorder {
   // Keyframe mode: adds (or replaces) a key at `time` (the timeline cursor).
   Status add_key(double time, const Pose& pose, const std::vector<int>& roots);
   Status add_key(TakeKey key);
+  // Continuous mode: records a gap in the samples of the take being recorded (times in take seconds).
+  Status add_gap(TakeGap gap);
 
   // Keyframe editing of a take that is not being recorded: adds (or replaces) a key at key.time.
   Status insert_key(int take_id, TakeKey key);

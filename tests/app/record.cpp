@@ -28,7 +28,10 @@ const Clip* find_clip(const Rig& rig, const std::string& name) {
 }
 
 // Records `rig` headless and checks the result; returns the largest driven-bone error in degrees.
-double record_and_check(const std::filesystem::path& rig_path, const std::string& tag) {
+// `faults`: the simulator's --faults argument ("" = a clean link); `bound`: the largest driven-bone error
+// allowed at the sample times, degrees.
+double record_and_check(const std::filesystem::path& rig_path, const std::string& tag,
+                        const std::string& faults = "", double bound = 0.5) {
   INFO(rig_path);
   REQUIRE(std::filesystem::exists(test::tangible_exe()));
   const auto dir = test::scratch_dir("record_" + tag);
@@ -39,7 +42,8 @@ double record_and_check(const std::filesystem::path& rig_path, const std::string
   INFO(reduce.output);
   REQUIRE(reduce.status == 0);
   auto rec = test::run_tangible("record " + test::quote(rig_path) + " --plan " + test::quote(plan_path) +
-                                " --simulate --motion samples -o " + test::quote(out));
+                                " --simulate --motion samples -o " + test::quote(out) +
+                                (faults.empty() ? "" : " --faults " + faults));
   INFO(rec.output);
   REQUIRE(rec.status == 0);
   CHECK(rec.output.find("animation: " + out.string()) != std::string::npos);
@@ -87,9 +91,9 @@ double record_and_check(const std::filesystem::path& rig_path, const std::string
     }
   }
   CHECK(checked > 0);
-  CHECK(worst < 0.5);
-  std::printf("record %-12s %zu samples, driven-bone max error %.4f deg\n", tag.c_str(), plan->samples.size(),
-              worst);
+  CHECK(worst < bound);
+  std::printf("record %-12s %zu samples, driven-bone max error %.4f deg%s\n", tag.c_str(),
+              plan->samples.size(), worst, faults.empty() ? "" : (" (faults " + faults + ")").c_str());
   return worst;
 }
 
@@ -124,4 +128,28 @@ TEST_CASE("headless record of two corpus characters", "[record][corpus]") {
   TANGIBLE_REQUIRE_CORPUS();
   record_and_check(test::corpus_dir() / "KhronosFox/Fox.glb", "fox");
   record_and_check(test::corpus_dir() / "QuaterniusDragon/Dragon.glb", "qdragon");
+}
+
+// Issue 16: a lossy link (1% of bytes corrupted, 1% dropped) still gives a take whose driven bones are within
+// 0.5 degrees of the plan at the sample times: keys come only from genuine DATA messages, timed by the
+// device's sample clock, never a stale value repeated.
+TEST_CASE("headless record over a lossy link stays within half a degree", "[record][faults]") {
+  for (const char* name : {"dragon", "horse", "scorpion", "dancer"})
+    record_and_check(test::source_dir() / "assets" / (std::string(name) + ".glb"), std::string("lossy_") + name,
+                     "corrupt=1%,drop=1%");
+}
+
+// Not yet at issue 16's 0.5 degrees on three corpus rigs (Apatosaurus 0.67, Dragon 0.69, Wolf 0.89 with the
+// default key reduction): a key waits until every part has a new sample, so with about a quarter of the
+// messages lost keys come every ~75 ms and the glTF interpolation across the gaps misses the curve at some
+// sample times. Held at 1 degree here against regressions (the previous recorder was 4 to 8 degrees off).
+TEST_CASE("headless record of the corpus characters over a lossy link", "[record][faults][corpus]") {
+  TANGIBLE_REQUIRE_CORPUS();
+  for (const char* path :
+       {"KhronosFox/Fox.glb", "QuaterniusApatosaurus/Apatosaurus.glb", "QuaterniusDragon/Dragon.glb",
+        "QuaterniusHorse/Horse.glb", "QuaterniusSnake/Snake.glb", "QuaterniusWolf/Wolf.glb",
+        "RiggedFigure/RiggedFigure.glb", "RiggedSimple/RiggedSimple.glb", "RobotExpressive/RobotExpressive.glb"}) {
+    const std::filesystem::path p = test::corpus_dir() / path;
+    record_and_check(p, "lossy_" + p.stem().string(), "corrupt=1%,drop=1%", 1.0);
+  }
 }

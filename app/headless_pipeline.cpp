@@ -7,6 +7,7 @@
 #include "app/assets_dir.h"
 #include "app/instructions_export.h"
 #include "app/live_session.h"
+#include "app/output_location.h"
 #include "core/reduction/reduction.h"
 #include "io/gltf_import.h"
 #include "io/kit_json.h"
@@ -24,6 +25,13 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 }  // namespace
+
+std::string default_pipeline_out_dir(const std::string& rig) {
+  namespace fs = std::filesystem;
+  const std::string folder = output_folder_for(rig);
+  if (folder.rfind(user_output_root(), 0) == 0) return folder;
+  return (fs::path(folder) / (fs::path(rig).stem().string() + "-tangible-out")).string();
+}
 
 int run_headless_pipeline(const std::string& rig_path, const std::string& out_dir) {
   namespace fs = std::filesystem;

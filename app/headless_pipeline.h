@@ -9,4 +9,9 @@ namespace tangible::app {
 
 int run_headless_pipeline(const std::string& rig, const std::string& out_dir);
 
+// Where the outputs go when no folder is given: "<folder of rig>/<stem>-tangible-out" when that folder is
+// the user's and writable, else the per-user folder $XDG_DATA_HOME/tangible/<stem> (app/output_location.h),
+// never the program's own folders (the bundled demo characters live there).
+std::string default_pipeline_out_dir(const std::string& rig);
+
 }  // namespace tangible::app

@@ -2,9 +2,11 @@
 
 #include <cstdio>
 #include <filesystem>
-
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "app/caption_text.h"
+#include "app/part_names.h"
+#include "app/ui_font_file.h"
 #include "core/device/device_layout.h"
 #include "io/booklet_html.h"
 #include "render/character_scene.h"
@@ -15,12 +17,16 @@
 namespace tangible::app {
 namespace {
 
-// stb_easy_font draws ASCII only: spell the degree sign, wrap long lines.
+// stb_easy_font (the fallback without a TrueType font) draws ASCII only: spell the degree sign and the
+// middle dot, wrap long lines.
 std::string picture_text(const std::string& text, size_t width = 72) {
   std::string ascii;
   for (size_t i = 0; i < text.size(); ++i) {
     if (text.compare(i, 2, "\xC2\xB0") == 0) {
       ascii += " deg";
+      ++i;
+    } else if (text.compare(i, 2, "\xC2\xB7") == 0) {  // the middle dot of part names
+      ascii += '-';
       ++i;
     } else if (static_cast<unsigned char>(text[i]) < 0x80) {
       ascii += text[i];
@@ -47,6 +53,22 @@ std::string picture_text(const std::string& text, size_t width = 72) {
   return out;
 }
 
+// Renders one picture with its caption: in the window's TrueType font when one is installed (drawn onto the
+// image), else in the renderer's built-in ASCII pixel font.
+Result<render::Image> captioned_image(render::SceneRenderer& scene, const render::OrbitCamera& camera,
+                                      const InstructionsExportOptions& options, const std::string& title,
+                                      const std::string& text) {
+  static const std::string font = ui_font_file();
+  if (font.empty())
+    return render::render_instruction_image(scene, camera, options.width, options.height,
+                                            {picture_text(title, 1000), picture_text(text)}, options.samples);
+  auto image =
+      render::render_instruction_image(scene, camera, options.width, options.height, {}, options.samples);
+  if (!image) return image;
+  if (Status s = draw_caption(*image, font, title, text); !s) return Error{s.error()};
+  return image;
+}
+
 glm::mat4 millimetres_to_metres() { return glm::scale(glm::mat4(1.0f), glm::vec3(0.001f)); }
 
 }  // namespace
@@ -60,8 +82,8 @@ std::string resolve_plan_rig(const Plan& plan, const std::string& plan_path) {
   return fs::exists(beside) ? beside.string() : rig.string();
 }
 
-Result<InstructionsExportReport> export_instructions(const Plan& plan, const Rig* rig, const std::string& rig_name,
-                                                     const std::string& out_dir,
+Result<InstructionsExportReport> export_instructions(const Plan& plan, const Rig* rig,
+                                                     const std::string& rig_name, const std::string& out_dir,
                                                      const InstructionsExportOptions& options) {
   namespace fs = std::filesystem;
   Result<AssemblyInstructions> steps = assembly_steps(plan, rig ? &rig->skeleton : nullptr);
@@ -80,8 +102,8 @@ Result<InstructionsExportReport> export_instructions(const Plan& plan, const Rig
   io::BookletInfo info;
   info.title = "Assembly instructions" + (rig_name.empty() ? std::string() : " for " + rig_name);
   info.facts.push_back("Kit: " + plan.kit.name + " (" + std::to_string(plan.kit.joints) + " joints)");
-  info.facts.push_back(std::to_string(steps->steps.size()) + " parts, " + std::to_string(steps->steps.size()) +
-                       " steps; build from the base outward.");
+  info.facts.push_back(std::to_string(steps->steps.size()) + " parts, " +
+                       std::to_string(steps->steps.size()) + " steps; build from the base outward.");
 
   // Overview: the device beside the character, lines to the bones.
   {
@@ -96,7 +118,8 @@ Result<InstructionsExportReport> export_instructions(const Plan& plan, const Rig
       character = std::move(*created);
       character->set_marks(render::bone_marks_from_plan(plan, rig->skeleton.joint_count()));
       character->add_to(scene);
-      pass->view.model = render::device_beside_character(*layout, character->bounds_min(), character->bounds_max());
+      pass->view.model =
+          render::device_beside_character(*layout, character->bounds_min(), character->bounds_max());
       pass->view.links = render::bone_links(*renderer, *layout, pass->view.model, *rig);
       pass->view.label_scale = 1.6f;
       const auto dev = render::view_bounds(pass->view, plan);
@@ -108,11 +131,10 @@ Result<InstructionsExportReport> export_instructions(const Plan& plan, const Rig
     scene.add_pass(pass);
     render::OrbitCamera cam = render::camera_for(bounds, 0.25f, 0.22f);
     cam.distance /= 0.72f;  // the character and the device side by side fill a box well: no tightening
-    auto image = render::render_instruction_image(
-        scene, cam, options.width, options.height,
-        {"Overview", picture_text("The device in its rest pose" +
-                                  std::string(rig ? ", beside the character; lines join parts to bones." : "."))},
-        options.samples);
+    auto image =
+        captioned_image(scene, cam, options, "Overview",
+                        "The device in its rest pose" +
+                            std::string(rig ? ", beside the character; lines join parts to bones." : "."));
     if (!image) return Error{image.error()};
     const std::string path = (fs::path(out_dir) / "overview.png").string();
     if (Status s = render::write_png(path, *image); !s) return Error{s.error()};
@@ -136,14 +158,15 @@ Result<InstructionsExportReport> export_instructions(const Plan& plan, const Rig
     const glm::vec3 centre = 0.5f * (b.first + b.second), half = glm::max(0.5f * (b.second - b.first), 0.05f);
     b = {centre - half, centre + half};
     const render::OrbitCamera cam = render::camera_for(b, options.yaw, options.pitch);
-    const std::string title = "Step " + std::to_string(i + 1) + " of " + std::to_string(count) + ": " + s.label;
+    const std::string title = "Step " + std::to_string(i + 1) + " of " + std::to_string(count) + ": " +
+                              part_display_name(plan, s.part, rig ? &rig->skeleton : nullptr);
     const std::string text = s.text + (s.set_rest ? " " + s.rest_text : "");
-    auto image = render::render_instruction_image(scene, cam, options.width, options.height,
-                                                  {title, picture_text(text)}, options.samples);
+    auto image = captioned_image(scene, cam, options, title, text);
     if (!image) return Error{image.error()};
     char name[32];
     std::snprintf(name, sizeof name, "step-%02d.png", i + 1);
-    if (Status st = render::write_png((fs::path(out_dir) / name).string(), *image); !st) return Error{st.error()};
+    if (Status st = render::write_png((fs::path(out_dir) / name).string(), *image); !st)
+      return Error{st.error()};
     info.step_images.push_back(name);
     ++report.images;
   }

@@ -8,6 +8,7 @@
 #include "app/assets_dir.h"
 #include "app/command.h"
 #include "app/main_job.h"
+#include "app/version.h"
 
 namespace tangible::app {
 
@@ -23,7 +24,7 @@ int main(int argc, char** argv) {
   CLI::App cli{
       "Tangible: animate a rigged glTF character with a small modular physical controller.\n"
       "Without a command, opens the window on FILE (default: the bundled demo dragon)."};
-  cli.set_version_flag("--version", "tangible 0.1.0");
+  cli.set_version_flag("--version", std::string("tangible ") + kTangibleVersion);
   MainJobOptions main_opts;
   cli.add_option("file", main_opts.file, "Character (.glb/.gltf) or project (.tangible.json) to open");
   cli.add_option("--screenshot", main_opts.screenshot,
@@ -32,11 +33,18 @@ int main(int argc, char** argv) {
   cli.add_option("--bench-frames", main_opts.bench_frames, "Render N frames and print the median frame time");
   cli.add_flag("--auto-reduce", main_opts.auto_reduce,
                "Window: run the reduction once open (with --screenshot: wait)");
+  cli.add_option("--script", main_opts.script,
+                 "Window: run the actions of this file (click, drag, key, wait, screenshot, probe, expect), "
+                 "then exit (non-zero when one fails; syntax in app/gui/README.md)");
   cli.add_option("--tab", main_opts.tab, "Window: tab to show once ready")
-      ->check(CLI::IsMember({"inspect", "kit", "reduce", "instructions", "live"}));
+      ->check(CLI::IsMember({"inspect", "kit", "reduce", "instructions", "live", "pose"}));
+  cli.add_option("--ui-scale", main_opts.ui_scale,
+                 "Window: size of text and widgets (1 = 96 dpi; default: the monitor's content scale)")
+      ->check(CLI::Range(0.5f, 4.0f));
   cli.add_flag("--headless", main_opts.headless, "Run the headless main job even when a display exists");
   cli.add_option("--out", main_opts.out_dir,
-                 "Output folder of the headless main job (default ./tangible-out)");
+                 "Output folder of the headless main job (default: beside FILE, or "
+                 "$XDG_DATA_HOME/tangible/<name> for the bundled characters)");
 
   std::map<const CLI::App*, Runner> runners;
   for (const CommandSpec& spec : command_registry()) {

@@ -19,7 +19,8 @@ int run_main_job(const MainJobOptions& options) {
   }
   std::fprintf(stderr, "tangible: %s; running the headless pipeline on %s\n",
                options.headless ? "--headless given" : "no display found", file.c_str());
-  return run_headless_pipeline(file, options.out_dir);
+  return run_headless_pipeline(file,
+                               options.out_dir.empty() ? default_pipeline_out_dir(file) : options.out_dir);
 }
 
 }  // namespace tangible::app

@@ -13,7 +13,9 @@ struct MainJobOptions {
   std::string tab;         // window: tab to show once ready (inspect, kit, reduce, instructions, live)
   bool headless = false;   // force the headless pipeline
   bool auto_reduce = false; // window: press Reduce once it opens (tests, docs screenshots)
-  std::string out_dir = "tangible-out";
+  std::string script;      // window: file of scripted actions (app/gui/ui_script.h); exit status = its outcome
+  float ui_scale = 0.0f;   // window: > 0 replaces the monitor's content scale (tests: 2 under xvfb)
+  std::string out_dir;     // headless outputs; "" = default_pipeline_out_dir(file)
 };
 
 // Opens the window when a display exists (and `headless` is false), else runs the headless pipeline.

@@ -60,6 +60,32 @@ Result<Project> parse_project(const std::string& text, const std::string& where)
       p.sample_clips.push_back(j["sample_clips"][i].get<std::string>());
     }
   }
+  if (j.contains("reduction_seconds")) {
+    if (!j["reduction_seconds"].is_number() || j["reduction_seconds"].get<double>() < 0)
+      return Error{where + ": reduction_seconds: expected a number of seconds >= 0"};
+    p.reduction_seconds = j["reduction_seconds"].get<double>();
+  }
+  if (j.contains("curve") && !j["curve"].is_null()) {
+    if (!j["curve"].is_array()) return Error{where + ": curve: expected an array of points"};
+    for (size_t i = 0; i < j["curve"].size(); ++i) {
+      const json& c = j["curve"][i];
+      const std::string at = where + ": curve[" + std::to_string(i) + "]";
+      if (!c.is_object() || !c.contains("joints") || !c["joints"].is_number_integer() ||
+          c["joints"].get<int>() < 0)
+        return Error{at + ": expected {\"joints\": n >= 0, \"error\": ..., \"ratio\": ...}"};
+      CurvePoint point;
+      point.joints = c["joints"].get<int>();
+      for (auto [name, out] : {std::pair<const char*, double*>{"error", &point.error},
+                               {"ratio", &point.ratio},
+                               {"position_ratio", &point.position_ratio},
+                               {"greedy_ratio", &point.greedy_ratio}}) {
+        if (!c.contains(name)) continue;
+        if (!c[name].is_number()) return Error{at + ": " + name + ": expected a number"};
+        *out = c[name].get<double>();
+      }
+      p.curve.push_back(point);
+    }
+  }
   if (j.contains("calibration")) p.calibration_json = j["calibration"].dump();
   if (j.contains("takes")) p.takes_json = j["takes"].dump();
   return p;
@@ -82,6 +108,14 @@ std::string project_to_json_text(const Project& p) {
   j["kit_source"] = p.kit_source;
   j["plan"] = p.plan;
   j["sample_clips"] = p.sample_clips;
+  j["reduction_seconds"] = p.reduction_seconds;
+  j["curve"] = json::array();
+  for (const CurvePoint& c : p.curve)
+    j["curve"].push_back({{"joints", c.joints},
+                          {"error", c.error},
+                          {"ratio", c.ratio},
+                          {"position_ratio", c.position_ratio},
+                          {"greedy_ratio", c.greedy_ratio}});
   j["calibration"] = json::parse(p.calibration_json, nullptr, false);
   if (j["calibration"].is_discarded()) j["calibration"] = nullptr;
   j["takes"] = json::parse(p.takes_json, nullptr, false);

@@ -5,6 +5,9 @@
 //     "kit": { ...kit JSON (docs/kit-format.md)... }, "kit_source": "default.json",
 //     "plan": "Dragon.plan.json",           // relative; "" when not reduced yet
 //     "sample_clips": ["Flying", "Attack"], // clips whose keyframes count as sample poses
+//     "reduction_seconds": 12.5,            // wall time of the reduction that made the plan (0 = unknown)
+//     "curve": [{"joints": 0, "error": 3.1, "ratio": 1, "position_ratio": 1, "greedy_ratio": 1}, ...],
+//                                           // the error-vs-joints curve computed with the plan ([] = none)
 //     "calibration": null, "takes": [] }    // filled in by the live-mode features; kept verbatim
 #pragma once
 
@@ -13,6 +16,7 @@
 #include <vector>
 
 #include "core/device/kit.h"
+#include "core/reduction/reduction.h"
 #include "core/common/result.h"
 
 namespace tangible::io {
@@ -25,6 +29,8 @@ struct Project {
   std::string kit_source;                 // shipped kit file name the kit came from, "" when edited
   std::string plan;                       // plan file, as stored; "" = none
   std::vector<std::string> sample_clips;  // clip names; empty = all clips
+  double reduction_seconds = 0.0;         // wall time of the reduction (and curve) that made the plan
+  std::vector<CurvePoint> curve;          // error-vs-joints curve that came with the plan; empty = none
   std::string calibration_json = "null";  // verbatim JSON owned by later features
   std::string takes_json = "[]";
 };

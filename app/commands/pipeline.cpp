@@ -10,7 +10,7 @@ namespace tangible::app {
 namespace {
 
 struct PipelineOptions {
-  std::string rig, out = "tangible-out";
+  std::string rig, out;
 };
 
 RegisterCommand register_pipeline{
@@ -18,8 +18,14 @@ RegisterCommand register_pipeline{
      [](CLI::App& cmd) -> Runner {
        auto o = std::make_shared<PipelineOptions>();
        cmd.add_option("rig", o->rig, "Rigged character (default: the demo dragon)");
-       cmd.add_option("--out", o->out, "Output folder (default: tangible-out)");
-       return [o] { return run_headless_pipeline(o->rig.empty() ? demo_character_path() : o->rig, o->out); };
+       cmd.add_option(
+           "--out", o->out,
+           "Output folder (default: beside RIG as <name>-tangible-out, or $XDG_DATA_HOME/tangible/<name> "
+           "for the bundled characters)");
+       return [o] {
+         const std::string rig = o->rig.empty() ? demo_character_path() : o->rig;
+         return run_headless_pipeline(rig, o->out.empty() ? default_pipeline_out_dir(rig) : o->out);
+       };
      }}};
 
 }  // namespace

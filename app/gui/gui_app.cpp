@@ -1,14 +1,14 @@
-// The window loop: GLFW window (resizable, high-DPI aware), ImGui frame, panels, 3D view, screenshot and
-// frame-time benchmark. See README.md in this folder for the panel layout.
+// The window: run_gui opens it (GLFW window, high-DPI aware, ImGui with the TrueType font), runs the frame
+// loop (events, panels, 3D view, ImGui, swap), the test hooks (--auto-reduce, --tab, --screenshot, --script)
+// and the --bench-frames measurement (frame_bench.h), then tears it down. See README.md in this folder.
 #include "app/gui/gui_app.h"
 
 #include <malloc.h>
-#include <sys/resource.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <ctime>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -19,7 +19,11 @@
 #include <imgui.h>
 
 #include "app/assets_dir.h"
+#include "app/gui/frame_bench.h"
+#include "app/gui/layout_check.h"
 #include "app/gui/panels.h"
+#include "app/gui/ui_font.h"
+#include "app/gui/ui_script.h"
 #include "app/gui/workspace.h"
 #include "render/gl.h"
 #include "render/image_io.h"
@@ -39,8 +43,81 @@ void on_glfw_error(int code, const char* message) {
   std::fprintf(stderr, "tangible: GLFW %d: %s\n", code, message);
 }
 
-// Mouse and keys over the 3D view: left drag orbits, right/middle (or shift+left) drag pans, wheel zooms,
-// F frames the character, arrow keys orbit.
+// ---- Window and ImGui: set-up and teardown ----
+
+// Opens the 1280x800 window (times the UI scale when --ui-scale is given) with a GL 3.3 core context, and
+// sets `ui_scale`: --ui-scale, else the monitor's content scale (1 under xvfb), 1 for benchmarks.
+GLFWwindow* open_window(const MainJobOptions& options, float* ui_scale) {
+  glfwSetErrorCallback(on_glfw_error);
+  if (!glfwInit()) {
+    std::fprintf(stderr, "tangible: cannot open a window (no display?)\n");
+    return nullptr;
+  }
+  const bool bench = options.bench_frames > 0;
+  const bool forced = options.ui_scale > 0.0f;
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+  glfwWindowHint(GLFW_RESIZABLE, GLFW_TRUE);
+  // Benchmarks measure exactly 1280x800 framebuffer pixels; otherwise the window follows the monitor's scale
+  // (or the forced one: a window as a HiDPI monitor of that scale would give).
+  glfwWindowHint(GLFW_SCALE_TO_MONITOR, bench || forced ? GLFW_FALSE : GLFW_TRUE);
+  const float size_scale = forced && !bench ? options.ui_scale : 1.0f;
+  GLFWwindow* window = glfwCreateWindow(static_cast<int>(1280 * size_scale),
+                                        static_cast<int>(800 * size_scale), "Tangible", nullptr, nullptr);
+  if (!window) {
+    std::fprintf(stderr, "tangible: cannot create an OpenGL 3.3 core window\n");
+    glfwTerminate();
+    return nullptr;
+  }
+  glfwMakeContextCurrent(window);
+  glfwSwapInterval(bench || !options.screenshot.empty() || !options.script.empty() ? 0 : 1);
+  glfwSetDropCallback(window, on_drop);
+  float xscale = 1.0f, yscale = 1.0f;
+  glfwGetWindowContentScale(window, &xscale, &yscale);
+  *ui_scale = forced ? options.ui_scale : std::clamp(std::max(xscale, yscale), 1.0f, 4.0f);
+  return window;
+}
+
+void start_imgui(GLFWwindow* window, float ui_scale) {
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGuiIO& io = ImGui::GetIO();
+  io.IniFilename = nullptr;  // fixed layout: nothing to remember
+  ImGui::StyleColorsDark();
+  ImGui::GetStyle().ScaleAllSizes(ui_scale);
+  if (load_ui_font(io, ui_scale).empty())
+    std::fprintf(stderr, "tangible: no TrueType font found (fonts-dejavu-core): using ImGui's pixel font\n");
+  ImGui_ImplGlfw_InitForOpenGL(window, true);
+  ImGui_ImplOpenGL3_Init("#version 330 core");
+}
+
+void stop_window(GLFWwindow* window) {
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui_ImplGlfw_Shutdown();
+  ImGui::DestroyContext();
+  glfwDestroyWindow(window);
+  glfwTerminate();
+}
+
+// ImGui draws glyphs and panel backgrounds at whole pixels from a font atlas rasterised at the drawn size
+// (ui_font.cpp snaps glyphs to pixels), so bilinear sampling (the backend's default) gives the same pixels as
+// nearest at four times the texture reads, per pixel of every panel, on a software renderer. The atlas exists
+// after the first NewFrame.
+void nearest_font_sampling(const ImGuiIO& io) {
+  const auto texture = static_cast<GLuint>(reinterpret_cast<intptr_t>(io.Fonts->TexID));
+  if (texture == 0) return;
+  glBindTexture(GL_TEXTURE_2D, texture);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glBindTexture(GL_TEXTURE_2D, 0);
+}
+
+// ---- Input over the 3D view ----
+
+// Left drag orbits, right/middle (or shift+left) drag pans, wheel zooms, F frames the character, arrow keys
+// orbit.
 void viewport_input(Workspace& ws, float view_height_points) {
   const ImGuiIO& io = ImGui::GetIO();
   if (!io.WantCaptureMouse) {
@@ -61,16 +138,165 @@ void viewport_input(Workspace& ws, float view_height_points) {
   }
 }
 
-// ImGui draws glyphs and panel backgrounds at whole pixels from a font atlas rasterised at the drawn size, so
-// bilinear sampling (the backend's default) gives the same pixels as nearest at four times the texture reads,
-// per pixel of every panel, on a software renderer. The atlas exists after the first NewFrame.
-void nearest_font_sampling(const ImGuiIO& io) {
-  const auto texture = static_cast<GLuint>(reinterpret_cast<intptr_t>(io.Fonts->TexID));
-  if (texture == 0) return;
-  glBindTexture(GL_TEXTURE_2D, texture);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-  glBindTexture(GL_TEXTURE_2D, 0);
+// ---- Test hooks: --auto-reduce, --tab, --screenshot, --script ----
+
+class TestHooks {
+ public:
+  explicit TestHooks(const MainJobOptions& options) : options_(options) {}
+
+  // Loads the --script file; false (message printed) when it cannot be read.
+  bool load_script() {
+    if (options_.script.empty()) return true;
+    auto loaded = UiScript::load(options_.script);
+    if (!loaded) {
+      std::fprintf(stderr, "tangible: %s\n", loaded.error().c_str());
+      return false;
+    }
+    script_ = std::move(*loaded);
+    return true;
+  }
+  UiScript* script() { return script_.get(); }
+
+  // Before the workspace update: press Reduce at frame 2 (--auto-reduce), pick the --tab once ready.
+  void before_update(Workspace& ws, UiState& ui, int frame) {
+    if (options_.auto_reduce && !reduction_started_ && frame == 2) {
+      ui.select_tab = 2;
+      reduction_started_ = ws.start_reduction();
+      if (!reduction_started_) std::fprintf(stderr, "tangible: reduce: %s\n", ws.reduction_error.c_str());
+    }
+    if (frames_since_ready_ == 1 && !options_.tab.empty()) {
+      static const char* const kTabs[] = {"inspect", "kit", "reduce", "instructions", "live", "pose"};
+      for (int i = 0; i < 6; ++i)
+        if (options_.tab == kTabs[i]) ui.select_tab = i;
+    }
+  }
+
+  // After the frame is drawn (before the swap). True when the loop must end; `status` is then the exit
+  // status: the script's outcome, or the --screenshot (saved after `frames` frames, counted once an
+  // --auto-reduce reduction has finished).
+  bool after_render(Workspace& ws, int fb_w, int fb_h, int* status) {
+    if (script_ && !script_->after_render(ws, fb_w, fb_h)) {
+      *status = script_->exit_status();
+      return true;
+    }
+    const bool ready =
+        !options_.auto_reduce || (reduction_started_ && !ws.job.running() && !ws.job.finished());
+    if (ready) ++frames_since_ready_;
+    if (options_.screenshot.empty() || frames_since_ready_ < std::max(options_.frames, 1)) return false;
+    glFinish();
+    glReadBuffer(GL_BACK);
+    const render::Image image = render::read_framebuffer(fb_w, fb_h);
+    if (Status s = render::write_png(options_.screenshot, image); !s) {
+      std::fprintf(stderr, "tangible: %s\n", s.error().c_str());
+      *status = 1;
+    } else {
+      std::fprintf(stderr, "tangible: saved %s (%dx%d)%s%s\n", options_.screenshot.c_str(), fb_w, fb_h,
+                   ws.load_error.empty() ? "" : "; load error: ", ws.load_error.c_str());
+    }
+    if (options_.auto_reduce && !ws.plan) {
+      std::fprintf(stderr, "tangible: reduction gave no plan: %s\n", ws.reduction_error.c_str());
+      *status = 1;
+    }
+    return true;
+  }
+
+ private:
+  const MainJobOptions& options_;
+  std::unique_ptr<UiScript> script_;
+  bool reduction_started_ = false;
+  int frames_since_ready_ = 0;
+};
+
+// ---- One frame ----
+
+// Builds the panels (menu bar, side panel, timeline) and handles the 3D view's input.
+void build_ui(Workspace& ws, UiState& ui, UiScript* script) {
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui_ImplGlfw_NewFrame();
+  if (script) script->before_imgui_frame(ImGui::GetIO());
+  ImGui::NewFrame();
+  if (script) script->after_imgui_new_frame();
+  draw_menu_bar(ws, ui);
+  draw_side_panel(ws, ui);
+  draw_timeline(ws, ui);
+  const ImGuiViewport* vp = ImGui::GetMainViewport();
+  const float top_pt = vp->WorkPos.y - vp->Pos.y;
+  viewport_input(ws, std::max(vp->Size.y - top_pt - ui.timeline_height * ui.ui_scale, 1.0f));
+  layout_check_frame_end();
+  if (script) script->after_widgets(ws);
+  ImGui::Render();
+}
+
+// Clears the window and draws the 3D view right of the side panel, between the menu bar and the timeline.
+void draw_scene(GLFWwindow* window, Workspace& ws, const UiState& ui, double seconds, int* fb_w, int* fb_h) {
+  const ImGuiIO& io = ImGui::GetIO();
+  glfwGetFramebufferSize(window, fb_w, fb_h);
+  const float sx = io.DisplaySize.x > 0 ? *fb_w / io.DisplaySize.x : 1.0f;
+  const float sy = io.DisplaySize.y > 0 ? *fb_h / io.DisplaySize.y : 1.0f;
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glViewport(0, 0, *fb_w, *fb_h);
+  glClearColor(0.1f, 0.1f, 0.11f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  if (!ws.has_character()) return;
+  ws.scene().skeleton_pass().enabled = ui.show_skeleton;
+  ws.scene().grid_pass().enabled = ui.show_grid;
+  ws.scene().mesh_pass().opacity = ui.mesh_opacity;
+  const ImGuiViewport* vp = ImGui::GetMainViewport();
+  const float top_pt = vp->WorkPos.y - vp->Pos.y;
+  const int x = static_cast<int>(ui.side_panel_width * ui.ui_scale * sx);
+  const int y = static_cast<int>(ui.timeline_height * ui.ui_scale * sy);
+  const int w = *fb_w - x, h = *fb_h - y - static_cast<int>(top_pt * sy);
+  if (w <= 0 || h <= 0) return;
+  ws.view_aspect = static_cast<float>(w) / static_cast<float>(h);
+  ws.renderer.render(ws.camera, x, y, w, h, ui.ui_scale * sx, seconds);
+}
+
+// The loop until Quit (confirmed), the end of a script or screenshot, or the benchmark's last frame.
+int run_frames(GLFWwindow* window, Workspace& ws, UiState& ui, TestHooks& hooks, FrameBench& bench) {
+  using Clock = FrameBench::Clock;
+  int status = 0;
+  int frame = 0;
+  auto last = Clock::now();
+  const auto started = last;
+  while (!ui.quit) {
+    const auto t0 = Clock::now();
+    bench.begin_frame(t0);
+    const double dt = std::min(std::chrono::duration<double>(t0 - last).count(), 0.1);
+    last = t0;
+    glfwPollEvents();
+    if (glfwWindowShouldClose(window)) {  // the window's close button: Quit, asking first
+      glfwSetWindowShouldClose(window, GLFW_FALSE);
+      request_action(ws, ui, GuardedAction::kQuit);
+    }
+    if (!g_dropped.empty()) {
+      request_action(ws, ui, GuardedAction::kOpen, g_dropped.front());
+      g_dropped.clear();
+    }
+    hooks.before_update(ws, ui, frame);
+    ws.poll_reduction();
+    bench.phase(FrameBench::kUpdate, Clock::now());
+    const double step_dt = bench.enabled() || hooks.script() ? 1.0 / 60.0 : dt;  // scripts: the same clock
+    ws.update(step_dt);
+    update_live(ui.live, ws, step_dt);  // the live pose overrides the workspace's pose
+    bench.phase(FrameBench::kUiBuild, Clock::now());
+    build_ui(ws, ui, hooks.script());
+    if (frame == 0) nearest_font_sampling(ImGui::GetIO());
+    bench.phase(FrameBench::kScene, Clock::now());
+    int fb_w = 0, fb_h = 0;
+    draw_scene(window, ws, ui, std::chrono::duration<double>(t0 - started).count(), &fb_w, &fb_h);
+    bench.phase(FrameBench::kUiDraw, Clock::now());
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    bench.phase(FrameBench::kPresent, Clock::now());
+    if (hooks.after_render(ws, fb_w, fb_h, &status)) break;
+    glfwSwapBuffers(window);
+    if (bench.enabled()) {
+      glFinish();
+      bench.end_frame(Clock::now());
+      if (bench.done()) break;
+    }
+    ++frame;
+  }
+  return status;
 }
 
 }  // namespace
@@ -81,220 +307,34 @@ int run_gui(const MainJobOptions& options) {
   // drawing (seen as 3x the UI thread's time in some layouts). Keep that memory instead.
   mallopt(M_MMAP_THRESHOLD, 32 << 20);
   mallopt(M_TRIM_THRESHOLD, 512 << 20);
-  glfwSetErrorCallback(on_glfw_error);
-  if (!glfwInit()) {
-    std::fprintf(stderr, "tangible: cannot open a window (no display?)\n");
-    return 1;
-  }
-  const bool bench = options.bench_frames > 0;
-  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
-  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
-  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
-  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
-  glfwWindowHint(GLFW_RESIZABLE, GLFW_TRUE);
-  // Benchmarks measure exactly 1280x800 framebuffer pixels; otherwise the window follows the monitor's scale.
-  glfwWindowHint(GLFW_SCALE_TO_MONITOR, bench ? GLFW_FALSE : GLFW_TRUE);
-  GLFWwindow* window = glfwCreateWindow(1280, 800, "Tangible", nullptr, nullptr);
-  if (!window) {
-    std::fprintf(stderr, "tangible: cannot create an OpenGL 3.3 core window\n");
-    glfwTerminate();
-    return 1;
-  }
-  glfwMakeContextCurrent(window);
-  glfwSwapInterval(bench || !options.screenshot.empty() ? 0 : 1);
-  glfwSetDropCallback(window, on_drop);
-
-  float xscale = 1.0f, yscale = 1.0f;
-  glfwGetWindowContentScale(window, &xscale, &yscale);
-  const float ui_scale = std::clamp(std::max(xscale, yscale), 1.0f, 4.0f);
-
-  IMGUI_CHECKVERSION();
-  ImGui::CreateContext();
-  ImGuiIO& io = ImGui::GetIO();
-  io.IniFilename = nullptr;  // fixed layout: nothing to remember
-  ImGui::StyleColorsDark();
-  ImGui::GetStyle().ScaleAllSizes(ui_scale);
-  ImFontConfig font;
-  font.SizePixels = 13.0f * ui_scale;
-  io.Fonts->AddFontDefault(&font);
-  ImGui_ImplGlfw_InitForOpenGL(window, true);
-  ImGui_ImplOpenGL3_Init("#version 330 core");
-
+  float ui_scale = 1.0f;
+  GLFWwindow* window = open_window(options, &ui_scale);
+  if (!window) return 1;
+  start_imgui(window, ui_scale);
   int status = 0;
   {
     Workspace ws;
     UiState ui;
     ui.ui_scale = ui_scale;
-    const std::string file = options.file.empty() ? demo_character_path() : options.file;
-    ws.open(file);
-
-    std::vector<double> frame_ms;
-    double cpu_at_warmup = 0.0;  // process CPU seconds (all threads, llvmpipe's included)
-    const auto cpu_seconds = [] {
-      rusage u{};
-      getrusage(RUSAGE_SELF, &u);
-      return u.ru_utime.tv_sec + u.ru_stime.tv_sec + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
-    };
-    const auto thread_cpu_seconds = [] {
-      timespec t{};
-      clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-      return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-    };
-    double main_cpu_at_warmup = 0.0;  // this (the UI) thread only: the rest is llvmpipe's raster threads
-    // Wall-time split of each measured frame, in the order the loop runs them (milliseconds).
-    enum Phase { kUpdate, kUiBuild, kScene, kUiDraw, kPresent, kPhases };
-    static const char* const kPhaseNames[kPhases] = {"pose update", "UI build", "scene draw calls",
-                                                     "UI draw calls", "raster+swap"};
-    std::vector<double> phase_ms[kPhases];
-    const auto phase_clock = [] { return std::chrono::steady_clock::now(); };
-    const auto ms_between = [](auto a, auto b) {
-      return std::chrono::duration<double, std::milli>(b - a).count();
-    };
-    const int warmup = 10;
-    int frame = 0, frames_since_ready = 0;
-    bool reduction_started = false;
-    auto last = std::chrono::steady_clock::now();
-    const auto started = last;
-    while (!glfwWindowShouldClose(window) && !ui.quit) {
-      const auto t0 = std::chrono::steady_clock::now();
-      const double dt = std::min(std::chrono::duration<double>(t0 - last).count(), 0.1);
-      last = t0;
-      glfwPollEvents();
-      if (!g_dropped.empty()) {
-        ws.open(g_dropped.front());
-        g_dropped.clear();
-      }
-      // Scripted UI action for tests and docs: press Reduce once the window is up.
-      if (options.auto_reduce && !reduction_started && frame == 2) {
-        ui.select_tab = 2;
-        reduction_started = ws.start_reduction();
-        if (!reduction_started) std::fprintf(stderr, "tangible: reduce: %s\n", ws.reduction_error.c_str());
-      }
-      ws.poll_reduction();
-      if (frames_since_ready == 1 && !options.tab.empty()) {
-        static const char* const kTabs[] = {"inspect", "kit", "reduce", "instructions", "live"};
-        for (int i = 0; i < 5; ++i)
-          if (options.tab == kTabs[i]) ui.select_tab = i;
-      }
-      const auto t_update = phase_clock();
-      ws.update(bench ? 1.0 / 60.0 : dt);
-      update_live(ui.live, ws, bench ? 1.0 / 60.0 : dt);  // the live pose overrides the workspace's pose
-      const auto t_ui = phase_clock();
-
-      ImGui_ImplOpenGL3_NewFrame();
-      ImGui_ImplGlfw_NewFrame();
-      ImGui::NewFrame();
-      draw_menu_bar(ws, ui);
-      draw_side_panel(ws, ui);
-      draw_timeline(ws, ui);
-      const ImGuiViewport* vp = ImGui::GetMainViewport();
-      const float left_pt = ui.side_panel_width * ui.ui_scale;
-      const float bottom_pt = ui.timeline_height * ui.ui_scale;
-      const float top_pt = vp->WorkPos.y - vp->Pos.y;
-      viewport_input(ws, std::max(vp->Size.y - top_pt - bottom_pt, 1.0f));
-      ImGui::Render();
-      if (frame == 0) nearest_font_sampling(io);
-      const auto t_scene = phase_clock();
-
-      int fb_w = 0, fb_h = 0;
-      glfwGetFramebufferSize(window, &fb_w, &fb_h);
-      const float sx = io.DisplaySize.x > 0 ? fb_w / io.DisplaySize.x : 1.0f;
-      const float sy = io.DisplaySize.y > 0 ? fb_h / io.DisplaySize.y : 1.0f;
-      glBindFramebuffer(GL_FRAMEBUFFER, 0);
-      glViewport(0, 0, fb_w, fb_h);
-      glClearColor(0.1f, 0.1f, 0.11f, 1.0f);
-      glClear(GL_COLOR_BUFFER_BIT);
-      if (ws.has_character()) {
-        ws.scene().skeleton_pass().enabled = ui.show_skeleton;
-        ws.scene().grid_pass().enabled = ui.show_grid;
-        ws.scene().mesh_pass().opacity = ui.mesh_opacity;
-        const int x = static_cast<int>(left_pt * sx), y = static_cast<int>(bottom_pt * sy);
-        const int w = fb_w - x, h = fb_h - y - static_cast<int>(top_pt * sy);
-        if (w > 0 && h > 0) ws.view_aspect = static_cast<float>(w) / static_cast<float>(h);
-        if (w > 0 && h > 0)
-          ws.renderer.render(ws.camera, x, y, w, h, ui.ui_scale * sx,
-                             std::chrono::duration<double>(t0 - started).count());
-      }
-      const auto t_ui_draw = phase_clock();
-      ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-      const auto t_present = phase_clock();
-
-      // Screenshot: after `frames` frames (counted once an --auto-reduce reduction has finished).
-      const bool ready =
-          !options.auto_reduce || (reduction_started && !ws.job.running() && !ws.job.finished());
-      if (ready) ++frames_since_ready;
-      if (!options.screenshot.empty() && frames_since_ready >= std::max(options.frames, 1)) {
-        glFinish();
-        glReadBuffer(GL_BACK);
-        const render::Image image = render::read_framebuffer(fb_w, fb_h);
-        if (Status s = render::write_png(options.screenshot, image); !s) {
-          std::fprintf(stderr, "tangible: %s\n", s.error().c_str());
-          status = 1;
-        } else {
-          std::fprintf(stderr, "tangible: saved %s (%dx%d)%s%s\n", options.screenshot.c_str(), fb_w, fb_h,
-                       ws.load_error.empty() ? "" : "; load error: ", ws.load_error.c_str());
-        }
-        if (options.auto_reduce && !ws.plan) {
-          std::fprintf(stderr, "tangible: reduction gave no plan: %s\n", ws.reduction_error.c_str());
-          status = 1;
-        }
-        break;
-      }
-      glfwSwapBuffers(window);
-      if (bench) {
-        glFinish();
-        const auto t_end = phase_clock();
-        const double ms = ms_between(t0, t_end);
-        if (frame == warmup - 1) {
-          cpu_at_warmup = cpu_seconds();
-          main_cpu_at_warmup = thread_cpu_seconds();
-        }
-        if (frame >= warmup) {
-          frame_ms.push_back(ms);
-          const decltype(t0) marks[kPhases + 1] = {t_update, t_ui, t_scene, t_ui_draw, t_present, t_end};
-          for (int p = 0; p < kPhases; ++p) phase_ms[p].push_back(ms_between(marks[p], marks[p + 1]));
-        }
-        if (static_cast<int>(frame_ms.size()) >= options.bench_frames) break;
-      }
-      ++frame;
-    }
-    if (bench && !frame_ms.empty()) {
-      std::vector<double> sorted = frame_ms;
-      std::sort(sorted.begin(), sorted.end());
-      const double median = sorted[sorted.size() / 2];
-      int fb_w = 0, fb_h = 0;
-      glfwGetFramebufferSize(window, &fb_w, &fb_h);
-      // CPU time per frame tells how much of the wall time is ours when other processes share the cores.
-      const double cpu_ms = 1000.0 * (cpu_seconds() - cpu_at_warmup) / static_cast<double>(sorted.size());
-      const double main_cpu_ms =
-          1000.0 * (thread_cpu_seconds() - main_cpu_at_warmup) / static_cast<double>(sorted.size());
-      std::printf(
-          "median frame time %.2f ms (%.0f fps) over %zu frames at %dx%d; %.2f ms CPU per frame (all "
-          "threads); renderer %s\n",
-          median, 1000.0 / median, sorted.size(), fb_w, fb_h, cpu_ms,
-          reinterpret_cast<const char*>(glGetString(GL_RENDERER)));
-      // Where the time goes: medians of each phase (they need not add up to the median frame exactly).
-      // llvmpipe shades vertices inside the draw calls on this thread and rasterises at swap on its own
-      // threads.
-      std::printf("  per frame: %.2f ms CPU on the UI thread, %.2f ms on llvmpipe's threads; median wall ms:",
-                  main_cpu_ms, std::max(cpu_ms - main_cpu_ms, 0.0));
-      for (int p = 0; p < kPhases; ++p) {
-        std::vector<double>& v = phase_ms[p];
-        std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
-        std::printf("%s %s %.2f", p ? "," : "", kPhaseNames[p], v[v.size() / 2]);
-      }
-      std::printf("\n");
-    }
-    if (!ws.load_error.empty() && (bench || !options.screenshot.empty())) {
-      std::fprintf(stderr, "tangible: error: %s\n", ws.load_error.c_str());
+    ws.open(options.file.empty() ? demo_character_path() : options.file);
+    TestHooks hooks(options);
+    FrameBench bench(options.bench_frames);
+    if (!hooks.load_script()) {
       status = 1;
+    } else {
+      status = run_frames(window, ws, ui, hooks, bench);
+      if (bench.enabled()) {
+        int fb_w = 0, fb_h = 0;
+        glfwGetFramebufferSize(window, &fb_w, &fb_h);
+        bench.print(fb_w, fb_h);
+      }
+      if (!ws.load_error.empty() && (bench.enabled() || !options.screenshot.empty())) {
+        std::fprintf(stderr, "tangible: error: %s\n", ws.load_error.c_str());
+        status = 1;
+      }
     }
-  }
-  ImGui_ImplOpenGL3_Shutdown();
-  ImGui_ImplGlfw_Shutdown();
-  ImGui::DestroyContext();
-  glfwDestroyWindow(window);
-  glfwTerminate();
+  }  // the workspace and the panels' GL resources go before the context
+  stop_window(window);
   return status;
 }
 

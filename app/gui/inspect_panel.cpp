@@ -6,7 +6,9 @@
 
 #include <imgui.h>
 
+#include "app/gui/layout_check.h"
 #include "app/gui/panels.h"
+#include "app/gui/ui_script.h"
 
 namespace tangible::app {
 
@@ -40,6 +42,7 @@ void rig_summary(const Rig& rig) {
                      std::to_string(r.computed_normals) + " computed normals");
     if (r.rigid_mesh_vertices) row("rigid", std::to_string(r.rigid_mesh_vertices) + " vertices on joints");
     for (const auto& note : r.notes) row("note", note);
+    layout_check_table("Inspect/summary");
     ImGui::EndTable();
   }
 }
@@ -73,13 +76,15 @@ void draw_inspect_tab(Workspace& ws, UiState&) {
         if (ImGui::SliderInt("##sample", &shown, 1, n, "pose %d")) ws.sample_cursor = shown - 1;
         const SamplePose& sp = rig.samples[used[std::clamp(ws.sample_cursor, 0, n - 1)]];
         const std::string clip = sp.clip >= 0 && sp.clip < static_cast<int>(rig.clips.size()) ? rig.clips[sp.clip].name : "?";
-        ImGui::Text("%d of %d: %s at %.3f s", ws.sample_cursor + 1, n, clip.c_str(), sp.time);
+        ImGui::TextWrapped("%d of %d: %s at %.2f s", ws.sample_cursor + 1, n, clip.c_str(), sp.time);
       }
     }
   }
 
   if (ImGui::CollapsingHeader("Clips", ImGuiTreeNodeFlags_DefaultOpen)) {
-    ImGui::TextDisabled("Ticked clips give the sample poses the reduction uses.");
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
+    ImGui::TextWrapped("Ticked clips give the sample poses the reduction uses. Click a name to play it.");
+    ImGui::PopStyleColor();
     if (ImGui::SmallButton("all")) std::fill(ws.clip_used.begin(), ws.clip_used.end(), 1);
     ImGui::SameLine();
     if (ImGui::SmallButton("none")) std::fill(ws.clip_used.begin(), ws.clip_used.end(), 0);
@@ -98,18 +103,27 @@ void draw_inspect_tab(Workspace& ws, UiState&) {
         if (ImGui::Checkbox("##use", &used)) ws.clip_used[c] = used ? 1 : 0;
         ImGui::TableNextColumn();
         const bool playing = ws.source == PoseSource::kClip && ws.playback.clip == static_cast<int>(c);
-        if (ImGui::Selectable(clip.name.c_str(), playing)) {
+        // Long names are cut to the column with "..."; the whole name is in the tooltip.
+        std::string shown = clip.name;
+        const float column = ImGui::GetContentRegionAvail().x;
+        if (ImGui::CalcTextSize(shown.c_str()).x > column) {
+          while (!shown.empty() && ImGui::CalcTextSize((shown + "...").c_str()).x > column) shown.pop_back();
+          shown += "...";
+        }
+        if (ImGui::Selectable((shown + "##clip").c_str(), playing)) {
           ws.source = PoseSource::kClip;
           ws.playback.clip = static_cast<int>(c);
           ws.playback.time = 0.0;
           ws.playback.playing = true;
         }
+        if (shown != clip.name && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", clip.name.c_str());
         ImGui::TableNextColumn();
         ImGui::Text("%zu", clip.key_times.size());
         ImGui::TableNextColumn();
         ImGui::Text("%.2f", clip.duration);
         ImGui::PopID();
       }
+      layout_check_table("Inspect/clips");
       ImGui::EndTable();
     }
   }
@@ -127,6 +141,17 @@ void draw_timeline(Workspace& ws, UiState& ui) {
                ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings);
   if (!ws.has_character() || ws.rig().clips.empty()) {
     ImGui::TextDisabled(ws.has_character() ? "this character has no clips" : "no character");
+    ImGui::End();
+    return;
+  }
+  const char* driver = ws.live_drives_pose ? "device" : ws.puppet_drives_pose ? "puppet" : "clip";
+  if (ScriptRegistry& r = script_registry(); r.active()) r.publish("timeline.driver", std::string(driver));
+  if (ws.live_drives_pose || ws.puppet_drives_pose) {
+    // Always clear what controls the character: not the clip player while the device or the puppet does.
+    ImGui::AlignTextToFramePadding();
+    ImGui::TextDisabled("%s", ws.live_drives_pose
+                                  ? "The device drives the character (Live tab): the clip player is paused."
+                                  : "The mouse puppet poses the character (Pose tab): the clip player is paused.");
     ImGui::End();
     return;
   }

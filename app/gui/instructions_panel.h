@@ -5,7 +5,8 @@
 // lines to the bones it drives. The panel stops drawing into the view a frame after it is no longer shown.
 //
 // Hooking it up (the window owns the state, e.g. in UiState, and calls this inside a tab):
-//   if (ImGui::BeginTabItem("Instructions")) { draw_instructions_panel(ui.instructions, ws); ImGui::EndTabItem(); }
+//   if (ImGui::BeginTabItem("Instructions")) { draw_instructions_panel(ui.instructions, ws);
+//   ImGui::EndTabItem(); }
 // Needs the window's GL context current (it owns GL resources: destroy the state before the context).
 #pragma once
 
@@ -16,6 +17,8 @@
 #include "app/gui/workspace.h"
 #include "core/device/assembly_steps.h"
 #include "core/device/device_layout.h"
+#include "render/device_renderer.h"
+#include "render/orbit_camera.h"
 
 namespace tangible::app {
 
@@ -26,8 +29,10 @@ struct InstructionsPanelState {
   bool show_on_character = false;
   float yaw = 0.7f, pitch = 0.4f;  // device-only view, radians
   float zoom = 1.0f;
-  std::string export_dir;          // "" = beside the character: <stem>-instructions/
-  std::string status;              // last export's outcome
+  bool frame_on_character = false;  // set when "Show on character" is ticked: frame character and device once
+  std::string export_dir;           // "" = <Workspace::output_folder()>/<stem>-instructions/
+  std::string export_for;           // the character export_dir was chosen for
+  std::string status;               // last export's outcome
 
   // Built from the plan when it changes (kept apart from the user's choices above).
   const Plan* plan_seen = nullptr;
@@ -40,5 +45,10 @@ struct InstructionsPanelState {
 };
 
 void draw_instructions_panel(InstructionsPanelState& state, Workspace& ws);
+
+// The device-alone camera of step `step`: framed on the step's part (as `view` places it, pulled out of its
+// outlet) and the part it plugs into, seen from (yaw, pitch) radians, for a view of `aspect` (width/height).
+render::OrbitCamera step_camera(const Plan& plan, const AssemblyInstructions& ins, int step,
+                                const render::DeviceView& view, float yaw, float pitch, float aspect);
 
 }  // namespace tangible::app

@@ -1,24 +1,24 @@
-// Live panel: connect (serial ports, or the built-in simulator), part status from the topology, automatic
-// binding against the plan (differences in words), Calibrate, the virtual device (four angle sliders per
-// joint part), root placement, recording (key / continuous takes, journaled), the take list (rename,
-// delete, delete key, scrub, play) and Export as glTF. Hook-up in the window (after Workspace::update):
+// Live panel: connect (serial ports, or the built-in simulator), part status from the topology with the
+// link quality, automatic binding against the plan (differences in words), Calibrate, the virtual device
+// (four angle sliders per joint part), root placement, recording (key / continuous takes, journaled), the
+// take list (rename, delete, delete key, scrub with the take's gaps, play) and Export as glTF. The device,
+// binding, live pose, recorder and journal run in core's LiveSession (core/live/live_session.h), the same
+// step `tangible record` drives; this state holds what the panel shows and the connection.
+// Hook-up in the window (after Workspace::update):
 //   static LivePanelState live;                       // one per window
 //   if (ImGui::BeginTabItem("Live")) { draw_live_panel(live, ws); ImGui::EndTabItem(); }
 //   update_live(live, ws, dt);                        // every frame, after ws.update(dt): poses the scene
 #pragma once
 
+#include <map>
 #include <memory>
-#include <optional>
 #include <string>
 #include <vector>
 
 #include "app/gui/workspace.h"
-#include "core/device/calibration.h"
-#include "core/device/device_binding.h"
 #include "core/device/joint_angles.h"
-#include "core/live/live_pose.h"
+#include "core/live/live_session.h"
 #include "core/live/recorder.h"
-#include "core/rig/transform.h"
 
 namespace tangible::hw {
 class SerialReader;
@@ -37,6 +37,7 @@ struct LivePanelState {
   LivePanelState();
   ~LivePanelState();
 
+  // Connection.
   LiveSource source = LiveSource::kNone;
   std::vector<std::string> ports;  // last listing
   int port_index = 0;
@@ -44,45 +45,49 @@ struct LivePanelState {
   std::unique_ptr<hw::SerialReader> reader;
   std::shared_ptr<hw::DeviceSimulator> simulator;
   std::shared_ptr<const hw::DeviceState> state;  // newest published device state
+  uint64_t stepped_version = 0;                  // the device state the session last stepped
 
-  // What the live pose was built for (rebuilt when the rig or plan changes).
-  const Rig* built_rig = nullptr;
+  // What the session was built for (rebuilt when the rig or plan changes; a new rig resets the tab).
+  std::shared_ptr<const Rig> built_rig;
   const Plan* built_plan = nullptr;
-  size_t built_plan_parts = 0;
-  std::optional<LivePose> live;
-  std::string live_error;
-
-  DeviceBinding binding;
-  std::vector<JointAngles> angles;          // #parts, calibrated (device) or from the sliders (virtual)
-  std::vector<JointAngles> virtual_angles;  // #parts, the virtual device's sliders (radians)
-  int selected_part = 0;
-  Trs root_placement;
-  float root_yaw_degrees = 0.0f;
-  bool drive_character = true;
-
-  // Recording.
-  std::unique_ptr<Recorder> recorder;
+  std::vector<int> built_plan_signature;
+  std::unique_ptr<Recorder> recorder;    // the character's takes (also edited by the puppet panel)
+  std::unique_ptr<LiveSession> session;  // device -> pose -> recorder -> journal
   std::unique_ptr<io::TakeJournalWriter> journal;
   std::string journal_path;
-  double last_journal_flush = 0.0;  // seconds (panel clock)
-  double clock = 0.0;               // seconds since the panel started
-  double take_start = 0.0;
+  std::string live_error;
+
+  // UI.
+  std::vector<JointAngles> virtual_angles;  // #parts, the virtual device's sliders (radians)
+  int selected_part = -1;                   // -1: the first joint part
+  float root_position[3] = {0, 0, 0};
+  float root_yaw_degrees = 0.0f;
+  bool drive_character = true;
+  bool live_drives = false;      // the device (or sliders) posed the character this frame
+  double clock = 0.0;            // seconds since the panel started (virtual device, playback)
   double keyframe_cursor = 0.0;  // seconds: where the next key goes in a keyframe take
   double keyframe_step = 0.5;
   int selected_take = -1;  // take id
-  int selected_key = -1;
   bool playing = false;
   double play_time = 0.0;
   char rename_buffer[128] = {};
   char export_path[512] = {};
-  float reduce_tolerance = 0.0f;  // degrees, 0 = every key
-  std::string message;            // last action's outcome
+  float reduce_tolerance = static_cast<float>(kDefaultKeyToleranceDegrees);  // degrees, 0 = every key
+  std::string message;                                                       // last action's outcome
   bool recovery_checked = false;
+  std::map<int, size_t> exported;  // take id -> its key count at the last successful export
 };
 
 void draw_live_panel(LivePanelState& state, Workspace& ws);
-// Per frame: reads the device (or the sliders), updates the live pose, feeds the recorder and its journal,
-// and poses the character (live, or the selected take during playback/scrub).
+// Per frame: steps the live session from the device (or the sliders), poses the character (live, or the
+// selected take during playback/scrub) and pauses the workspace's clip player while the device drives.
 void update_live(LivePanelState& state, Workspace& ws, double dt_seconds);
+
+// Why Record take cannot start now ("" when it can).
+std::string record_blocked_reason(const LivePanelState& state, const Workspace& ws);
+// Takes recorded or changed since the last successful export (0 = nothing to lose).
+int unexported_take_count(const LivePanelState& state);
+// Exports every take to state.export_path (as the Export button does); false + `message` on failure.
+bool export_all_takes(LivePanelState& state, Workspace& ws, std::string* message);
 
 }  // namespace tangible::app

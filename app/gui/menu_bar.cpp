@@ -1,21 +1,189 @@
-// Menu bar: File (open, recent, save project, quit) and View (overlays, camera).
+// Menu bar: File (new, open, recent, save project, quit), View (overlays, camera), Help (keyboard shortcuts,
+// the user guide, version), the status line; the "unsaved work" question (app/gui/unsaved_work.h) and the
+// Help windows.
 // Keyboard shortcuts use GLFW key codes, which the ImGui 1.86 GLFW backend puts in io.KeysDown ('O' ==
 // GLFW_KEY_O).
 #include <imgui.h>
 
+#include <cstdlib>
 #include <filesystem>
 
 #include "app/assets_dir.h"
 #include "app/gui/panels.h"
+#include "app/gui/ui_script.h"
+#include "app/version.h"
 
 namespace tangible::app {
+
+namespace {
+
+constexpr int kKeyF1 = 290;  // GLFW_KEY_F1
+
+// unexported_take_count and export_all_takes: app/gui/live_panel.h.
+
+UnsavedWork unsaved_work(const Workspace& ws, const UiState& ui) {
+  UnsavedWork w;
+  w.plan = ws.plan.has_value() && ws.plan_unsaved;
+  w.takes = unexported_take_count(ui.live);
+  return w;
+}
+
+void run_action(Workspace& ws, UiState& ui, GuardedAction action, const std::string& path) {
+  switch (action) {
+    case GuardedAction::kQuit:
+      ui.quit = true;
+      break;
+    case GuardedAction::kOpen:
+      ws.open(path);
+      break;
+    case GuardedAction::kNew:
+      ws.close();
+      break;
+    case GuardedAction::kNone:
+      break;
+  }
+}
+
+const char* action_words(GuardedAction a) {
+  switch (a) {
+    case GuardedAction::kQuit:
+      return "Quit";
+    case GuardedAction::kOpen:
+      return "Open another file";
+    case GuardedAction::kNew:
+      return "Start a new project";
+    case GuardedAction::kNone:
+      break;
+  }
+  return "";
+}
+
+// The save / discard / cancel question while the guard asks.
+void unsaved_question(Workspace& ws, UiState& ui) {
+  UnsavedWorkGuard& guard = ui.guard;
+  if (!guard.asking()) return;
+  const char* title = "Unsaved work";
+  if (!ImGui::IsPopupOpen(title)) ImGui::OpenPopup(title);
+  const ImGuiViewport* vp = ImGui::GetMainViewport();
+  ImGui::SetNextWindowPos(vp->GetCenter(), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+  ImGui::SetNextWindowSize(ImVec2(ImGui::GetFontSize() * 30.0f, 0));
+  if (!ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove)) return;
+  ImGui::PushTextWrapPos(0.0f);
+  ImGui::Text("%s: %s would be lost.", action_words(guard.pending()), guard.work().describe().c_str());
+  if (guard.work().plan) ImGui::TextDisabled("Save writes the project to %s", ws.project_path().c_str());
+  if (guard.work().takes > 0) ImGui::TextDisabled("Save exports the takes as set in the Live tab.");
+  if (!guard.save_error().empty())
+    ImGui::TextColored(ImVec4(1, 0.45f, 0.35f, 1), "Not saved: %s", guard.save_error().c_str());
+  ImGui::PopTextWrapPos();
+  ImGui::Separator();
+  GuardedAction run = GuardedAction::kNone;
+  bool close = false;
+  if (ImGui::Button("Save")) {
+    std::string error;
+    bool ok = true;
+    if (guard.work().plan && !ws.save_project()) ok = false, error = ws.save_feedback;
+    if (ok && guard.work().takes > 0 && !export_all_takes(ui.live, ws, &error)) ok = false;
+    run = guard.saved(ok, error);
+    close = ok;
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Discard")) run = guard.discard(), close = true;
+  ImGui::SameLine();
+  if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)))
+    run = guard.cancel(), close = true;
+  if (close) ImGui::CloseCurrentPopup();
+  const std::string path = guard.pending_path();
+  ImGui::EndPopup();
+  run_action(ws, ui, run, path);
+}
+
+std::string user_guide_path() {
+  const std::filesystem::path guide =
+      std::filesystem::path(assets_dir()).parent_path() / "docs" / "user-guide.md";
+  return std::filesystem::exists(guide) ? guide.lexically_normal().string() : std::string();
+}
+
+void help_windows(UiState& ui) {
+  const ImGuiViewport* vp = ImGui::GetMainViewport();
+  const ImGuiWindowFlags flags = ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse;
+  if (ui.show_shortcuts) {
+    ImGui::SetNextWindowPos(vp->GetCenter(), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+    if (ImGui::Begin("Keyboard shortcuts", &ui.show_shortcuts, flags)) {
+      static const char* const kRows[][2] = {
+          {"Ctrl+N", "New: close the character"},
+          {"Ctrl+O", "Open a character or project"},
+          {"Ctrl+S", "Save the project"},
+          {"Ctrl+Q", "Quit"},
+          {"F", "Frame the character in the 3D view"},
+          {"Arrow keys", "Orbit the 3D view"},
+          {"Left drag", "Orbit (in the 3D view)"},
+          {"Right or middle drag, Shift+left drag", "Pan"},
+          {"Mouse wheel", "Zoom"},
+          {"F1", "This list"},
+      };
+      if (ImGui::BeginTable("shortcuts", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit)) {
+        for (const auto& row : kRows) {
+          ImGui::TableNextRow();
+          ImGui::TableNextColumn();
+          ImGui::TextUnformatted(row[0]);
+          ImGui::TableNextColumn();
+          ImGui::TextUnformatted(row[1]);
+        }
+        ImGui::EndTable();
+      }
+    }
+    ImGui::End();
+  }
+  if (ui.show_guide) {
+    ImGui::SetNextWindowPos(vp->GetCenter(), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+    if (ImGui::Begin("User guide", &ui.show_guide, flags)) {
+      const std::string guide = user_guide_path();
+      ImGui::PushTextWrapPos(ImGui::GetFontSize() * 32.0f);
+      if (guide.empty()) {
+        ImGui::TextUnformatted("The user guide is docs/user-guide.md in Tangible's source folder.");
+      } else {
+        ImGui::TextUnformatted("The user guide (a Markdown file; any text viewer or browser shows it):");
+        ImGui::TextUnformatted(guide.c_str());
+        if (ImGui::Button("Open it")) {
+          const std::string cmd = "xdg-open '" + guide + "' > /dev/null 2>&1 &";
+          ui.guide_message = std::system(cmd.c_str()) == 0 ? "asked the desktop to open it"
+                                                           : "no program to open it: open the file above";
+        }
+        if (!ui.guide_message.empty()) {
+          ImGui::SameLine();
+          ImGui::TextDisabled("%s", ui.guide_message.c_str());
+        }
+      }
+      ImGui::PopTextWrapPos();
+    }
+    ImGui::End();
+  }
+  if (ui.show_about) {
+    ImGui::SetNextWindowPos(vp->GetCenter(), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+    if (ImGui::Begin("About Tangible", &ui.show_about, flags)) {
+      ImGui::Text("Tangible %s", kTangibleVersion);
+      ImGui::TextUnformatted("Animate a rigged glTF character with a small modular physical controller.");
+      ImGui::TextDisabled("Dear ImGui %s", IMGUI_VERSION);
+    }
+    ImGui::End();
+  }
+}
+
+}  // namespace
+
+void request_action(Workspace& ws, UiState& ui, GuardedAction action, const std::string& path) {
+  run_action(ws, ui, ui.guard.request(action, path, unsaved_work(ws, ui)), path);
+}
 
 void draw_menu_bar(Workspace& ws, UiState& ui) {
   bool open_browser = false;
   if (ImGui::BeginMainMenuBar()) {
     if (ImGui::BeginMenu("File")) {
+      if (ImGui::MenuItem("New", "Ctrl+N", false, ws.has_character()))
+        request_action(ws, ui, GuardedAction::kNew);
       if (ImGui::MenuItem("Open...", "Ctrl+O")) open_browser = true;
-      if (ImGui::MenuItem("Open demo dragon")) ws.open(demo_character_path());
+      if (ImGui::MenuItem("Open demo dragon"))
+        request_action(ws, ui, GuardedAction::kOpen, demo_character_path());
       if (ImGui::BeginMenu("Recent", !ws.recent.paths().empty())) {
         std::string chosen;
         for (const auto& p : ws.recent.paths())
@@ -23,12 +191,12 @@ void draw_menu_bar(Workspace& ws, UiState& ui) {
         ImGui::Separator();
         if (ImGui::MenuItem("Clear list")) ws.recent.clear();
         ImGui::EndMenu();
-        if (!chosen.empty()) ws.open(chosen);
+        if (!chosen.empty()) request_action(ws, ui, GuardedAction::kOpen, chosen);
       }
       ImGui::Separator();
       if (ImGui::MenuItem("Save project", "Ctrl+S", false, ws.has_character())) ws.save_project();
       ImGui::Separator();
-      if (ImGui::MenuItem("Quit", "Ctrl+Q")) ui.quit = true;
+      if (ImGui::MenuItem("Quit", "Ctrl+Q")) request_action(ws, ui, GuardedAction::kQuit);
       ImGui::EndMenu();
     }
     if (ImGui::BeginMenu("View")) {
@@ -36,27 +204,66 @@ void draw_menu_bar(Workspace& ws, UiState& ui) {
       if (ws.has_character())
         ImGui::MenuItem("Control bones", nullptr, &ws.scene().skeleton_pass().show_control_bones);
       ImGui::MenuItem("Ground grid", nullptr, &ui.show_grid);
-      ImGui::SetNextItemWidth(120 * ui.ui_scale);
+      ImGui::SetNextItemWidth(ImGui::GetFontSize() * 9.0f);
       ImGui::SliderFloat("Mesh opacity", &ui.mesh_opacity, 0.0f, 1.0f);
       if (ImGui::MenuItem("Frame character", "F")) ws.frame_camera();
       ImGui::EndMenu();
     }
+    if (ImGui::BeginMenu("Help")) {
+      ImGui::MenuItem("Keyboard shortcuts", "F1", &ui.show_shortcuts);
+      ImGui::MenuItem("User guide", nullptr, &ui.show_guide);
+      ImGui::MenuItem("About Tangible", nullptr, &ui.show_about);
+      ImGui::EndMenu();
+    }
     if (!ws.status_line.empty()) {
-      ImGui::SameLine(ImGui::GetWindowWidth() * 0.45f);
-      ImGui::TextDisabled("%s", ws.status_line.c_str());
+      // Right of the menus; cut to the bar with "..." and the whole line in a tooltip.
+      const float x =
+          std::max(ImGui::GetCursorPosX() + ImGui::GetFontSize(), ImGui::GetWindowWidth() * 0.35f);
+      ImGui::SameLine(x);
+      const float avail = ImGui::GetWindowWidth() - x - ImGui::GetStyle().WindowPadding.x;
+      std::string shown = ws.status_line;
+      if (ImGui::CalcTextSize(shown.c_str()).x > avail) {
+        while (!shown.empty() && ImGui::CalcTextSize((shown + "...").c_str()).x > avail) shown.pop_back();
+        shown += "...";
+      }
+      ImGui::TextDisabled("%s", shown.c_str());
+      if (shown != ws.status_line && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", ws.status_line.c_str());
     }
     ImGui::EndMainMenuBar();
   }
   const ImGuiIO& io = ImGui::GetIO();
   if (!io.WantTextInput && io.KeyCtrl && ImGui::IsKeyPressed('O')) open_browser = true;
   if (!io.WantTextInput && io.KeyCtrl && ImGui::IsKeyPressed('S') && ws.has_character()) ws.save_project();
-  if (!io.WantTextInput && io.KeyCtrl && ImGui::IsKeyPressed('Q')) ui.quit = true;
+  if (!io.WantTextInput && io.KeyCtrl && ImGui::IsKeyPressed('N') && ws.has_character())
+    request_action(ws, ui, GuardedAction::kNew);
+  if (!io.WantTextInput && io.KeyCtrl && ImGui::IsKeyPressed('Q'))
+    request_action(ws, ui, GuardedAction::kQuit);
+  if (!io.WantTextInput && ImGui::IsKeyPressed(kKeyF1)) ui.show_shortcuts = !ui.show_shortcuts;
   if (open_browser) {
     std::string start =
         ws.has_character() ? std::filesystem::path(ws.rig().source_path).parent_path().string() : "";
     ui.browser.open(start);
   }
-  if (ui.browser.draw("Open a character or project")) ws.open(ui.browser.picked());
+  if (ui.browser.draw("Open a character or project"))
+    request_action(ws, ui, GuardedAction::kOpen, ui.browser.picked());
+  unsaved_question(ws, ui);
+  help_windows(ui);
+  if (ScriptRegistry& r = script_registry(); r.active()) {  // for the scripted tests (ui_script.h)
+    r.publish("window.status_line", ws.status_line);
+    r.publish("window.has_character", ws.has_character());
+    r.publish("window.load_error", ws.load_error);
+    r.publish("window.asking", ui.guard.asking());
+    r.publish("window.question", ui.guard.asking() ? std::string(action_words(ui.guard.pending())) + ": " +
+                                                         ui.guard.work().describe()
+                                                   : std::string());
+    r.publish("window.help_shortcuts", ui.show_shortcuts);
+    r.publish("window.help_guide", ui.show_guide);
+    r.publish("window.help_about", ui.show_about);
+    r.publish("window.ui_scale", static_cast<double>(ui.ui_scale));
+    r.publish("window.font_pixels", static_cast<double>(ImGui::GetFontSize()));
+    r.publish("window.project_path", ws.project_path());
+    r.publish("window.plan_unsaved", ws.plan_unsaved);
+  }
 }
 
 }  // namespace tangible::app

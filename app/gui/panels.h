@@ -5,6 +5,8 @@
 #include "app/gui/file_browser.h"
 #include "app/gui/instructions_panel.h"
 #include "app/gui/live_panel.h"
+#include "app/gui/puppet_panel.h"
+#include "app/gui/unsaved_work.h"
 #include "app/gui/workspace.h"
 
 namespace tangible::app {
@@ -16,14 +18,21 @@ struct UiState {
   bool show_skeleton = true;
   bool show_grid = true;
   float mesh_opacity = 1.0f;
-  bool quit = false;
-  float ui_scale = 1.0f;  // content scale (high-DPI)
+  bool quit = false;      // set once a quit is confirmed (request_action(kQuit))
+  UnsavedWorkGuard guard;  // the save / discard / cancel question before Quit, Open, New
+  bool show_shortcuts = false, show_guide = false, show_about = false;  // Help windows
+  std::string guide_message;
+  float ui_scale = 1.0f;  // content scale (high-DPI) times --ui-scale
   int select_tab = -1;    // 0 Inspect, 1 Kit, 2 Reduce, 3 Instructions, 4 Live: selected next frame
   InstructionsPanelState instructions;  // owns GL resources: destroyed with the UiState, before the context
   LivePanelState live;
+  PuppetPanelState puppet;  // Pose tab (puppet_panel.h)
 };
 
-void draw_menu_bar(Workspace& ws, UiState& ui);       // menu_bar.cpp: File, View
+void draw_menu_bar(Workspace& ws, UiState& ui);       // menu_bar.cpp: File, View, Help, unsaved question
+// Quit, Open `path` or New, after asking when work would be lost (menu_bar.cpp). Every way of opening a
+// file (menu, recent list, dropped file) goes through it.
+void request_action(Workspace& ws, UiState& ui, GuardedAction action, const std::string& path = "");
 void draw_side_panel(Workspace& ws, UiState& ui);     // side_panel.cpp: load error + tabs
 void draw_inspect_tab(Workspace& ws, UiState& ui);    // inspect_panel.cpp
 void draw_kit_tab(Workspace& ws, UiState& ui);        // kit_panel.cpp

@@ -1,26 +1,73 @@
 // Reduce tab: runs the reduction in the background (progress bar, Cancel), then shows the device: its parts
 // on the character (driven bones orange, splitter nodes magenta in the 3D view), the total error against
 // the all-rigid error, the device-reached sample poses one by one, and the error-versus-joints curve.
+#include <imgui.h>
+
 #include <algorithm>
 #include <filesystem>
 #include <map>
 
-#include <imgui.h>
-
+#include "app/gui/layout_check.h"
 #include "app/gui/panels.h"
+#include "app/gui/ui_script.h"
+#include "app/part_names.h"
 
 namespace tangible::app {
 
 namespace {
 
+// Draws `text` on the current line when it fits in what is left of it, else on the next line.
+void same_line_if_fits(const char* text) {
+  const float w = ImGui::CalcTextSize(text).x + ImGui::GetStyle().ItemSpacing.x;
+  if (ImGui::GetContentRegionAvail().x > w) ImGui::SameLine();
+}
+
+void help_marker(const char* text) {
+  if (ImGui::IsItemHovered()) {
+    ImGui::BeginTooltip();
+    ImGui::PushTextWrapPos(ImGui::GetFontSize() * 28.0f);
+    ImGui::TextUnformatted(text);
+    ImGui::PopTextWrapPos();
+    ImGui::EndTooltip();
+  }
+}
+
+// Progress: the named phases in order (done ones grey, the current one orange), one bar that only moves
+// forward, and the best complete device's error so far.
 void progress_view(Workspace& ws) {
   const ReductionJob::Progress p = ws.job.progress();
-  const float fraction = p.core.total > 0 ? static_cast<float>(p.core.done) / static_cast<float>(p.core.total) : 0.0f;
-  char overlay[160];
-  std::snprintf(overlay, sizeof overlay, "%s: %s %d/%d", p.stage.c_str(), p.core.phase.c_str(), p.core.done,
-                p.core.total);
-  ImGui::ProgressBar(std::clamp(fraction, 0.0f, 1.0f), ImVec2(-1, 0), overlay);
-  ImGui::Text("best error so far %.4g   (%.0f s)", p.core.current_error, p.seconds);
+  const ReductionProgressView& v = p.view;
+  const int phases = v.has_curve() ? ReductionProgressView::kPhaseCount : ReductionProgressView::kCurve;
+  for (int i = 0; i < phases; ++i) {
+    const std::string label = std::to_string(i + 1) + " " + ReductionProgressView::phase_name(i);
+    if (i > 0) {
+      same_line_if_fits(("> " + label).c_str());
+      ImGui::TextDisabled(">");
+      ImGui::SameLine();
+    }
+    if (i == v.phase())
+      ImGui::TextColored(ImVec4(1.0f, 0.6f, 0.2f, 1.0f), "%s", label.c_str());
+    else
+      ImGui::TextDisabled("%s", label.c_str());
+  }
+  if (ScriptRegistry& r = script_registry(); r.active()) {
+    r.publish("reduce.progress_phase", std::string(ReductionProgressView::phase_name(v.phase())));
+    r.publish("reduce.progress_fraction", static_cast<double>(v.fraction()));
+  }
+  char overlay[64];
+  std::snprintf(overlay, sizeof overlay, "%s  %d%%", ReductionProgressView::phase_name(v.phase()),
+                static_cast<int>(100.0f * v.fraction()));
+  ImGui::ProgressBar(v.fraction(), ImVec2(-1, 0), overlay);
+  ImGui::TextWrapped("%s (%.0f s)", v.detail().c_str(), p.seconds);
+  if (v.device_error() >= 0) {
+    ImGui::Text("best complete device so far: error %.4g", v.device_error());
+    help_marker(
+        "The error of the best device with its joints and splitters in place found so far (lower is "
+        "better). Partial figures from inside a phase are not shown: they can rise again when the "
+        "splitters are placed.");
+  } else {
+    ImGui::TextDisabled("device error: known when the first splitter phase ends");
+  }
   if (ImGui::Button("Cancel")) ws.job.cancel();
 }
 
@@ -61,40 +108,59 @@ void plan_view(Workspace& ws, UiState& ui) {
   int phantoms = 0;
   for (const PlanPart& part : plan.parts) {
     if (part.kind != PartKind::kSplitter) continue;
-    if (part.phantom) ++phantoms;
+    if (part.phantom)
+      ++phantoms;
     else if (part.splitter_type >= 0 && part.splitter_type < static_cast<int>(plan.kit.splitters.size()))
       ++splitters[plan.kit.splitters[part.splitter_type].name];
   }
   ImGui::Text("Device: %d joints", plan.joint_part_count());
   for (const auto& [name, n] : splitters) ImGui::BulletText("%d x %s splitter", n, name.c_str());
   const double ratio = plan.error_rigid > 0 ? plan.error_total / plan.error_rigid : 0.0;
-  ImGui::Text("total error %.4g  (all rigid %.4g, ratio %.3f)", plan.error_total, plan.error_rigid, ratio);
-  ImGui::Text("position error %.4g  (rigid %.4g)", plan.position_error_total, plan.position_error_rigid);
-  ImGui::TextDisabled("%zu sample poses, reduced in %.1f s", plan.samples.size(), ws.reduction_seconds);
+  ImGui::Text("error ratio %.3f  (device %.4g / all rigid %.4g)", ratio, plan.error_total, plan.error_rigid);
+  help_marker(
+      "How far the poses the device reaches are from the character's sample poses, summed over the "
+      "poses (the fitted objective, docs/reduction.md), divided by the same with no joints at all (a "
+      "statue). 0 = every pose reached, 1 = no better than a statue. Lower is better: the default kit "
+      "gives 0.002-0.25 on the test characters; below 0.1 the device follows the animation closely.");
+  ImGui::Text("position error %.1f%%  (all rigid %.1f%%)", 100.0 * plan.position_error_total,
+              100.0 * plan.position_error_rigid);
+  help_marker(
+      "Root-mean-square distance of the joints from where the animation puts them, as a percentage "
+      "of the character's size (its bind-pose bounding-box diagonal). Lower is better.");
+  const double seconds = ws.reduction_seconds > 0 ? ws.reduction_seconds : plan.timings.total_seconds;
+  ImGui::TextDisabled("%zu sample poses, reduced in %.1f s", plan.samples.size(), seconds);
 
+  if (ScriptRegistry& r = script_registry(); r.active()) {
+    std::string names;
+    for (size_t i = 0; i < plan.parts.size(); ++i)
+      names += (i ? "\n" : "") + part_display_name(plan, static_cast<int>(i), &rig.skeleton);
+    r.publish("reduce.parts", names);
+    r.publish("reduce.seconds", seconds);
+    r.publish("reduce.curve_points", static_cast<double>(ws.curve.size()));
+    r.publish("reduce.error_ratio", ratio);
+  }
   if (ImGui::TreeNodeEx("Parts", ImGuiTreeNodeFlags_DefaultOpen)) {
-    if (ImGui::BeginTable("parts", 3, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp |
-                                          ImGuiTableFlags_ScrollY,
+    if (ImGui::BeginTable("parts", 2,
+                          ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp | ImGuiTableFlags_ScrollY,
                           ImVec2(0, ImGui::GetTextLineHeightWithSpacing() * 8))) {
-      ImGui::TableSetupColumn("part", ImGuiTableColumnFlags_WidthFixed);
+      ImGui::TableSetupColumn("part  (joint: the bone it drives; splitter: where it branches)");
       ImGui::TableSetupColumn("kind", ImGuiTableColumnFlags_WidthFixed);
-      ImGui::TableSetupColumn("bone / node");
       ImGui::TableHeadersRow();
       for (const PlanPart& part : plan.parts) {
         ImGui::TableNextRow();
         ImGui::TableNextColumn();
-        const ImVec4 color = part.kind == PartKind::kJoint ? ImVec4(1.0f, 0.55f, 0.15f, 1) : ImVec4(0.95f, 0.3f, 0.9f, 1);
-        ImGui::TextColored(color, "%s", part.label.c_str());
+        const ImVec4 color =
+            part.kind == PartKind::kJoint ? ImVec4(1.0f, 0.55f, 0.15f, 1) : ImVec4(0.95f, 0.3f, 0.9f, 1);
+        const int index = static_cast<int>(&part - plan.parts.data());
+        ImGui::TextColored(color, "%s", part_display_name(plan, index, &rig.skeleton).c_str());
         ImGui::TableNextColumn();
         std::string kind = part.kind == PartKind::kJoint ? "joint" : part.phantom ? "phantom" : "splitter";
         if (part.kind == PartKind::kSplitter && !part.phantom && part.splitter_type >= 0 &&
             part.splitter_type < static_cast<int>(plan.kit.splitters.size()))
           kind = plan.kit.splitters[part.splitter_type].name;
         ImGui::TextUnformatted(kind.c_str());
-        ImGui::TableNextColumn();
-        const bool valid = part.joint >= 0 && part.joint < rig.skeleton.joint_count();
-        ImGui::TextUnformatted(valid ? rig.skeleton.names[part.joint].c_str() : "-");
       }
+      layout_check_table("Reduce/parts");
       ImGui::EndTable();
     }
     ImGui::TreePop();
@@ -110,13 +176,14 @@ void plan_view(Workspace& ws, UiState& ui) {
       ImGui::SetNextItemWidth(-1);
       if (ImGui::SliderInt("##device_sample", &shown, 1, n, "pose %d")) ws.device_sample_cursor = shown - 1;
       const PlanSample& s = plan.samples[std::clamp(ws.device_sample_cursor, 0, n - 1)];
-      ImGui::Text("%s at %.2f s: error %.4g", s.clip_name.c_str(), s.time, s.error);
+      ImGui::Text("%s at %.2f s: error %.3g", s.clip_name.c_str(), s.time, s.error);
     }
   }
 
   if (!ws.curve.empty()) {
     ImGui::Text("Error vs joints (0..%d), error / all-rigid error:", ws.curve.back().joints);
-    curve_plot(ws.curve, plan.joint_part_count(), ImVec2(ImGui::GetContentRegionAvail().x, 130 * ui.ui_scale));
+    curve_plot(ws.curve, plan.joint_part_count(),
+               ImVec2(ImGui::GetContentRegionAvail().x, 130 * ui.ui_scale));
     if (ImGui::BeginTable("curve", 3, ImGuiTableFlags_SizingStretchProp | ImGuiTableFlags_ScrollY,
                           ImVec2(0, ImGui::GetTextLineHeightWithSpacing() * 5))) {
       ImGui::TableSetupColumn("joints");
@@ -132,6 +199,7 @@ void plan_view(Workspace& ws, UiState& ui) {
         ImGui::TableNextColumn();
         ImGui::Text("%.3f", p.ratio);
       }
+      layout_check_table("Reduce/curve");
       ImGui::EndTable();
     }
   }
@@ -141,22 +209,36 @@ void plan_view(Workspace& ws, UiState& ui) {
 
 void draw_reduce_tab(Workspace& ws, UiState& ui) {
   const auto used = ws.used_samples();
-  ImGui::TextWrapped("Kit: %s, %d joints. %zu sample poses from the ticked clips.", ws.kit.name.c_str(), ws.kit.joints,
-                     used.size());
+  ImGui::TextWrapped("Kit: %s, %d joints. %zu sample poses from the ticked clips.", ws.kit.name.c_str(),
+                     ws.kit.joints, used.size());
   if (ws.job.running()) {
     progress_view(ws);
   } else {
     ImGui::Checkbox("also compute the error-vs-joints curve", &ws.compute_curve);
     if (ImGui::Button("Reduce", ImVec2(-1, 0))) ws.start_reduction();
   }
-  if (!ws.reduction_error.empty()) ImGui::TextColored(ImVec4(1, 0.45f, 0.35f, 1), "%s", ws.reduction_error.c_str());
+  if (!ws.reduction_error.empty())
+    ImGui::TextColored(ImVec4(1, 0.45f, 0.35f, 1), "%s", ws.reduction_error.c_str());
   ImGui::Separator();
-  if (ws.plan) plan_view(ws, ui);
-  else if (!ws.job.running()) ImGui::TextDisabled("No device yet: press Reduce.");
+  if (ws.plan)
+    plan_view(ws, ui);
+  else if (!ws.job.running())
+    ImGui::TextDisabled("No device yet: press Reduce.");
   ImGui::Separator();
   if (ImGui::Button("Save project")) ws.save_project();
+  if (ScriptRegistry& r = script_registry(); r.active()) r.publish("reduce.save_feedback", ws.save_feedback);
   ImGui::SameLine();
-  ImGui::TextDisabled("%s", std::filesystem::path(ws.project_path()).filename().string().c_str());
+  if (!ws.save_feedback.empty()) {
+    ImGui::PushTextWrapPos(0.0f);
+    ImGui::TextColored(ws.save_feedback_ok ? ImVec4(0.45f, 0.9f, 0.45f, 1) : ImVec4(1, 0.45f, 0.35f, 1), "%s",
+                       ws.save_feedback.c_str());
+    ImGui::PopTextWrapPos();
+  } else {
+    const std::string where = ws.project_path();
+    ImGui::PushTextWrapPos(0.0f);
+    ImGui::TextDisabled("to %s%s", where.c_str(), ws.plan_unsaved ? " (not saved yet)" : "");
+    ImGui::PopTextWrapPos();
+  }
 }
 
 }  // namespace tangible::app

@@ -19,6 +19,7 @@ bool ReductionJob::start(std::shared_ptr<const Rig> rig, const Kit& kit, int cur
     std::lock_guard lock(mutex_);
     progress_ = {};
     progress_.stage = "reduction";
+    progress_.view.start(curve_max_joints);
     outcome_ = {};
   }
   thread_ = std::thread([this, rig = std::move(rig), kit, curve_max_joints] { run(rig, kit, curve_max_joints); });
@@ -34,6 +35,7 @@ void ReductionJob::run(std::shared_ptr<const Rig> rig, Kit kit, int curve_max_jo
   options.progress = [&](const ReductionProgress& p) {
     std::lock_guard lock(mutex_);
     progress_.core = p;
+    progress_.view.feed(p, stage != "reduction");
     progress_.stage = stage;
     progress_.seconds = elapsed();
   };

@@ -11,6 +11,7 @@
 #include <thread>
 #include <vector>
 
+#include "app/gui/reduction_progress_view.h"
 #include "core/device/kit.h"
 #include "core/device/plan.h"
 #include "core/reduction/reduction.h"
@@ -37,9 +38,11 @@ class ReductionJob {
   // The result once finished(); resets the job to idle.
   ReductionOutcome take();
 
-  // Latest progress (copied under a lock); `stage` is "reduction" or "error curve".
+  // Latest progress (copied under a lock); `stage` is "reduction" or "error curve"; `view` is what the tab
+  // shows (phases and a fraction that only move forward).
   struct Progress {
     ReductionProgress core;
+    ReductionProgressView view;
     std::string stage;
     double seconds = 0.0;
   };

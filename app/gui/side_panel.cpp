@@ -3,6 +3,7 @@
 // Instructions, Live.
 #include <imgui.h>
 
+#include "app/gui/layout_check.h"
 #include "app/gui/panels.h"
 
 namespace tangible::app {
@@ -30,30 +31,43 @@ void draw_side_panel(Workspace& ws, UiState& ui) {
     ImGui::TextWrapped("No character loaded. Use File > Open, drop a .glb/.gltf file onto the window, or pick a "
                        "recent file.");
     for (const auto& p : ws.recent.paths())
-      if (ImGui::Selectable(p.c_str())) ws.open(p);
+      if (ImGui::Selectable(p.c_str())) request_action(ws, ui, GuardedAction::kOpen, p);
   } else if (ImGui::BeginTabBar("steps")) {
+    const char* drawn = "";
     if (ImGui::BeginTabItem("Inspect", nullptr, ui.select_tab == 0 ? ImGuiTabItemFlags_SetSelected : 0)) {
       draw_inspect_tab(ws, ui);
+      drawn = "Inspect";
       ImGui::EndTabItem();
     }
     if (ImGui::BeginTabItem("Kit", nullptr, ui.select_tab == 1 ? ImGuiTabItemFlags_SetSelected : 0)) {
       draw_kit_tab(ws, ui);
+      drawn = "Kit";
       ImGui::EndTabItem();
     }
     if (ImGui::BeginTabItem("Reduce", nullptr, ui.select_tab == 2 ? ImGuiTabItemFlags_SetSelected : 0)) {
       draw_reduce_tab(ws, ui);
+      drawn = "Reduce";
       ImGui::EndTabItem();
     }
     if (ImGui::BeginTabItem("Instructions", nullptr, ui.select_tab == 3 ? ImGuiTabItemFlags_SetSelected : 0)) {
       draw_instructions_panel(ui.instructions, ws);
+      drawn = "Instructions";
       ImGui::EndTabItem();
     }
     if (ImGui::BeginTabItem("Live", nullptr, ui.select_tab == 4 ? ImGuiTabItemFlags_SetSelected : 0)) {
       draw_live_panel(ui.live, ws);
+      drawn = "Live";
+      ImGui::EndTabItem();
+    }
+    if (ImGui::BeginTabItem("Pose", nullptr, ui.select_tab == 5 ? ImGuiTabItemFlags_SetSelected : 0)) {
+      draw_puppet_panel(ui.puppet, ui.live, ws, ui.side_panel_width, ui.timeline_height, ui.ui_scale,
+                        ImGui::GetIO().DeltaTime);
+      drawn = "Pose";
       ImGui::EndTabItem();
     }
     ImGui::EndTabBar();
     ui.select_tab = -1;
+    layout_check_window(std::string("side panel/") + drawn);
   }
   ImGui::End();
 }

@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "app/assets_dir.h"
+#include "app/output_location.h"
 #include "core/rig/clip_sampling.h"
 #include "core/rig/forward_kinematics.h"
 #include "io/calibration_json.h"
@@ -25,9 +26,21 @@ bool ends_with(const std::string& s, const std::string& tail) {
          });
 }
 
-std::string plan_path_for(const std::string& character_path) {
-  fs::path p(character_path);
-  return (p.parent_path() / (p.stem().string() + ".plan.json")).string();
+// "folder/Dragon.tangible.json" -> "folder/Dragon.plan.json".
+std::string plan_path_for(const std::string& project_path) {
+  fs::path p(project_path);
+  std::string stem = p.filename().string();
+  if (const auto dot = stem.find(".tangible.json"); dot != std::string::npos) stem.resize(dot);
+  else stem = p.stem().string();
+  return (p.parent_path() / (stem + ".plan.json")).string();
+}
+
+// How a project file refers to `target`: relative when it sits in the project's folder (the pair can be
+// moved together), else absolute.
+std::string stored_path(const std::string& project_path, const std::string& target) {
+  const fs::path folder = fs::absolute(project_path).parent_path().lexically_normal();
+  const fs::path t = fs::absolute(target).lexically_normal();
+  return t.parent_path() == folder ? t.filename().string() : t.string();
 }
 
 }  // namespace
@@ -65,8 +78,32 @@ void Workspace::choose_kit(int index) {
 }
 
 bool Workspace::open(const std::string& path) {
-  if (ends_with(path, ".tangible.json") || ends_with(path, ".json")) return open_project(path);
-  return open_character(path, nullptr);
+  const bool ok = ends_with(path, ".tangible.json") || ends_with(path, ".json") ? open_project(path)
+                                                                                 : open_character(path, nullptr);
+  if (!ok) status_line = "could not open " + fs::path(path).filename().string() + " (see the red box)";
+  return ok;
+}
+
+void Workspace::close() {
+  if (job.running()) {
+    load_error = "a reduction is running: cancel it before closing the character";
+    return;
+  }
+  if (scene_) scene_->remove_from(renderer);
+  scene_.reset();
+  rig_.reset();
+  plan.reset();
+  curve.clear();
+  reduction_error.clear();
+  reduction_seconds = 0.0;
+  plan_unsaved = false;
+  save_feedback.clear();
+  load_error.clear();
+  opened_project_.clear();
+  clip_used.clear();
+  source = PoseSource::kBind;
+  playback = {};
+  status_line = "closed: open a character to start";
 }
 
 bool Workspace::open_character(const std::string& path, const std::vector<std::string>* sample_clips) {
@@ -93,6 +130,10 @@ bool Workspace::open_character(const std::string& path, const std::vector<std::s
   plan.reset();
   curve.clear();
   reduction_error.clear();
+  reduction_seconds = 0.0;
+  plan_unsaved = false;
+  save_feedback.clear();
+  opened_project_.clear();
   clip_used.assign(rig_->clips.size(), 1);
   if (sample_clips && !sample_clips->empty())
     for (size_t c = 0; c < rig_->clips.size(); ++c)
@@ -122,6 +163,7 @@ bool Workspace::open_project(const std::string& path) {
     return false;
   }
   recent.add(path);
+  opened_project_ = path;
   if (project->kit) {
     kit = *project->kit;
     kit_index = -1;
@@ -139,6 +181,8 @@ bool Workspace::open_project(const std::string& path) {
       if (fits) {
         plan = std::move(p.value());
         apply_plan_marks();
+        curve = project->curve;
+        reduction_seconds = project->reduction_seconds > 0 ? project->reduction_seconds : plan->timings.total_seconds;
       } else {
         load_error = plan_file + ": the plan names joints this character does not have";
       }
@@ -152,6 +196,7 @@ bool Workspace::open_project(const std::string& path) {
       load_error = c.error();
   }
   status_line = "opened project " + fs::path(path).filename().string();
+  if (!load_error.empty()) status_line += ", with a problem (see the red box)";
   return true;
 }
 
@@ -198,6 +243,8 @@ void Workspace::poll_reduction() {
   plan = std::move(outcome.plan);
   curve = std::move(outcome.curve);
   reduction_error.clear();
+  plan_unsaved = true;
+  save_feedback.clear();
   apply_plan_marks();
   status_line = "reduced in " + std::to_string(static_cast<int>(outcome.seconds + 0.5)) + " s";
 }
@@ -211,7 +258,9 @@ void Workspace::apply_plan_marks() {
 }
 
 void Workspace::update(double dt) {
-  if (!rig_ || !scene_) return;
+  const bool puppet = puppet_drives_pose;
+  puppet_drives_pose = false;
+  if (!rig_ || !scene_ || live_drives_pose || puppet) return;
   const Skeleton& skeleton = rig_->skeleton;
   Pose pose;
   switch (source) {
@@ -266,33 +315,51 @@ void Workspace::update(double dt) {
   if (pose.local.size() == static_cast<size_t>(skeleton.joint_count())) (void)scene_->set_pose(pose);
 }
 
+std::string Workspace::output_folder() const {
+  if (!rig_) return user_output_root();
+  return output_folder_for(opened_project_.empty() ? rig_->source_path : opened_project_);
+}
+
 std::string Workspace::project_path() const {
-  return rig_ ? io::project_path_for(rig_->source_path) : std::string();
+  if (!rig_) return std::string();
+  if (!opened_project_.empty() && output_folder() == fs::path(opened_project_).parent_path().string())
+    return opened_project_;
+  const std::string beside = io::project_path_for(rig_->source_path);
+  return (fs::path(output_folder()) / fs::path(beside).filename()).string();
 }
 
 bool Workspace::save_project() {
   if (!rig_) return false;
-  io::Project project;
   const std::string path = project_path();
-  project.character = fs::path(rig_->source_path).filename().string();
+  const auto fail = [&](const std::string& why) {
+    save_feedback = "Not saved: " + why;
+    save_feedback_ok = false;
+    status_line = save_feedback;
+    return false;
+  };
+  std::error_code ec;
+  fs::create_directories(fs::path(path).parent_path(), ec);
+  if (ec) return fail(fs::path(path).parent_path().string() + ": cannot create the folder: " + ec.message());
+  io::Project project;
+  project.character = stored_path(path, rig_->source_path);
   project.kit = kit;
   project.kit_source = kit_index >= 0 ? shipped_kits[kit_index].name : "";
   for (size_t c = 0; c < rig_->clips.size(); ++c)
     if (clip_used[c]) project.sample_clips.push_back(rig_->clips[c].name);
   if (plan) {
-    const std::string plan_file = plan_path_for(rig_->source_path);
-    if (Status s = io::write_plan(*plan, *rig_, plan_file); !s) {
-      status_line = s.error();
-      return false;
-    }
+    const std::string plan_file = plan_path_for(path);
+    if (Status s = io::write_plan(*plan, *rig_, plan_file); !s) return fail(s.error());
     project.plan = fs::path(plan_file).filename().string();
+    project.reduction_seconds = reduction_seconds;
+    project.curve = curve;
   }
   if (!calibration.parts.empty()) project.calibration_json = io::calibration_to_json_text(calibration);
-  if (Status s = io::write_project(project, path); !s) {
-    status_line = s.error();
-    return false;
-  }
+  if (Status s = io::write_project(project, path); !s) return fail(s.error());
   recent.add(path);
+  opened_project_ = path;
+  plan_unsaved = false;
+  save_feedback = "Saved to " + path;
+  save_feedback_ok = true;
   status_line = "saved " + path;
   return true;
 }

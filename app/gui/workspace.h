@@ -44,9 +44,11 @@ class Workspace {
   Workspace();
   ~Workspace();
 
-  // Opens a character (.glb/.gltf) or a project (.tangible.json). On failure the previous character stays
-  // and `load_error` says why (shown in the window).
+  // Opens a character (.glb/.gltf) or a project (.tangible.json). On failure the previous character stays,
+  // `load_error` says why (shown in the window) and the status line says that the file was not opened.
   bool open(const std::string& path);
+  // File > New: back to the start screen, no character (the kit and the calibration stay).
+  void close();
   bool has_character() const { return rig_ != nullptr; }
   const Rig& rig() const { return *rig_; }
   std::shared_ptr<const Rig> rig_ptr() const { return rig_; }
@@ -76,7 +78,8 @@ class Workspace {
   std::optional<Plan> plan;
   std::vector<CurvePoint> curve;
   std::string reduction_error;
-  double reduction_seconds = 0.0;
+  double reduction_seconds = 0.0;  // of the plan on screen (restored from its project), 0 = unknown
+  bool plan_unsaved = false;       // a reduction finished since the last save or open
   bool start_reduction();  // false when running or nothing loaded (reason in reduction_error)
   void poll_reduction();   // takes a finished job's result (call once a frame)
 
@@ -86,19 +89,31 @@ class Workspace {
   int sample_cursor = 0;         // into used_samples()
   int device_sample_cursor = 0;  // into plan->samples
   void update(double dt_seconds);  // advances playback and poses the scene
+  // Set by the Live tab while the device drives the character: update() neither advances the clip player
+  // nor poses the scene (the live session's own pass does, once a frame).
+  bool live_drives_pose = false;
+  // Set by the Pose tab each frame the mouse puppet poses the character; update() clears it and, while it
+  // was set, leaves the scene to the puppet (the clip player is paused and says so).
+  bool puppet_drives_pose = false;
 
   // Live mode: the zero of every physical joint part (by part id). It belongs to the device, not the
   // character, so it stays when another character is opened; saved in and restored from the project.
   DeviceCalibration calibration;
 
-  // Project next to the character.
+  // Project: where it was opened from, else beside the character when that folder is the user's and
+  // writable, else in the per-user folder (app/output_location.h). The plan file goes beside it.
   std::string project_path() const;
   bool save_project();
+  std::string save_feedback;     // shown next to the Save button: "Saved to ..." or why not
+  bool save_feedback_ok = false;
+  // Folder for this character's other outputs (booklet, takes), same rule as the project.
+  std::string output_folder() const;
 
  private:
   bool open_character(const std::string& path, const std::vector<std::string>* sample_clips);
   bool open_project(const std::string& path);
   void apply_plan_marks();
+  std::string opened_project_;  // project file the workspace came from, "" for a bare character
   std::shared_ptr<Rig> rig_;
   std::unique_ptr<render::CharacterScene> scene_;
 };

@@ -80,3 +80,35 @@ TEST_CASE("a device calibration survives the project file (the window's save and
   REQUIRE_FALSE(bad.ok());
   CHECK_THAT(bad.error(), Catch::Contains("Dragon.tangible.json: calibration"));
 }
+
+TEST_CASE("a project keeps the reduction time and the error curve (a reopened project shows them)",
+          "[io][project]") {
+  const std::string head = R"({"format":"tangible-project","version":1,"character":"a.glb",)";
+  CHECK_THAT(io::parse_project(head + R"("reduction_seconds":-1})", "p.json").error(),
+             Catch::Contains("reduction_seconds"));
+  CHECK_THAT(io::parse_project(head + R"("curve":{}})", "p.json").error(), Catch::Contains("curve"));
+  CHECK_THAT(io::parse_project(head + R"("curve":[{"error":1}]})", "p.json").error(),
+             Catch::Contains("curve[0]"));
+  CHECK_THAT(io::parse_project(head + R"("curve":[{"joints":1,"ratio":"x"}]})", "p.json").error(),
+             Catch::Contains("curve[0]: ratio"));
+  // Older projects have neither field.
+  auto old = io::parse_project(head + R"("plan":"a.plan.json"})", "p.json");
+  REQUIRE(old.ok());
+  CHECK(old->reduction_seconds == 0.0);
+  CHECK(old->curve.empty());
+
+  io::Project p;
+  p.character = "a.glb";
+  p.reduction_seconds = 12.25;
+  p.curve = {{0, 3.5, 1.0, 1.0, 1.0}, {1, 1.75, 0.5, 0.625, 0.5}};
+  auto back = io::parse_project(io::project_to_json_text(p), "p.json");
+  INFO(back.error());
+  REQUIRE(back.ok());
+  CHECK(back->reduction_seconds == 12.25);
+  REQUIRE(back->curve.size() == 2);
+  CHECK(back->curve[1].joints == 1);
+  CHECK(back->curve[1].error == 1.75);
+  CHECK(back->curve[1].ratio == 0.5);
+  CHECK(back->curve[1].position_ratio == 0.625);
+  CHECK(back->curve[1].greedy_ratio == 0.5);
+}

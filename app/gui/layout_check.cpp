@@ -1,0 +1,49 @@
+#include "app/gui/layout_check.h"
+
+#include <imgui.h>
+#include <imgui_internal.h>
+
+#include "app/gui/ui_script.h"
+
+namespace tangible::app {
+
+namespace {
+
+LayoutOverflow g_layout_worst{-1e9f, ""};
+
+void note_overflow(float pixels, const std::string& where) {
+  if (pixels > g_layout_worst.pixels) g_layout_worst = {pixels, where};
+}
+
+}  // namespace
+
+void layout_check_window(const std::string& where) {
+  const ImGuiWindow* w = ImGui::GetCurrentWindowRead();
+  if (!w) return;
+  // CursorMaxPos: the right edge of the widest item this frame; WorkRect: the visible content area.
+  note_overflow(w->DC.CursorMaxPos.x - w->WorkRect.Max.x, where);
+}
+
+void layout_check_table(const std::string& where) {
+  const ImGuiTable* t = ImGui::GetCurrentTable();
+  if (!t) return;
+  for (int c = 0; c < t->ColumnsCount; ++c) {
+    const ImGuiTableColumn& col = t->Columns[c];
+    if (!col.IsEnabled || !col.IsVisibleX) continue;
+    const float content = std::max(col.ContentMaxXFrozen, col.ContentMaxXUnfrozen);
+    note_overflow(content - col.ClipRect.Max.x, where + " column " + std::to_string(c + 1));
+  }
+}
+
+const LayoutOverflow& layout_worst_overflow() { return g_layout_worst; }
+
+void layout_check_frame_end() {
+  ScriptRegistry& r = script_registry();
+  if (r.active()) {
+    r.publish("layout.overflow_px", static_cast<double>(g_layout_worst.pixels));
+    r.publish("layout.overflow_where", g_layout_worst.where);
+  }
+  g_layout_worst = {-1e9f, ""};
+}
+
+}  // namespace tangible::app

@@ -1,0 +1,24 @@
+// layout_check: finds text and widgets cut off at the edge of a fixed-size panel or a table column, the
+// way a user sees it at the default window size. Panels call layout_check_window() before ImGui::End() and
+// layout_check_table() before ImGui::EndTable(); each frame the worst overflow (in pixels) and where it is
+// are published for the scripted tests (ui_script.h: "layout.overflow_px", "layout.overflow_where").
+#pragma once
+
+#include <string>
+
+namespace tangible::app {
+
+// The current window's widest item against its visible width. `where`: "side panel/Kit".
+void layout_check_window(const std::string& where);
+// The current table's columns: any cell wider than its column. Call before ImGui::EndTable().
+void layout_check_table(const std::string& where);
+
+struct LayoutOverflow {
+  float pixels = 0.0f;  // how far the widest item sticks out; <= 0 when everything fits
+  std::string where;    // "" when nothing was checked
+};
+// This frame's worst overflow so far; layout_check_frame_end() publishes it and starts the next frame.
+const LayoutOverflow& layout_worst_overflow();
+void layout_check_frame_end();
+
+}  // namespace tangible::app

@@ -1,0 +1,32 @@
+#include "app/part_names.h"
+
+namespace tangible::app {
+
+std::string part_display_name(const Plan& plan, int part, const Skeleton* skeleton) {
+  if (part < 0 || part >= static_cast<int>(plan.parts.size())) return "part " + std::to_string(part);
+  const PlanPart& p = plan.parts[part];
+  const bool known_joint = skeleton && p.joint >= 0 && p.joint < skeleton->joint_count();
+  const std::string bone = known_joint ? skeleton->names[p.joint] : std::string();
+  std::string name = p.label;
+  const std::string dot = " \xC2\xB7 ";  // U+00B7 middle dot
+  if (p.kind == PartKind::kJoint) {
+    if (!bone.empty()) name += dot + bone;
+    return name;
+  }
+  std::string kind = "phantom";
+  if (!p.phantom && p.splitter_type >= 0 && p.splitter_type < static_cast<int>(plan.kit.splitters.size()))
+    kind = plan.kit.splitters[p.splitter_type].name;
+  else if (!p.phantom)
+    kind = "splitter";
+  name += dot + kind;
+  if (!bone.empty()) name += " at " + bone;
+  return name;
+}
+
+int first_joint_part(const Plan& plan) {
+  for (size_t i = 0; i < plan.parts.size(); ++i)
+    if (plan.parts[i].kind == PartKind::kJoint) return static_cast<int>(i);
+  return 0;
+}
+
+}  // namespace tangible::app

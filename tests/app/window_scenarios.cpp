@@ -1,0 +1,189 @@
+// Issue 15's scenario suite: the window driven by scripted input (app/gui/ui_script.h) under a virtual X
+// server, one numbered scenario per bullet, each ending in an assertion (a published widget value, a widget's
+// state, a pixel count on a screenshot, or a file on disk). Three runs of the executable in all (CI time):
+//   run 1, the demo dragon (scenarios 1-11): reduce, names, progress, questions, save, layout, instructions,
+//          booklet, Help;
+//   run 2, the project saved by run 1, at --ui-scale 2 (scenarios 12-14): plan, curve and time back; the
+//          TrueType font at twice the size; a corpus bad file opened on top fails without an "opened" status;
+//   run 3, the corpus Fox (scenarios 15-17): names, layout, Open with an unsaved plan, save beside the file.
+// Bullets asserted by unit tests instead (tests/app/window_state.cpp), because one run cannot see them: the
+// progress never moving back and the complete device's error (a sequence of frames, not one value), and the
+// booklet captions' font (a rendered glyph's anti-aliasing against the pixel font).
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <string>
+
+#include "record_support.h"
+#include "render/image_io.h"
+#include "test_support.h"
+
+namespace fs = std::filesystem;
+using namespace tangible;
+
+namespace {
+
+bool scenario_have_xvfb() { return std::system("command -v xvfb-run > /dev/null 2>&1") == 0; }
+
+std::string scenario_read(const fs::path& p) {
+  std::ifstream in(p);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// Runs `file` with `script` (written to dir/name.txt) in a private config and data folder; returns the
+// exit status, the log in dir/name.log.
+int run_scenarios(const fs::path& dir, const std::string& name, const fs::path& file,
+                  const std::string& script, const std::string& extra = "",
+                  const std::string& screen = "1400x900") {
+  const fs::path script_path = dir / (name + ".txt");
+  std::ofstream(script_path) << script;
+  const std::string cmd =
+      "ASAN_OPTIONS=detect_leaks=0 XDG_CONFIG_HOME=" + test::quote(dir / "config") +
+      " XDG_DATA_HOME=" + test::quote(dir / "data") + " timeout 300 xvfb-run -a -s '-screen 0 " + screen +
+      "x24' " + test::quote(test::tangible_exe()) + " " + test::quote(file) + " --script " +
+      test::quote(script_path) + " " + extra + " > " + test::quote(dir / (name + ".log")) + " 2>&1";
+  const int status = std::system(cmd.c_str());
+  UNSCOPED_INFO(cmd << "\n" << scenario_read(dir / (name + ".log")));
+  return status;
+}
+
+// Pixels within `tol` (per channel) of `rgb` in the rectangle [x0, x1) x [y0, y1).
+int count_colour(const render::Image& im, int x0, int y0, int x1, int y1, int r, int g, int b, int tol) {
+  int n = 0;
+  for (int y = std::max(y0, 0); y < std::min(y1, im.height); ++y)
+    for (int x = std::max(x0, 0); x < std::min(x1, im.width); ++x) {
+      const uint8_t* p = &im.rgba[4 * (static_cast<size_t>(y) * im.width + x)];
+      n += std::abs(p[0] - r) <= tol && std::abs(p[1] - g) <= tol && std::abs(p[2] - b) <= tol;
+    }
+  return n;
+}
+
+int distinct_colours(const render::Image& im, int x0, int y0, int x1, int y1) {
+  std::set<uint32_t> seen;
+  for (int y = std::max(y0, 0); y < std::min(y1, im.height); ++y)
+    for (int x = std::max(x0, 0); x < std::min(x1, im.width); ++x) {
+      const uint8_t* p = &im.rgba[4 * (static_cast<size_t>(y) * im.width + x)];
+      seen.insert(p[0] << 16 | p[1] << 8 | p[2]);
+    }
+  return static_cast<int>(seen.size());
+}
+
+// `expect layout.overflow_px <= 1` on each of the side panel's tabs (the Live tab is checked by its owner).
+std::string layout_checks() {
+  std::string s;
+  for (const char* tab : {"Inspect", "Kit", "Reduce", "Instructions"})
+    s += std::string("click Tangible/steps/") + tab + "\nwait 3\nexpect layout.overflow_px <= 1\n";
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("window scenarios: the demo dragon, then its project at UI scale 2", "[app][window][scenarios]") {
+  TANGIBLE_REQUIRE_CORPUS();
+  if (!scenario_have_xvfb()) {
+    TANGIBLE_SKIP("xvfb-run is not installed");
+  }
+  const fs::path dir = test::scratch_dir("window_scenarios_dragon");
+  const fs::path data = fs::weakly_canonical(dir) / "data";
+  const fs::path dragon = test::source_dir() / "assets/dragon.glb";
+  const fs::path assets = test::source_dir() / "assets";
+  std::set<std::string> assets_before;
+  for (const auto& e : fs::directory_iterator(assets)) assets_before.insert(e.path().filename().string());
+  const std::string project = (data / "tangible/dragon/dragon.tangible.json").string();
+
+  std::string a = "timeout 200\n";
+  // 1. Reduce: the progress names its phase while it runs (then 2: the parts are named as the plan does).
+  a += "click Tangible/steps/Reduce\nclick Tangible/steps/Reduce/Reduce\nwait 2\n";
+  a += "expect reduce.progress_phase exists\n";
+  a += "wait_job 150\nwait 2\n";
+  a += "expect reduce.parts contains \"J1 \xC2\xB7 \"\n";
+  a += "expect reduce.parts contains \"S1 \xC2\xB7 \"\n";
+  // 3. Quit with an unsaved plan asks first; Cancel keeps everything.
+  a += "key ctrl+q\nwait 2\nexpect window.asking == true\nexpect window.question contains \"Quit: the device "
+       "plan\"\n";
+  a += "click Cancel\nwait 2\nexpect window.asking == false\nexpect plan.ready == true\n";
+  // 4. New asks too.
+  a += "key ctrl+n\nwait 2\nexpect window.question contains \"Start a new project\"\nclick Cancel\nwait 2\n";
+  a += "expect window.has_character == true\n";
+  // 5. Save confirms next to the button, and (6) the demo's project goes to the per-user folder.
+  a += "click \"Save project\"\nwait 2\n";
+  a += "expect reduce.save_feedback contains \"Saved to " + project + "\"\n";
+  // 7. No label is cut off at 1280x800 on any tab.
+  a += layout_checks();
+  // 8. Instructions: the step is named as the plan does and its part and outlet fill the view.
+  a += "expect instructions.current contains \" \xC2\xB7 \"\nexpect instructions.focus_fill > 0.35\n";
+  a += "screenshot " + (dir / "instructions.png").string() + "\n";
+  a += "click \"Next >\"\nwait 2\nexpect instructions.step == 2\nexpect instructions.focus_fill > 0.35\n";
+  // 9. Show on character frames the whole device.
+  a += "click \"Show on character\"\nwait 3\nexpect instructions.device_in_view == true\n";
+  a += "click \"Show on character\"\nwait 2\n";
+  // 10. The booklet goes to the per-user folder too.
+  a += "click \"Export booklet\"\nwait 2\n";
+  a += "expect instructions.status contains \"Wrote " +
+       (data / "tangible/dragon/dragon-instructions").string() + "\"\n";
+  // 11. Help: keyboard shortcuts, user guide, version.
+  a += "click Help\nwait 1\nclick \"Keyboard shortcuts\"\nwait 2\nexpect window.help_shortcuts == true\n";
+  a += "screenshot " + (dir / "help.png").string() + "\n";
+  a += "click Help\nwait 1\nclick \"About Tangible\"\nwait 2\nexpect window.help_about == true\n";
+  // Saved: New now closes at once.
+  a += "key ctrl+n\nwait 2\nexpect window.asking == false\nexpect window.has_character == false\n";
+  CHECK(run_scenarios(dir, "dragon", dragon, a) == 0);
+  // 6. On disk: the project and plan in the per-user folder, nothing new among the program's assets.
+  CHECK(fs::exists(project));
+  CHECK(fs::exists(data / "tangible/dragon/dragon.plan.json"));
+  CHECK(fs::exists(data / "tangible/dragon/dragon-instructions/step-01.png"));
+  std::set<std::string> assets_after;
+  for (const auto& e : fs::directory_iterator(assets)) assets_after.insert(e.path().filename().string());
+  CHECK(assets_after == assets_before);
+  // 8. The current step stands out: an orange band in the step list (side panel).
+  auto shot = render::read_png((dir / "instructions.png").string());
+  REQUIRE(shot.ok());
+  CHECK(count_colour(*shot, 0, 0, 380, 800, 217, 115, 26, 12) > 2000);
+
+  // Run 2: the saved project at UI scale 2 (a HiDPI screen), and a bad file opened on top.
+  const fs::path bad = test::corpus_dir() / "bad-inputs/assimp_wrongTypes/badArray.gltf";
+  std::string b = "timeout 120\nwait 3\n";
+  // 12. The reopened project shows its plan, its error curve and the real reduction time.
+  b += "click Tangible/steps/Reduce\nwait 3\nexpect plan.ready == true\nexpect reduce.seconds > 0.05\n";
+  b += "expect reduce.curve_points >= 2\n";
+  // 13. Type at twice the size: 30-pixel TrueType glyphs.
+  b += "expect window.ui_scale == 2\nexpect window.font_pixels == 30\n";
+  b += "screenshot " + (dir / "scale2.png").string() + "\n";
+  // 14. A failed open leaves no "opened X" status.
+  b += "key ctrl+o\nwait 3\nclick \"##path\"\nkey ctrl+a\ntype \"" + bad.string() + "\"\nkey enter\nwait 3\n";
+  b += "expect status_line contains \"could not open badArray.gltf\"\nexpect load_error != \"\"\n";
+  b += "expect window.has_character == true\n";
+  CHECK(run_scenarios(dir, "project", project, b, "--ui-scale 2", "2600x1700") == 0);
+  auto big = render::read_png((dir / "scale2.png").string());
+  REQUIRE(big.ok());
+  CHECK(big->width == 2560);
+  CHECK(big->height == 1600);
+  // Anti-aliased glyphs in the menu bar: many grey levels (the built-in pixel font has two).
+  CHECK(distinct_colours(*big, 0, 0, 700, 40) > 20);
+}
+
+TEST_CASE("window scenarios: the corpus Fox", "[app][window][scenarios][corpus]") {
+  TANGIBLE_REQUIRE_CORPUS();
+  if (!scenario_have_xvfb()) {
+    TANGIBLE_SKIP("xvfb-run is not installed");
+  }
+  const fs::path dir = test::scratch_dir("window_scenarios_fox");
+  const fs::path fox = fs::weakly_canonical(dir) / "Fox.glb";  // a folder of the user's, writable
+  fs::copy_file(test::corpus_dir() / "KhronosFox/Fox.glb", fox);
+  std::string c = "timeout 200\n";
+  // 15. Parts named as the plan does on another character.
+  c += "click Tangible/steps/Reduce\nclick Tangible/steps/Reduce/Reduce\nwait_job 150\nwait 2\n";
+  c += "expect reduce.parts contains \"J1 \xC2\xB7 \"\n";
+  // 16. Layout at 1280x800 with the Fox's clip names.
+  c += layout_checks();
+  // 17. Open with an unsaved plan asks; Save then goes beside the user's file.
+  c += "click File\nwait 1\nclick \"Open demo dragon\"\nwait 2\n";
+  c += "expect window.question contains \"Open another file: the device plan\"\nclick Cancel\nwait 2\n";
+  c += "click Tangible/steps/Reduce\nwait 2\nclick \"Save project\"\nwait 2\n";
+  c += "expect reduce.save_feedback contains \"Saved to " +
+       (fs::weakly_canonical(dir) / "Fox.tangible.json").string() + "\"\n";
+  CHECK(run_scenarios(dir, "fox", fox, c) == 0);
+  CHECK(fs::exists(fs::weakly_canonical(dir) / "Fox.tangible.json"));
+  CHECK(fs::exists(fs::weakly_canonical(dir) / "Fox.plan.json"));
+}

@@ -138,6 +138,9 @@ void samples(benchmark::State& state, const Setup& (*get)()) {
 POSE_SPACE_BENCH(delaunay)
 POSE_SPACE_BENCH(rbf)
 POSE_SPACE_BENCH(idw)
+// auto: build = the choice of configuration by leave-one-out (issue 17), query = the chosen one's.
+BENCHMARK_CAPTURE(query, dragon_auto, dragon, "auto")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(build, dragon_auto, dragon, "auto")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(query, dragon_rbf_gaussian, dragon, "rbf-gaussian")->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(samples, dragon_refit_data, dragon)->Unit(benchmark::kMillisecond);
 

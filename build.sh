@@ -91,7 +91,7 @@ if [ -d ../shared/corpus ]; then
 fi
 fuzz gltf_import tests/fuzz/fuzz_gltf_import -dict=tests/fuzz/gltf.dict -max_len=60000 -timeout=10 \
   -rss_limit_mb=2048 -max_total_time=20 -print_final_stats=1 -artifact_prefix=build-fuzz/ \
-  build-fuzz/corpus-gltf build-fuzz/seeds-gltf
+  build-fuzz/corpus-gltf build-fuzz/seeds-gltf tests/fuzz/seeds
 
 echo "== AddressSanitizer + UndefinedBehaviorSanitizer build and tests of the libraries (core, io, hw, render)"
 # The application's own tests (end-to-end runs of the tangible executable, the window under xvfb) run in the

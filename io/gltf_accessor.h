@@ -13,9 +13,9 @@
 namespace tangible::io {
 
 struct AccessorData {
-  size_t count = 0;       // #elements
-  int components = 0;     // per element: 1 (SCALAR) .. 16 (MAT4, column-major as stored)
-  bool integer = false;   // non-normalized integer components (exact values); else float / normalized
+  size_t count = 0;            // #elements
+  int components = 0;          // per element: 1 (SCALAR) .. 16 (MAT4, column-major as stored)
+  bool integer = false;        // non-normalized integer components (exact values); else float / normalized
   std::vector<double> values;  // count * components, element after element
   double at(size_t element, int component) const { return values[element * components + component]; }
 };
@@ -29,8 +29,13 @@ std::string accessor_name(int index, const std::string& user);
 Status check_accessor_format(const GltfDocument& doc, int index, const std::string& user,
                              std::initializer_list<int> types, std::initializer_list<int> component_types);
 
+// What read_accessor does with float components that are not finite: refuse them (the default), or keep
+// NaN (skin weights, which gltf_skin_weights.h repairs; infinity is still refused).
+enum class NonFinite { kRefuse, kKeepNaN };
+
 // Decodes the accessor (byteStride, matrix column padding, normalized integers, sparse substitution, a
 // missing bufferView as zeros). Errors name the file and the accessor.
-Result<AccessorData> read_accessor(const GltfDocument& doc, int index, const std::string& user);
+Result<AccessorData> read_accessor(const GltfDocument& doc, int index, const std::string& user,
+                                   NonFinite non_finite = NonFinite::kRefuse);
 
 }  // namespace tangible::io

@@ -1,7 +1,12 @@
 // export_gltf_with_takes: writes the character's ORIGINAL glTF content (meshes, materials, textures, existing
-// animations, extensions) with each recorded take added as a named glTF animation. .glb (one BIN chunk:
-// all buffers merged into buffer 0, every image moved into it) or .gltf (one self-contained file, buffer as
-// a data URI), chosen by the output extension.
+// animations, extensions: its JSON passed through as read by io/gltf_document) with each recorded take added
+// as a named glTF animation. .glb (one BIN chunk: all buffers merged into buffer 0, every image moved into
+// it) or .gltf (one self-contained file, buffer as a data URI), chosen by the output extension; written by
+// the one writer (gltf_write.h).
+//
+// What the importer repaired is written repaired (gltf_repair.h: skin weights renormalised, an invalid
+// skin.skeleton fixed, non-unit node rotations normalised), so the output passes the Khronos validator even
+// when the source file does not; AnimationExportReport::repairs lists each repair.
 //
 // Each take becomes one animation: a rotation channel for every joint and a translation channel for every
 // skeleton root (the user's root placement). Rotations are converted from the skeleton's local frame to the
@@ -13,8 +18,8 @@
 #include <string>
 #include <vector>
 
-#include "core/live/recorder.h"
 #include "core/common/result.h"
+#include "core/live/recorder.h"
 #include "core/rig/rig.h"
 
 namespace tangible::io {
@@ -34,6 +39,7 @@ struct AnimationExportReport {
   long long keys_recorded = 0;               // channel keys before reduction, all takes
   long long keys_written = 0;                // channel keys in the file
   double max_rotation_error_degrees = 0.0;   // largest error reduction introduced (0 without reduction)
+  std::vector<std::string> repairs;          // what was fixed in the original content, one line each
 };
 
 // Inputs:  rig       the character; its file (rig.source_path, .glb or .gltf) is the content written out,

@@ -9,6 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "io/gltf_compression.h"
+#include "io/gltf_material.h"
 #include "io/gltf_schema.h"
 
 namespace tangible::io {
@@ -106,6 +108,7 @@ Status check_buffers(const json& doc, const std::string& file, const std::string
   for (size_t i = 0; i < buffers.size(); ++i) {
     const std::string where = "buffers/" + std::to_string(i);
     const uint64_t length = buffers[i]["byteLength"].get<uint64_t>();
+    if (!buffers[i].contains("uri") && is_meshopt_fallback_buffer(buffers[i])) continue;  // gltf_compression.h
     if (!buffers[i].contains("uri")) {
       if (!is_glb || i != 0) return fail(file, where + " has no uri and is not the GLB BIN chunk");
       if (bin_size < length)
@@ -184,12 +187,6 @@ Status node_graph(const json& doc, const std::string& file, std::vector<int>& pa
   return {};
 }
 
-// Images are never decoded (we draw base colours only); accepting them unread also keeps missing or
-// corrupt textures from failing a rig.
-bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int, void*) {
-  return true;
-}
-
 }  // namespace
 
 Result<GltfDocument> load_gltf_document_from_memory(const std::vector<unsigned char>& data,
@@ -231,7 +228,8 @@ Result<GltfDocument> load_gltf_document_from_memory(const std::vector<unsigned c
   if (Status s = check_gltf_schema(doc); !s) return fail(file, s.error());
   if (doc.contains("extensionsRequired"))
     for (const json& ext : doc["extensionsRequired"])
-      if (!harmless_required_extension(ext.get<std::string>()))
+      if (!harmless_required_extension(ext.get<std::string>()) &&
+          !is_decoded_compression_extension(ext.get<std::string>()))
         return fail(file, "requires extension " + ext.get<std::string>() + ", which Tangible does not support");
   if (Status s = check_buffers(doc, file, base_dir, is_glb, bin_size); !s) return Error{s.error()};
 
@@ -240,14 +238,20 @@ Result<GltfDocument> load_gltf_document_from_memory(const std::vector<unsigned c
   if (Status s = node_graph(doc, file, out.parent, out.order); !s) return Error{s.error()};
 
   tinygltf::TinyGLTF loader;
-  loader.SetImageLoader(skip_image, nullptr);
+  // Images are kept encoded, not decoded (io/gltf_material.h decodes the base colour textures it needs):
+  // missing or corrupt textures never fail a rig.
+  loader.SetImageLoader(keep_encoded_gltf_image, nullptr);
   std::string err, warn;
   bool ok;
+  // Meshopt fallback buffers and Draco indices are what tinygltf cannot read as they are (io/gltf_compression.h).
+  const std::vector<unsigned char> patched = tinygltf_readable_input(doc, data, is_glb);
+  const std::vector<unsigned char>& glb = patched.empty() ? data : patched;
+  const std::string ascii = patched.empty() || is_glb ? text : std::string(patched.begin(), patched.end());
   if (is_glb) {
-    ok = loader.LoadBinaryFromMemory(&out.model, &err, &warn, data.data(), static_cast<unsigned int>(data.size()),
+    ok = loader.LoadBinaryFromMemory(&out.model, &err, &warn, glb.data(), static_cast<unsigned int>(glb.size()),
                                      base_dir);
   } else {
-    ok = loader.LoadASCIIFromString(&out.model, &err, &warn, text.data(), static_cast<unsigned int>(text.size()),
+    ok = loader.LoadASCIIFromString(&out.model, &err, &warn, ascii.data(), static_cast<unsigned int>(ascii.size()),
                                     base_dir);
   }
   if (!ok) {
@@ -258,12 +262,16 @@ Result<GltfDocument> load_gltf_document_from_memory(const std::vector<unsigned c
   }
   // tinygltf must agree with the JSON we checked; anything else would mean it misparsed.
   if (out.model.nodes.size() != out.parent.size()) return fail(file, "tinygltf read a different number of nodes");
+  auto compression = decode_gltf_compression(file, doc, out.model);  // Draco, meshopt: a plain file after this
+  if (!compression) return Error{compression.error()};
+  out.compression = compression.value();
   for (size_t i = 0; i < out.model.buffers.size(); ++i) {
     const uint64_t length = doc["buffers"][i]["byteLength"].get<uint64_t>();
     if (out.model.buffers[i].data.size() < length)
       return fail(file, "buffers/" + std::to_string(i) + ": byteLength is " + std::to_string(length) +
                             " but only " + std::to_string(out.model.buffers[i].data.size()) + " bytes are available");
   }
+  out.json = std::move(doc);
   return out;
 }
 

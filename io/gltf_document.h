@@ -7,16 +7,20 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
 #include <tiny_gltf.h>
 
 #include "core/common/result.h"
+#include "io/gltf_compression.h"
 
 namespace tangible::io {
 
 struct GltfDocument {
   std::string filename;      // base name, used in every message
+  nlohmann::json json;       // the JSON as read and checked (what an export passes through)
   tinygltf::Model model;     // buffers loaded and at least as long as their byteLength
   std::vector<int> parent;   // #nodes parent node index, -1 for none (each node has at most one parent)
+  GltfCompressionSummary compression;  // what was decoded (io/gltf_compression.h)
   std::vector<int> order;    // #nodes node indices, every parent before its children (depth-first)
 };
 

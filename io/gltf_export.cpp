@@ -2,87 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <map>
 
-#include <nlohmann/json.hpp>
-
 #include "core/rig/forward_kinematics.h"
+#include "io/gltf_write.h"
 
 namespace tangible::io {
 namespace {
 
 using nlohmann::json;
-
-constexpr int kFloat = 5126, kUnsignedByte = 5121, kUnsignedShort = 5123, kUnsignedInt = 5125;
-constexpr int kArrayBuffer = 34962, kElementArrayBuffer = 34963;
-
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return s;
-}
-
-// The single binary buffer and the JSON arrays that point into it.
-class Writer {
- public:
-  json buffer_views = json::array();
-  json accessors = json::array();
-  std::vector<uint8_t> bin;
-
-  // Appends raw bytes as a new bufferView (4-byte aligned); returns its index.
-  int add_view(const void* data, size_t bytes, int target) {
-    while (bin.size() % 4 != 0) bin.push_back(0);
-    json view = {{"buffer", 0}, {"byteOffset", bin.size()}, {"byteLength", bytes}};
-    if (target != 0) view["target"] = target;
-    const auto* p = static_cast<const uint8_t*>(data);
-    bin.insert(bin.end(), p, p + bytes);
-    buffer_views.push_back(view);
-    return static_cast<int>(buffer_views.size()) - 1;
-  }
-
-  // Float accessor of `count` elements of `width` components (SCALAR, VEC3, VEC4 or MAT4).
-  int add_floats(const std::vector<float>& v, int width, int target, bool min_max) {
-    const size_t count = v.size() / width;
-    const int view = add_view(v.data(), v.size() * sizeof(float), target);
-    json acc = {{"bufferView", view}, {"componentType", kFloat}, {"count", count}, {"type", type_name(width)}};
-    if (min_max && count > 0) {
-      std::vector<float> lo(v.begin(), v.begin() + width), hi = lo;
-      for (size_t i = 0; i < count; ++i)
-        for (int c = 0; c < width; ++c) {
-          lo[c] = std::min(lo[c], v[i * width + c]);
-          hi[c] = std::max(hi[c], v[i * width + c]);
-        }
-      acc["min"] = json::array();
-      acc["max"] = json::array();
-      for (int c = 0; c < width; ++c) {
-        acc["min"].push_back(static_cast<double>(lo[c]));
-        acc["max"].push_back(static_cast<double>(hi[c]));
-      }
-    }
-    accessors.push_back(acc);
-    return static_cast<int>(accessors.size()) - 1;
-  }
-
-  template <class T>
-  int add_integers(const std::vector<T>& v, int width, int component_type, int target) {
-    const int view = add_view(v.data(), v.size() * sizeof(T), target);
-    accessors.push_back(
-        {{"bufferView", view}, {"componentType", component_type}, {"count", v.size() / width}, {"type", type_name(width)}});
-    return static_cast<int>(accessors.size()) - 1;
-  }
-
- private:
-  static const char* type_name(int width) {
-    switch (width) {
-      case 1: return "SCALAR";
-      case 3: return "VEC3";
-      case 4: return "VEC4";
-      default: return "MAT4";
-    }
-  }
-};
 
 // Checks what glTF cannot hold or what would make an invalid file.
 Status check_rig(const Rig& rig, const std::string& name, const ExportOptions& options) {
@@ -120,20 +49,25 @@ Status check_rig(const Rig& rig, const std::string& name, const ExportOptions& o
     for (size_t p = 0; p < m.parts.size(); ++p)
       if (m.parts[p].index_count % 3 != 0 ||
           size_t(m.parts[p].first_index) + m.parts[p].index_count > m.indices.size())
-        return fail("mesh: parts/" + std::to_string(p) + " (" + m.parts[p].name + "): index range outside the mesh");
+        return fail("mesh: parts/" + std::to_string(p) + " (" + m.parts[p].name +
+                    "): index range outside the mesh");
   }
   for (size_t c = 0; c < rig.clips.size() && options.write_clips; ++c) {
     const Clip& clip = rig.clips[c];
     for (size_t t = 0; t < clip.tracks.size(); ++t) {
       const Track& tr = clip.tracks[t];
-      const std::string where = "clips/" + std::to_string(c) + " (" + clip.name + ") tracks/" + std::to_string(t);
-      if (tr.joint < 0 || tr.joint >= nj) return fail(where + ": joint " + std::to_string(tr.joint) + " out of range");
+      const std::string where =
+          "clips/" + std::to_string(c) + " (" + clip.name + ") tracks/" + std::to_string(t);
+      if (tr.joint < 0 || tr.joint >= nj)
+        return fail(where + ": joint " + std::to_string(tr.joint) + " out of range");
       if (tr.times.empty()) return fail(where + ": no keys");
       const size_t per_key = tr.interpolation == Interpolation::kCubicSpline ? 3 : 1;
       if (tr.values.size() != per_key * tr.times.size())
-        return fail(where + ": " + std::to_string(tr.values.size()) + " values for " + std::to_string(tr.times.size()) + " keys");
+        return fail(where + ": " + std::to_string(tr.values.size()) + " values for " +
+                    std::to_string(tr.times.size()) + " keys");
       for (size_t k = 0; k < tr.times.size(); ++k) {
-        if (!std::isfinite(tr.times[k]) || tr.times[k] < 0) return fail(where + ": bad time at key " + std::to_string(k));
+        if (!std::isfinite(tr.times[k]) || tr.times[k] < 0)
+          return fail(where + ": bad time at key " + std::to_string(k));
         if (k > 0 && !(static_cast<float>(tr.times[k]) > static_cast<float>(tr.times[k - 1])))
           return fail(where + ": times are not strictly increasing at key " + std::to_string(k));
       }
@@ -143,7 +77,8 @@ Status check_rig(const Rig& rig, const std::string& name, const ExportOptions& o
 }
 
 json trs_json(const Trs& t, json node) {
-  if (!t.translation.isZero(0)) node["translation"] = {t.translation.x(), t.translation.y(), t.translation.z()};
+  if (!t.translation.isZero(0))
+    node["translation"] = {t.translation.x(), t.translation.y(), t.translation.z()};
   const Eigen::Quaterniond q = t.rotation.normalized();
   if (q.vec().norm() > 0) node["rotation"] = {q.x(), q.y(), q.z(), q.w()};
   if (!t.scale.isOnes(0)) node["scale"] = {t.scale.x(), t.scale.y(), t.scale.z()};
@@ -158,7 +93,7 @@ json matrix_json(const Eigen::Matrix4d& m) {
 }
 
 // Writes one primitive per part (vertex subset), returns the glTF primitives array.
-json write_mesh(const SkinnedMesh& m, Writer& w, json& materials) {
+json write_mesh(const SkinnedMesh& m, GltfBuilder& w, json& materials) {
   std::vector<MeshPart> parts = m.parts;
   if (parts.empty()) parts.push_back(MeshPart{"mesh", 0, static_cast<uint32_t>(m.indices.size())});
   int sets = 1;
@@ -188,8 +123,8 @@ json write_mesh(const SkinnedMesh& m, Writer& w, json& materials) {
       }
     }
     json attributes;
-    attributes["POSITION"] = w.add_floats(pos, 3, kArrayBuffer, true);
-    if (!nrm.empty()) attributes["NORMAL"] = w.add_floats(nrm, 3, kArrayBuffer, false);
+    attributes["POSITION"] = w.add_float_accessor(pos, 3, kGltfArrayBuffer, true);
+    if (!nrm.empty()) attributes["NORMAL"] = w.add_float_accessor(nrm, 3, kGltfArrayBuffer, false);
     for (int set = 0; set < sets; ++set) {
       std::vector<uint8_t> j8;
       std::vector<uint16_t> j16;
@@ -205,7 +140,10 @@ json write_mesh(const SkinnedMesh& m, Writer& w, json& materials) {
           wt.push_back(x);
           if (x > m.weights(v, largest) / total) largest = k;
           const uint16_t joint = x > 0 ? m.joints(v, k) : 0;
-          if (byte_joints) j8.push_back(static_cast<uint8_t>(joint)); else j16.push_back(joint);
+          if (byte_joints)
+            j8.push_back(static_cast<uint8_t>(joint));
+          else
+            j16.push_back(joint);
         }
         if (sets == 1) {
           for (int k = 0; k < 4; ++k)
@@ -214,25 +152,29 @@ json write_mesh(const SkinnedMesh& m, Writer& w, json& materials) {
         }
       }
       const std::string s = std::to_string(set);
-      attributes["JOINTS_" + s] = byte_joints ? w.add_integers(j8, 4, kUnsignedByte, kArrayBuffer)
-                                              : w.add_integers(j16, 4, kUnsignedShort, kArrayBuffer);
-      attributes["WEIGHTS_" + s] = w.add_floats(wt, 4, kArrayBuffer, false);
+      attributes["JOINTS_" + s] = byte_joints
+                                      ? w.add_integer_accessor(j8, 4, kGltfUnsignedByte, kGltfArrayBuffer)
+                                      : w.add_integer_accessor(j16, 4, kGltfUnsignedShort, kGltfArrayBuffer);
+      attributes["WEIGHTS_" + s] = w.add_float_accessor(wt, 4, kGltfArrayBuffer, false);
     }
     int indices;
     if (used.size() <= 65535) {
       std::vector<uint16_t> idx;
       for (uint32_t i = part.first_index; i < part.first_index + part.index_count; ++i)
         idx.push_back(static_cast<uint16_t>(remap[m.indices[i]]));
-      indices = w.add_integers(idx, 1, kUnsignedShort, kElementArrayBuffer);
+      indices = w.add_integer_accessor(idx, 1, kGltfUnsignedShort, kGltfElementArrayBuffer);
     } else {
       std::vector<uint32_t> idx;
-      for (uint32_t i = part.first_index; i < part.first_index + part.index_count; ++i) idx.push_back(remap[m.indices[i]]);
-      indices = w.add_integers(idx, 1, kUnsignedInt, kElementArrayBuffer);
+      for (uint32_t i = part.first_index; i < part.first_index + part.index_count; ++i)
+        idx.push_back(remap[m.indices[i]]);
+      indices = w.add_integer_accessor(idx, 1, kGltfUnsignedInt, kGltfElementArrayBuffer);
     }
     const Eigen::Vector4f c = part.base_color;
     materials.push_back({{"name", part.name},
                          {"pbrMetallicRoughness",
-                          {{"baseColorFactor", {c[0], c[1], c[2], c[3]}}, {"metallicFactor", 0.0}, {"roughnessFactor", 0.8}}}});
+                          {{"baseColorFactor", {c[0], c[1], c[2], c[3]}},
+                           {"metallicFactor", 0.0},
+                           {"roughnessFactor", 0.8}}}});
     primitives.push_back({{"attributes", attributes},
                           {"indices", indices},
                           {"material", static_cast<int>(materials.size()) - 1},
@@ -241,13 +183,13 @@ json write_mesh(const SkinnedMesh& m, Writer& w, json& materials) {
   return primitives;
 }
 
-json write_animation(const Clip& clip, const std::vector<int>& joint_node, Writer& w,
+json write_animation(const Clip& clip, const std::vector<int>& joint_node, GltfBuilder& w,
                      std::map<std::vector<float>, int>& time_accessors) {
   json channels = json::array(), samplers = json::array();
   for (const Track& tr : clip.tracks) {
     std::vector<float> times(tr.times.begin(), tr.times.end());
     auto found = time_accessors.find(times);
-    const int input = found != time_accessors.end() ? found->second : w.add_floats(times, 1, 0, true);
+    const int input = found != time_accessors.end() ? found->second : w.add_float_accessor(times, 1, 0, true);
     time_accessors[times] = input;
     const bool cubic = tr.interpolation == Interpolation::kCubicSpline;
     const bool rotation = tr.path == TrackPath::kRotation;
@@ -268,7 +210,7 @@ json write_animation(const Clip& clip, const std::vector<int>& joint_node, Write
         for (int c = 0; c < width; ++c) out.push_back(static_cast<float>(v[c]));
       }
     }
-    const int output = w.add_floats(out, width, 0, false);
+    const int output = w.add_float_accessor(out, width, 0, false);
     const char* path = rotation ? "rotation" : tr.path == TrackPath::kTranslation ? "translation" : "scale";
     const char* interp = cubic ? "CUBICSPLINE" : tr.interpolation == Interpolation::kStep ? "STEP" : "LINEAR";
     samplers.push_back({{"input", input}, {"output", output}, {"interpolation", interp}});
@@ -278,14 +220,14 @@ json write_animation(const Clip& clip, const std::vector<int>& joint_node, Write
   return {{"name", clip.name}, {"channels", channels}, {"samplers", samplers}};
 }
 
-// Builds the glTF JSON and the binary buffer.
-Result<std::pair<json, std::vector<uint8_t>>> build(const Rig& rig, const std::string& name,
-                                                    const ExportOptions& options) {
+}  // namespace
+
+Result<GltfBuilder> build_rig_gltf(const Rig& rig, const std::string& name, const ExportOptions& options) {
   if (Status s = check_rig(rig, name, options); !s) return Error{s.error()};
   const Skeleton& s = rig.skeleton;
   const int nj = s.joint_count();
-  Writer w;
-  json doc;
+  GltfBuilder w;
+  json& doc = w.doc;
   doc["asset"] = {{"version", "2.0"}, {"generator", options.generator}};
   if (!options.copyright.empty()) doc["asset"]["copyright"] = options.copyright;
 
@@ -304,7 +246,9 @@ Result<std::pair<json, std::vector<uint8_t>>> build(const Rig& rig, const std::s
     if (s.root_parent_world[j].isIdentity(0)) {
       scene_nodes.push_back(j);
     } else {
-      nodes.push_back({{"name", s.names[j] + "_parent"}, {"matrix", matrix_json(s.root_parent_world[j])}, {"children", {j}}});
+      nodes.push_back({{"name", s.names[j] + "_parent"},
+                       {"matrix", matrix_json(s.root_parent_world[j])},
+                       {"children", {j}}});
       scene_nodes.push_back(static_cast<int>(nodes.size()) - 1);
     }
   }
@@ -316,9 +260,10 @@ Result<std::pair<json, std::vector<uint8_t>>> build(const Rig& rig, const std::s
     for (int j = 0; j < nj; ++j) {
       const Eigen::Matrix4d inv = world[j].inverse();
       for (int c = 0; c < 4; ++c)
-        for (int r = 0; r < 4; ++r) ibm.push_back(static_cast<float>(r == 3 ? (c == 3 ? 1.0 : 0.0) : inv(r, c)));
+        for (int r = 0; r < 4; ++r)
+          ibm.push_back(static_cast<float>(r == 3 ? (c == 3 ? 1.0 : 0.0) : inv(r, c)));
     }
-    const int ibm_accessor = w.add_floats(ibm, 16, 0, false);
+    const int ibm_accessor = w.add_float_accessor(ibm, 16, 0, false);
     json joints = json::array();
     for (int j = 0; j < nj; ++j) joints.push_back(joint_node[j]);
     doc["skins"] = json::array({{{"joints", joints}, {"inverseBindMatrices", ibm_accessor}}});
@@ -339,73 +284,20 @@ Result<std::pair<json, std::vector<uint8_t>>> build(const Rig& rig, const std::s
   if (!nodes.empty()) doc["nodes"] = nodes;
   doc["scenes"] = json::array({{{"nodes", scene_nodes}}});
   doc["scene"] = 0;
-  while (w.bin.size() % 4 != 0) w.bin.push_back(0);
-  if (!w.bin.empty()) {
-    doc["bufferViews"] = w.buffer_views;
-    doc["accessors"] = w.accessors;
-    doc["buffers"] = json::array({{{"byteLength", w.bin.size()}}});
-  }
-  return std::make_pair(std::move(doc), std::move(w.bin));
+  return w;
 }
 
-void put_u32(std::vector<uint8_t>& out, uint32_t v) {
-  for (int i = 0; i < 4; ++i) out.push_back(static_cast<uint8_t>(v >> (8 * i)));
-}
-
-Status write_file(const std::string& path, const void* data, size_t bytes) {
-  std::ofstream f(path, std::ios::binary | std::ios::trunc);
-  if (!f) return Error{path + ": cannot open for writing"};
-  f.write(static_cast<const char*>(data), static_cast<std::streamsize>(bytes));
-  if (!f) return Error{path + ": write failed"};
-  return {};
-}
-
-}  // namespace
-
-Result<std::vector<uint8_t>> export_glb_bytes(const Rig& rig, const std::string& name, const ExportOptions& options) {
-  auto built = build(rig, name, options);
+Result<std::vector<uint8_t>> export_glb_bytes(const Rig& rig, const std::string& name,
+                                              const ExportOptions& options) {
+  auto built = build_rig_gltf(rig, name, options);
   if (!built) return Error{built.error()};
-  std::string text = built->first.dump();
-  while (text.size() % 4 != 0) text.push_back(' ');
-  const std::vector<uint8_t>& bin = built->second;
-  std::vector<uint8_t> out;
-  const size_t total = 12 + 8 + text.size() + (bin.empty() ? 0 : 8 + bin.size());
-  put_u32(out, 0x46546C67);  // "glTF"
-  put_u32(out, 2);
-  put_u32(out, static_cast<uint32_t>(total));
-  put_u32(out, static_cast<uint32_t>(text.size()));
-  put_u32(out, 0x4E4F534A);  // "JSON"
-  out.insert(out.end(), text.begin(), text.end());
-  if (!bin.empty()) {
-    put_u32(out, static_cast<uint32_t>(bin.size()));
-    put_u32(out, 0x004E4942);  // "BIN\0"
-    out.insert(out.end(), bin.begin(), bin.end());
-  }
-  return out;
+  return gltf_glb_bytes(*built, name);
 }
 
 Status export_gltf(const Rig& rig, const std::string& path, const ExportOptions& options) {
-  const std::filesystem::path p(path);
-  const std::string ext = lower(p.extension().string());
-  const std::string name = p.filename().string();
-  if (ext == ".glb") {
-    auto bytes = export_glb_bytes(rig, name, options);
-    if (!bytes) return Error{bytes.error()};
-    return write_file(path, bytes->data(), bytes->size());
-  }
-  if (ext != ".gltf") return Error{name + ": unknown extension (want .glb or .gltf)"};
-  auto built = build(rig, name, options);
+  auto built = build_rig_gltf(rig, std::filesystem::path(path).filename().string(), options);
   if (!built) return Error{built.error()};
-  json& doc = built->first;
-  const std::vector<uint8_t>& bin = built->second;
-  if (!bin.empty()) {
-    const std::string bin_name = p.stem().string() + ".bin";
-    doc["buffers"][0]["uri"] = bin_name;
-    const std::filesystem::path bin_path = p.parent_path() / bin_name;
-    if (Status s = write_file(bin_path.string(), bin.data(), bin.size()); !s) return s;
-  }
-  const std::string text = doc.dump(2) + "\n";
-  return write_file(path, text.data(), text.size());
+  return write_gltf(*built, path);
 }
 
 }  // namespace tangible::io

@@ -1,6 +1,7 @@
 // export_gltf: writes a core Rig (skeleton, skinned mesh, clips) as glTF 2.0: a binary .glb with one BIN
-// chunk, or a .gltf with its buffer in a .bin file beside it (same stem). The general writer for the
-// generated demo creatures and for recorded takes.
+// chunk, or a .gltf with its buffer in a .bin file beside it (same stem). Used for the generated demo
+// creatures; build_rig_gltf is also the content of a take export when the character has no file
+// (gltf_animation_export.h adds takes to a character's file). Written by the one writer, gltf_write.h.
 //
 // What is written:
 //   - one node per joint, with the joint's default_local as node TRS (the rest of clips), children in
@@ -21,6 +22,7 @@
 
 #include "core/common/result.h"
 #include "core/rig/rig.h"
+#include "io/gltf_builder.h"
 
 namespace tangible::io {
 
@@ -30,6 +32,10 @@ struct ExportOptions {
   bool write_mesh = true;              // false: skeleton and clips only (a take without its character)
   bool write_clips = true;
 };
+
+// The glTF of `rig` before it is written (for exports that add to it). `name` is used in messages.
+Result<GltfBuilder> build_rig_gltf(const Rig& rig, const std::string& name,
+                                   const ExportOptions& options = {});
 
 // Writes `rig` to `path`; the format follows the extension (.glb or .gltf, case-insensitive).
 // Errors name the file and the element, e.g. "take.glb: clips/2 (walk) tracks/5: times are not

@@ -21,10 +21,23 @@ Result<Rig> import_document(const GltfDocument& doc, const std::string& path, co
   if (Status st = import_gltf_skeleton(doc, rig, frames); !st) return Error{st.error()};
   if (Status st = import_gltf_meshes(doc, frames, options, rig); !st) return Error{st.error()};
   if (Status st = import_gltf_clips(doc, frames, rig); !st) return Error{st.error()};
+  if (const GltfCompressionSummary& c = doc.compression; c.any()) {
+    std::string what;
+    if (c.draco_primitives)
+      what = "KHR_draco_mesh_compression (" + std::to_string(c.draco_primitives) + " primitive(s))";
+    if (c.meshopt_views)
+      what += (what.empty() ? "" : " and ") + std::string("EXT_meshopt_compression (") +
+              std::to_string(c.meshopt_views) + " bufferView(s))";
+    rig.report.notes.push_back("compressed with " + what + ": " + std::to_string(c.compressed_bytes) +
+                               " bytes decoded to " + std::to_string(c.decoded_bytes));
+    rig.report.notes.insert(rig.report.notes.end(), c.notes.begin(), c.notes.end());
+  }
   // The size unit of the duplicate test: the joints' bind diagonal, or the mesh's when all joints coincide.
   double size = frames.bind_diagonal;
   if (!(size > 1e-9) && rig.mesh.vertex_count() > 0)
-    size = (rig.mesh.positions.colwise().maxCoeff() - rig.mesh.positions.colwise().minCoeff()).cast<double>().norm();
+    size = (rig.mesh.positions.colwise().maxCoeff() - rig.mesh.positions.colwise().minCoeff())
+               .cast<double>()
+               .norm();
   if (!(size > 1e-9)) size = 1.0;
   DuplicateThresholds thresholds;
   thresholds.rotation = options.duplicate_rotation;

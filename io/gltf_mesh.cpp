@@ -7,7 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "io/gltf_material.h"
 #include "io/gltf_primitive.h"
+#include "io/gltf_primitive_look.h"
 
 namespace tangible::io {
 namespace {
@@ -19,14 +21,25 @@ struct MeshBuilder {
   std::vector<WeightRow> weights;
   std::vector<uint32_t> indices;
   std::vector<MeshPart> parts;
+  // Looks (io/gltf_material.h): per glTF material; per vertex, filled with defaults where a primitive has none.
+  std::vector<GltfMaterial> materials;
+  std::vector<Eigen::Vector2f> texcoords;
+  std::vector<Eigen::Vector4f> colors;
+  bool any_texcoords = false, any_colors = false;
 };
 
 std::string name_or(const std::string& name, const std::string& fallback) {
   return name.empty() ? fallback : name;
 }
 
-// Triangle list (local vertex numbers) of a primitive, from its elements (indices or 0..n-1).
-std::vector<uint32_t> triangulate(const std::vector<uint32_t>& e, int mode) {
+bool is_triangle_mode(int mode) {
+  return mode == TINYGLTF_MODE_TRIANGLES || mode == TINYGLTF_MODE_TRIANGLE_STRIP ||
+         mode == TINYGLTF_MODE_TRIANGLE_FAN;
+}
+
+}  // namespace
+
+std::vector<uint32_t> triangulate_elements(const std::vector<uint32_t>& e, int mode) {
   std::vector<uint32_t> tri;
   const size_t n = e.size();
   if (mode == TINYGLTF_MODE_TRIANGLES) {
@@ -40,13 +53,6 @@ std::vector<uint32_t> triangulate(const std::vector<uint32_t>& e, int mode) {
   }
   return tri;
 }
-
-bool is_triangle_mode(int mode) {
-  return mode == TINYGLTF_MODE_TRIANGLES || mode == TINYGLTF_MODE_TRIANGLE_STRIP ||
-         mode == TINYGLTF_MODE_TRIANGLE_FAN;
-}
-
-}  // namespace
 
 // POSITION exists and has a usable format; sets src.vertex_count.
 Status check_positions(PrimitiveSource& src) {
@@ -102,7 +108,7 @@ Status read_triangles(const PrimitiveSource& src, const PrimitivePlacement& plac
     elements.resize(nv);
     for (size_t k = 0; k < nv; ++k) elements[k] = static_cast<uint32_t>(k);
   }
-  out.triangles = triangulate(elements, src.mode);
+  out.triangles = triangulate_elements(elements, src.mode);
   if (place.mirrors)
     for (size_t t = 0; t + 2 < out.triangles.size(); t += 3)
       std::swap(out.triangles[t + 1], out.triangles[t + 2]);
@@ -177,24 +183,22 @@ Status read_normals(const PrimitiveSource& src, const PrimitivePlacement& place,
 
 namespace {
 
-// The primitive's part: named "<mesh> / <material>", base colour from the material.
-MeshPart primitive_part(const PrimitiveSource& src) {
-  const auto& m = src.doc.model;
-  const tinygltf::Primitive& prim = src.primitive();
-  MeshPart part;
+// The primitive's part: named "<mesh> / <material>", its look from the material (io/gltf_material.h).
+MeshPart primitive_part(const PrimitiveSource& src, const GltfMaterial& material) {
+  MeshPart part = material.look;
   part.name = name_or(src.mesh().name, "mesh" + std::to_string(src.node().mesh));
-  if (prim.material >= 0 && prim.material < static_cast<int>(m.materials.size())) {
-    const tinygltf::Material& mat = m.materials[prim.material];
-    if (!mat.name.empty()) part.name += " / " + mat.name;
-    const auto& f = mat.pbrMetallicRoughness.baseColorFactor;
-    if (f.size() == 4) part.base_color = Eigen::Vector4f(float(f[0]), float(f[1]), float(f[2]), float(f[3]));
-  }
+  if (!material.look.name.empty()) part.name += " / " + material.look.name;
   return part;
 }
 
-void append_primitive(const PrimitiveSource& src, PrimitiveVertices&& pv, MeshBuilder& mb) {
+void append_primitive(const PrimitiveSource& src, PrimitiveVertices&& pv, const GltfMaterial& material,
+                      PrimitiveLook&& look, MeshBuilder& mb) {
   const size_t base = mb.positions.size();
-  MeshPart part = primitive_part(src);
+  MeshPart part = primitive_part(src, material);
+  look.texcoords.resize(pv.positions.size(), Eigen::Vector2f::Zero());
+  look.colors.resize(pv.positions.size(), Eigen::Vector4f::Ones());
+  mb.texcoords.insert(mb.texcoords.end(), look.texcoords.begin(), look.texcoords.end());
+  mb.colors.insert(mb.colors.end(), look.colors.begin(), look.colors.end());
   part.first_index = static_cast<uint32_t>(mb.indices.size());
   part.index_count = static_cast<uint32_t>(pv.triangles.size());
   mb.positions.insert(mb.positions.end(), pv.positions.begin(), pv.positions.end());
@@ -231,7 +235,14 @@ Status read_primitive(PrimitiveSource& src, const ImportOptions& options, Rig& r
   if (mb.positions.size() + src.vertex_count > size_t(0xffffffffu)) return src.error("too many vertices");
   if (Status st = read_positions(src, place, pv); !st) return st;
   if (Status st = read_normals(src, place, rig, pv); !st) return st;
-  append_primitive(src, std::move(pv), mb);
+  GltfMaterial material = prim.material >= 0 && prim.material < static_cast<int>(mb.materials.size())
+                              ? mb.materials[prim.material]
+                              : default_gltf_material();
+  PrimitiveLook look;
+  if (Status st = read_primitive_look(src, material, rig.report.warnings, look); !st) return st;
+  mb.any_texcoords |= !look.texcoords.empty();
+  mb.any_colors |= !look.colors.empty();
+  append_primitive(src, std::move(pv), material, std::move(look), mb);
   return {};
 }
 
@@ -245,9 +256,15 @@ void add_mesh_notes(int detached, const MeshCounters& counters, ImportReport& re
   if (counters.morph_primitives)
     report.notes.push_back(std::to_string(counters.morph_primitives) +
                            " primitive(s) have morph targets, which are ignored");
-  if (counters.zero_weight_vertices)
-    report.notes.push_back(std::to_string(counters.zero_weight_vertices) +
-                           " skinned vertices have no weight; they follow their skin's first joint");
+  if (counters.partial_nan_weights)
+    report.notes.push_back(std::to_string(counters.partial_nan_weights) +
+                           " vertices have some NaN weights; renormalised over their finite weights");
+  if (const int n = counters.weights_by_edges + counters.weights_by_distance + counters.weights_to_node_joint)
+    report.notes.push_back(
+        std::to_string(n) + " vertices have no usable weight (all NaN or zero); repaired: " +
+        std::to_string(counters.weights_by_edges) + " from their nearest weighted neighbour by mesh edges, " +
+        std::to_string(counters.weights_by_distance) + " from the nearest weighted vertex by distance, " +
+        std::to_string(counters.weights_to_node_joint) + " bound rigidly to the mesh node's joint");
   if (counters.extra_influences)
     report.notes.push_back(std::to_string(counters.extra_influences) + " vertices have more than " +
                            std::to_string(kMaxInfluences) + " influences; the largest are kept");
@@ -267,6 +284,10 @@ void store_mesh(MeshBuilder&& mb, SkinnedMesh& out) {
       out.weights(v, k) = mb.weights[v][k];
     }
   }
+  out.texcoords.resize(mb.any_texcoords ? nv : 0, 2);
+  for (Eigen::Index v = 0; v < out.texcoords.rows(); ++v) out.texcoords.row(v) = mb.texcoords[v].transpose();
+  out.colors.resize(mb.any_colors ? nv : 0, 4);
+  for (Eigen::Index v = 0; v < out.colors.rows(); ++v) out.colors.row(v) = mb.colors[v].transpose();
   out.indices = std::move(mb.indices);
   out.parts = std::move(mb.parts);
 }
@@ -277,6 +298,7 @@ Status import_gltf_meshes(const GltfDocument& doc, const GltfRigFrames& frames, 
                           Rig& rig) {
   const auto& m = doc.model;
   MeshBuilder mb;
+  if (options.load_mesh) mb.materials = import_gltf_materials(doc, rig.mesh.images, rig.report.warnings);
   MeshCounters counters;
   int detached = 0;
   for (int n = 0; n < static_cast<int>(m.nodes.size()); ++n) {

@@ -25,8 +25,10 @@ using WeightRow = std::array<float, kMaxInfluences>;
 struct MeshCounters {
   int skipped_primitives = 0;  // points and lines
   int morph_primitives = 0;
-  int zero_weight_vertices = 0;
   int extra_influences = 0;  // vertices with more than kMaxInfluences non-zero weights
+  // Weight repair (gltf_skin_weights.h): rows with some NaN entries; rows with no usable weight, by rule.
+  int partial_nan_weights = 0;
+  int weights_by_edges = 0, weights_by_distance = 0, weights_to_node_joint = 0;
 };
 
 // The primitive being read: where it is in the file and how it joins the rig. Built once by
@@ -80,12 +82,16 @@ struct PrimitiveVertices {
   std::vector<uint32_t> triangles;  // 3 per triangle, front faces counter-clockwise after placement
 };
 
+// Triangle list (local vertex numbers) from a primitive's elements (indices or 0..n-1) and its mode
+// (TINYGLTF_MODE_TRIANGLES, _STRIP or _FAN; other modes give none).
+std::vector<uint32_t> triangulate_elements(const std::vector<uint32_t>& elements, int mode);
+
 // POSITION exists and has a usable format; sets src.vertex_count.
 Status check_positions(PrimitiveSource& src);
 
-// Skinned primitive (src.skinned()): JOINTS_n / WEIGHTS_n of every set n, at most kMaxInfluences per vertex
-// (the largest), renormalised to sum 1; fills out.joints and out.weights (#vertices rows), marks the joints
-// with a weight as deforming and counts renormalised rows in rig.report.
+// Skinned primitive (src.skinned()): the rows of read_skin_weight_rows (gltf_skin_weights.h: the rules
+// and the repair) in rig joint numbers; fills out.joints and out.weights (#vertices rows), marks the
+// weighted joints as deforming, counts renormalised rows in rig.report and repairs in counters.
 Status read_skin_weights(const PrimitiveSource& src, Rig& rig, MeshCounters& counters,
                          PrimitiveVertices& out);
 

@@ -2,9 +2,8 @@
 
 #include <cmath>
 #include <map>
-#include <set>
-
 #include <nlohmann/json.hpp>
+#include <set>
 
 namespace tangible::io {
 namespace {
@@ -15,7 +14,7 @@ using nlohmann::json;
 // property to a rule; a rule is a token string, a nested object, or a one-element array [rule] (a non-empty
 // array of that rule). A token ending in '!' is required; "_required" lists required non-token properties.
 // Tokens: str, bool, num, uint, stride, num[N], num[], str[], id:<array>, ids:<array>, idmap:<array>,
-// enum(a|b|...). id:@samplers indexes the enclosing animation's samplers.
+// uintmap, enum(a|b|...). id:@samplers indexes the enclosing animation's samplers.
 constexpr const char* kSchema = R"schema({
  "asset": {"version": "str!", "minVersion": "str", "generator": "str", "copyright": "str"},
  "scene": "id:scenes",
@@ -27,7 +26,9 @@ constexpr const char* kSchema = R"schema({
             "weights": "num[]"}],
  "meshes": [{"primitives": [{"attributes": "idmap:accessors", "indices": "id:accessors",
                              "material": "id:materials", "mode": "enum(0|1|2|3|4|5|6)",
-                             "targets": ["idmap:accessors"], "_required": ["attributes"]}],
+                             "targets": ["idmap:accessors"], "_required": ["attributes"],
+                             "extensions": {"KHR_draco_mesh_compression": {"bufferView": "id:bufferViews!",
+                                                                           "attributes": "uintmap!"}}}],
              "weights": "num[]", "_required": ["primitives"]}],
  "accessors": [{"bufferView": "id:bufferViews", "byteOffset": "uint",
                 "componentType": "enum(5120|5121|5122|5123|5125|5126)!", "normalized": "bool",
@@ -39,8 +40,12 @@ constexpr const char* kSchema = R"schema({
                            "values": {"bufferView": "id:bufferViews!", "byteOffset": "uint"},
                            "_required": ["indices", "values"]}}],
  "bufferViews": [{"buffer": "id:buffers!", "byteOffset": "uint", "byteLength": "uint!",
-                  "byteStride": "stride", "target": "enum(34962|34963)"}],
- "buffers": [{"uri": "str", "byteLength": "uint!"}],
+                  "byteStride": "stride", "target": "enum(34962|34963)",
+                  "extensions": {"EXT_meshopt_compression": {
+                    "buffer": "id:buffers!", "byteOffset": "uint", "byteLength": "uint!", "byteStride": "uint!",
+                    "count": "uint!", "mode": "enum(ATTRIBUTES|TRIANGLES|INDICES)!",
+                    "filter": "enum(NONE|OCTAHEDRAL|QUATERNION|EXPONENTIAL)"}}}],
+ "buffers": [{"uri": "str", "byteLength": "uint!", "extensions": {"EXT_meshopt_compression": {"fallback": "bool"}}}],
  "skins": [{"inverseBindMatrices": "id:accessors", "skeleton": "id:nodes", "joints": "ids:nodes!"}],
  "animations": [{"channels": [{"sampler": "id:@samplers!",
                                "target": {"node": "id:nodes",
@@ -146,8 +151,10 @@ class Checker {
     if (rule.is_object()) {
       check_object(rule, value, where, local);
     } else if (rule.is_array()) {
-      if (!value.is_array() || value.empty()) fail(where, "expected a non-empty array, got " + describe(value));
-      for (size_t i = 0; i < value.size(); ++i) check_rule(rule[0], value[i], join(where, std::to_string(i)), local);
+      if (!value.is_array() || value.empty())
+        fail(where, "expected a non-empty array, got " + describe(value));
+      for (size_t i = 0; i < value.size(); ++i)
+        check_rule(rule[0], value[i], join(where, std::to_string(i)), local);
     } else {
       std::string token = rule.get<std::string>();
       if (!token.empty() && token.back() == '!') token.pop_back();
@@ -169,12 +176,15 @@ class Checker {
     if (!is_uint(v)) fail(at, "expected an index into " + shown + ", got " + describe(v));
     const unsigned long long i = v.get<unsigned long long>();
     if (i >= size)
-      fail(at, "index " + std::to_string(i) + " out of range (" + shown + " has " + std::to_string(size) + ")");
+      fail(at,
+           "index " + std::to_string(i) + " out of range (" + shown + " has " + std::to_string(size) + ")");
   }
 
   void check_token(const std::string& token, const json& value, const std::string& where,
                    const std::map<std::string, size_t>& local) {
-    auto expect = [&](const std::string& what) { fail(where, "expected " + what + ", got " + describe(value)); };
+    auto expect = [&](const std::string& what) {
+      fail(where, "expected " + what + ", got " + describe(value));
+    };
     if (token == "any") return;
     if (token == "str") {
       if (!value.is_string()) expect("a string");
@@ -203,8 +213,10 @@ class Checker {
     } else if (token.rfind("enum(", 0) == 0) {
       const std::string list = "|" + token.substr(5, token.size() - 6) + "|";
       std::string text;
-      if (value.is_string()) text = value.get<std::string>();
-      else if (value.is_number_integer() || value.is_number_unsigned()) text = value.dump();
+      if (value.is_string())
+        text = value.get<std::string>();
+      else if (value.is_number_integer() || value.is_number_unsigned())
+        text = value.dump();
       std::string shown = token.substr(5, token.size() - 6);
       for (char& c : shown)
         if (c == '|') c = ',';
@@ -218,6 +230,11 @@ class Checker {
         check_id(token.substr(4), value[i], join(where, std::to_string(i)), local);
         if (!seen.insert(value[i].get<unsigned long long>()).second) fail(where, "indices are not unique");
       }
+    } else if (token == "uintmap") {
+      if (!value.is_object() || value.empty()) expect("a non-empty object of non-negative integers");
+      for (const auto& [k, v] : value.items())
+        if (!is_uint(v))
+          fail(join(where, k), "expected a non-negative integer below 2^31, got " + describe(v));
     } else if (token.rfind("idmap:", 0) == 0) {
       if (!value.is_object() || value.empty()) expect("a non-empty object of indices");
       for (const auto& [k, v] : value.items()) check_id(token.substr(6), v, join(where, k), local);

@@ -1,14 +1,17 @@
 // `tangible info` as a user runs it: counts on a corpus model, one line on stderr and a non-zero exit for
 // every bad input, usage errors for unknown options.
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include <unistd.h>
 
+#include "../io/gltf_bad_inputs.h"  // the corpus' bad inputs, shared with the importer's tests
 #include "test_support.h"
 
 namespace {
@@ -57,7 +60,10 @@ TEST_CASE("tangible info: each bad input gives one line on stderr and a non-zero
   for (const auto& entry : std::filesystem::recursive_directory_iterator(tangible::test::corpus_dir() / "bad-inputs")) {
     const std::string ext = entry.path().extension().string();
     if (ext != ".gltf" && ext != ".glb") continue;
-    if (entry.path().filename() == "simple_skin.gltf") continue;  // valid but odd: loads
+    const std::string rel = std::filesystem::relative(entry.path(), tangible::test::corpus_dir() / "bad-inputs").string();
+    if (std::any_of(std::begin(tangible::test::kOpeningInputs), std::end(tangible::test::kOpeningInputs),
+                    [&](const tangible::test::OpeningInput& good) { return rel == good.path; }))
+      continue;  // valid (odd, or compressed and kept there for history): opens
     ++files;
     const Output o = run_info(q(entry.path()));
     INFO(entry.path() << "\nstderr: " << o.err);
@@ -67,7 +73,7 @@ TEST_CASE("tangible info: each bad input gives one line on stderr and a non-zero
     CHECK(o.err.find('\n') == o.err.size() - 1);  // exactly one line
     CHECK(o.err.find(entry.path().filename().string() + ": ") != std::string::npos);
   }
-  CHECK(files == 13);
+  CHECK(files == static_cast<int>(std::size(tangible::test::kBadInputs)));
 }
 
 TEST_CASE("tangible info --json: counts of a corpus model", "[info_command][corpus]") {

@@ -1,12 +1,19 @@
 #include "io/gltf_animation_export.h"
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
 #include <numbers>
 
 #include "core/rig/clip_sampling.h"
 #include "core/rig/transform.h"
 #include "gltf_validator_support.h"
+#include "io/gltf_accessor.h"
+#include "io/gltf_builder.h"
+#include "io/gltf_document.h"
 #include "io/gltf_import.h"
+#include "io/gltf_write.h"
 #include "test_support.h"
 
 using namespace tangible;
@@ -93,14 +100,17 @@ TEST_CASE("takes are added to the original file's content, valid and faithful",
       CHECK(rep->original_animations == static_cast<int>(rig->clips.size()));
       CHECK(rep->keys_written == rep->keys_recorded);
 
+      // Horse's skin.skeleton is not a common root of its joints, RobotExpressive's weights do not sum to 1:
+      // the export writes them repaired and says so; Fox and RiggedSimple need nothing.
+      const bool broken_source = std::string(file) == "QuaterniusHorse/Horse.glb" ||
+                                 std::string(file) == "RobotExpressive/RobotExpressive.glb";
+      CHECK(rep->repairs.empty() == !broken_source);
       if (test::have_gltf_validator()) {
-        // Adding takes introduces no error: the count is the original's (0 for Fox; Horse and RobotExpressive
-        // carry their own: a skin.skeleton that is not a common root, unnormalised weights).
         const auto original = test::validate_gltf_file(test::corpus_dir() / file);
         const auto v = test::validate_gltf_file(out);
         INFO(v.output);
-        CHECK(v.errors == original.errors);
-        if (std::string(file) == "KhronosFox/Fox.glb") CHECK(v.errors == 0);
+        CHECK((original.errors > 0) == broken_source);
+        CHECK(v.errors == 0);
       } else {
         FAIL("tests/validator/node_modules/gltf-validator is absent (./build.sh test installs it)");
       }
@@ -122,6 +132,111 @@ TEST_CASE("takes are added to the original file's content, valid and faithful",
   }
 }
 
+TEST_CASE("an export of a character that fails the validator passes it, saying what it repaired",
+          "[gltf_animation_export][corpus]") {
+  TANGIBLE_REQUIRE_CORPUS();
+  if (!test::have_gltf_validator()) {
+    TANGIBLE_SKIP("tests/validator/node_modules/gltf-validator is absent (./build.sh test installs it)");
+  }
+  // RiggedSimple made to fail the ways downloaded characters do: every vertex's weights scaled by 0.8 and
+  // one vertex with no weight at all (ACCESSOR_WEIGHTS_NON_NORMALIZED), skin.skeleton on a leaf joint
+  // (SKIN_SKELETON_INVALID).
+  const auto dir = test::scratch_dir("anim_export_repair");
+  const auto good_path = test::corpus_dir() / "RiggedSimple/RiggedSimple.glb";
+  auto doc = io::load_gltf_document(good_path.string());
+  REQUIRE(doc.ok());
+  auto broken = io::gltf_builder_from_document(*doc);
+  REQUIRE(broken.ok());
+  nlohmann::json& attributes = broken->doc["meshes"][0]["primitives"][0]["attributes"];
+  auto weights = io::read_accessor(*doc, attributes["WEIGHTS_0"].get<int>(), "WEIGHTS_0");
+  REQUIRE(weights.ok());
+  std::vector<float> scaled(weights->values.begin(), weights->values.end());
+  for (float& w : scaled) w *= 0.8f;
+  std::fill(scaled.begin() + 4, scaled.begin() + 8, 0.0f);
+  attributes["WEIGHTS_0"] = broken->add_float_accessor(scaled, 4, io::kGltfArrayBuffer, false);
+  const std::vector<int> joints = broken->doc["skins"][0]["joints"].get<std::vector<int>>();
+  broken->doc["skins"][0]["skeleton"] = joints.back();
+  const auto broken_path = dir / "broken.glb";
+  REQUIRE(io::write_gltf(*broken, broken_path.string()).ok());
+  const auto before = test::validate_gltf_file(broken_path);
+  INFO(before.output);
+  CHECK(before.errors > 0);
+  CHECK(before.output.find("ACCESSOR_WEIGHTS_NON_NORMALIZED") != std::string::npos);
+  CHECK(before.output.find("SKIN_SKELETON_INVALID") != std::string::npos);
+
+  auto rig = io::import_gltf(broken_path.string());
+  REQUIRE(rig.ok());
+  CHECK(rig->report.renormalised_weights > 0);
+  const Take take = wave_take(rig->skeleton, "wave", 20, 50, 20);
+  for (const char* ext : {".glb", ".gltf"}) {
+    INFO(ext);
+    const auto out = dir / (std::string("take") + ext);
+    auto rep = io::export_gltf_with_takes(*rig, {take}, out.string());
+    REQUIRE(rep.ok());
+    REQUIRE(rep->repairs.size() == 2);
+    CHECK(rep->repairs[0] == "meshes/0/primitives/0: skin weights of " + std::to_string(weights->count) +
+                                 " vertices renormalised");
+    CHECK(rep->repairs[1].find("skins/0: skeleton nodes/" + std::to_string(joints.back()) +
+                               " is not a common root of the skin's joints; set to nodes/") == 0);
+    const auto after = test::validate_gltf_file(out);
+    INFO(after.output);
+    CHECK(after.errors == 0);
+    // What was written is what the importer made of the broken file; the original clip is kept.
+    auto back = io::import_gltf(out.string());
+    REQUIRE(back.ok());
+    CHECK(back->report.renormalised_weights == 0);
+    CHECK(back->clips.size() == rig->clips.size() + 1);
+    REQUIRE(back->mesh.vertex_count() == rig->mesh.vertex_count());
+    CHECK((back->mesh.weights - rig->mesh.weights).cwiseAbs().maxCoeff() < 1e-6);
+    CHECK(back->mesh.joints == rig->mesh.joints);
+  }
+}
+
+TEST_CASE("Blender imports a repaired export with its take", "[gltf_animation_export][corpus][blender]") {
+  TANGIBLE_REQUIRE_CORPUS();
+  if (std::system("command -v blender > /dev/null 2>&1") != 0) {
+    TANGIBLE_SKIP("blender is not installed (Debian package blender 3.4 + python3-numpy)");
+  }
+  // RobotExpressive's own weights fail the validator; the export writes them renormalised.
+  auto rig = io::import_gltf((test::corpus_dir() / "RobotExpressive/RobotExpressive.glb").string());
+  REQUIRE(rig.ok());
+  const auto dir = test::scratch_dir("anim_export_blender");
+  const auto out = dir / "robot.glb";
+  auto rep =
+      io::export_gltf_with_takes(*rig, {wave_take(rig->skeleton, "BlenderTake", 40, 50, 20)}, out.string());
+  REQUIRE(rep.ok());
+  REQUIRE_FALSE(rep->repairs.empty());
+  const auto script = dir / "check.py";
+  std::ofstream(script) << R"PY(
+import sys
+import numpy
+numpy.bool = bool  # Blender 3.4's glTF importer uses numpy.bool, gone from newer numpy
+import bpy
+path, expected = sys.argv[sys.argv.index("--") + 1], int(sys.argv[sys.argv.index("--") + 2])
+bpy.ops.import_scene.gltf(filepath=path)
+takes = [a for a in bpy.data.actions if a.name.startswith("BlenderTake")]
+if not takes:
+    sys.exit("no action named BlenderTake among %s" % [a.name for a in bpy.data.actions])
+rot = [fc for fc in takes[0].fcurves if fc.data_path.endswith("rotation_quaternion")]
+counts = sorted(set(len(fc.keyframe_points) for fc in rot))
+print("actions:", len(bpy.data.actions), "rotation fcurves:", len(rot), "keyframe counts:", counts)
+if not rot or counts != [expected]:
+    sys.exit("expected %d keyframes on every rotation curve, got %s" % (expected, counts))
+print("BLENDER-OK")
+)PY";
+  const std::string cmd = "blender -b --factory-startup --python-exit-code 1 --python '" + script.string() +
+                          "' -- '" + out.string() + "' 40 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  REQUIRE(p != nullptr);
+  std::string output;
+  char buf[4096];
+  while (fgets(buf, sizeof buf, p)) output += buf;
+  const int status = pclose(p);
+  INFO(output);
+  CHECK(status == 0);
+  CHECK(output.find("BLENDER-OK") != std::string::npos);
+}
+
 TEST_CASE("keyframe reduction keeps the stated tolerance", "[gltf_animation_export][corpus]") {
   TANGIBLE_REQUIRE_CORPUS();
   auto rig = io::import_gltf((test::corpus_dir() / "QuaterniusDragon/Dragon.glb").string());
@@ -141,4 +256,38 @@ TEST_CASE("keyframe reduction keeps the stated tolerance", "[gltf_animation_expo
   REQUIRE(c != nullptr);
   CHECK(max_take_error(*back, *c, a) <= 0.5 + 0.01);
   if (test::have_gltf_validator()) CHECK(test::validate_gltf_file(dir / "d.glb").errors == 0);
+}
+
+TEST_CASE("a take exported from a compressed source is written uncompressed and passes the validator",
+          "[gltf_animation_export][gltf_compression][corpus]") {
+  TANGIBLE_REQUIRE_CORPUS();
+  if (!test::have_gltf_validator()) {
+    TANGIBLE_SKIP("tests/validator/node_modules/gltf-validator is absent (./build.sh test installs it)");
+  }
+  const auto dir = test::scratch_dir("anim_export_compressed");
+  for (const char* file : {"CesiumMan_Draco/CesiumMan.gltf", "QuaterniusDragon_meshopt/Dragon.glb"}) {
+    INFO(file);
+    auto rig = io::import_gltf((test::corpus_dir() / "bad-inputs" / file).string());
+    INFO((rig.ok() ? std::string("opened") : rig.error()));
+    REQUIRE(rig.ok());
+    const Take take = wave_take(rig->skeleton, "wave", 20, 50, 20);
+    const auto out = dir / (std::filesystem::path(file).stem().string() + ".glb");
+    auto rep = io::export_gltf_with_takes(*rig, {take}, out.string());
+    INFO((rep.ok() ? std::string("exported") : rep.error()));
+    REQUIRE(rep.ok());
+    const auto v = test::validate_gltf_file(out);
+    INFO(v.output);
+    CHECK(v.errors == 0);
+    auto written = io::load_gltf_document(out.string());
+    REQUIRE(written.ok());
+    CHECK_FALSE(written->compression.any());  // nothing left to decode
+    for (const char* ext : {"KHR_draco_mesh_compression", "EXT_meshopt_compression"})
+      CHECK(written->json.dump().find(ext) == std::string::npos);
+    auto back = io::import_gltf(out.string());
+    REQUIRE(back.ok());
+    CHECK(back->clips.size() == rig->clips.size() + 1);
+    REQUIRE(back->mesh.vertex_count() == rig->mesh.vertex_count());
+    CHECK(back->mesh.triangle_count() == rig->mesh.triangle_count());
+    CHECK((back->mesh.positions - rig->mesh.positions).cwiseAbs().maxCoeff() < 1e-6);
+  }
 }

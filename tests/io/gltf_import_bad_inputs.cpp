@@ -1,42 +1,21 @@
 // Every file of ../shared/corpus/bad-inputs: a clear error naming the file and the problem, or (valid but
-// odd files) a correctly loaded rig.
+// odd files, and the compressed ones kept there for history) a correctly loaded rig.
+#include <algorithm>
 #include <string>
 
+#include "gltf_bad_inputs.h"
 #include "gltf_reference.h"
 #include "io/gltf_import.h"
 #include "test_support.h"
 
 using namespace tangible;
 
-namespace {
-
-struct BadInput {
-  const char* path;        // under corpus/bad-inputs
-  const char* file;        // the name the message must start with
-  const char* expect;      // a phrase the message must contain
-};
-
-const BadInput kBadInputs[] = {
-    {"AnimatedMorphCube_noskin/AnimatedMorphCube.glb", "AnimatedMorphCube.glb", "has no skin"},
-    {"CesiumMan_Draco/CesiumMan.gltf", "CesiumMan.gltf", "requires extension KHR_draco_mesh_compression"},
-    {"QuaterniusDragon_meshopt/Dragon.glb", "Dragon.glb", "requires extension EXT_meshopt_compression"},
-    {"RiggedFigure_glTF1/RiggedFigure.glb", "RiggedFigure.glb", "glTF 1.0) is not supported"},
-    {"assimp_IndexOutOfRange/AllIndicesOutOfRange.gltf", "AllIndicesOutOfRange.gltf", "index 65535 at element 0 is out of range"},
-    {"assimp_IndexOutOfRange/IndexOutOfRange.gltf", "IndexOutOfRange.gltf", "index 255 at element 0 is out of range"},
-    {"assimp_MissingBin/BoxTextured.gltf", "BoxTextured.gltf", "cannot read \"BoxTextured0.bin\""},
-    {"assimp_wrongTypes/badArray.gltf", "badArray.gltf", "meshes/0/primitives: expected a non-empty array, got object"},
-    {"assimp_wrongTypes/badExtension.gltf", "badExtension.gltf", "KHR_texture_transform: expected an object, got string"},
-    {"assimp_wrongTypes/badNumber.gltf", "badNumber.gltf", "materials/0/normalTexture: required property \"index\" is missing"},
-    {"assimp_wrongTypes/badObject.gltf", "badObject.gltf", "materials/0/pbrMetallicRoughness: expected an object, got array"},
-    {"assimp_wrongTypes/badString.gltf", "badString.gltf", "scenes/0/name: expected a string, got number 42"},
-    {"assimp_wrongTypes/badUint.gltf", "badUint.gltf", "expected an index into textures, got number -1"},
-};
-
-}  // namespace
+using test::kBadInputs;
+using test::kOpeningInputs;
 
 TEST_CASE("import_gltf: each bad input gives one clear line naming the file and the problem", "[corpus][gltf_import]") {
   TANGIBLE_REQUIRE_CORPUS();
-  for (const BadInput& bad : kBadInputs) {
+  for (const test::BadInput& bad : kBadInputs) {
     const std::string path = (test::corpus_dir() / "bad-inputs" / bad.path).string();
     INFO(path);
     REQUIRE(std::filesystem::exists(path));
@@ -49,6 +28,23 @@ TEST_CASE("import_gltf: each bad input gives one clear line naming the file and 
   }
 }
 
+TEST_CASE("import_gltf: the valid files of bad-inputs open", "[corpus][gltf_import]") {
+  TANGIBLE_REQUIRE_CORPUS();
+  for (const test::OpeningInput& good : kOpeningInputs) {
+    const std::string path = (test::corpus_dir() / "bad-inputs" / good.path).string();
+    INFO(path);
+    REQUIRE(std::filesystem::exists(path));
+    auto rig = io::import_gltf(path);
+    INFO((rig.ok() ? std::string("opened") : "message: " + rig.error()));
+    REQUIRE(rig.ok());
+    CHECK(rig->skeleton.joint_count() > 0);
+    CHECK(rig->mesh.triangle_count() > 0);
+    if (!good.note) continue;
+    CHECK(std::any_of(rig->report.notes.begin(), rig->report.notes.end(),
+                      [&](const std::string& n) { return n.find(good.note) != std::string::npos; }));
+  }
+}
+
 TEST_CASE("import_gltf: every file in bad-inputs is covered by a test", "[corpus][gltf_import]") {
   TANGIBLE_REQUIRE_CORPUS();
   int files = 0;
@@ -57,8 +53,9 @@ TEST_CASE("import_gltf: every file in bad-inputs is covered by a test", "[corpus
     if (ext != ".gltf" && ext != ".glb") continue;
     ++files;
     const std::string rel = std::filesystem::relative(entry.path(), test::corpus_dir() / "bad-inputs").string();
-    bool listed = rel == "assimp_simple_skin/simple_skin.gltf";
-    for (const BadInput& bad : kBadInputs) listed = listed || rel == bad.path;
+    bool listed = false;
+    for (const test::BadInput& bad : kBadInputs) listed = listed || rel == bad.path;
+    for (const test::OpeningInput& good : kOpeningInputs) listed = listed || rel == good.path;
     INFO(rel);
     CHECK(listed);
   }

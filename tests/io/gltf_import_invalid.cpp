@@ -85,9 +85,15 @@ TEST_CASE("import_gltf rejects wrong JSON types and index ranges", "[gltf_import
 
 TEST_CASE("import_gltf rejects unsupported required extensions by name", "[gltf_import]") {
   TestGltf g = test::make_test_gltf();
-  g.doc["extensionsRequired"] = {"KHR_draco_mesh_compression"};
-  CHECK_THAT(error_of(load(g)), Contains("requires extension KHR_draco_mesh_compression"));
+  g.doc["extensionsRequired"] = {"EXT_mesh_gpu_instancing"};  // would place the mesh where we do not look
+  CHECK_THAT(error_of(load(g)),
+             Contains("requires extension EXT_mesh_gpu_instancing, which Tangible does not support"));
+  g.doc["extensionsRequired"] = {"KHR_materials_unlit", "EXT_mesh_gpu_instancing"};  // the one it lacks
+  CHECK_THAT(error_of(load(g)), Contains("requires extension EXT_mesh_gpu_instancing"));
   g.doc["extensionsRequired"] = {"KHR_materials_unlit"};  // changes nothing we read
+  CHECK(load(g).ok());
+  // Decoded (io/gltf_compression.h): required but unused here, they change nothing either.
+  g.doc["extensionsRequired"] = {"KHR_draco_mesh_compression", "EXT_meshopt_compression"};
   CHECK(load(g).ok());
 }
 
@@ -169,8 +175,42 @@ TEST_CASE("import_gltf rejects NaN and infinity in accessors", "[gltf_import]") 
   set_float(g, 4, 16 + 13, std::numeric_limits<float>::infinity());
   CHECK_THAT(error_of(load(g)), Contains("skins/0/inverseBindMatrices): element 1 is not a finite number (infinity)"));
   g = test::make_test_gltf();
-  set_float(g, 2, 0, std::numeric_limits<float>::quiet_NaN());
-  CHECK_THAT(error_of(load(g)), Contains("WEIGHTS_0): element 0 is not a finite number"));
+  set_float(g, 2, 0, std::numeric_limits<float>::infinity());  // NaN weights are repaired (below), infinity not
+  CHECK_THAT(error_of(load(g)), Contains("WEIGHTS_0): element 0 is not a finite number (infinity)"));
+}
+
+TEST_CASE("import_gltf repairs NaN weights and says how", "[gltf_import]") {
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  auto notes = [](const Rig& rig) {  // one per line
+    std::string all;
+    for (const std::string& n : rig.report.notes) all += n + "\n";
+    return all;
+  };
+  const auto plain = load(test::make_test_gltf());
+  REQUIRE(plain.ok());
+  // Vertex 0 (1 on hip): all NaN. It shares an edge with vertices 1 (hip, at distance 1), 2 and 3 (knee,
+  // farther): it takes vertex 1's row.
+  TestGltf g = test::make_test_gltf();
+  for (size_t c = 0; c < 4; ++c) set_float(g, 2, c, nan);
+  auto rig = load(g);
+  REQUIRE(rig.ok());
+  CHECK_THAT(notes(*rig), Contains("1 vertices have no usable weight (all NaN or zero); repaired: 1 from their "
+                                   "nearest weighted neighbour by mesh edges, 0 from the nearest weighted vertex "
+                                   "by distance, 0 bound rigidly"));
+  CHECK(rig->mesh.joints.row(0) == plain->mesh.joints.row(1));
+  CHECK(rig->mesh.weights.row(0) == plain->mesh.weights.row(1));
+  // Vertex 2 (1 on knee) with a NaN beside its weight: renormalised over the finite entries, unchanged.
+  g = test::make_test_gltf();
+  set_float(g, 2, 2 * 4 + 1, nan);
+  rig = load(g);
+  REQUIRE(rig.ok());
+  CHECK_THAT(notes(*rig), Contains("1 vertices have some NaN weights; renormalised over their finite weights"));
+  CHECK(rig->mesh.weights.row(2) == plain->mesh.weights.row(2));
+  CHECK(rig->mesh.joints.row(2) == plain->mesh.joints.row(2));
+  // Nothing to repair from: NaN positions stay an error (above), as do NaN inverse bind matrices.
+  g = test::make_test_gltf();
+  set_float(g, 4, 16 + 13, nan);
+  CHECK_THAT(error_of(load(g)), Contains("skins/0/inverseBindMatrices): element 1 is not a finite number (NaN)"));
 }
 
 TEST_CASE("import_gltf rejects broken skins and animations", "[gltf_import]") {

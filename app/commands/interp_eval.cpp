@@ -13,10 +13,9 @@
 #include <vector>
 
 #include "app/command.h"
+#include "app/rig_and_plan.h"
 #include "core/pose_space/pose_interpolator_factory.h"
 #include "core/pose_space/pose_space_evaluation.h"
-#include "io/gltf_import.h"
-#include "io/plan_json.h"
 
 namespace tangible::app {
 namespace {
@@ -130,18 +129,13 @@ void print_text(const InterpEvalOptions& o, const PoseSpaceEvalReport& r) {
 }
 
 int run(const InterpEvalOptions& o) {
-  io::ImportOptions import_options;
-  import_options.load_mesh = false;
-  Result<Rig> rig = io::import_gltf(o.rig, import_options);
-  if (!rig) {
-    std::fprintf(stderr, "tangible: error: %s\n", rig.error().c_str());
+  Result<RigAndPlan> loaded = load_rig_and_plan(o.rig, o.plan);
+  if (!loaded) {
+    std::fprintf(stderr, "tangible: error: %s\n", loaded.error().c_str());
     return 1;
   }
-  Result<Plan> plan = io::read_plan(o.plan);
-  if (!plan) {
-    std::fprintf(stderr, "tangible: error: %s\n", plan.error().c_str());
-    return 1;
-  }
+  const Rig* rig = &loaded->rig;
+  const Plan* plan = &loaded->plan;
   PoseSpaceEvalOptions eval;
   eval.attach_satellites = o.attach;
   if (!o.methods.empty()) {

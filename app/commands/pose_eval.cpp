@@ -8,9 +8,8 @@
 #include <string>
 
 #include "app/command.h"
+#include "app/rig_and_plan.h"
 #include "core/live/puppet_evaluation.h"
-#include "io/gltf_import.h"
-#include "io/plan_json.h"
 
 namespace tangible::app {
 namespace {
@@ -60,18 +59,13 @@ void print_pose_eval(const PoseEvalCommandOptions& o, const PoseEvalResult& r) {
 }
 
 int run_pose_eval(const PoseEvalCommandOptions& o) {
-  io::ImportOptions import_options;
-  import_options.load_mesh = false;
-  Result<Rig> rig = io::import_gltf(o.rig, import_options);
-  if (!rig) {
-    std::fprintf(stderr, "tangible: error: %s\n", rig.error().c_str());
+  Result<RigAndPlan> loaded = load_rig_and_plan(o.rig, o.plan);
+  if (!loaded) {
+    std::fprintf(stderr, "tangible: error: %s\n", loaded.error().c_str());
     return 1;
   }
-  Result<Plan> plan = io::read_plan(o.plan);
-  if (!plan) {
-    std::fprintf(stderr, "tangible: error: %s\n", plan.error().c_str());
-    return 1;
-  }
+  const Rig* rig = &loaded->rig;
+  const Plan* plan = &loaded->plan;
   Result<PoseEvalResult> r = evaluate_puppet_posing(*rig, *plan);
   if (!r) {
     std::fprintf(stderr, "tangible: error: %s: %s\n", o.plan.c_str(), r.error().c_str());

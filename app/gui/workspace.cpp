@@ -84,6 +84,16 @@ bool Workspace::open(const std::string& path) {
   return ok;
 }
 
+void Workspace::clear_plan_state() {
+  plan.reset();
+  curve.clear();
+  reduction_error.clear();
+  reduction_seconds = 0.0;
+  plan_unsaved = false;
+  save_feedback.clear();
+  opened_project_.clear();
+}
+
 void Workspace::close() {
   if (job.running()) {
     load_error = "a reduction is running: cancel it before closing the character";
@@ -92,14 +102,8 @@ void Workspace::close() {
   if (scene_) scene_->remove_from(renderer);
   scene_.reset();
   rig_.reset();
-  plan.reset();
-  curve.clear();
-  reduction_error.clear();
-  reduction_seconds = 0.0;
-  plan_unsaved = false;
-  save_feedback.clear();
+  clear_plan_state();
   load_error.clear();
-  opened_project_.clear();
   clip_used.clear();
   source = PoseSource::kBind;
   playback = {};
@@ -127,13 +131,7 @@ bool Workspace::open_character(const std::string& path, const std::vector<std::s
   scene_ = std::move(scene.value());
   scene_->add_to(renderer);
   load_error.clear();
-  plan.reset();
-  curve.clear();
-  reduction_error.clear();
-  reduction_seconds = 0.0;
-  plan_unsaved = false;
-  save_feedback.clear();
-  opened_project_.clear();
+  clear_plan_state();
   clip_used.assign(rig_->clips.size(), 1);
   if (sample_clips && !sample_clips->empty())
     for (size_t c = 0; c < rig_->clips.size(); ++c)

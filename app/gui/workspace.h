@@ -113,6 +113,9 @@ class Workspace {
   bool open_character(const std::string& path, const std::vector<std::string>* sample_clips);
   bool open_project(const std::string& path);
   void apply_plan_marks();
+  // Forgets the plan and everything made from it (curve, errors, save state, project path): what opening
+  // another character or closing this one must not carry over.
+  void clear_plan_state();
   std::string opened_project_;  // project file the workspace came from, "" for a bare character
   std::shared_ptr<Rig> rig_;
   std::unique_ptr<render::CharacterScene> scene_;

@@ -394,7 +394,7 @@ TEST_CASE("doubleSided: see-through parts are culled as glTF says, opaque open s
   CHECK(visible_from_behind(AlphaMode::kBlend, true));
 }
 
-TEST_CASE("closed pieces are culled only when opaque; double-sided blending draws back faces first", "[render]") {
+TEST_CASE("closed pieces are culled only when opaque, double-sided blending draws back faces first", "[render]") {
   context();
   // A closed cube, outward wound.
   Rig rig = test::make_textured_quad_rig();

@@ -143,7 +143,7 @@ TEST_CASE("puppet reach holds on the filled pose, and the pin holds too", "[pupp
   CHECK((world[6].block<3, 1>(0, 3) - s.effector_position(0)).norm() < 1e-12);
 }
 
-TEST_CASE("puppet rotate turns the bone about its joint; root placement moves everything; pins hold",
+TEST_CASE("puppet rotate turns the bone about its joint, root placement moves everything, pins hold",
           "[puppet]") {
   const test::PuppetFixture& f = puppet_rig();
   const Eigen::Quaterniond q(Eigen::AngleAxisd(0.4, Eigen::Vector3d(0.2, 0.1, 1.0).normalized()));
@@ -186,7 +186,7 @@ TEST_CASE("puppet rotate turns the bone about its joint; root placement moves ev
   CHECK((s.effector_position(1) - hand).norm() / s.diagonal() < 1e-3);
 }
 
-TEST_CASE("puppet undo and redo restore poses exactly; keys round-trip", "[puppet]") {
+TEST_CASE("puppet undo and redo restore poses exactly, keys round-trip", "[puppet]") {
   const test::PuppetFixture& f = puppet_rig();
   auto made = PuppetSession::create(f.rig, f.plan);
   REQUIRE(made.ok());

@@ -11,7 +11,7 @@
 
 using namespace tangible;
 
-TEST_CASE("pose_fit reach: an empty reach list leaves the fit free; limits keep every rotation reachable",
+TEST_CASE("pose_fit reach: an empty reach list leaves the fit free, limits keep every rotation reachable",
           "[pose_fit]") {
   const Rig rig = test::make_chain_rig(5, 1, 3);
   const Skeleton& sk = rig.skeleton;

@@ -27,6 +27,15 @@ function(tangible_add_test_module module)
   endif()
   add_executable(test_${module} ${sources})
   target_link_libraries(test_${module} PRIVATE tangible_test_main ${ARGN})
+  # Catch2's single header, Eigen and nlohmann's JSON are in almost every test file: parsed once per module
+  # instead of once per file (the tests are not unity-built, and the sanitizer pass compiles them again).
+  target_precompile_headers(test_${module} PRIVATE <catch2/catch.hpp> <Eigen/Core> <Eigen/Geometry>
+                            <nlohmann/json.hpp> <string> <vector> <filesystem>)
+  if(TANGIBLE_SANITIZE)
+    # The sanitizer pass checks what the libraries do (built at -O1); the test files only call them and
+    # compare, so they are compiled without optimisation (a third less compile time, same checks).
+    target_compile_options(test_${module} PRIVATE -O0)
+  endif()
   # Every test of the binary is registered (none filtered), so that tests/check_test_count.py can compare
   # what ctest ran with what the binary holds; a test that skips prints the marker of test_support.h.
   catch_discover_tests(test_${module} TEST_PREFIX "${module}/"

@@ -5,6 +5,9 @@
 #include <string>
 
 #include "app/command.h"
+#include "core/device/retarget.h"
+#include "core/pose_space/pose_interpolator_factory.h"
+#include "core/pose_space/pose_space_samples.h"
 #include "core/reduction/reduction.h"
 #include "io/gltf_import.h"
 #include "io/kit_json.h"
@@ -67,6 +70,13 @@ int run_reduce(const ReduceOptions& o) {
                plan->samples.size(), plan->samples_available, plan->error_total, plan->error_rigid, ratio,
                plan->position_error_total, plan->position_error_rigid, pratio, plan->local_search_gain,
                plan->timings.total_seconds);
+  // The pose-space fill live mode and the puppet will use (auto: chosen here from all the samples).
+  if (auto rt = make_retarget(*plan, rig->skeleton); rt.ok() && !o.quiet) {
+    auto samples = pose_space_samples(*plan, *rt, rig->skeleton, rig->samples);
+    std::unique_ptr<PoseInterpolator> fill = make_pose_interpolator(default_pose_interpolator());
+    if (samples.ok() && fill && fill->build(*samples))
+      std::fprintf(stderr, "  bones without a joint: %s\n", describe_pose_interpolator(*fill).c_str());
+  }
   return 0;
 }
 

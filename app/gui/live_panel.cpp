@@ -576,6 +576,13 @@ void draw_live_panel(LivePanelState& s, Workspace& ws) {
   draw_parts(s, ws);
   draw_virtual_device(s, ws);
   if (!s.live_error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "%s", s.live_error.c_str());
+  if (s.session) {
+    ImGui::TextWrapped("Bones without a joint: %s", s.session->live().fill_description().c_str());
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("Filled from the sample poses by pose-space interpolation. 'auto' chose this\n"
+                        "configuration for this character by leave-one-out over its samples; the error\n"
+                        "is how far a held-out sample pose is missed (lower is better; under 1%% is good).");
+  }
   ImGui::Checkbox("Character follows the device", &s.drive_character);
   if (s.live_drives) ImGui::TextWrapped("The device drives the character: the clip player is paused.");
   draw_recording(s, ws);

@@ -641,8 +641,9 @@ void draw_puppet_panel(PuppetPanelState& s, LivePanelState& live, Workspace& ws,
     if (!io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_K, false)) puppet_set_key_now(s, live);
   }
 
-  ImGui::Text("%zu handles, %zu effectors, %zu pinned; fill: %s", s.bone_end.size(), ps.effectors().size(),
-              ps.pins().size(), std::string(ps.method()).c_str());
+  ImGui::Text("%zu handles, %zu effectors, %zu pinned", s.bone_end.size(), ps.effectors().size(),
+              ps.pins().size());
+  ImGui::TextWrapped("Bones without a joint: %s", ps.fill_description().c_str());
   if (ImGui::Button("Undo")) puppet_undo(s, live, false);
   ImGui::SameLine();
   if (ImGui::Button("Redo")) puppet_undo(s, live, true);

@@ -66,7 +66,7 @@ Workspace::Workspace() {
   if (!shipped_kits.empty())
     choose_kit(0);
   else
-    kit = Kit{"manual", 6, {}};
+    kit = Kit{.name = "manual", .joints = 6};
 }
 
 Workspace::~Workspace() = default;

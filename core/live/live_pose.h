@@ -17,6 +17,7 @@
 #include "core/device/plan.h"
 #include "core/rig/pose.h"
 #include "core/pose_space/pose_interpolator.h"
+#include "core/pose_space/pose_interpolator_factory.h"
 #include "core/common/result.h"
 #include "core/device/retarget.h"
 #include "core/rig/rig.h"
@@ -47,6 +48,10 @@ class LivePose {
   const std::vector<int>& roots() const { return roots_; }
   int part_count() const { return retarget_.part_count; }
   std::string_view method() const { return interpolator_ ? interpolator_->name() : "rigid"; }
+  // The fill for people: for "auto" the configuration chosen and its leave-one-out error.
+  std::string fill_description() const {
+    return interpolator_ ? describe_pose_interpolator(*interpolator_) : std::string("rigid");
+  }
 
  private:
   const Skeleton* skeleton_ = nullptr;  // the rig outlives the LivePose

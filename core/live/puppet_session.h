@@ -22,6 +22,7 @@
 #include "core/live/puppet_ik.h"
 #include "core/live/recorder.h"
 #include "core/pose_space/pose_interpolator.h"
+#include "core/pose_space/pose_interpolator_factory.h"
 #include "core/rig/rig.h"
 
 namespace tangible {
@@ -62,6 +63,8 @@ class PuppetSession {
   const std::vector<PuppetPin>& pins() const { return pins_; }
   double diagonal() const { return diagonal_; }
   std::string_view method() const { return interpolator_->name(); }
+  // The fill for people: for "auto" the configuration chosen and its leave-one-out error.
+  std::string fill_description() const { return describe_pose_interpolator(*interpolator_); }
   Eigen::Vector3d joint_position(int joint) const { return world_[joint].block<3, 1>(0, 3); }
   Eigen::Vector3d effector_position(int e) const { return joint_position(effectors_[e].joint); }
   PuppetOptions options;

@@ -1,6 +1,7 @@
 #include "core/pose_space/pose_interpolator_factory.h"
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 
 #include "core/pose_space/pose_space_auto.h"
@@ -42,5 +43,16 @@ std::vector<std::string> pose_interpolator_methods() {
 }
 
 std::string_view default_pose_interpolator() { return "auto"; }
+
+std::string describe_pose_interpolator(const PoseInterpolator& interpolator) {
+  std::string out(interpolator.name());
+  const auto* chooser = dynamic_cast<const PoseSpaceAuto*>(&interpolator);
+  const PoseSpaceChoice* c = chooser ? chooser->choice() : nullptr;
+  if (!c) return out;
+  if (!c->measured) return out + ": " + c->label + " (too few samples to choose by leave-one-out)";
+  char text[96];
+  std::snprintf(text, sizeof text, " (leave-one-out error %.2f%% of the bind diagonal)", 100.0 * c->loo_error);
+  return out + ": " + c->label + text;
+}
 
 }  // namespace tangible

@@ -20,6 +20,11 @@ std::vector<std::string> pose_interpolator_methods();
 // samples reproduce them to rounding; "rigid" blends nothing; "auto" is whatever it chose
 // (PoseSpaceChoice::smoothing).
 bool pose_interpolator_smooths(std::string_view method);
+// What a built interpolator fills with, for people: its name, and for "auto" the configuration it chose
+// and that choice's leave-one-out error, e.g. "auto: rbf-gaussian:per-joint (leave-one-out error 0.35% of
+// the bind diagonal)".
+std::string describe_pose_interpolator(const PoseInterpolator& interpolator);
+
 // The default: "auto", the configuration chosen per character by leave-one-out (pose_space_choice.h,
 // docs/pose-space.md).
 std::string_view default_pose_interpolator();

@@ -63,10 +63,13 @@ Workspace::Workspace() {
   for (size_t i = 0; i < shipped_kits.size(); ++i)
     if (shipped_kits[i].name == "default.json")
       std::rotate(shipped_kits.begin(), shipped_kits.begin() + i, shipped_kits.begin() + i + 1);
-  if (!shipped_kits.empty())
+  if (!shipped_kits.empty()) {
     choose_kit(0);
-  else
-    kit = Kit{.name = "manual", .joints = 6};
+  } else {
+    kit = Kit{};
+    kit.name = "manual";
+    kit.joints = 6;
+  }
 }
 
 Workspace::~Workspace() = default;

@@ -1,11 +1,7 @@
-// Scripted input for the window: parser, widget look-up by label, input injection, probes and checks.
-//
-// Widgets are found by the ImGui id their label hashes to (ImHashStr, as ImGui itself does), tried against
-// the id scopes that exist on screen: every window, every tab bar and every tab. A candidate id is confirmed,
-// and its rectangle read, by making it the navigation id for one frame (ImGui then reports NavIdIsAlive and
-// stores the item's rectangle in its window's NavRectRel). The click itself is a real mouse click at the
-// centre of that rectangle: hover (one frame, which also tells whether the item is disabled), press, release.
-// Debian's libimgui (1.86) is built without the test engine's item hooks, which is why it is done this way.
+// Scripted input for the window: running a parsed script (ui_script_parse.cpp) frame by frame: input
+// injection, widget clicks (widgets found by ui_script_widgets.h), probes, checks and screenshots. The click
+// itself is a real mouse click at the centre of the widget's rectangle: hover (one frame, which also tells
+// whether the item is disabled), press, release.
 #include "app/gui/ui_script.h"
 
 #include <algorithm>
@@ -24,6 +20,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/gui/ui_script_widgets.h"
 #include "app/gui/workspace.h"
 #include "render/gl.h"
 #include "render/image_io.h"
@@ -53,167 +50,8 @@ ScriptRegistry& script_registry() {
   return registry;
 }
 
-Result<std::vector<std::string>> split_script_line(const std::string& line) {
-  std::vector<std::string> words;
-  size_t i = 0;
-  while (i < line.size()) {
-    while (i < line.size() && std::isspace(static_cast<unsigned char>(line[i]))) ++i;
-    if (i >= line.size() || line[i] == '#') break;
-    std::string word;
-    if (line[i] == '"') {
-      ++i;
-      bool closed = false;
-      while (i < line.size()) {
-        if (line[i] == '\\' && i + 1 < line.size()) {
-          word += line[i + 1];
-          i += 2;
-        } else if (line[i] == '"') {
-          closed = true;
-          ++i;
-          break;
-        } else {
-          word += line[i++];
-        }
-      }
-      if (!closed) return Error("unclosed quote");
-    } else {
-      while (i < line.size() && !std::isspace(static_cast<unsigned char>(line[i]))) word += line[i++];
-    }
-    words.push_back(std::move(word));
-  }
-  return words;
-}
-
-namespace {
-
-// Verb -> (minimum, maximum) number of words after it (-1 = any).
-struct ScriptVerbSpec {
-  const char* verb;
-  int min_words, max_words;
-};
-constexpr ScriptVerbSpec kScriptVerbs[] = {
-    {"click", 1, 2},      {"hover", 1, 1},   {"drag", 2, 5},   {"move", 1, 1},     {"scroll", 2, 2},
-    {"key", 1, -1},       {"type", 1, 1},    {"wait", 1, 1},   {"wait_job", 0, 1}, {"wait_until", 3, 5},
-    {"screenshot", 1, 1}, {"probe", 1, 1},   {"expect", 2, 4}, {"save", 3, 3},     {"action", 1, -1},
-    {"echo", 0, -1},      {"timeout", 1, 1},
-};
-
-}  // namespace
-
-Result<std::vector<ScriptStep>> parse_script(const std::string& text, const std::string& file) {
-  std::vector<ScriptStep> steps;
-  std::istringstream in(text);
-  std::string line;
-  int number = 0;
-  while (std::getline(in, line)) {
-    ++number;
-    auto words = split_script_line(line);
-    if (!words) return Error(file + ":" + std::to_string(number) + ": " + words.error());
-    if (words->empty()) continue;
-    ScriptStep step;
-    step.line = number;
-    step.verb = words->front();
-    step.words.assign(words->begin() + 1, words->end());
-    step.text = line;
-    const auto* spec = std::find_if(std::begin(kScriptVerbs), std::end(kScriptVerbs),
-                                    [&](const ScriptVerbSpec& s) { return step.verb == s.verb; });
-    if (spec == std::end(kScriptVerbs))
-      return Error(file + ":" + std::to_string(number) + ": unknown action '" + step.verb + "'");
-    const int n = static_cast<int>(step.words.size());
-    if (n < spec->min_words || (spec->max_words >= 0 && n > spec->max_words))
-      return Error(file + ":" + std::to_string(number) + ": '" + step.verb + "' takes " +
-                   std::to_string(spec->min_words) +
-                   (spec->max_words < 0 ? " or more" : " to " + std::to_string(spec->max_words)) +
-                   " words, got " + std::to_string(n));
-    steps.push_back(std::move(step));
-  }
-  return steps;
-}
-
 // Named (not anonymous): UiScript::State, which has external linkage, holds these types.
 namespace ui_script_detail {
-
-struct ScriptWidgetCandidate {
-  ImGuiID id = 0;
-  ImGuiWindow* window = nullptr;
-  ImGuiNavLayer layer = ImGuiNavLayer_Main;  // menu bars' items are in the menu layer
-};
-
-struct ScriptWidgetInfo {
-  bool found = false;
-  ImRect rect;
-  bool hovered = false;
-  bool disabled = false;
-};
-
-// Splits "a/b/c" at unescaped slashes ("\/" is a slash inside a label).
-std::vector<std::string> script_widget_path(const std::string& ref) {
-  std::vector<std::string> parts(1);
-  for (size_t i = 0; i < ref.size(); ++i) {
-    if (ref[i] == '\\' && i + 1 < ref.size() && ref[i + 1] == '/') {
-      parts.back() += '/';
-      ++i;
-    } else if (ref[i] == '/') {
-      parts.emplace_back();
-    } else {
-      parts.back() += ref[i];
-    }
-  }
-  return parts;
-}
-
-ImGuiID hash_widget_path(const std::vector<std::string>& parts, size_t first, ImGuiID seed) {
-  for (size_t i = first; i < parts.size(); ++i) seed = ImHashStr(parts[i].c_str(), 0, seed);
-  return seed;
-}
-
-// Every (id, window) the reference may name, most likely first: inside the selected tab of each tab bar,
-// directly in a window, a tab of a tab bar, inside a tab that is not selected.
-std::vector<ScriptWidgetCandidate> script_widget_candidates(const std::string& ref) {
-  ImGuiContext& g = *GImGui;
-  const std::vector<std::string> parts = script_widget_path(ref);
-  std::vector<ScriptWidgetCandidate> out;
-  const auto add = [&](ImGuiID id, ImGuiWindow* w, ImGuiNavLayer layer = ImGuiNavLayer_Main) {
-    for (const ScriptWidgetCandidate& c : out)
-      if (c.id == id && c.window == w) return;
-    out.push_back({id, w, layer});
-  };
-  std::vector<ImGuiWindow*> windows;
-  for (ImGuiWindow* w : g.Windows)
-    if (w->WasActive && !w->Hidden) windows.push_back(w);
-  // An explicit window name first: "Tangible/steps/Reduce".
-  if (parts.size() > 1)
-    if (ImGuiWindow* w = ImGui::FindWindowByName(parts[0].c_str())) add(hash_widget_path(parts, 1, w->ID), w);
-  // The windows a tab bar is drawn in: those whose rectangle holds the bar (innermost first).
-  struct BarSeeds {
-    ImGuiTabBar* bar;
-    std::vector<ImGuiWindow*> hosts;
-  };
-  std::vector<BarSeeds> bars;
-  for (int n = 0; n < g.TabBars.GetMapSize(); ++n) {
-    ImGuiTabBar* bar = g.TabBars.TryGetMapData(n);
-    if (!bar || bar->PrevFrameVisible < g.FrameCount - 2) continue;
-    BarSeeds seeds{bar, {}};
-    for (auto it = windows.rbegin(); it != windows.rend(); ++it)
-      if ((*it)->Rect().Contains(bar->BarRect.GetCenter())) seeds.hosts.push_back(*it);
-    bars.push_back(std::move(seeds));
-  }
-  for (const BarSeeds& b : bars)
-    for (ImGuiWindow* w : b.hosts) add(hash_widget_path(parts, 0, b.bar->SelectedTabId), w);
-  for (auto it = windows.rbegin(); it != windows.rend(); ++it)
-    add(hash_widget_path(parts, 0, (*it)->ID), *it);
-  // Menu bars push "##menubar" (BeginMenuBar), so "File" of the main menu bar is found as well.
-  for (auto it = windows.rbegin(); it != windows.rend(); ++it)
-    if ((*it)->Flags & ImGuiWindowFlags_MenuBar)
-      add(hash_widget_path(parts, 0, ImHashStr("##menubar", 0, (*it)->ID)), *it, ImGuiNavLayer_Menu);
-  for (const BarSeeds& b : bars)
-    for (ImGuiWindow* w : b.hosts) add(hash_widget_path(parts, 0, b.bar->ID), w);
-  for (const BarSeeds& b : bars)
-    for (const ImGuiTabItem& tab : b.bar->Tabs)
-      if (tab.ID != b.bar->SelectedTabId)
-        for (ImGuiWindow* w : b.hosts) add(hash_widget_path(parts, 0, tab.ID), w);
-  return out;
-}
 
 // GLFW key code of a key name ("a", "f", "space", "delete", "f5", "left", ...); -1 when unknown.
 int script_key_code(const std::string& name) {

@@ -49,13 +49,7 @@ double record_and_check(const std::filesystem::path& rig_path, const std::string
   CHECK(rec.output.find("animation: " + out.string()) != std::string::npos);
   CHECK_FALSE(std::filesystem::exists(out.string() + ".journal"));  // removed after a good export
 
-  if (test::have_gltf_validator()) {
-    const auto v = test::validate_gltf_file(out);
-    INFO(v.output);
-    CHECK(v.errors == 0);
-  } else {
-    FAIL("tests/validator/node_modules/gltf-validator is absent (./build.sh test installs it)");
-  }
+  test::check_gltf_validator_clean(out);
 
   auto original = io::import_gltf(rig_path.string());
   auto back = io::import_gltf(out.string());

@@ -232,11 +232,5 @@ TEST_CASE("window: the mouse puppet rotates, reaches with pins, undoes, keys and
   CHECK(double(reached["values"]["puppet.pin_error"]) < 0.001);
 
   REQUIRE(fs::exists(out_glb));
-  if (test::have_gltf_validator()) {
-    const auto v = test::validate_gltf_file(out_glb);
-    INFO(v.output);
-    CHECK(v.errors == 0);
-  } else {
-    FAIL("tests/validator/node_modules/gltf-validator is absent (./build.sh test installs it)");
-  }
+  test::check_gltf_validator_clean(out_glb);
 }

@@ -170,13 +170,7 @@ TEST_CASE("a corpus character with NaN and zero weights opens repaired and expor
   for (const std::string& r : exported->repairs) repairs += r + "\n";
   INFO("repairs:\n" << repairs);
   CHECK_THAT(repairs, Contains("meshes/0/primitives/0: skin weights of 5 vertices renormalised"));
-  if (test::have_gltf_validator()) {
-    const auto v = test::validate_gltf_file(out);
-    INFO(v.output);
-    CHECK(v.errors == 0);
-  } else {
-    FAIL("tests/validator/node_modules/gltf-validator is absent (./build.sh test installs it)");
-  }
+  test::check_gltf_validator_clean(out);
   auto back = io::import_gltf(out.string());
   INFO((back.ok() ? std::string("re-imported") : back.error()));
   REQUIRE(back.ok());

@@ -13,6 +13,7 @@
 #include "core/device/plan.h"
 #include "core/rig/rig.h"
 #include "core/rig/transform.h"
+#include "plan_fixtures.h"
 
 namespace tangible::test {
 
@@ -53,16 +54,7 @@ inline PuppetFixture make_puppet_fixture(int samples = 12, unsigned seed = 5) {
   }
   const int J = sk.joint_count();
   // Parts: J1 spine (base), S1 on the chest, J2 shoulder_L, J3 elbow_L, J4 shoulder_R, J5 elbow_R.
-  const auto joint_part = [](const char* label, int parent, int joint, int outlet = 0) {
-    PlanPart p;
-    p.kind = PartKind::kJoint;
-    p.label = label;
-    p.parent = parent;
-    p.parent_outlet = outlet;
-    p.joint = joint;
-    return p;
-  };
-  f.plan.parts.push_back(joint_part("J1", -1, 1));
+  f.plan.parts.push_back(joint_part("J1", -1, 0, 1));
   PlanPart splitter;
   splitter.kind = PartKind::kSplitter;
   splitter.label = "S1";
@@ -70,10 +62,10 @@ inline PuppetFixture make_puppet_fixture(int samples = 12, unsigned seed = 5) {
   splitter.joint = 2;
   splitter.splitter_type = 0;
   f.plan.parts.push_back(splitter);
-  f.plan.parts.push_back(joint_part("J2", 1, 3, 0));
-  f.plan.parts.push_back(joint_part("J3", 2, 4));
-  f.plan.parts.push_back(joint_part("J4", 1, 7, 1));
-  f.plan.parts.push_back(joint_part("J5", 4, 8));
+  f.plan.parts.push_back(joint_part("J2", 1, 0, 3));
+  f.plan.parts.push_back(joint_part("J3", 2, 0, 4));
+  f.plan.parts.push_back(joint_part("J4", 1, 1, 7));
+  f.plan.parts.push_back(joint_part("J5", 4, 0, 8));
   f.plan.kit.joints = 5;
   f.rig.clips.resize(1);
   f.rig.clips[0].name = "synthetic";

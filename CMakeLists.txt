@@ -16,8 +16,8 @@ option(TANGIBLE_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitiz
 option(TANGIBLE_BUILD_APP "Build the tangible application" ON)
 option(TANGIBLE_BUILD_BENCH "Build the benchmarks" ON)
 option(TANGIBLE_BUILD_FIRMWARE "Cross-build the STM32F051 firmware (needs arm-none-eabi-gcc)" ON)
-option(TANGIBLE_FUZZ "Build libFuzzer targets (needs clang)" OFF)
-# Unity build of the libraries, the app and the generator (not the tests): each batch of sources compiles
+option(TANGIBLE_FUZZ "Build libFuzzer targets (needs clang and TANGIBLE_SANITIZE)" OFF)
+# Unity build of the libraries, the app, the generator and the tests: each batch of sources compiles
 # as one translation unit, so the heavy Eigen / JSON / CLI11 instantiations are compiled once per batch
 # instead of once per file (a clean build costs less than half the CPU). build.sh turns it on; it is off by
 # default so that an edit recompiles one file. Names at file scope (also in anonymous namespaces) must
@@ -34,6 +34,15 @@ add_compile_options(-Wall -Wextra)
 if(TANGIBLE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(TANGIBLE_FUZZ)
+  # The libFuzzer harnesses link the sanitized libraries of this build, which carry libFuzzer's coverage
+  # instrumentation (fuzzer-no-link); the tests of the same build link them as well (the sanitizer runtime
+  # provides the coverage hooks outside a fuzzer). One sanitized build serves the tests and the fuzzers.
+  if(NOT TANGIBLE_SANITIZE OR NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "TANGIBLE_FUZZ needs clang and TANGIBLE_SANITIZE=ON (the asan preset sets both)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 # CTest must come before CGAL (CGAL otherwise forces BUILD_TESTING=OFF).
@@ -55,7 +64,7 @@ if(TANGIBLE_BUILD_APP)
   add_subdirectory(app)
 endif()
 add_subdirectory(assets)
-set(CMAKE_UNITY_BUILD OFF)  # test files repeat helper names in their anonymous namespaces
+set(CMAKE_UNITY_BUILD OFF)  # tests/CMakeLists.txt sets it per test module
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Tangible set-up: install what is missing (Debian 12 / Ubuntu), build, and run.
 #   ./build.sh demo   install, build (Release), run the main job on the bundled demo dragon
-#   ./build.sh test   install, build, run all tests (plus fuzzing and an AddressSanitizer/UBSan build of the
-#                     library tests)
+#   ./build.sh test   install, build, run all tests (plus an AddressSanitizer/UBSan build of the library tests
+#                     and short fuzz runs of the parsers in it)
 # Both are idempotent: a second run installs nothing and rebuilds only what changed.
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -72,34 +72,32 @@ configure test
 cmake --build build -j "$jobs"
 run_ctest build core io hw render app -- --timeout 600
 
-echo "== short fuzz runs (libFuzzer): protocol decoder and glTF importer, 20 s each"
-configure fuzz
-cmake --build build-fuzz -j "$jobs" --target fuzz_decoder fuzz_gltf_import
-mkdir -p build-fuzz/corpus-decoder build-fuzz/corpus-gltf build-fuzz/seeds-gltf
-fuzz() {  # fuzz <name> <libFuzzer arguments...>: the log goes to build-fuzz/<name>.log, its tail to the terminal
-  local name=$1; shift
-  if ! "build-fuzz/$@" > "build-fuzz/$name.log" 2>&1; then
-    tail -40 "build-fuzz/$name.log"; echo "fuzzing $name found a failure (build-fuzz/$name.log)" >&2; return 1
-  fi
-  grep -E "^Done|stat::number_of_executed_units" "build-fuzz/$name.log" | tail -1 | sed "s/^/  $name: /"
-}
-fuzz decoder hw/fuzz_decoder -max_total_time=20 -print_final_stats=1 -artifact_prefix=build-fuzz/ \
-  build-fuzz/corpus-decoder hw/fuzz/corpus
-if [ -d ../shared/corpus ]; then
-  cp -f ../shared/corpus/bad-inputs/assimp_*/*.gltf ../shared/corpus/RiggedSimple/*.glb \
-    ../shared/corpus/RiggedFigure/*.glb build-fuzz/seeds-gltf/ 2>/dev/null || true
-fi
-fuzz gltf_import tests/fuzz/fuzz_gltf_import -dict=tests/fuzz/gltf.dict -max_len=60000 -timeout=10 \
-  -rss_limit_mb=2048 -max_total_time=20 -print_final_stats=1 -artifact_prefix=build-fuzz/ \
-  build-fuzz/corpus-gltf build-fuzz/seeds-gltf tests/fuzz/seeds
-
-echo "== AddressSanitizer + UndefinedBehaviorSanitizer build and tests of the libraries (core, io, hw, render)"
+echo "== AddressSanitizer + UndefinedBehaviorSanitizer build (clang): the library tests and the fuzzers"
 # The application's own tests (end-to-end runs of the tangible executable, the window under xvfb) run in the
-# Release suite above; the sanitizers check the libraries they drive, where the algorithms and parsers live
-# (the parsers are also fuzzed with the sanitizers on, above). This keeps the whole command within the CI budget.
-# -g1: line tables only, enough for the sanitizers' stack traces, and cheaper to compile than full debug info.
+# Release suite above; the sanitizers check the libraries they drive, where the algorithms and parsers live.
+# One build serves both: the libFuzzer harnesses link the same sanitized libraries (with coverage
+# instrumentation). -g1: line tables only, enough for the sanitizers' stack traces.
 configure asan
-cmake --build build-asan -j "$jobs" --target test_core test_io test_hw test_render
+cmake --build build-asan -j "$jobs" --target test_core test_io test_hw test_render fuzz_decoder fuzz_gltf_import
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 run_ctest build-asan core io hw render -- \
   --timeout 900 -LE nosan
+
+echo "== short fuzz runs (libFuzzer): protocol decoder and glTF importer, 20 s each"
+mkdir -p build-asan/corpus-decoder build-asan/corpus-gltf build-asan/seeds-gltf
+fuzz() {  # fuzz <name> <libFuzzer arguments...>: the log goes to build-asan/<name>.log, its tail to the terminal
+  local name=$1; shift
+  if ! "build-asan/$@" > "build-asan/$name.log" 2>&1; then
+    tail -40 "build-asan/$name.log"; echo "fuzzing $name found a failure (build-asan/$name.log)" >&2; return 1
+  fi
+  grep -E "^Done|stat::number_of_executed_units" "build-asan/$name.log" | tail -1 | sed "s/^/  $name: /"
+}
+fuzz decoder hw/fuzz_decoder -max_total_time=20 -print_final_stats=1 -artifact_prefix=build-asan/ \
+  build-asan/corpus-decoder hw/fuzz/corpus
+if [ -d ../shared/corpus ]; then
+  cp -f ../shared/corpus/bad-inputs/assimp_*/*.gltf ../shared/corpus/RiggedSimple/*.glb \
+    ../shared/corpus/RiggedFigure/*.glb build-asan/seeds-gltf/ 2>/dev/null || true
+fi
+fuzz gltf_import tests/fuzz/fuzz_gltf_import -dict=tests/fuzz/gltf.dict -max_len=60000 -timeout=10 \
+  -rss_limit_mb=2048 -max_total_time=20 -print_final_stats=1 -artifact_prefix=build-asan/ \
+  build-asan/corpus-gltf build-asan/seeds-gltf tests/fuzz/seeds
 echo "== all tests passed"

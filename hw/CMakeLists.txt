@@ -10,18 +10,10 @@ target_link_libraries(tangible_hw PUBLIC tangible_core Threads::Threads PRIVATE 
 # Defined in firmware/ (added after hw/ at the top level; CMake resolves the name at generate time).
 target_link_libraries(tangible_hw PUBLIC tangible_firmware_host)
 
-# libFuzzer harness of the decoder (needs clang): configure a separate build dir with
-#   CC=clang CXX=clang++ cmake -DTANGIBLE_FUZZ=ON ...   and build the target fuzz_decoder.
+# libFuzzer harness of the decoder, in the sanitized build (preset asan: clang, TANGIBLE_FUZZ=ON), linked with
+# the library it fuzzes (compiled there with ASan, UBSan and libFuzzer's coverage instrumentation).
 if(TANGIBLE_FUZZ)
-  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-    add_executable(fuzz_decoder ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_decoder.cpp
-                   ${CMAKE_CURRENT_SOURCE_DIR}/frame_decoder.cpp ${CMAKE_CURRENT_SOURCE_DIR}/topology.cpp
-                   ${CMAKE_CURRENT_SOURCE_DIR}/host_link.cpp ${PROJECT_SOURCE_DIR}/firmware/protocol/tg_crc.c
-                   ${PROJECT_SOURCE_DIR}/firmware/protocol/tg_cobs.c ${PROJECT_SOURCE_DIR}/firmware/protocol/tg_protocol.c)
-    target_include_directories(fuzz_decoder PRIVATE ${PROJECT_SOURCE_DIR})
-    target_compile_options(fuzz_decoder PRIVATE -fsanitize=fuzzer,address,undefined -g -O1)
-    target_link_options(fuzz_decoder PRIVATE -fsanitize=fuzzer,address,undefined)
-  else()
-    message(WARNING "TANGIBLE_FUZZ needs clang (libFuzzer); fuzz_decoder not built with ${CMAKE_CXX_COMPILER_ID}")
-  endif()
+  add_executable(fuzz_decoder ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_decoder.cpp)
+  target_link_libraries(fuzz_decoder PRIVATE tangible_hw)
+  target_link_options(fuzz_decoder PRIVATE -fsanitize=fuzzer)
 endif()

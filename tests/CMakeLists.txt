@@ -12,6 +12,11 @@ endif()
 
 add_library(tangible_test_main STATIC catch_main.cpp)
 target_link_libraries(tangible_test_main PUBLIC Catch2::Catch2)
+if(TANGIBLE_SANITIZE)
+  # Catch2's implementation is not what the sanitizers are here to check, and instrumented it is the costliest
+  # file of the sanitized build.
+  target_compile_options(tangible_test_main PRIVATE -fno-sanitize=all)
+endif()
 target_include_directories(tangible_test_main PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(tangible_test_main PUBLIC
   TANGIBLE_CORPUS_DIR="${TANGIBLE_CORPUS_DIR}"
@@ -28,14 +33,13 @@ function(tangible_add_test_module module)
   add_executable(test_${module} ${sources})
   target_link_libraries(test_${module} PRIVATE tangible_test_main ${ARGN})
   # Catch2's single header, Eigen and nlohmann's JSON are in almost every test file: parsed once per module
-  # instead of once per file (the tests are not unity-built, and the sanitizer pass compiles them again).
+  # instead of once per file.
   target_precompile_headers(test_${module} PRIVATE <catch2/catch.hpp> <Eigen/Core> <Eigen/Geometry>
                             <nlohmann/json.hpp> <string> <vector> <filesystem>)
-  if(TANGIBLE_SANITIZE)
-    # The sanitizer pass checks what the libraries do (built at -O1); the test files only call them and
-    # compare, so they are compiled without optimisation (a third less compile time, same checks).
-    target_compile_options(test_${module} PRIVATE -O0)
-  endif()
+  # Unity-built like the modules (TANGIBLE_UNITY_BUILD): two thirds of a test file's compile time is
+  # instantiating and generating the same Catch2 / Eigen / JSON templates as its neighbours. So helpers at file
+  # scope (also in anonymous namespaces) must be unique within a module; shared ones live in tests/*.h.
+  set_target_properties(test_${module} PROPERTIES UNITY_BUILD ${TANGIBLE_UNITY_BUILD} UNITY_BUILD_BATCH_SIZE 8)
   # Every test of the binary is registered (none filtered), so that tests/check_test_count.py can compare
   # what ctest ran with what the binary holds; a test that skips prints the marker of test_support.h.
   catch_discover_tests(test_${module} TEST_PREFIX "${module}/"

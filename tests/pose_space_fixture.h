@@ -13,6 +13,7 @@
 #include "core/device/plan.h"
 #include "core/rig/rig.h"
 #include "core/rig/transform.h"
+#include "random_draws.h"
 
 namespace tangible::test {
 
@@ -47,7 +48,7 @@ struct PoseSpaceFixture {
 // rotations and other samples than at -O3).
 inline Eigen::Quaterniond random_fixture_rotation(std::mt19937& rng, double max_angle) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  const Eigen::Vector3d axis = Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized();
+  const Eigen::Vector3d axis = test::draw_vector3(u, rng).normalized();
   return Eigen::Quaterniond(Eigen::AngleAxisd(max_angle * std::abs(u(rng)), axis));
 }
 
@@ -65,14 +66,19 @@ inline PoseSpaceFixture make_pose_space_fixture(int joints, int controlled, int 
     sk.names.push_back("j" + std::to_string(j));
     sk.gltf_nodes.push_back(j + 1);
     Trs t;
-    t.translation = j == 0 ? Eigen::Vector3d::Zero() : Eigen::Vector3d(0.1, 0.02 * u(rng), 0.02 * u(rng));
+    if (j == 0) {
+      t.translation = Eigen::Vector3d::Zero();
+    } else {
+      const Eigen::Vector2d yz = test::draw_vector2(u, rng);
+      t.translation = Eigen::Vector3d(0.1, 0.02 * yz.x(), 0.02 * yz.y());
+    }
     t.rotation = random_fixture_rotation(rng, 0.4);
     sk.bind_local.push_back(t);
     sk.default_local.push_back(t);
     sk.root_parent_world.push_back(Eigen::Matrix4d::Identity());
     sk.deforming.push_back(1);
-    f.axis_a.push_back(0.6 * Eigen::Vector3d(u(rng), u(rng), u(rng)));
-    f.axis_b.push_back(0.6 * Eigen::Vector3d(u(rng), u(rng), u(rng)));
+    f.axis_a.push_back(0.6 * test::draw_vector3(u, rng));
+    f.axis_b.push_back(0.6 * test::draw_vector3(u, rng));
   }
   // Driven joints: spread over the skeleton (never the root: it is placed by the sample).
   for (int k = 0; k < controlled; ++k) f.driven.push_back(1 + k * (joints - 1) / controlled);
@@ -91,7 +97,7 @@ inline PoseSpaceFixture make_pose_space_fixture(int joints, int controlled, int 
   f.rig.clips.resize(1);
   f.rig.clips[0].name = "synthetic";
   for (int s = 0; s < samples; ++s) {
-    const Eigen::Vector2d ab(u(rng), u(rng));
+    const Eigen::Vector2d ab = test::draw_vector2(u, rng);
     f.params.push_back(ab);
     SamplePose sp;
     sp.clip = 0;

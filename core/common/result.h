@@ -11,6 +11,10 @@
 namespace tangible {
 
 struct Error {
+  Error() = default;
+  // Spelled out (not an aggregate) so that Error("...") also compiles where parenthesised aggregate
+  // initialisation is missing (clang before 16, which the sanitizer build uses).
+  explicit Error(std::string m) : message(std::move(m)) {}
   std::string message;
 };
 

@@ -51,7 +51,9 @@ Status PoseSpaceDelaunay::build(const PoseSpaceSamples& samples) {
   if (S == 0) return {};
 
   std::vector<Eigen::Vector2d> points(S);
-  for (int s = 0; s < S; ++s) points[s] = basis_ * (x.row(s).transpose() - mean_);
+  // (No controlled channel, C == 0: every sample sits at the origin; x has no columns to take a row of.)
+  for (int s = 0; s < S; ++s)
+    points[s] = C > 0 ? Eigen::Vector2d(basis_ * (x.row(s).transpose() - mean_)) : Eigen::Vector2d::Zero();
   Result<Delaunay2d> tri = delaunay_2d(points);
   if (!tri) return Error{tri.error()};
   tri_ = std::move(*tri);

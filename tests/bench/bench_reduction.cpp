@@ -9,6 +9,7 @@
 #include "core/reduction/reduction.h"
 #include "io/gltf_import.h"
 #include "io/kit_json.h"
+#include "tests/random_draws.h"
 
 using namespace tangible;
 
@@ -58,7 +59,7 @@ Rig synthetic_rig(int samples) {
     sp.time = s;
     sp.pose.local = sk.bind_local;
     for (int j = 1; j < sk.joint_count(); ++j) {
-      const Eigen::Vector3d w(n(rng), n(rng), n(rng));
+      const Eigen::Vector3d w = tangible::test::draw_vector3(n, rng);
       sp.pose.local[j].rotation = Eigen::Quaterniond(Eigen::AngleAxisd(0.15 * w.norm(), w.normalized()));
     }
     rig.samples.push_back(sp);

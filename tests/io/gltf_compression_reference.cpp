@@ -24,53 +24,20 @@
 #include "core/rig/skinning.h"
 #include "gltf_compression_support.h"
 #include "gltf_reference.h"
+#include "gltf_tools.h"
 #include "io/gltf_import.h"
+#include "dense_weights.h"
 #include "test_support.h"
 
 using namespace tangible;
 
 namespace {
 
-constexpr const char* kGltfTransformVersion = "4.5.1";  // pinned in tests/validator/package.json
-
-std::filesystem::path gltf_transform_module() {
-  return test::source_dir() / "tests/validator/node_modules/@gltf-transform/cli";
-}
-
-bool have_node() { return std::system("command -v node >/dev/null 2>&1") == 0; }
-
-// Runs a shell command; returns its exit status and its output (stdout and stderr).
-int run(const std::string& cmd, std::string& out) {
-  out.clear();
-  FILE* pipe = popen((cmd + " 2>&1").c_str(), "r");
-  if (!pipe) return -1;
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) out.append(buf.data(), n);
-  return pclose(pipe);
-}
-
 // `gltf-transform copy in out`, with the version pinned; fails the test when it cannot run.
 void gltf_transform_copy(const std::filesystem::path& in, const std::filesystem::path& out) {
-  const std::filesystem::path package = gltf_transform_module() / "package.json";
-  if (!std::filesystem::exists(package))
-    FAIL(gltf_transform_module().string() + " is absent (./build.sh test installs it)");
-  std::ifstream pin(test::source_dir() / "tests/validator/package.json");
-  REQUIRE(nlohmann::json::parse(pin)["dependencies"]["@gltf-transform/cli"] == kGltfTransformVersion);
-  std::ifstream installed(package);
-  REQUIRE(nlohmann::json::parse(installed)["version"] == kGltfTransformVersion);
-  const std::string cmd = "node '" + (gltf_transform_module() / "bin/cli.js").string() + "' copy '" +
-                          in.string() + "' '" + out.string() + "'";
-  std::string output;
-  const int status = run(cmd, output);
-  INFO("command: " << cmd << "\noutput: " << output);
-  REQUIRE(status == 0);
-  REQUIRE(std::filesystem::exists(out));
+  test::gltf_transform("copy", in, out);
 }
 
-Eigen::Vector3d vec3(const nlohmann::json& j) {
-  return Eigen::Vector3d(j[0].get<double>(), j[1].get<double>(), j[2].get<double>());
-}
 
 // A time between two keys of the clip (the middle ones), or its end for a single key.
 double mid_time(const Clip& clip) {
@@ -79,12 +46,7 @@ double mid_time(const Clip& clip) {
   return std::stod(std::to_string(t));  // exactly as passed to gltfref
 }
 
-// Vertex v's weights as a dense row over the skeleton's joints.
-Eigen::VectorXd dense_weights(const Rig& rig, int v) {
-  Eigen::VectorXd w = Eigen::VectorXd::Zero(rig.skeleton.joint_count());
-  for (int k = 0; k < kMaxInfluences; ++k) w[rig.mesh.joints(v, k)] += rig.mesh.weights(v, k);
-  return w;
-}
+using test::dense_weights;
 
 // Unit normals of two decoders agree to one step of the type the file stores them in: meshopt's OCTAHEDRAL
 // filter rounds some components differently in the WebAssembly build gltf-transform runs and in Debian's
@@ -136,7 +98,7 @@ Deviations check_against_reference(const std::string& compressed_name) {
   forward_kinematics(sk, bind_pose(sk), world);
   for (int j = 0; j < sk.joint_count(); ++j) {
     const auto at = bind["joints"][std::to_string(sk.gltf_nodes[j])]["world_position"];
-    dev.joints = std::max(dev.joints, (world[j].block<3, 1>(0, 3) - vec3(at)).norm());
+    dev.joints = std::max(dev.joints, (world[j].block<3, 1>(0, 3) - test::json_vec3(at)).norm());
   }
   for (size_t c = 0; c < ours->clips.size(); ++c) {
     const double t = mid_time(ours->clips[c]);
@@ -144,7 +106,7 @@ Deviations check_against_reference(const std::string& compressed_name) {
     forward_kinematics(sk, sample_clip(sk, ours->clips[c], t), world);
     for (int j = 0; j < sk.joint_count(); ++j) {
       const auto at = pose[std::to_string(sk.gltf_nodes[j])]["world_position"];
-      dev.joints = std::max(dev.joints, (world[j].block<3, 1>(0, 3) - vec3(at)).norm());
+      dev.joints = std::max(dev.joints, (world[j].block<3, 1>(0, 3) - test::json_vec3(at)).norm());
     }
   }
   CHECK(dev.joints < tol);
@@ -180,7 +142,7 @@ Deviations check_against_reference(const std::string& compressed_name) {
     dev.skinned = std::max(dev.skinned, double((p - plain_p).rowwise().norm().maxCoeff()));
   }
   CHECK(dev.skinned < tol);
-  std::cout << compressed_name << " against gltf-transform " << kGltfTransformVersion
+  std::cout << compressed_name << " against the pinned gltf-transform"
             << " copy: bind diagonal " << diag << "; largest deviations: joints " << dev.joints
             << ", positions " << dev.positions << ", skinned " << dev.skinned << " (limit " << tol
             << "), normals " << dev.normals << " (limit " << normal_tol << "), weights " << dev.weights
@@ -193,7 +155,7 @@ Deviations check_against_reference(const std::string& compressed_name) {
 TEST_CASE("compressed corpus files decode like gltf-transform's uncompressed copy",
           "[gltf_compression][corpus]") {
   TANGIBLE_REQUIRE_CORPUS();
-  if (!have_node()) TANGIBLE_SKIP("Node.js (node) is not installed: gltf-transform cannot run");
+  if (!test::have_node()) TANGIBLE_SKIP("Node.js (node) is not installed: gltf-transform cannot run");
   SECTION("KHR_draco_mesh_compression: CesiumMan") { check_against_reference("CesiumMan_Draco/CesiumMan.gltf"); }
   SECTION("EXT_meshopt_compression: Quaternius Dragon") {
     check_against_reference("QuaterniusDragon_meshopt/Dragon.glb");

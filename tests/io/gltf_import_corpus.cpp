@@ -40,7 +40,6 @@ int deforming_count(const Skeleton& s) {
   return n;
 }
 
-Eigen::Vector3d vec3(const nlohmann::json& j) { return Eigen::Vector3d(j[0].get<double>(), j[1].get<double>(), j[2].get<double>()); }
 
 }  // namespace
 
@@ -118,8 +117,8 @@ TEST_CASE("import_gltf: corpus skeletons, bind poses and clip poses match gltfre
     for (int j = 0; j < sk.joint_count(); ++j) {
       const nlohmann::json& rj = bind["joints"][std::to_string(sk.gltf_nodes[j])];
       INFO("joint " << sk.names[j]);
-      CHECK((bind_world[j].block<3, 1>(0, 3) - vec3(rj["world_position"])).norm() < tol);
-      CHECK((default_world[j].block<3, 1>(0, 3) - vec3(rj["fk_world_position"])).norm() < tol);
+      CHECK((bind_world[j].block<3, 1>(0, 3) - test::json_vec3(rj["world_position"])).norm() < tol);
+      CHECK((default_world[j].block<3, 1>(0, 3) - test::json_vec3(rj["fk_world_position"])).norm() < tol);
     }
 
     // The skinned mesh surrounds its skeleton: its vertices are in world bind space, not 100x off.
@@ -146,7 +145,7 @@ TEST_CASE("import_gltf: corpus skeletons, bind poses and clip poses match gltfre
         forward_kinematics(sk, sample_clip(sk, clip, ts), world);
         double worst = 0.0;
         for (int j = 0; j < sk.joint_count(); ++j)
-          worst = std::max(worst, (world[j].block<3, 1>(0, 3) - vec3(pose[std::to_string(sk.gltf_nodes[j])]["world_position"])).norm());
+          worst = std::max(worst, (world[j].block<3, 1>(0, 3) - test::json_vec3(pose[std::to_string(sk.gltf_nodes[j])]["world_position"])).norm());
         CHECK(worst < tol);
       }
     }

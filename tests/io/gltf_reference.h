@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
 #include "test_support.h"
@@ -35,6 +36,11 @@ inline nlohmann::json run_gltfref(const std::vector<std::string>& args) {
   nlohmann::json j = nlohmann::json::parse(out, nullptr, false);
   REQUIRE_FALSE(j.is_discarded());
   return j;
+}
+
+// A JSON array [x, y, z] of gltfref's output as a vector.
+inline Eigen::Vector3d json_vec3(const nlohmann::json& j) {
+  return Eigen::Vector3d(j[0].get<double>(), j[1].get<double>(), j[2].get<double>());
 }
 
 }  // namespace tangible::test

@@ -1,6 +1,7 @@
 // A small valid skinned glTF built in the test (two joints, a quad, one clip), which tests break on purpose.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <cstring>
 #include <string>
@@ -99,7 +100,10 @@ inline TestGltf make_test_gltf() {
   const std::vector<uint16_t> indices = {0, 1, 2, 0, 2, 3};
   // Inverse bind matrices (column-major): hip at the origin, knee at y = 1, target at z = 1.
   std::vector<float> ibm;
-  for (const float* t : {(const float[]){0, 0, 0}, (const float[]){0, -1, 0}, (const float[]){0, 0, -1}}) {
+  // (The translations are named arrays: compound literals in the loop's list would be destroyed before the
+  // body reads them.)
+  const std::array<std::array<float, 3>, 3> translations = {{{0, 0, 0}, {0, -1, 0}, {0, 0, -1}}};
+  for (const std::array<float, 3>& t : translations) {
     const float m[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, t[0], t[1], t[2], 1};
     ibm.insert(ibm.end(), m, m + 16);
   }

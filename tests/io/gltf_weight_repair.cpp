@@ -12,6 +12,7 @@
 #include "gltf_validator_support.h"
 #include "io/gltf_animation_export.h"
 #include "io/gltf_import.h"
+#include "dense_weights.h"
 #include "test_support.h"
 
 using namespace tangible;
@@ -25,12 +26,7 @@ std::string all_notes(const Rig& rig) {
   return all;
 }
 
-// Vertex v's weights as a dense row over the skeleton's joints.
-Eigen::VectorXd dense_weights(const Rig& rig, int v) {
-  Eigen::VectorXd w = Eigen::VectorXd::Zero(rig.skeleton.joint_count());
-  for (int k = 0; k < kMaxInfluences; ++k) w[rig.mesh.joints(v, k)] += rig.mesh.weights(v, k);
-  return w;
-}
+using test::dense_weights;
 
 // The float at component c of vertex v of a VEC4 float accessor, in the GLB's BIN chunk.
 float* weight_entry(test::GlbParts& glb, int accessor, int v, int c) {

@@ -29,7 +29,10 @@ TEST_CASE("project JSON round trip and paths next to the character", "[io][proje
   CHECK(io::resolve_project_path("/a/b/Dragon.tangible.json", "/c/X.glb") == "/c/X.glb");
   io::Project p;
   p.character = "Dragon.glb";
-  p.kit = Kit{"mine", 7, {}};
+  Kit kit;
+  kit.name = "mine";
+  kit.joints = 7;
+  p.kit = kit;
   p.kit_source = "";
   p.plan = "Dragon.plan.json";
   p.sample_clips = {"fly", "walk"};

@@ -7,6 +7,7 @@
 #include "core/rig/clip_sampling.h"
 #include "io/gltf_import.h"
 #include "render/character_scene.h"
+#include "gl_context.h"
 #include "render/offscreen_context.h"
 #include "render/render_target.h"
 #include "render/scene_renderer.h"
@@ -64,11 +65,6 @@ void flip(Soup& s, size_t first_triangle, size_t triangle_count) {
     std::swap(s.indices[3 * t + 1], s.indices[3 * t + 2]);
 }
 
-OffscreenContext& context() {
-  static auto ctx = OffscreenContext::create();
-  if (!ctx) FAIL(ctx.error());
-  return **ctx;
-}
 
 }  // namespace
 
@@ -153,7 +149,7 @@ TEST_CASE("triangle_closure: closed solids cull the faces turned away", "[render
 
 TEST_CASE("culling closed parts changes no pixel that matters on any corpus model", "[render][corpus]") {
   TANGIBLE_REQUIRE_CORPUS();
-  context();
+  test::gl_context();
   const char* models[] = {"KhronosFox/Fox.glb",           "QuaterniusHorse/Horse.glb",
                           "QuaterniusWolf/Wolf.glb",      "QuaterniusDragon/Dragon.glb",
                           "QuaterniusSnake/Snake.glb",    "QuaterniusApatosaurus/Apatosaurus.glb",

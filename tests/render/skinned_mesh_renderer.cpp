@@ -10,6 +10,7 @@
 #include "io/gltf_import.h"
 #include "render/character_scene.h"
 #include "render/image_io.h"
+#include "gl_context.h"
 #include "render/offscreen_context.h"
 #include "render/render_target.h"
 #include "render/scene_renderer.h"
@@ -22,11 +23,6 @@ using namespace tangible::render;
 
 namespace {
 
-OffscreenContext& context() {
-  static auto ctx = OffscreenContext::create();
-  if (!ctx) FAIL(ctx.error());
-  return **ctx;
-}
 
 // Max distance between GPU and CPU skinned positions, and max normal angle difference (radians).
 struct SkinDiff {
@@ -56,7 +52,7 @@ SkinDiff compare_gpu_cpu(const Rig& rig, const Pose& pose) {
 }  // namespace
 
 TEST_CASE("offscreen context gives OpenGL 3.3 core", "[render]") {
-  OffscreenContext& ctx = context();
+  OffscreenContext& ctx = test::gl_context();
   REQUIRE(ctx.make_current().ok());
   GLint major = 0, minor = 0, profile = 0;
   glGetIntegerv(GL_MAJOR_VERSION, &major);
@@ -68,7 +64,7 @@ TEST_CASE("offscreen context gives OpenGL 3.3 core", "[render]") {
 }
 
 TEST_CASE("skinned mesh renderer rejects inconsistent meshes", "[render]") {
-  context();
+  test::gl_context();
   Rig rig = test::make_tube_rig();
   SECTION("no joints") { CHECK_FALSE(SkinnedMeshRenderer::create(rig.mesh, 0).ok()); }
   SECTION("joint index beyond the skeleton") {
@@ -93,7 +89,7 @@ TEST_CASE("skinned mesh renderer rejects inconsistent meshes", "[render]") {
 }
 
 TEST_CASE("GPU skinning matches CPU skinning on a synthetic tube with 8 influences", "[render]") {
-  context();
+  test::gl_context();
   const Rig rig = test::make_tube_rig();
   int max_used = 0;
   for (int v = 0; v < rig.mesh.vertex_count(); ++v)
@@ -115,7 +111,7 @@ TEST_CASE("GPU skinning matches CPU skinning on a synthetic tube with 8 influenc
 }
 
 TEST_CASE("an offscreen frame of a character is a non-trivial image", "[render]") {
-  context();
+  test::gl_context();
   const Rig rig = test::make_tube_rig();
   auto scene = CharacterScene::create(rig);
   REQUIRE(scene.ok());
@@ -146,7 +142,7 @@ TEST_CASE("an offscreen frame of a character is a non-trivial image", "[render]"
 }
 
 TEST_CASE("render target and PNG errors are values", "[render]") {
-  context();
+  test::gl_context();
   CHECK_FALSE(RenderTarget::create(0, 10).ok());
   CHECK_FALSE(RenderTarget::create(10, -1).ok());
   CHECK_FALSE(write_png("/nonexistent-folder/x.png", Image{2, 2, std::vector<uint8_t>(16, 0)}).ok());
@@ -156,7 +152,7 @@ TEST_CASE("render target and PNG errors are values", "[render]") {
 
 TEST_CASE("GPU skinning matches CPU skinning on every corpus model", "[render][corpus]") {
   TANGIBLE_REQUIRE_CORPUS();
-  context();
+  test::gl_context();
   const char* models[] = {"KhronosFox/Fox.glb",
                           "QuaterniusHorse/Horse.glb",
                           "QuaterniusWolf/Wolf.glb",
@@ -271,7 +267,7 @@ Rig flat_quad(const std::array<uint8_t, 4>& texel) {
 }  // namespace
 
 TEST_CASE("skinned mesh renderer rejects inconsistent looks", "[render]") {
-  context();
+  test::gl_context();
   Rig rig = textured_quad(kTexels);
   SECTION("texture coordinates for some vertices only") {
     rig.mesh.texcoords.resize(3, 2);
@@ -296,7 +292,7 @@ TEST_CASE("skinned mesh renderer rejects inconsistent looks", "[render]") {
 }
 
 TEST_CASE("a base colour texture is sampled as sRGB at the texture coordinates and lit in linear", "[render]") {
-  context();
+  test::gl_context();
   const Image textured = render_mesh_only(textured_quad(kTexels));
   Rig white = test::make_textured_quad_rig();
   const Image untextured = render_mesh_only(white);
@@ -316,7 +312,7 @@ TEST_CASE("a base colour texture is sampled as sRGB at the texture coordinates a
 }
 
 TEST_CASE("the base colour factor and vertex colours multiply the texture", "[render]") {
-  context();
+  test::gl_context();
   const Eigen::Vector4f factor(0.5f, 0.8f, 0.3f, 1.0f), vertex(0.9f, 0.4f, 1.0f, 1.0f);
   Rig rig = textured_quad(kTexels);
   rig.mesh.parts[0].base_color = factor;
@@ -333,7 +329,7 @@ TEST_CASE("the base colour factor and vertex colours multiply the texture", "[re
 }
 
 TEST_CASE("texture wrap modes repeat or clamp coordinates beyond 1", "[render]") {
-  context();
+  test::gl_context();
   // Texture coordinates 0..2 across the quad: columns at u = 0.2, 0.7 read texels 0 and 1, u = 1.3 reads
   // texel 0 again when repeating and the last column when clamped.
   const Image reference = render_mesh_only(textured_quad(kTexels));
@@ -351,7 +347,7 @@ TEST_CASE("texture wrap modes repeat or clamp coordinates beyond 1", "[render]")
 }
 
 TEST_CASE("alpha modes: OPAQUE ignores alpha, MASK cuts at the cutoff, BLEND blends", "[render]") {
-  context();
+  test::gl_context();
   std::vector<std::array<uint8_t, 4>> texels = kTexels;
   texels[0][3] = 0;
   texels[1][3] = 128;
@@ -377,7 +373,7 @@ TEST_CASE("alpha modes: OPAQUE ignores alpha, MASK cuts at the cutoff, BLEND ble
 }
 
 TEST_CASE("doubleSided: see-through parts are culled as glTF says, opaque open sheets show both sides", "[render]") {
-  context();
+  test::gl_context();
   const Pixel bg = background_pixel();
   Rig rig = textured_quad(kTexels);  // all texels opaque, so MASK and BLEND draw the same colours
   const auto visible_from_behind = [&](AlphaMode mode, bool double_sided) {
@@ -395,7 +391,7 @@ TEST_CASE("doubleSided: see-through parts are culled as glTF says, opaque open s
 }
 
 TEST_CASE("closed pieces are culled only when opaque, double-sided blending draws back faces first", "[render]") {
-  context();
+  test::gl_context();
   // A closed cube, outward wound.
   Rig rig = test::make_textured_quad_rig();
   SkinnedMesh& m = rig.mesh;
@@ -500,7 +496,7 @@ TextureEvidence texture_evidence(const Image& textured, const Image& plain, cons
 
 TEST_CASE("the corpus Fox is drawn with its texture's colours, not as a white mannequin", "[render][corpus]") {
   TANGIBLE_REQUIRE_CORPUS();
-  context();
+  test::gl_context();
   auto rig = io::import_gltf((test::corpus_dir() / "KhronosFox/Fox.glb").string());
   INFO(rig.error());
   REQUIRE(rig.ok());

@@ -14,6 +14,7 @@
 #include "core/rig/rig.h"
 #include "core/rig/transform.h"
 #include "plan_fixtures.h"
+#include "random_draws.h"
 
 namespace tangible::test {
 
@@ -49,8 +50,8 @@ inline PuppetFixture make_puppet_fixture(int samples = 12, unsigned seed = 5) {
     sk.default_local.push_back(t);
     sk.root_parent_world.push_back(Eigen::Matrix4d::Identity());
     sk.deforming.push_back(1);
-    axis_a.push_back(0.7 * Eigen::Vector3d(u(rng), u(rng), u(rng)));
-    axis_b.push_back(0.7 * Eigen::Vector3d(u(rng), u(rng), u(rng)));
+    axis_a.push_back(0.7 * test::draw_vector3(u, rng));
+    axis_b.push_back(0.7 * test::draw_vector3(u, rng));
   }
   const int J = sk.joint_count();
   // Parts: J1 spine (base), S1 on the chest, J2 shoulder_L, J3 elbow_L, J4 shoulder_R, J5 elbow_R.
@@ -70,7 +71,7 @@ inline PuppetFixture make_puppet_fixture(int samples = 12, unsigned seed = 5) {
   f.rig.clips.resize(1);
   f.rig.clips[0].name = "synthetic";
   for (int s = 0; s < samples; ++s) {
-    const Eigen::Vector2d ab(u(rng), u(rng));
+    const Eigen::Vector2d ab = test::draw_vector2(u, rng);
     SamplePose sp;
     sp.clip = 0;
     sp.time = 0.1 * s;

@@ -4,6 +4,7 @@
 #include <random>
 
 #include "test_support.h"
+#include "random_draws.h"
 
 using namespace tangible;
 
@@ -79,7 +80,10 @@ TEST_CASE("delaunay_2d random points: empty circumcircles, CGAL location agrees"
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-1, 1);
   std::vector<Eigen::Vector2d> pts;
-  for (int i = 0; i < 60; ++i) pts.emplace_back(u(rng), 0.3 * u(rng));
+  for (int i = 0; i < 60; ++i) {
+    const Eigen::Vector2d d = test::draw_vector2(u, rng);
+    pts.emplace_back(d.x(), 0.3 * d.y());
+  }
   const Result<Delaunay2d> r = delaunay_2d(pts);
   REQUIRE(r.ok());
   REQUIRE(r->dimension == 2);
@@ -100,7 +104,10 @@ TEST_CASE("delaunay_2d random points: empty circumcircles, CGAL location agrees"
       if (i != t[0] && i != t[1] && i != t[2]) CHECK((pts[i] - o).squaredNorm() >= r2 * (1 - 1e-9));
   }
   std::vector<Eigen::Vector2d> queries;
-  for (int i = 0; i < 200; ++i) queries.emplace_back(1.3 * u(rng), 0.5 * u(rng));
+  for (int i = 0; i < 200; ++i) {
+    const Eigen::Vector2d d = test::draw_vector2(u, rng);
+    queries.emplace_back(1.3 * d.x(), 0.5 * d.y());
+  }
   const std::vector<int> found = delaunay_2d_locate_reference(*r, queries);
   REQUIRE(found.size() == queries.size());
   int outside = 0;

@@ -5,6 +5,7 @@
 #include <numbers>
 #include <vector>
 
+#include "axis_rotation.h"
 #include "core/rig/transform.h"
 #include "test_support.h"
 
@@ -12,9 +13,7 @@ using namespace tangible;
 
 namespace {
 
-Eigen::Quaterniond about_z(double angle) {
-  return Eigen::Quaterniond(Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()));
-}
+using test::about_z;
 
 // 4 joints: 0 root (fixed by the fill flags), 1 controlled, 2 and 3 filled. Two samples.
 PoseSpaceSamples blend_samples() {

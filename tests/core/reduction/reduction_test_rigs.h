@@ -8,13 +8,14 @@
 
 #include "core/device/kit.h"
 #include "core/rig/rig.h"
+#include "random_draws.h"
 
 namespace tangible::test {
 
 inline Eigen::Quaterniond random_rotation(std::mt19937& rng, double max_angle) {
   std::normal_distribution<double> n(0.0, 1.0);
   std::uniform_real_distribution<double> u(0.0, max_angle);
-  Eigen::Vector3d axis(n(rng), n(rng), n(rng));
+  Eigen::Vector3d axis = test::draw_vector3(n, rng);
   return Eigen::Quaterniond(Eigen::AngleAxisd(u(rng), axis.normalized()));
 }
 

@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "core/rig/clip_sampling.h"
+#include "axis_rotation.h"
 #include "core/rig/forward_kinematics.h"
 
 using namespace tangible;
@@ -23,7 +24,7 @@ Track make_track(TrackPath path, Interpolation interp, std::vector<double> times
 }
 
 Eigen::Vector4d quat(const Eigen::Quaterniond& q) { return Eigen::Vector4d(q.x(), q.y(), q.z(), q.w()); }
-Eigen::Quaterniond about_z(double a) { return Eigen::Quaterniond(Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ())); }
+using test::about_z;
 
 Pose base_pose(int joints) {
   Pose p;

@@ -7,6 +7,7 @@
 
 #include "core/rig/forward_kinematics.h"
 #include "core/rig/skinning.h"
+#include "random_draws.h"
 
 using namespace tangible;
 
@@ -37,8 +38,10 @@ SkinnedMesh random_mesh(int vertices, int joints, int influences, std::mt19937& 
   m.joints.setZero(vertices, kMaxInfluences);
   m.weights.setZero(vertices, kMaxInfluences);
   for (int v = 0; v < vertices; ++v) {
-    m.positions.row(v) = Eigen::RowVector3f(u(rng), 3.0f * (u(rng) + 1.0f) / 2.0f, u(rng));
-    m.normals.row(v) = Eigen::RowVector3f(u(rng), u(rng), u(rng) + 2.0f).normalized();
+    const auto p = test::draw_vector3(u, rng);
+    m.positions.row(v) = Eigen::RowVector3f(p.x(), 3.0f * (p.y() + 1.0f) / 2.0f, p.z());
+    const auto n = test::draw_vector3(u, rng);
+    m.normals.row(v) = Eigen::RowVector3f(n.x(), n.y(), n.z() + 2.0f).normalized();
     float sum = 0.0f;
     for (int k = 0; k < influences; ++k) {
       m.joints(v, k) = static_cast<uint16_t>(pick(rng));

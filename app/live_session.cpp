@@ -45,7 +45,8 @@ DeviceFrame device_frame(const hw::DeviceState& state) {
   f.parts = physical_parts(state);
   for (const hw::PartState& p : state.parts) {
     if (!p.attached || !p.has_angles) continue;
-    f.samples.push_back({p.id, p.data_seq, p.data_time, p.angles});
+    f.samples.push_back({p.id, p.data_seq, p.data_time, p.angles, p.counters.received - p.counters.duplicates,
+                         p.counters.lost});
   }
   return f;
 }
@@ -173,6 +174,11 @@ Result<RecordingResult> record_simulated_session(const SimulatedRecording& req) 
   if (Status s = live.end_take(t); !s) return Error{s.error()};
   result.data_messages = data_counts();
   for (size_t k = 0; k < result.data_messages.size(); ++k) result.data_messages[k] -= data_before[k];
+  for (size_t i = 0; i < plan->parts.size(); ++i) {
+    if (plan->parts[i].kind != PartKind::kJoint) continue;
+    result.part_labels.push_back(plan->parts[i].label);
+    result.part_keys.push_back(live.part_keys()[i]);
+  }
   result.link = live.link_quality();
 
   const Take& recorded = recorder.takes().back();

@@ -52,10 +52,13 @@ struct RecordingResult {
   int keys_written = 0;
   double reduction_error_degrees = 0;
   std::vector<TakeGap> gaps;  // of the recorded take
-  LinkQuality link;           // samples received / missed
-  // Accepted DATA messages of each bound joint part during the take, and the keys (each key of a part
-  // is a distinct message of it: keys <= every part's count).
+  LinkQuality link;           // messages of the bound joint parts received / lost
+  // Per bound joint part (plan order, labels in part_labels): the DATA messages the decoder accepted during
+  // the take and the keys of the bone it drives (each key of a part is a distinct message of it, so
+  // part_keys[i] <= data_messages[i]).
+  std::vector<std::string> part_labels;
   std::vector<uint64_t> data_messages;
+  std::vector<uint64_t> part_keys;
   std::vector<std::string> notes;
 };
 

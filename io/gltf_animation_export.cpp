@@ -150,11 +150,26 @@ Result<AnimationExportReport> export_gltf_with_takes(const Rig& rig, const std::
   for (const Take& t : takes) {
     for (size_t k = 0; k < t.keys.size(); ++k) {
       const TakeKey& key = t.keys[k];
-      if (static_cast<int>(key.rotations.size()) != joints || key.root_translations.size() != roots.size())
-        return Error{out_name + ": take '" + t.name + "' key " + std::to_string(k) + ": " +
-                     std::to_string(key.rotations.size()) + " rotations and " +
+      const std::string where = out_name + ": take '" + t.name + "' key " + std::to_string(k) + ": ";
+      if (!key.partial &&
+          (static_cast<int>(key.rotations.size()) != joints || key.root_translations.size() != roots.size()))
+        return Error{where + std::to_string(key.rotations.size()) + " rotations and " +
                      std::to_string(key.root_translations.size()) + " root translations, the skeleton has " +
                      std::to_string(joints) + " joints and " + std::to_string(roots.size()) + " roots"};
+      if (key.partial) {
+        if (key.joints.empty() && key.root_translations.empty())
+          return Error{where + "a channel key of no channel"};
+        if (key.rotations.size() != key.joints.size())
+          return Error{where + std::to_string(key.rotations.size()) + " rotations for " +
+                       std::to_string(key.joints.size()) + " joints"};
+        if (!key.root_translations.empty() && key.root_translations.size() != roots.size())
+          return Error{where + std::to_string(key.root_translations.size()) + " root translations, the skeleton has " +
+                       std::to_string(roots.size()) + " roots"};
+        for (size_t i = 0; i < key.joints.size(); ++i)
+          if (key.joints[i] < 0 || key.joints[i] >= joints || (i > 0 && key.joints[i] <= key.joints[i - 1]))
+            return Error{where + "joint " + std::to_string(key.joints[i]) +
+                         " is out of range or out of order (the skeleton has " + std::to_string(joints) + " joints)"};
+      }
       if (k > 0 && !(key.time > t.keys[k - 1].time))
         return Error{out_name + ": take '" + t.name + "' key " + std::to_string(k) +
                      ": time does not increase"};
@@ -187,60 +202,72 @@ Result<AnimationExportReport> export_gltf_with_takes(const Rig& rig, const std::
     used.insert(name);
     report.animation_names.push_back(name);
 
-    // Times as floats must stay strictly increasing: drop keys that collapse onto the previous one.
-    std::vector<int> source;  // key indices written
-    std::vector<float> all_times;
-    for (size_t k = 0; k < take.keys.size(); ++k) {
-      const float t = static_cast<float>(take.keys[k].time);
-      if (!all_times.empty() && !(t > all_times.back())) continue;
-      all_times.push_back(t);
-      source.push_back(static_cast<int>(k));
-    }
-    const int n = static_cast<int>(source.size());
+    // Each channel is written at its own keys (a take's channel keys: each driven bone at its part's
+    // samples); times as floats must stay strictly increasing: keys that collapse onto the channel's
+    // previous one are dropped.
+    auto channel_times = [&](int channel, std::vector<int>& source, std::vector<float>& times) {
+      source.clear();
+      times.clear();
+      for (int k : channel_keys(take, channel)) {
+        const float t = static_cast<float>(take.keys[k].time);
+        if (!times.empty() && !(t > times.back())) continue;
+        times.push_back(t);
+        source.push_back(k);
+      }
+    };
 
     json channels = json::array(), samplers = json::array();
-    std::map<std::vector<int>, int> time_accessors;  // kept key set -> input accessor
-    auto input_for = [&](const std::vector<int>& kept) {
-      auto it = time_accessors.find(kept);
-      if (it != time_accessors.end()) return it->second;
-      std::vector<float> t;
-      for (int i : kept) t.push_back(all_times[i]);
-      const int a = built.add_float_accessor(t, 1, 0, true);
-      time_accessors[kept] = a;
-      return a;
-    };
-    auto add_channel = [&](int node, const char* path, const std::vector<int>& kept,
-                           const std::vector<float>& values, int width) {
-      const int input = input_for(kept);
+    std::map<std::vector<int>, int> time_accessors;  // take keys written -> input accessor
+    auto add_channel = [&](int node, const char* path, const std::vector<int>& written,
+                           const std::vector<float>& times, const std::vector<float>& values, int width,
+                           size_t recorded) {
+      auto it = time_accessors.find(written);
+      const int input = it != time_accessors.end() ? it->second : built.add_float_accessor(times, 1, 0, true);
+      time_accessors.emplace(written, input);
       samplers.push_back({{"input", input},
                           {"output", built.add_float_accessor(values, width, 0, false)},
                           {"interpolation", "LINEAR"}});
       channels.push_back(
           {{"sampler", static_cast<int>(samplers.size()) - 1}, {"target", {{"node", node}, {"path", path}}}});
-      report.keys_recorded += n;
-      report.keys_written += static_cast<long long>(kept.size());
+      report.keys_recorded += static_cast<long long>(recorded);
+      report.keys_written += static_cast<long long>(written.size());
+    };
+    // The kept entries of a channel's (source, times) and their times.
+    auto kept_of = [](const std::vector<int>& kept, const std::vector<int>& source, const std::vector<float>& times,
+                      std::vector<int>& written, std::vector<float>& written_times) {
+      written.clear();
+      written_times.clear();
+      for (int i : kept) {
+        written.push_back(source[i]);
+        written_times.push_back(times[i]);
+      }
     };
 
-    std::vector<int> every(n);
-    for (int i = 0; i < n; ++i) every[i] = i;
-    std::vector<Eigen::Quaterniond> q(n);
+    std::vector<int> source, written;
+    std::vector<float> times, written_times;
+    std::vector<Eigen::Quaterniond> q;
     for (int j = 0; j < joints; ++j) {
+      channel_times(j, source, times);
+      const int n = static_cast<int>(source.size());
+      if (n == 0) continue;  // never keyed in this take (its part sent nothing): the node keeps its pose
       const Eigen::Quaterniond undo = fold[j].conjugate();
+      q.resize(n);
       for (int i = 0; i < n; ++i) {
-        q[i] = (undo * take.keys[source[i]].rotations[j]).normalized();
+        q[i] = (undo * *take.keys[source[i]].rotation_of(j)).normalized();
         if (i > 0) q[i] = quat_align(q[i], q[i - 1]);
       }
-      std::vector<int> kept = every;
+      std::vector<int> kept(n);
+      for (int i = 0; i < n; ++i) kept[i] = i;
       if (reduce) {
         auto within = [&](int a, int b, int k) {
-          const double u = (all_times[k] - all_times[a]) / static_cast<double>(all_times[b] - all_times[a]);
+          const double u = (times[k] - times[a]) / static_cast<double>(times[b] - times[a]);
           return quat_angle(q[a].slerp(u, q[b]), q[k]) <= tol_rad;
         };
         kept = reduce_keys(n, within);
         for (size_t s = 0; s + 1 < kept.size(); ++s)
           for (int k = kept[s] + 1; k < kept[s + 1]; ++k) {
-            const double u = (all_times[k] - all_times[kept[s]]) /
-                             static_cast<double>(all_times[kept[s + 1]] - all_times[kept[s]]);
+            const double u =
+                (times[k] - times[kept[s]]) / static_cast<double>(times[kept[s + 1]] - times[kept[s]]);
             report.max_rotation_error_degrees =
                 std::max(report.max_rotation_error_degrees,
                          quat_angle(q[kept[s]].slerp(u, q[kept[s + 1]]), q[k]) * 180.0 / std::numbers::pi);
@@ -250,14 +277,18 @@ Result<AnimationExportReport> export_gltf_with_takes(const Rig& rig, const std::
       values.reserve(kept.size() * 4);
       for (int i : kept)
         for (double c : {q[i].x(), q[i].y(), q[i].z(), q[i].w()}) values.push_back(static_cast<float>(c));
-      add_channel(joint_node[j], "rotation", kept, values, 4);
+      kept_of(kept, source, times, written, written_times);
+      add_channel(joint_node[j], "rotation", written, written_times, values, 4, source.size());
     }
-    for (size_t r = 0; r < roots.size(); ++r) {
+    channel_times(kRootChannel, source, times);
+    const int n = static_cast<int>(source.size());
+    for (size_t r = 0; r < roots.size() && n > 0; ++r) {
       auto pos = [&](int i) { return take.keys[source[i]].root_translations[r]; };
-      std::vector<int> kept = every;
+      std::vector<int> kept(n);
+      for (int i = 0; i < n; ++i) kept[i] = i;
       if (reduce) {
         auto within = [&](int a, int b, int k) {
-          const double u = (all_times[k] - all_times[a]) / static_cast<double>(all_times[b] - all_times[a]);
+          const double u = (times[k] - times[a]) / static_cast<double>(times[b] - times[a]);
           return ((1 - u) * pos(a) + u * pos(b) - pos(k)).norm() <= tol_pos;
         };
         kept = reduce_keys(n, within);
@@ -265,9 +296,16 @@ Result<AnimationExportReport> export_gltf_with_takes(const Rig& rig, const std::
       std::vector<float> values;
       for (int i : kept)
         for (int c = 0; c < 3; ++c) values.push_back(static_cast<float>(pos(i)[c]));
-      add_channel(joint_node[roots[r]], "translation", kept, values, 3);
+      kept_of(kept, source, times, written, written_times);
+      add_channel(joint_node[roots[r]], "translation", written, written_times, values, 3, source.size());
     }
-    animations.push_back({{"name", name}, {"channels", channels}, {"samplers", samplers}});
+    json animation = {{"name", name}, {"channels", channels}, {"samplers", samplers}};
+    if (!take.gaps.empty()) {  // stretches without genuine samples of a part (core/live/recorder.h TakeGap)
+      json gaps = json::array();
+      for (const TakeGap& g : take.gaps) gaps.push_back({{"start", g.start}, {"end", g.end}, {"parts", g.parts}});
+      animation["extras"]["tangible_gaps"] = gaps;
+    }
+    animations.push_back(std::move(animation));
   }
   if (animations.empty()) doc.erase("animations");
   doc["asset"]["generator"] = options.generator;

@@ -8,11 +8,15 @@
 // skin.skeleton fixed, non-unit node rotations normalised), so the output passes the Khronos validator even
 // when the source file does not; AnimationExportReport::repairs lists each repair.
 //
-// Each take becomes one animation: a rotation channel for every joint and a translation channel for every
-// skeleton root (the user's root placement). Rotations are converted from the skeleton's local frame to the
-// node's own frame (undoing folded non-joint nodes), normalised and sign-aligned key to key; interpolation is
-// always LINEAR. Optional keyframe reduction drops keys that linear interpolation between the kept keys
-// reproduces within a stated tolerance; the achieved maximum error is reported.
+// Each take becomes one animation: a rotation channel for every joint keyed in it and a translation channel
+// for every skeleton root (the user's root placement), each channel at its own keys (the keys that hold it:
+// full keys hold every channel, channel keys their own, core/live/recorder.h) with its own input accessor
+// (shared by channels keyed at the same times). Rotations are converted from the skeleton's local frame to
+// the node's own frame (undoing folded non-joint nodes), normalised and sign-aligned key to key;
+// interpolation is always LINEAR. Optional keyframe reduction, per channel, drops keys that linear
+// interpolation between the channel's kept keys reproduces within a stated tolerance; the achieved maximum
+// error is reported. The take's gaps go to the animation's extras.tangible_gaps ([{start, end, parts}],
+// seconds from the take's start and the silent parts' plan labels).
 #pragma once
 
 #include <string>

@@ -15,7 +15,7 @@ namespace tangible::io {
 namespace {
 
 constexpr char kMagic[4] = {'T', 'G', 'J', '1'};
-constexpr uint32_t kVersion = 2;  // 2: gap records (kind 7); version 1 journals are still read
+constexpr uint32_t kVersion = 3;  // 2: gap records (kind 7); 3: channel keys; 1 and 2 are still read
 constexpr size_t kHeaderBytes = 16;
 constexpr uint32_t kMaxPayload = 256u << 20;  // 256 MB: anything larger is garbage
 constexpr int kMaxJoints = 65536;
@@ -69,6 +69,11 @@ std::vector<uint8_t> encode_payload(const RecorderEvent& e) {
   o.put<uint32_t>(static_cast<uint32_t>(e.keys.size()));
   for (const TakeKey& k : e.keys) {
     o.put<double>(k.time);
+    o.put<uint8_t>(static_cast<uint8_t>((k.partial ? 1 : 0) | (k.partial && !k.root_translations.empty() ? 2 : 0)));
+    if (k.partial) {
+      o.put<uint32_t>(static_cast<uint32_t>(k.joints.size()));
+      for (int j : k.joints) o.put<uint32_t>(static_cast<uint32_t>(j));
+    }
     for (const Eigen::Quaterniond& q : k.rotations) {
       o.put<float>(static_cast<float>(q.x()));
       o.put<float>(static_cast<float>(q.y()));
@@ -105,7 +110,56 @@ bool decode_gap(In& in, TakeGap& gap) {
   return in.at == in.n;
 }
 
-bool decode_payload(const uint8_t* p, size_t n, int joints, int roots, RecorderEvent& e) {
+bool decode_rotation(In& in, Eigen::Quaterniond& q) {
+  float c[4] = {};
+  for (float& x : c)
+    if (!in.get(x)) return false;
+  q = Eigen::Quaterniond(c[3], c[0], c[1], c[2]);
+  return true;
+}
+
+bool decode_translation(In& in, Eigen::Vector3d& t) {
+  float c[3] = {};
+  for (float& x : c)
+    if (!in.get(x)) return false;
+  t = Eigen::Vector3d(c[0], c[1], c[2]);
+  return true;
+}
+
+// One key (the `key` production of the header's format). Bounds-checked: false on any short read or a
+// joint list that is not increasing within #J.
+bool decode_key(In& in, uint32_t version, int joints, int roots, TakeKey& k) {
+  if (!in.get(k.time)) return false;
+  uint8_t flags = 0;
+  if (version >= 3 && !in.get(flags)) return false;
+  if (flags > 3 || (flags & 2 && !(flags & 1))) return false;
+  k.partial = flags & 1;
+  size_t n = static_cast<size_t>(joints);
+  if (k.partial) {
+    uint32_t count = 0;
+    if (!in.get(count) || count > static_cast<uint32_t>(joints) || count > (in.n - in.at) / 4) return false;
+    k.joints.resize(count);
+    for (size_t i = 0; i < count; ++i) {
+      uint32_t v = 0;
+      if (!in.get(v) || v >= static_cast<uint32_t>(joints)) return false;
+      k.joints[i] = static_cast<int>(v);
+      if (i > 0 && k.joints[i] <= k.joints[i - 1]) return false;
+    }
+    n = count;
+  }
+  if (n > (in.n - in.at) / 16) return false;
+  k.rotations.resize(n);
+  for (Eigen::Quaterniond& q : k.rotations)
+    if (!decode_rotation(in, q)) return false;
+  if (!k.partial || flags & 2) {
+    k.root_translations.resize(roots);
+    for (Eigen::Vector3d& t : k.root_translations)
+      if (!decode_translation(in, t)) return false;
+  }
+  return true;
+}
+
+bool decode_payload(const uint8_t* p, size_t n, uint32_t version, int joints, int roots, RecorderEvent& e) {
   In in{p, n};
   uint8_t kind = 0, mode = 0;
   int32_t take = 0, key = 0;
@@ -120,25 +174,13 @@ bool decode_payload(const uint8_t* p, size_t n, int joints, int roots, RecorderE
   in.at += name_bytes;
   if (!in.get(key_count)) return false;
   if (e.kind == RecorderEvent::Kind::kGap) return key_count == 0 && decode_gap(in, e.gap);
-  const size_t key_bytes = 8 + 16 * static_cast<size_t>(joints) + 12 * static_cast<size_t>(roots);
-  if (key_count > (n - in.at) / key_bytes || (n - in.at) != key_count * key_bytes) return false;
+  const size_t least_key_bytes =
+      version >= 3 ? 9 : 8 + 16 * static_cast<size_t>(joints) + 12 * static_cast<size_t>(roots);
+  if (key_count > (n - in.at) / least_key_bytes) return false;
   e.keys.resize(key_count);
-  for (TakeKey& k : e.keys) {
-    in.get(k.time);
-    k.rotations.resize(joints);
-    for (Eigen::Quaterniond& q : k.rotations) {
-      float c[4] = {};  // the size check above guarantees the bytes; zero keeps -Wmaybe-uninitialized quiet
-      for (float& x : c) in.get(x);
-      q = Eigen::Quaterniond(c[3], c[0], c[1], c[2]);
-    }
-    k.root_translations.resize(roots);
-    for (Eigen::Vector3d& t : k.root_translations) {
-      float c[3] = {};
-      for (float& x : c) in.get(x);
-      t = Eigen::Vector3d(c[0], c[1], c[2]);
-    }
-  }
-  return true;
+  for (TakeKey& k : e.keys)
+    if (!decode_key(in, version, joints, roots, k)) return false;
+  return in.at == in.n;
 }
 
 std::string errno_text() { return std::strerror(errno); }
@@ -178,7 +220,8 @@ Result<TakeJournalContents> parse_take_journal(const uint8_t* data, size_t size,
   in.get(joints);
   in.get(roots);
   if (version < 1 || version > kVersion)
-    return Error{name + ": journal version " + std::to_string(version) + " (expected 1 or 2)"};
+    return Error{name + ": journal version " + std::to_string(version) + " (expected 1 to " +
+                 std::to_string(kVersion) + ")"};
   if (joints == 0 || joints > kMaxJoints || roots > joints)
     return Error{name + ": header: bad joint/root count " + std::to_string(joints) + "/" +
                  std::to_string(roots)};
@@ -194,7 +237,7 @@ Result<TakeJournalContents> parse_take_journal(const uint8_t* data, size_t size,
     const uint8_t* payload = data + at + 8;
     if (crc32(payload, len) != crc) break;
     RecorderEvent e;
-    if (!decode_payload(payload, len, out.joint_count, out.root_count, e)) break;
+    if (!decode_payload(payload, len, version, out.joint_count, out.root_count, e)) break;
     out.events.push_back(std::move(e));
     at += 8 + len;
   }

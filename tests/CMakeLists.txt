@@ -84,6 +84,7 @@ if(TARGET test_app)
     ${PROJECT_SOURCE_DIR}/app/gui/unsaved_work.cpp ${PROJECT_SOURCE_DIR}/app/gui/reduction_progress_view.cpp
     ${PROJECT_SOURCE_DIR}/app/part_names.cpp ${PROJECT_SOURCE_DIR}/app/output_location.cpp
     ${PROJECT_SOURCE_DIR}/app/assets_dir.cpp ${PROJECT_SOURCE_DIR}/app/ui_font_file.cpp
-    ${PROJECT_SOURCE_DIR}/app/caption_text.cpp)
+    ${PROJECT_SOURCE_DIR}/app/caption_text.cpp
+    ${PROJECT_SOURCE_DIR}/app/gui/take_journal_recovery.cpp)
   target_compile_definitions(test_app PRIVATE TANGIBLE_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 endif()

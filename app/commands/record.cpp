@@ -3,6 +3,7 @@
 // -> decoder -> topology -> binding -> retargeting -> pose-space interpolation -> recorder (journaled to
 // OUT.journal every 0.25 s) -> the rig's own file with the take added as a glTF animation.
 // `tangible record RIG --recover JOURNAL -o OUT.glb` exports the takes a crashed session left behind.
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -20,6 +21,12 @@ struct RecordOptions {
   bool progress = false;
   std::string recover;
 };
+
+std::string default_tolerance() {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", kDefaultKeyToleranceDegrees);
+  return text;
+}
 
 int run_record(RecordOptions& o) {
   if (!o.recover.empty()) {
@@ -53,7 +60,25 @@ int run_record(RecordOptions& o) {
     return 1;
   }
   std::printf("bound: the device matched the plan after %.2f simulated s\n", r->bind_seconds);
-  std::printf("take: '%s', %d keys at 50 Hz, %.2f s\n", o.req.take_name.c_str(), r->keys, r->duration);
+  std::printf("take: '%s', %.2f s, %d key times (each bone keyed at its own part's samples, the others every "
+              "20 ms)\n",
+              o.req.take_name.c_str(), r->duration, r->keys);
+  for (size_t i = 0; i < r->part_keys.size(); ++i)  // each key of a part is a distinct DATA message of it
+    std::printf("part %s: %llu keys from %llu DATA messages\n", r->part_labels[i].c_str(),
+                static_cast<unsigned long long>(r->part_keys[i]),
+                static_cast<unsigned long long>(r->data_messages[i]));
+  std::printf("link: %.1f%% of the messages received (%llu lost), longest silence %.0f ms\n",
+              100.0 * r->link.received_fraction(), static_cast<unsigned long long>(r->link.lost),
+              1000.0 * r->link.worst_silence);
+  if (!r->gaps.empty()) {  // silences of a part longer than 0.1 s; each is listed in the export's extras
+    const auto longest = std::max_element(r->gaps.begin(), r->gaps.end(), [](const TakeGap& a, const TakeGap& b) {
+      return a.end - a.start < b.end - b.start;
+    });
+    std::printf("gaps: %zu silences of a part longer than 0.1 s (longest %.0f ms, %s at %.2f s), in the "
+                "animation's extras.tangible_gaps\n",
+                r->gaps.size(), 1000.0 * (longest->end - longest->start),
+                longest->parts.empty() ? "?" : longest->parts[0].c_str(), longest->start);
+  }
   std::printf("animation: %s (%d channel keys written", r->out_path.c_str(), r->keys_written);
   if (o.req.reduction_tolerance_degrees > 0)
     std::printf(", reduction tolerance %.3f deg, max error %.3f deg", o.req.reduction_tolerance_degrees,
@@ -83,7 +108,8 @@ RegisterCommand register_record{
        cmd.add_flag("--keep-journal", o->req.keep_journal, "Keep the journal after exporting");
        cmd.add_flag("--realtime", o->req.realtime, "Run the simulated device at wall-clock speed");
        cmd.add_option("--reduce", o->req.reduction_tolerance_degrees,
-                      "Keyframe reduction tolerance in degrees (default 0.25; 0 writes every key)");
+                      "Keyframe reduction tolerance in degrees (default " + default_tolerance() +
+                          "; 0 writes every key)");
        cmd.add_flag("--progress", o->progress, "Print each journal flush");
        cmd.add_option("--recover", o->recover, "Export the takes of a crashed session's journal");
        cmd.add_option("-o,--output", o->req.out_path, "Output .glb or .gltf")->required();

@@ -32,6 +32,9 @@ void layout_check_table(const std::string& where) {
     if (!col.IsEnabled || !col.IsVisibleX) continue;
     const float content = std::max(col.ContentMaxXFrozen, col.ContentMaxXUnfrozen);
     note_overflow(content - col.ClipRect.Max.x, where + " column " + std::to_string(c + 1));
+    // A header's label is cut with an ellipsis at its column's edge; Ideal is its uncut width.
+    note_overflow(col.ContentMaxXHeadersIdeal - col.ClipRect.Max.x,
+                  where + " header " + std::to_string(c + 1));
   }
 }
 

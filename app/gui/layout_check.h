@@ -1,7 +1,8 @@
-// layout_check: finds text and widgets cut off at the edge of a fixed-size panel or a table column, the
-// way a user sees it at the default window size. Panels call layout_check_window() before ImGui::End() and
-// layout_check_table() before ImGui::EndTable(); each frame the worst overflow (in pixels) and where it is
-// are published for the scripted tests (ui_script.h: "layout.overflow_px", "layout.overflow_where").
+// layout_check: finds text and widgets cut off at the edge of a fixed-size panel or a table column (cells and
+// header labels), the way a user sees it at the default window size. Panels call layout_check_window()
+// before ImGui::End() and layout_check_table() before ImGui::EndTable(); each frame the worst overflow (in
+// pixels) and where it is are published for the scripted tests (ui_script.h: "layout.overflow_px",
+// "layout.overflow_where").
 #pragma once
 
 #include <string>

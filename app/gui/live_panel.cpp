@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <numbers>
 
+#include "app/gui/layout_check.h"
+#include "app/gui/ui_script.h"
 #include "app/live_session.h"
 #include "app/part_names.h"
 #include "hw/device_description.h"
@@ -17,6 +19,7 @@
 #include "hw/serial_reader.h"
 #include "hw/simulated_port.h"
 #include "io/gltf_animation_export.h"
+#include "app/gui/take_journal_recovery.h"
 #include "io/take_journal.h"
 
 namespace tangible::app {
@@ -24,6 +27,79 @@ namespace tangible::app {
 namespace {
 
 constexpr double kRadiansPerDegree = std::numbers::pi / 180.0;
+
+// What the parts table's columns mean (header and cell tooltips say the same).
+constexpr const char* kPartTip =
+    "The part's id as the device reports it. Once the device is bound, its name in the plan and the\n"
+    "instructions comes first (J: a joint part, S: a splitter); before that, its type (joint,\n"
+    "splitter, or ? while it has not said).";
+constexpr const char* kStatusTip =
+    "attached: heard from within the last 2 s.\n"
+    "lost: silent for 2 s (unplugged, or the link to it broke); the parts plugged into it go with it.\n"
+    "re-plugged: attached again after it was lost (check that it went back into the same outlet).";
+constexpr const char* kRateTip =
+    "Angle messages per second over the last second. Good: 50 for a joint; splitters send none (0).";
+constexpr const char* kLostCrcTip =
+    "lost: messages of this part missing by a gap in their sequence numbers (or replaced by newer ones\n"
+    "queued in a relay).\n"
+    "crc: damaged frames that named this part, rejected by their checksum.\n"
+    "Good: both stay near 0. A few per minute are harmless; counts that keep rising mean a loose plug or\n"
+    "a bad cable.";
+constexpr const char* kLinkTip =
+    "Messages of the bound joint parts that arrived, out of those they sent (a gap in a part's sequence\n"
+    "numbers is a lost message; the same count as the 'lost' column).\n"
+    "Good: above 99%. Short losses (up to 100 ms) are bridged by interpolation between genuine\n"
+    "samples; longer silences are marked as gaps in the take (red on its timeline).";
+constexpr const char* kFillTip =
+    "Filled from the sample poses by pose-space interpolation. 'auto' chose this\n"
+    "configuration for this character by leave-one-out over its samples; the error\n"
+    "is how far a held-out sample pose is missed (lower is better; under 1% is good).";
+
+// A tooltip for the item just drawn, when hovered; a running script reads it as live.tooltip.
+void item_tooltip(const char* text) {
+  if (!ImGui::IsItemHovered()) return;
+  ImGui::SetTooltip("%s", text);
+  if (ScriptRegistry& r = script_registry(); r.active()) r.publish("live.tooltip", std::string(text));
+}
+
+// The item just drawn as a screen point a script can `move` to (`@live.NAME`), e.g. a text with a tooltip.
+void publish_item_point(const char* name) {
+  ScriptRegistry& r = script_registry();
+  if (!r.active()) return;
+  const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
+  r.point(name, {0.5f * (lo.x + hi.x), 0.5f * (lo.y + hi.y)});
+}
+
+// Coloured or greyed text that wraps at the panel's edge (TextColored/TextDisabled do not wrap).
+void text_wrapped_coloured(const ImVec4& colour, const std::string& text) {
+  ImGui::PushStyleColor(ImGuiCol_Text, colour);
+  ImGui::TextWrapped("%s", text.c_str());
+  ImGui::PopStyleColor();
+}
+void text_wrapped_disabled(const std::string& text) {
+  text_wrapped_coloured(ImGui::GetStyle().Colors[ImGuiCol_TextDisabled], text);
+}
+// After the last item: the text on the same line when it fits there, else wrapped on the next.
+void text_disabled_beside(const std::string& text) {
+  const float width = ImGui::CalcTextSize(text.c_str()).x;
+  ImGui::SameLine();
+  if (ImGui::GetContentRegionAvail().x < width) ImGui::NewLine();
+  text_wrapped_disabled(text);
+}
+
+const char* source_word(LiveSource s) {
+  switch (s) {
+    case LiveSource::kNone:
+      return "none";
+    case LiveSource::kVirtual:
+      return "virtual";
+    case LiveSource::kSimulator:
+      return "simulator";
+    case LiveSource::kSerial:
+      return "serial";
+  }
+  return "none";
+}
 
 void disconnect(LivePanelState& s) {
   if (s.reader) s.reader->stop();
@@ -57,20 +133,14 @@ void flush_journal(LivePanelState& s) {
 }
 
 // The takes a crashed session left in this character's journal (once per character).
-void recover_journal_takes(LivePanelState& s) {
+void recover_takes_once(LivePanelState& s) {
   if (s.recovery_checked || !s.recorder) return;
   s.recovery_checked = true;
-  if (s.journal_path.empty() || !std::filesystem::exists(s.journal_path)) return;
-  auto j = io::read_take_journal(s.journal_path);
-  if (!j.ok()) {
-    s.message = j.error();
-    return;
-  }
-  if (j->joint_count != s.recorder->joint_count() || j->root_count != s.recorder->root_count()) return;
-  s.recorder->replay(j->events);
-  s.recorder->drain_events();
-  if (!s.recorder->takes().empty())
-    s.message = "recovered " + std::to_string(s.recorder->takes().size()) + " take(s) from " + s.journal_path;
+  auto n = recover_journal_takes(*s.recorder, s.journal_path);
+  if (!n.ok())
+    s.message = n.error();
+  else if (*n > 0)
+    s.message = "recovered " + std::to_string(*n) + " take(s) from " + s.journal_path;
 }
 
 // A new character resets the tab: connection, takes, journal, export path and messages are that
@@ -114,7 +184,7 @@ void rebuild_live(LivePanelState& s, Workspace& ws) {
     s.journal_path = (folder / (stem + ".takes.journal")).string();
     std::snprintf(s.export_path, sizeof s.export_path, "%s",
                   (folder / (stem + "-takes.glb")).string().c_str());
-    recover_journal_takes(s);
+    recover_takes_once(s);
   }
   if (!rig || !plan) return;
   auto session = LiveSession::create(*rig, *plan, *s.recorder, live_session_options());
@@ -191,9 +261,9 @@ void draw_connect(LivePanelState& s, Workspace& ws) {
     if (ImGui::Button("Virtual device")) s.source = LiveSource::kVirtual;
     if (!can_sim) {
       ImGui::EndDisabled();
-      ImGui::TextDisabled("(reduce first: the simulator and the virtual device need a plan)");
+      text_wrapped_disabled("(reduce first: the simulator and the virtual device need a plan)");
     }
-    if (!s.connect_error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "%s", s.connect_error.c_str());
+    if (!s.connect_error.empty()) text_wrapped_coloured(ImVec4(1, 0.4f, 0.3f, 1), s.connect_error);
     return;
   }
   const char* what = s.source == LiveSource::kVirtual     ? "virtual device (sliders)"
@@ -219,13 +289,16 @@ void draw_link_quality(const LivePanelState& s) {
   const ImVec4 colour = received >= 99.0   ? ImVec4(0.4f, 1, 0.4f, 1)
                         : received >= 95.0 ? ImVec4(1, 0.8f, 0.3f, 1)
                                            : ImVec4(1, 0.4f, 0.3f, 1);
-  ImGui::TextColored(colour, "Link: %.1f%% of samples received, longest silence %.0f ms", received,
+  ImGui::PushStyleColor(ImGuiCol_Text, colour);
+  ImGui::TextWrapped("Link: %.1f%% of messages received, longest silence %.0f ms", received,
                      1000.0 * q.worst_silence);
-  if (ImGui::IsItemHovered())
-    ImGui::SetTooltip(
-        "Samples of the bound joint parts that arrived, out of those their 50 Hz rate promises.\n"
-        "Good: above 99%%. Short losses (up to 100 ms) are bridged by interpolation between genuine\n"
-        "samples; longer silences are marked as gaps in the take (red on its timeline).");
+  ImGui::PopStyleColor();
+  item_tooltip(kLinkTip);
+  publish_item_point("live.link");
+  if (ScriptRegistry& r = script_registry(); r.active()) {
+    r.publish("live.link_received", received);  // percent
+    r.publish("live.link_lost", static_cast<double>(q.lost));
+  }
 }
 
 void draw_parts(LivePanelState& s, Workspace& ws) {
@@ -233,41 +306,54 @@ void draw_parts(LivePanelState& s, Workspace& ws) {
   const hw::DeviceState& st = *s.state;
   ImGui::Text("%s  %zu parts", st.connected ? "connected" : "not connected", st.parts.size());
   draw_link_quality(s);
-  if (ImGui::BeginTable("parts", 5, ImGuiTableFlags_Borders | ImGuiTableFlags_SizingFixedFit)) {
-    ImGui::TableSetupColumn("part");
-    ImGui::TableSetupColumn("type");
+  // Four columns that fit the side panel at 1280x800: the part (its plan name and id, wrapped in the
+  // stretching column), then three narrow fixed ones. The part's type is in its name (J/S) once bound,
+  // before that in front of the id.
+  std::vector<std::string> rows;  // the part cells as shown, for a running script
+  if (ImGui::BeginTable("parts", 4, ImGuiTableFlags_Borders | ImGuiTableFlags_SizingFixedFit)) {
+    ImGui::TableSetupColumn("part", ImGuiTableColumnFlags_WidthStretch);
     ImGui::TableSetupColumn("status");
     ImGui::TableSetupColumn("data/s");
     ImGui::TableSetupColumn("lost/crc");
-    ImGui::TableHeadersRow();
+    // The header row by hand, so that each header explains its column.
+    const char* tips[4] = {kPartTip, kStatusTip, kRateTip, kLostCrcTip};
+    ImGui::TableNextRow(ImGuiTableRowFlags_Headers);
+    for (int c = 0; c < 4; ++c) {
+      ImGui::TableSetColumnIndex(c);
+      ImGui::TableHeader(ImGui::TableGetColumnName(c));
+      item_tooltip(tips[c]);
+    }
     for (const hw::PartState& p : st.parts) {
       ImGui::TableNextRow();
       ImGui::TableNextColumn();
       const std::string name = bound_part_name(s, ws, p.id);
-      if (name.empty())
-        ImGui::Text("%08x", p.id);
-      else
-        ImGui::Text("%s (%08x)", name.c_str(), p.id);
-      ImGui::TableNextColumn();
-      ImGui::TextUnformatted(!p.type_known                          ? "?"
-                             : p.type.part_kind == TG_PART_SPLITTER ? "splitter"
-                                                                    : "joint");
+      char id[16];
+      std::snprintf(id, sizeof id, "%08x", p.id);
+      const char* type = !p.type_known ? "?" : p.type.part_kind == TG_PART_SPLITTER ? "splitter" : "joint";
+      rows.push_back(name.empty() ? std::string(type) + " " + id : name + " (" + id + ")");
+      ImGui::TextWrapped("%s", rows.back().c_str());
+      item_tooltip(kPartTip);
       ImGui::TableNextColumn();
       ImGui::TextUnformatted(p.attached ? (p.attach_count > 1 ? "re-plugged" : "attached") : "lost");
+      item_tooltip(kStatusTip);
       ImGui::TableNextColumn();
       ImGui::Text("%.0f", p.data_rate);
-      if (ImGui::IsItemHovered())
-        ImGui::SetTooltip("angle messages per second over the last second (joints: 50)");
+      item_tooltip(kRateTip);
       ImGui::TableNextColumn();
       ImGui::Text("%llu/%llu", (unsigned long long)p.counters.lost,
                   (unsigned long long)p.counters.crc_errors);
-      if (ImGui::IsItemHovered())
-        ImGui::SetTooltip(
-            "lost: messages of this part missing by sequence-number gap (or replaced by newer ones in a "
-            "relay)\n"
-            "crc: damaged frames that named this part. A few per minute are harmless.");
+      item_tooltip(kLostCrcTip);
     }
+    layout_check_table("Live/parts");
     ImGui::EndTable();
+  }
+  if (ScriptRegistry& r = script_registry(); r.active()) {
+    std::string joined;
+    for (const std::string& row : rows) {
+      if (!joined.empty()) joined += '\n';
+      joined += row;
+    }
+    r.publish("live.parts", joined);
   }
   if (!ws.plan || !s.session) return;
   const DeviceBinding& b = s.session->binding();
@@ -281,8 +367,11 @@ void draw_parts(LivePanelState& s, Workspace& ws) {
       ImGui::TreePop();
     }
   } else {
-    ImGui::TextColored(ImVec4(1, 0.7f, 0.3f, 1), "Not bound yet. Differences from the instructions:");
-    for (const std::string& d : b.differences) ImGui::BulletText("%s", d.c_str());
+    text_wrapped_coloured(ImVec4(1, 0.7f, 0.3f, 1), "Not bound yet. Differences from the instructions:");
+    for (const std::string& d : b.differences) {
+      ImGui::Bullet();
+      ImGui::TextWrapped("%s", d.c_str());
+    }
   }
   ImGui::TextWrapped("Hold the device straight, then press Calibrate.");
   if (ImGui::Button("Calibrate")) {
@@ -300,11 +389,19 @@ void draw_virtual_device(LivePanelState& s, Workspace& ws) {
   const Plan& plan = *ws.plan;
   if (plan.parts.empty()) return;
   const Skeleton* skeleton = &ws.rig().skeleton;
+  if (std::none_of(plan.parts.begin(), plan.parts.end(),
+                   [](const PlanPart& p) { return p.kind == PartKind::kJoint; })) {
+    ImGui::TextWrapped("Virtual device: the plan has no joint parts, nothing to pose.");
+    return;
+  }
   ImGui::TextUnformatted("Virtual device: pose a joint part");
+  // The picker lists joint parts only and starts on the first one (never a splitter without sliders).
   if (s.selected_part < 0 || s.selected_part >= (int)plan.parts.size() ||
       plan.parts[s.selected_part].kind != PartKind::kJoint)
     s.selected_part = first_joint_part(plan);
-  if (ImGui::BeginCombo("part", part_display_name(plan, s.selected_part, skeleton).c_str())) {
+  const std::string shown = part_display_name(plan, s.selected_part, skeleton);
+  if (ScriptRegistry& r = script_registry(); r.active()) r.publish("live.part_box", shown);
+  if (ImGui::BeginCombo("part", shown.c_str())) {
     for (int i = 0; i < (int)plan.parts.size(); ++i)
       if (plan.parts[i].kind == PartKind::kJoint &&
           ImGui::Selectable(part_display_name(plan, i, skeleton).c_str(), i == s.selected_part))
@@ -392,8 +489,9 @@ void draw_record_buttons(LivePanelState& s, Workspace& ws) {
   }
   if (!why.empty()) {
     ImGui::EndDisabled();
-    ImGui::SameLine();
-    ImGui::TextDisabled("(%s)", why.c_str());
+    // Never greyed out silently: the reason beside the buttons (a running script reads it).
+    text_disabled_beside("(" + why + ")");
+    if (ScriptRegistry& r = script_registry(); r.active()) r.publish("live.record_why", why);
   }
 }
 
@@ -414,8 +512,8 @@ void draw_take_timeline(LivePanelState& s, const Take& take) {
     draw->AddRectFilled(ImVec2(a, hi.y - 4), ImVec2(std::max(b, a + 2), hi.y), IM_COL32(230, 60, 50, 255));
   }
   if (!take.gaps.empty()) {
-    ImGui::TextColored(ImVec4(1, 0.5f, 0.4f, 1), "%zu gap(s) without device samples longer than 100 ms",
-                       take.gaps.size());
+    text_wrapped_coloured(ImVec4(1, 0.5f, 0.4f, 1), std::to_string(take.gaps.size()) +
+                                                        " gap(s) without device samples longer than 100 ms");
     if (ImGui::IsItemHovered()) {
       std::string tip;
       for (const TakeGap& g : take.gaps) {
@@ -476,6 +574,7 @@ void draw_take_list(LivePanelState& s) {
 void draw_export(LivePanelState& s, Workspace& ws) {
   ImGui::Separator();
   ImGui::InputText("export to", s.export_path, sizeof s.export_path);
+  item_tooltip(s.export_path);  // the whole path: the field shows its start only
   ImGui::SliderFloat("key reduction", &s.reduce_tolerance, 0.0f, 2.0f,
                      s.reduce_tolerance > 0 ? "%.2f deg" : "off: every key");
   if (ImGui::IsItemHovered())
@@ -517,6 +616,14 @@ std::string record_blocked_reason(const LivePanelState& s, const Workspace& ws) 
     return "The plan has no joint parts";
   if (s.source != LiveSource::kVirtual && !s.session->bound()) return "Device not bound yet";
   return std::string();
+}
+
+void discard_takes(LivePanelState& s) {
+  if (!s.recorder) return;
+  if (Status st = discard_journal_takes(*s.recorder, s.journal, s.journal_path); !st) s.message = st.error();
+  s.exported.clear();
+  s.selected_take = -1;
+  s.playing = false;
 }
 
 int unexported_take_count(const LivePanelState& s) {
@@ -568,25 +675,38 @@ bool export_all_takes(LivePanelState& s, Workspace& ws, std::string* message) {
 
 void draw_live_panel(LivePanelState& s, Workspace& ws) {
   rebuild_live(s, ws);
+  // What a running script reads while the tab shows (live.*) is refreshed every frame, so that a value a
+  // widget no longer shows (the part box once disconnected, a tooltip no longer hovered) disappears.
+  ScriptRegistry& r = script_registry();
+  if (r.active()) {
+    r.forget_prefix("live.");
+    r.publish("live.tooltip", std::string());
+  }
   if (!ws.has_character()) {
     ImGui::TextDisabled("Open a character first.");
-    return;
+  } else {
+    draw_connect(s, ws);
+    draw_parts(s, ws);
+    draw_virtual_device(s, ws);
+    if (!s.live_error.empty()) text_wrapped_coloured(ImVec4(1, 0.4f, 0.3f, 1), s.live_error);
+    if (s.session) {
+      ImGui::TextWrapped("Bones without a joint: %s", s.session->live().fill_description().c_str());
+      item_tooltip(kFillTip);
+      publish_item_point("live.fill");
+    }
+    ImGui::Checkbox("Character follows the device", &s.drive_character);
+    if (s.live_drives) ImGui::TextWrapped("The device drives the character: the clip player is paused.");
+    draw_recording(s, ws);
+    if (!s.message.empty()) ImGui::TextWrapped("%s", s.message.c_str());
   }
-  draw_connect(s, ws);
-  draw_parts(s, ws);
-  draw_virtual_device(s, ws);
-  if (!s.live_error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "%s", s.live_error.c_str());
-  if (s.session) {
-    ImGui::TextWrapped("Bones without a joint: %s", s.session->live().fill_description().c_str());
-    if (ImGui::IsItemHovered())
-      ImGui::SetTooltip("Filled from the sample poses by pose-space interpolation. 'auto' chose this\n"
-                        "configuration for this character by leave-one-out over its samples; the error\n"
-                        "is how far a held-out sample pose is missed (lower is better; under 1%% is good).");
+  if (r.active()) {  // the state after this frame's clicks
+    r.publish("live.source", std::string(source_word(s.source)));
+    r.publish("live.bound", s.session != nullptr && s.session->bound());
+    r.publish("live.export_path", std::string(s.export_path));
+    r.publish("live.message", s.message);
+    r.publish("live.connect_error", s.connect_error);
+    r.publish("live.error", s.live_error);
   }
-  ImGui::Checkbox("Character follows the device", &s.drive_character);
-  if (s.live_drives) ImGui::TextWrapped("The device drives the character: the clip player is paused.");
-  draw_recording(s, ws);
-  if (!s.message.empty()) ImGui::TextWrapped("%s", s.message.c_str());
 }
 
 void update_live(LivePanelState& s, Workspace& ws, double dt) {

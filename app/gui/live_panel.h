@@ -87,6 +87,9 @@ void update_live(LivePanelState& state, Workspace& ws, double dt_seconds);
 std::string record_blocked_reason(const LivePanelState& state, const Workspace& ws);
 // Takes recorded or changed since the last successful export (0 = nothing to lose).
 int unexported_take_count(const LivePanelState& state);
+// The unsaved-work question's Discard: forgets every take and deletes the character's journal, so that
+// opening the character again recovers nothing (a crash, with no answer, leaves the journal to recover).
+void discard_takes(LivePanelState& state);
 // Exports every take to state.export_path (as the Export button does); false + `message` on failure.
 bool export_all_takes(LivePanelState& state, Workspace& ws, std::string* message);
 

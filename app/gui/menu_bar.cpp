@@ -19,7 +19,7 @@ namespace {
 
 constexpr int kKeyF1 = 290;  // GLFW_KEY_F1
 
-// unexported_take_count and export_all_takes: app/gui/live_panel.h.
+// unexported_take_count, export_all_takes and discard_takes: app/gui/live_panel.h.
 
 UnsavedWork unsaved_work(const Workspace& ws, const UiState& ui) {
   UnsavedWork w;
@@ -87,7 +87,10 @@ void unsaved_question(Workspace& ws, UiState& ui) {
     close = ok;
   }
   ImGui::SameLine();
-  if (ImGui::Button("Discard")) run = guard.discard(), close = true;
+  if (ImGui::Button("Discard")) {
+    if (guard.work().takes > 0) discard_takes(ui.live);  // else the journal brings them back on reopening
+    run = guard.discard(), close = true;
+  }
   ImGui::SameLine();
   if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)))
     run = guard.cancel(), close = true;

@@ -132,8 +132,10 @@ void plan_view(Workspace& ws, UiState& ui) {
 
   if (ScriptRegistry& r = script_registry(); r.active()) {
     std::string names;
-    for (size_t i = 0; i < plan.parts.size(); ++i)
-      names += (i ? "\n" : "") + part_display_name(plan, static_cast<int>(i), &rig.skeleton);
+    for (size_t i = 0; i < plan.parts.size(); ++i) {
+      if (i) names += '\n';  // (not `(i ? "\n" : "") + name`: GCC 12 warns -Wrestrict on that at -O2)
+      names += part_display_name(plan, static_cast<int>(i), &rig.skeleton);
+    }
     r.publish("reduce.parts", names);
     r.publish("reduce.seconds", seconds);
     r.publish("reduce.curve_points", static_cast<double>(ws.curve.size()));
@@ -143,9 +145,15 @@ void plan_view(Workspace& ws, UiState& ui) {
     if (ImGui::BeginTable("parts", 2,
                           ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp | ImGuiTableFlags_ScrollY,
                           ImVec2(0, ImGui::GetTextLineHeightWithSpacing() * 8))) {
-      ImGui::TableSetupColumn("part  (joint: the bone it drives; splitter: where it branches)");
+      ImGui::TableSetupColumn("part");
       ImGui::TableSetupColumn("kind", ImGuiTableColumnFlags_WidthFixed);
-      ImGui::TableHeadersRow();
+      // The header row by hand: the part column's explanation is its tooltip (it does not fit the header).
+      ImGui::TableNextRow(ImGuiTableRowFlags_Headers);
+      ImGui::TableSetColumnIndex(0);
+      ImGui::TableHeader("part");
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("joint: the bone it drives; splitter: where it branches");
+      ImGui::TableSetColumnIndex(1);
+      ImGui::TableHeader("kind");
       for (const PlanPart& part : plan.parts) {
         ImGui::TableNextRow();
         ImGui::TableNextColumn();

@@ -16,6 +16,15 @@ bool same_tree(const std::vector<PhysicalPart>& a, const std::vector<PhysicalPar
   return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), same_part);
 }
 
+constexpr size_t kHistory = 16;  // genuine samples kept per part: 320 ms at 50 Hz, more than gap_seconds
+
+JointAngles lerp_angles(const JointAngles& a, const JointAngles& b, double s) {
+  return {wrap_angle(a.twist1 + s * wrap_angle(b.twist1 - a.twist1)),
+          wrap_angle(a.bend_a + s * wrap_angle(b.bend_a - a.bend_a)),
+          wrap_angle(a.bend_b + s * wrap_angle(b.bend_b - a.bend_b)),
+          wrap_angle(a.twist2 + s * wrap_angle(b.twist2 - a.twist2))};
+}
+
 }  // namespace
 
 LiveSession::LiveSession(const Rig& rig, const Plan& plan, Recorder& recorder, LiveSessionOptions options,
@@ -31,6 +40,17 @@ LiveSession::LiveSession(const Rig& rig, const Plan& plan, Recorder& recorder, L
   track.clock = SampleClock(clock);
   tracks_.assign(plan.parts.size(), track);
   last_key_seq_.assign(plan.parts.size(), -1);
+  part_keys_.assign(plan.parts.size(), 0);
+  const Retarget& r = live_->retarget();
+  driven_.assign(plan.parts.size(), -1);
+  for (size_t d = 0; d < r.parts.size(); ++d) driven_[r.parts[d]] = static_cast<int>(d);
+  const int joints = rig.skeleton.joint_count();
+  is_root_.assign(joints, false);
+  for (int root : live_->roots()) is_root_[root] = true;
+  std::vector<bool> driven_bone(joints, false);
+  for (int b : r.bones) driven_bone[b] = true;
+  for (int j = 0; j < joints; ++j)
+    if (!driven_bone[j]) filled_.push_back(j);
 }
 
 Result<std::unique_ptr<LiveSession>> LiveSession::create(const Rig& rig, const Plan& plan, Recorder& recorder,
@@ -55,7 +75,8 @@ void LiveSession::rebind_if_changed(const std::vector<PhysicalPart>& parts) {
     if (tracks_[i].id != id) {
       tracks_[i].id = id;
       tracks_[i].heard = false;
-      tracks_[i].fresh = false;
+      tracks_[i].counted = false;
+      tracks_[i].history.clear();
       tracks_[i].clock.reset();
     }
   }
@@ -64,6 +85,7 @@ void LiveSession::rebind_if_changed(const std::vector<PhysicalPart>& parts) {
 bool LiveSession::step(const DeviceFrame& frame, const DeviceCalibration& calibration) {
   rebind_if_changed(frame.parts);
   if (!binding_.bound) return false;
+  const bool recording = recorder_->recording() && !virtual_take_;
   bool changed = false;
   for (size_t i = 0; i < tracks_.size(); ++i) {
     PartTrack& t = tracks_[i];
@@ -72,42 +94,36 @@ bool LiveSession::step(const DeviceFrame& frame, const DeviceCalibration& calibr
     for (const PartSample& c : frame.samples)
       if (c.id == t.id) s = &c;
     if (!s || s->arrival < 0) continue;
+    count_link(t, *s);
     if (t.heard && s->data_seq == t.seq) continue;  // nothing new from this part: never repeat a value
     const double previous = t.heard ? t.sample_time : -1.0;
     const double sample_time = t.clock.on_sample(s->arrival);
-    if (previous >= 0) {
-      const double silence = sample_time - previous;
-      quality_.worst_silence = std::max(quality_.worst_silence, silence);
-      quality_.missed +=
-          static_cast<uint64_t>(std::max(0.0, std::round(silence / options_.frame_period) - 1.0));
-    }
+    if (previous >= 0) quality_.worst_silence = std::max(quality_.worst_silence, sample_time - previous);
     quality_.samples++;
-    t.previous_time = t.heard ? t.sample_time : -1.0;
-    t.previous = angles_[i];
     t.heard = true;
     t.seq = s->data_seq;
     t.sample_time = sample_time;
-    if (!t.fresh) t.fresh_time = sample_time;
-    t.fresh = true;
     angles_[i] = calibrated_angles(calibration, t.id, s->sensor_angles);
+    if (t.history.size() == kHistory) t.history.erase(t.history.begin());
+    t.history.push_back({sample_time, angles_[i]});
     changed = true;
+    if (recording) record_sample(i);
   }
-  if (changed) live_->update_from_angles(angles_, root_placement_);
-  if (!recorder_->recording() || virtual_take_) return changed;
-  // A key when every bound joint part has a sample not used by a key yet, at the earliest of their newest
-  // sample times (the parts sample unsynchronised, within about one frame period of each other).
-  double earliest = 0.0;
-  int joints = 0;
-  bool complete = true;
-  for (size_t i = 0; i < tracks_.size(); ++i) {
-    if (plan_->parts[i].kind != PartKind::kJoint) continue;
-    complete = complete && tracks_[i].fresh;
-    earliest = joints == 0 ? tracks_[i].sample_time : std::min(earliest, tracks_[i].sample_time);
-    ++joints;
-  }
-  if (complete && joints > 0) record_key(earliest);
-  journal_if_due(frame.time - take_start_);
+  const bool filled = recording && record_fill_keys();  // poses the live pose at the keys' times
+  if (changed || filled) live_->update_from_angles(angles_, root_placement_);
+  if (recording) journal_if_due(frame.time - take_start_);
   return changed;
+}
+
+void LiveSession::count_link(PartTrack& t, const PartSample& s) {
+  // Counts that went backwards: the decoder was reset (a new connection); start again from them.
+  if (t.counted && s.messages >= t.messages_seen && s.lost >= t.lost_seen) {
+    quality_.received += s.messages - t.messages_seen;
+    quality_.lost += s.lost - t.lost_seen;
+  }
+  t.counted = true;
+  t.messages_seen = s.messages;
+  t.lost_seen = s.lost;
 }
 
 bool LiveSession::step_virtual(double time, std::span<const JointAngles> part_angles) {
@@ -127,59 +143,88 @@ bool LiveSession::step_virtual(double time, std::span<const JointAngles> part_an
   return true;
 }
 
-void LiveSession::record_key(double sample_time) {
-  const double t = sample_time - take_start_;
-  if (t < 0) {  // samples from before the take started
-    for (PartTrack& p : tracks_) p.fresh = false;
-    return;
-  }
-  if (last_key_time_ >= 0 && t - last_key_time_ > options_.gap_seconds) {
+void LiveSession::record_sample(size_t part) {
+  PartTrack& p = tracks_[part];
+  const int d = driven_[part];
+  const double t = p.sample_time - take_start_;
+  if (t < 0 || d < 0) return;  // a sample from before the take started
+  if (t - p.keyed_to > options_.gap_seconds) {
     TakeGap gap;
-    gap.start = last_key_time_;
+    gap.start = p.keyed_to;
     gap.end = t;
-    // The silent parts: their first sample after the previous key came late. When no single part was
-    // silent that long (each missed a different frame), the latest one is named.
-    int latest = -1;
-    for (size_t i = 0; i < tracks_.size(); ++i) {
-      if (plan_->parts[i].kind != PartKind::kJoint) continue;
-      const double waited = tracks_[i].fresh_time - take_start_ - last_key_time_;
-      if (waited > options_.gap_seconds - 0.5 * options_.frame_period)
-        gap.parts.push_back(plan_->parts[i].label);
-      if (latest < 0 || tracks_[i].fresh_time > tracks_[latest].fresh_time) latest = static_cast<int>(i);
-    }
-    if (gap.parts.empty() && latest >= 0) gap.parts.push_back(plan_->parts[latest].label);
+    gap.parts.push_back(plan_->parts[part].label);
     if (Status s = recorder_->add_gap(std::move(gap)); !s) error_ = s.error();
   }
-  // The pose at sample_time: a part whose newest sample is later is interpolated between its previous and
-  // newest genuine samples (never extrapolated, never a repeated value); the live view keeps the newest.
-  key_angles_ = angles_;
-  bool aligned = false;
-  for (size_t i = 0; i < tracks_.size(); ++i) {
-    const PartTrack& p = tracks_[i];
-    if (plan_->parts[i].kind != PartKind::kJoint || p.sample_time <= sample_time + 1e-9) continue;
-    if (p.previous_time < 0 || p.previous_time > sample_time) continue;
-    const double s = (sample_time - p.previous_time) / (p.sample_time - p.previous_time);
-    const JointAngles& a = p.previous;
-    const JointAngles& b = angles_[i];
-    key_angles_[i] = {wrap_angle(a.twist1 + s * wrap_angle(b.twist1 - a.twist1)),
-                      wrap_angle(a.bend_a + s * wrap_angle(b.bend_a - a.bend_a)),
-                      wrap_angle(a.bend_b + s * wrap_angle(b.bend_b - a.bend_b)),
-                      wrap_angle(a.twist2 + s * wrap_angle(b.twist2 - a.twist2))};
-    aligned = true;
-  }
-  if (aligned) live_->update_from_angles(key_angles_, root_placement_);
-  const Status added = recorder_->add_key(t, live_->pose(), live_->roots());
-  if (aligned) live_->update_from_angles(angles_, root_placement_);
-  if (!added) {
-    error_ = added.error();
+  // The bone's rotation from this sample alone: what LivePose gives a driven bone (the fill never changes
+  // it), with the root placement on a root.
+  const Retarget& r = live_->retarget();
+  const int bone = r.bones[d];
+  Eigen::Quaterniond q = r.pre[d] * joint_rotation(angles_[part]) * r.post[d];
+  if (is_root_[bone]) q = (root_placement_.rotation * q).normalized();
+  TakeKey key;
+  key.time = t;
+  key.partial = true;
+  key.joints = {bone};
+  key.rotations = {q};
+  if (Status s = recorder_->add_key(std::move(key)); !s) {
+    error_ = s.error();
     return;
   }
-  last_key_time_ = t;
+  p.keyed_to = t;
+  last_key_seq_[part] = p.seq;
+  ++part_keys_[part];
+}
+
+bool LiveSession::angles_at(const PartTrack& p, double time, JointAngles& out) const {
+  constexpr double kSame = 1e-9;
+  const std::vector<TimedAngles>& h = p.history;
+  if (h.empty() || h.front().time > time + kSame || h.back().time < time - kSame) return false;
+  size_t b = 0;
+  while (h[b].time < time - kSame) ++b;  // the first sample at or after `time` (exists: see above)
+  if (b == 0 || std::abs(h[b].time - time) <= kSame) {
+    out = h[b].angles;
+    return true;
+  }
+  const TimedAngles& a = h[b - 1];
+  if (h[b].time - a.time > options_.gap_seconds) return false;  // the part was silent: nothing to key
+  out = lerp_angles(a.angles, h[b].angles, (time - a.time) / (h[b].time - a.time));
+  return true;
+}
+
+bool LiveSession::record_fill_keys() {
+  if (filled_.empty() && live_->roots().empty()) return false;
+  // Every part has sampled at or after `reach` (host seconds): the filled bones are known up to it.
+  double reach = 0.0;
+  bool any = false;
   for (size_t i = 0; i < tracks_.size(); ++i) {
     if (plan_->parts[i].kind != PartKind::kJoint) continue;
-    tracks_[i].fresh = false;
-    last_key_seq_[i] = tracks_[i].seq;
+    if (!tracks_[i].heard) return false;
+    reach = any ? std::min(reach, tracks_[i].sample_time) : tracks_[i].sample_time;
+    any = true;
   }
+  if (!any) return false;
+  bool made = false;
+  const int roots = static_cast<int>(live_->roots().size());
+  for (; take_start_ + next_fill_ <= reach + 1e-9; next_fill_ += options_.frame_period) {
+    const double at = take_start_ + next_fill_;
+    key_angles_ = angles_;
+    bool known = true;
+    for (size_t i = 0; i < tracks_.size() && known; ++i)
+      if (plan_->parts[i].kind == PartKind::kJoint) known = angles_at(tracks_[i], at, key_angles_[i]);
+    if (!known) continue;
+    live_->update_from_angles(key_angles_, root_placement_);
+    made = true;
+    TakeKey key;
+    key.time = next_fill_;
+    key.partial = true;
+    key.joints = filled_;
+    key.rotations.reserve(filled_.size());
+    for (int j : filled_) key.rotations.push_back(live_->pose().local[j].rotation);
+    key.root_translations.reserve(roots);
+    for (int root : live_->roots()) key.root_translations.push_back(live_->pose().local[root].translation);
+    if (Status s = recorder_->add_key(std::move(key)); !s) error_ = s.error();
+  }
+  return made;
 }
 
 void LiveSession::journal_if_due(double take_time) {
@@ -205,22 +250,25 @@ Result<int> LiveSession::begin_take(const std::string& name, double time, bool v
   last_key_time_ = -1.0;
   last_flush_ = 0.0;
   virtual_take_ = virtual_device;
-  for (PartTrack& t : tracks_) t.fresh = false;  // the first key uses samples from after the start
+  next_fill_ = 0.0;
+  for (PartTrack& t : tracks_) t.keyed_to = 0.0;  // a part's keys use its samples from after the start
+  std::fill(part_keys_.begin(), part_keys_.end(), 0);
+  std::fill(last_key_seq_.begin(), last_key_seq_.end(), -1);
   return id;
 }
 
 Status LiveSession::end_take(double time) {
   if (!recorder_->recording()) return {};
   const double t = time - take_start_;
-  if (!virtual_take_ && last_key_time_ >= 0 && t - last_key_time_ > options_.gap_seconds) {
-    TakeGap gap;
-    gap.start = last_key_time_;
-    gap.end = t;
-    for (size_t i = 0; i < tracks_.size(); ++i)
-      if (plan_->parts[i].kind == PartKind::kJoint &&
-          (!tracks_[i].heard || time - tracks_[i].sample_time > options_.gap_seconds))
-        gap.parts.push_back(plan_->parts[i].label);
-    if (Status s = recorder_->add_gap(std::move(gap)); !s) error_ = s.error();
+  if (!virtual_take_) {  // a part silent at the end: a gap from its last key
+    for (size_t i = 0; i < tracks_.size(); ++i) {
+      if (plan_->parts[i].kind != PartKind::kJoint || t - tracks_[i].keyed_to <= options_.gap_seconds) continue;
+      TakeGap gap;
+      gap.start = tracks_[i].keyed_to;
+      gap.end = t;
+      gap.parts.push_back(plan_->parts[i].label);
+      if (Status s = recorder_->add_gap(std::move(gap)); !s) error_ = s.error();
+    }
   }
   recorder_->end_take();
   return flush_journal();

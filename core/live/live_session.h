@@ -4,10 +4,12 @@
 //   -> binding (recomputed only when the attached tree changed)
 //   -> calibrated joint angles of the parts whose DATA sequence number advanced (genuine new samples)
 //   -> live pose (one forward-kinematics and skinning pass: LivePose)
-//   -> recorder (continuous takes: a key only when every bound joint part sent a new sample since the
-//      previous key, timed by the parts' sample clocks; the parts sample unsynchronised, so the key is
-//      made at the earliest of their newest sample times, each later part's angles interpolated between
-//      its two genuine samples around that time; silences longer than gap_seconds become TakeGaps)
+//   -> recorder (continuous takes, channel keys: each driven bone is keyed at its own part's genuine DATA
+//      samples, at the times the part's sample clock gives them, so that every key of a part is a distinct
+//      DATA message of it; the bones filled in from the sample poses and the roots' translations are keyed
+//      every frame period of the take, from every part's angles interpolated between its two genuine
+//      samples around that time, once every part has sampled past it; a part silent for longer than
+//      gap_seconds becomes a TakeGap naming it, and the filled bones get no key across it)
 //   -> journal (the app's sink gets the recorder's events every journal_period seconds of take).
 // Pure: the app converts hw::DeviceState into a DeviceFrame and owns the journal file.
 #pragma once
@@ -40,6 +42,11 @@ struct PartSample {
   uint16_t data_seq = 0;                  // sequence number of that DATA message
   double arrival = -1.0;                  // host seconds it arrived
   std::array<double, 4> sensor_angles{};  // radians in [-pi, pi), before calibration
+  // The decoder's counts for this part since the link came up (all message kinds): messages that arrived
+  // (duplicates excluded) and messages it sent that never arrived (gaps in its sequence numbers). They let
+  // a consumer that looks at only some of the samples still count what the link really lost.
+  uint64_t messages = 0;
+  uint64_t lost = 0;
 };
 
 // What the host knows about the device at one moment (the app fills it from hw::DeviceState).
@@ -58,13 +65,17 @@ struct LiveSessionOptions {
   std::string method;            // pose interpolator ("" = default)
 };
 
-// Link quality over the session, for the live view.
+// Link quality over the session, for the live view: what the link lost, from the decoder's per-part
+// counts (PartSample::messages, ::lost), so it does not depend on how often the caller steps the session
+// (the window steps once per display frame and skips the samples in between; those are not losses).
 struct LinkQuality {
-  uint64_t samples = 0;        // genuine new samples of bound joint parts
-  uint64_t missed = 0;         // samples expected at the frame period that did not come
-  double worst_silence = 0.0;  // seconds: the longest silence of a bound joint part so far
+  uint64_t samples = 0;        // genuine new samples of bound joint parts the session took
+  uint64_t received = 0;       // messages of bound joint parts that arrived since the session first saw them
+  uint64_t lost = 0;           // messages they sent in that time that never arrived
+  double worst_silence = 0.0;  // seconds: the longest time between two samples the session took (a caller
+                               // stepping less often, the window once per display frame, makes it longer)
   double received_fraction() const {
-    return samples + missed == 0 ? 1.0 : static_cast<double>(samples) / static_cast<double>(samples + missed);
+    return received + lost == 0 ? 1.0 : static_cast<double>(received) / static_cast<double>(received + lost);
   }
 };
 
@@ -80,7 +91,7 @@ class LiveSession {
   // key and gaps. Returns whether the live pose changed.
   bool step(const DeviceFrame& frame, const DeviceCalibration& calibration);
   // One frame from the virtual device (sliders): model angles of every plan part (#parts). Every frame
-  // is a sample (at most one key per frame period).
+  // is a sample (at most one full key per frame period).
   bool step_virtual(double time, std::span<const JointAngles> part_angles);
 
   // Recording (continuous takes are filled by step; keyframe takes by the caller through recorder()).
@@ -104,9 +115,11 @@ class LiveSession {
   Recorder& recorder() { return *recorder_; }
   const Recorder& recorder() const { return *recorder_; }
   const LinkQuality& link_quality() const { return quality_; }
-  // Per bound joint part (plan index), the DATA sequence number used by the newest key; for tests that
-  // check that every key carries a distinct message of every part.
+  // Per plan part, the DATA sequence number of its newest key (-1: none yet) and the keys of its driven
+  // bone in the current (or last) device take; for tests that check that every key of a part is a
+  // distinct DATA message of it.
   const std::vector<int>& last_key_sequences() const { return last_key_seq_; }
+  const std::vector<uint64_t>& part_keys() const { return part_keys_; }
   const std::string& last_error() const { return error_; }
   const LiveSessionOptions& options() const { return options_; }
 
@@ -114,7 +127,8 @@ class LiveSession {
   LiveSession(const Rig& rig, const Plan& plan, Recorder& recorder, LiveSessionOptions options,
               LivePose live);
   void rebind_if_changed(const std::vector<PhysicalPart>& parts);
-  void record_key(double sample_time);
+  void record_sample(size_t part);  // the channel key of a part's new genuine sample
+  bool record_fill_keys();          // the filled bones' keys now known; whether any was made
   void journal_if_due(double take_time);
 
   const Rig* rig_ = nullptr;
@@ -129,25 +143,40 @@ class LiveSession {
   Trs root_placement_;
   std::vector<JointAngles> angles_;  // #parts
 
-  // Per plan part (joints only): newest sample.
+  // Per plan part (joints only): newest sample and the recent genuine ones.
+  struct TimedAngles {
+    double time = 0.0;  // estimated sample time, host seconds
+    JointAngles angles;  // calibrated
+  };
   struct PartTrack {
     uint32_t id = 0;
     bool heard = false;
     uint16_t seq = 0;
-    double sample_time = 0.0;  // estimated, host seconds
-    bool fresh = false;        // a sample since the previous key
-    double fresh_time = 0.0;   // sample time of the oldest unused sample since the previous key
-    double previous_time = -1.0;  // sample time of the sample before the newest one (-1: none)
-    JointAngles previous;         // its calibrated angles
+    double sample_time = 0.0;          // estimated, host seconds
+    std::vector<TimedAngles> history;  // the newest kHistory genuine samples, oldest first
+    double keyed_to = 0.0;             // take seconds of the newest key of its bone (0 at the take's start)
+    bool counted = false;              // messages_seen/lost_seen hold the decoder's counts last seen
+    uint64_t messages_seen = 0, lost_seen = 0;
     SampleClock clock;
   };
-  std::vector<JointAngles> key_angles_;  // #parts scratch: the angles at a key's time
+  // The angles of a part at host time `time`, between its two genuine samples around it (false when its
+  // history does not reach that far or they are more than gap_seconds apart).
+  bool angles_at(const PartTrack& track, double time, JointAngles& out) const;
+  // Adds to quality_ the messages of a bound joint part that arrived or were lost since its last frame.
+  void count_link(PartTrack& track, const PartSample& sample);
+
+  std::vector<int> driven_;        // #parts: index into Retarget::bones of the part's bone, -1 none
+  std::vector<bool> is_root_;      // #J
+  std::vector<int> filled_;        // joints no part drives, increasing (keyed on the take's frame grid)
+  std::vector<JointAngles> key_angles_;  // #parts scratch: the angles at a filled key's time
   std::vector<PartTrack> tracks_;
   std::vector<int> last_key_seq_;
+  std::vector<uint64_t> part_keys_;
   LinkQuality quality_;
+  double next_fill_ = 0.0;  // take seconds of the next filled key
 
   double take_start_ = 0.0;      // host seconds
-  double last_key_time_ = -1.0;  // take seconds of the newest key, -1 none
+  double last_key_time_ = -1.0;  // take seconds of the newest virtual-device (full) key, -1 none
   double last_flush_ = 0.0;      // take seconds
   bool virtual_take_ = false;
   std::string error_;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 
 #include "core/rig/transform.h"
 
@@ -9,6 +10,52 @@ namespace tangible {
 
 namespace {
 constexpr double kSameTime = 1e-9;  // seconds: keys closer than this are the same key
+
+bool has_channel(const TakeKey& k, int joint) {
+  return joint == kRootChannel ? k.has_roots() : k.rotation_of(joint) != nullptr;
+}
+
+// `into` at the same time as `k` (a channel key): k's channels overwrite into's, the others are kept.
+void merge_key(TakeKey& into, const TakeKey& k) {
+  if (!into.partial) {
+    for (size_t i = 0; i < k.joints.size(); ++i) into.rotations[k.joints[i]] = k.rotations[i];
+    if (!k.root_translations.empty()) into.root_translations = k.root_translations;
+    return;
+  }
+  TakeKey m;
+  m.time = into.time;
+  m.partial = true;
+  size_t a = 0, b = 0;
+  while (a < into.joints.size() || b < k.joints.size()) {
+    const bool take_b = a == into.joints.size() || (b < k.joints.size() && k.joints[b] <= into.joints[a]);
+    if (take_b) {
+      if (a < into.joints.size() && into.joints[a] == k.joints[b]) ++a;  // k's value wins
+      m.joints.push_back(k.joints[b]);
+      m.rotations.push_back(k.rotations[b++]);
+    } else {
+      m.joints.push_back(into.joints[a]);
+      m.rotations.push_back(into.rotations[a++]);
+    }
+  }
+  m.root_translations = k.root_translations.empty() ? into.root_translations : k.root_translations;
+  into = std::move(m);
+}
+
+}  // namespace
+
+const Eigen::Quaterniond* TakeKey::rotation_of(int j) const {
+  if (!partial) return j >= 0 && j < static_cast<int>(rotations.size()) ? &rotations[j] : nullptr;
+  auto it = std::lower_bound(joints.begin(), joints.end(), j);
+  if (it == joints.end() || *it != j) return nullptr;
+  const size_t i = static_cast<size_t>(it - joints.begin());
+  return i < rotations.size() ? &rotations[i] : nullptr;
+}
+
+std::vector<int> channel_keys(const Take& take, int joint) {
+  std::vector<int> out;
+  for (size_t k = 0; k < take.keys.size(); ++k)
+    if (has_channel(take.keys[k], joint)) out.push_back(static_cast<int>(k));
+  return out;
 }
 
 Recorder::Recorder(int joint_count, int root_count) : joint_count_(joint_count), root_count_(root_count) {}
@@ -40,6 +87,19 @@ void Recorder::emit(RecorderEvent e) {
   events_.push_back(std::move(e));
 }
 
+bool Recorder::fits(const TakeKey& k) const {
+  if (!std::isfinite(k.time)) return false;
+  if (!k.partial)
+    return k.joints.empty() && static_cast<int>(k.rotations.size()) == joint_count_ &&
+           static_cast<int>(k.root_translations.size()) == root_count_;
+  if (k.rotations.size() != k.joints.size()) return false;
+  if (!k.root_translations.empty() && static_cast<int>(k.root_translations.size()) != root_count_) return false;
+  if (k.joints.empty() && k.root_translations.empty()) return false;  // a key of no channel
+  for (size_t i = 0; i < k.joints.size(); ++i)
+    if (k.joints[i] < 0 || k.joints[i] >= joint_count_ || (i > 0 && k.joints[i] <= k.joints[i - 1])) return false;
+  return true;
+}
+
 bool Recorder::apply(const RecorderEvent& e) {
   using Kind = RecorderEvent::Kind;
   switch (e.kind) {
@@ -49,6 +109,8 @@ bool Recorder::apply(const RecorderEvent& e) {
       t.id = e.take;
       t.name = e.name;
       t.mode = e.mode;
+      t.joint_count = joint_count_;
+      t.root_count = root_count_;
       takes_.push_back(std::move(t));
       next_id_ = std::max(next_id_, e.take + 1);
       current_ = e.take;
@@ -57,16 +119,21 @@ bool Recorder::apply(const RecorderEvent& e) {
     case Kind::kKeys: {
       Take* t = find(e.take);
       if (!t) return false;
+      for (const TakeKey& k : e.keys)
+        if (!fits(k)) return false;
       for (const TakeKey& k : e.keys) {
-        if (static_cast<int>(k.rotations.size()) != joint_count_ ||
-            static_cast<int>(k.root_translations.size()) != root_count_ || !std::isfinite(k.time))
-          return false;
-        auto it = std::lower_bound(t->keys.begin(), t->keys.end(), k.time,
-                                   [](const TakeKey& a, double time) { return a.time < time - kSameTime; });
-        if (it != t->keys.end() && std::abs(it->time - k.time) <= kSameTime)
-          *it = k;
-        else
+        // Continuous keys come in time order (or nearly: channel keys of a bone without a part lag a frame
+        // or two): search from the end.
+        auto it = t->keys.end();
+        while (it != t->keys.begin() && std::prev(it)->time >= k.time - kSameTime) --it;
+        if (it != t->keys.end() && std::abs(it->time - k.time) <= kSameTime) {
+          if (k.partial)
+            merge_key(*it, k);
+          else
+            *it = k;
+        } else {
           t->keys.insert(it, k);
+        }
       }
       return true;
     }
@@ -144,14 +211,26 @@ Status Recorder::add_key(double time, const Pose& pose, const std::vector<int>& 
 
 Status Recorder::add_key(TakeKey key) {
   if (current_ < 0) return Error{"recorder: no take is being recorded"};
-  if (static_cast<int>(key.rotations.size()) != joint_count_ ||
-      static_cast<int>(key.root_translations.size()) != root_count_)
-    return Error{"recorder: key has the wrong number of joints or roots"};
   if (!std::isfinite(key.time) || key.time < 0) return Error{"recorder: key time must be finite and >= 0"};
+  if (!fits(key))
+    return Error{key.partial ? "recorder: channel key has joints out of order or range, or the wrong number of "
+                               "rotations or roots"
+                             : "recorder: key has the wrong number of joints or roots"};
   Take* t = find(current_);
   if (t->mode == TakeMode::kContinuous && !t->keys.empty()) {
-    if (key.time < t->keys.back().time) return Error{"recorder: continuous samples must come in time order"};
-    if (key.time - t->keys.back().time < min_interval - 1e-6) return {};  // faster than the device rate
+    if (!key.partial) {
+      if (key.time < t->keys.back().time) return Error{"recorder: continuous samples must come in time order"};
+      if (key.time - t->keys.back().time < min_interval - 1e-6) return {};  // faster than the device rate
+    } else {
+      // No channel of the key may have a later key already.
+      for (auto it = t->keys.rbegin(); it != t->keys.rend() && it->time > key.time + kSameTime; ++it) {
+        if (!key.root_translations.empty() && it->has_roots())
+          return Error{"recorder: continuous samples of the roots must come in time order"};
+        for (int j : key.joints)
+          if (it->rotation_of(j))
+            return Error{"recorder: continuous samples of joint " + std::to_string(j) + " must come in time order"};
+      }
+    }
   }
   RecorderEvent e;
   e.kind = RecorderEvent::Kind::kKeys;
@@ -180,9 +259,7 @@ Status Recorder::insert_key(int take_id, TakeKey key) {
   if (!t) return Error{"recorder: no take " + std::to_string(take_id)};
   if (take_id == current_) return add_key(std::move(key));
   if (t->mode != TakeMode::kKeyframe) return Error{"recorder: keys can be inserted into keyframe takes only"};
-  if (static_cast<int>(key.rotations.size()) != joint_count_ ||
-      static_cast<int>(key.root_translations.size()) != root_count_)
-    return Error{"recorder: key has the wrong number of joints or roots"};
+  if (!fits(key)) return Error{"recorder: key has the wrong number of joints or roots"};
   if (!std::isfinite(key.time) || key.time < 0) return Error{"recorder: key time must be finite and >= 0"};
   RecorderEvent e;
   e.kind = RecorderEvent::Kind::kKeys;
@@ -274,24 +351,59 @@ void sample_take(const Take& take, double time, std::vector<Eigen::Quaterniond>&
                  std::vector<Eigen::Vector3d>& root_translations) {
   if (take.keys.empty()) return;
   const auto& keys = take.keys;
-  size_t hi = std::lower_bound(keys.begin(), keys.end(), time,
-                               [](const TakeKey& k, double t) { return k.time < t; }) -
-              keys.begin();
-  if (hi == 0 || hi >= keys.size()) {
-    const TakeKey& k = hi == 0 ? keys.front() : keys.back();
-    rotations = k.rotations;
-    root_translations = k.root_translations;
-    return;
+  int joints = take.joint_count, roots = take.root_count;
+  if (joints == 0) {
+    for (const TakeKey& k : keys) {
+      if (!k.partial) {
+        joints = static_cast<int>(k.rotations.size());
+        roots = static_cast<int>(k.root_translations.size());
+        break;
+      }
+      if (!k.joints.empty()) joints = std::max(joints, k.joints.back() + 1);
+      roots = std::max(roots, static_cast<int>(k.root_translations.size()));
+    }
+    joints = std::max(joints, static_cast<int>(rotations.size()));
   }
-  const TakeKey& a = keys[hi - 1];
-  const TakeKey& b = keys[hi];
-  const double u = (time - a.time) / std::max(b.time - a.time, 1e-12);
-  rotations.resize(a.rotations.size());
-  for (size_t j = 0; j < a.rotations.size(); ++j)
-    rotations[j] = a.rotations[j].slerp(u, quat_align(b.rotations[j], a.rotations[j])).normalized();
-  root_translations.resize(a.root_translations.size());
-  for (size_t r = 0; r < a.root_translations.size(); ++r)
-    root_translations[r] = (1 - u) * a.root_translations[r] + u * b.root_translations[r];
+  rotations.resize(joints, Eigen::Quaterniond::Identity());
+  root_translations.resize(roots, Eigen::Vector3d::Zero());
+  const int hi = static_cast<int>(std::lower_bound(keys.begin(), keys.end(), time,
+                                                   [](const TakeKey& k, double t) { return k.time < t; }) -
+                                  keys.begin());
+  const int n = static_cast<int>(keys.size());
+  // The channel's keys on either side of `time` (before: < hi, after: >= hi), -1 when none.
+  auto bracket = [&](int channel, int& a, int& b) {
+    a = hi - 1;
+    while (a >= 0 && !has_channel(keys[a], channel)) --a;
+    b = hi;
+    while (b < n && !has_channel(keys[b], channel)) ++b;
+    if (b >= n) b = -1;
+  };
+  auto weight = [&](int a, int b) { return (time - keys[a].time) / std::max(keys[b].time - keys[a].time, 1e-12); };
+  for (int j = 0; j < joints; ++j) {
+    int a = -1, b = -1;
+    bracket(j, a, b);
+    if (a < 0 && b < 0) continue;
+    if (a < 0 || b < 0) {
+      rotations[j] = *keys[a < 0 ? b : a].rotation_of(j);
+      continue;
+    }
+    const Eigen::Quaterniond& qa = *keys[a].rotation_of(j);
+    rotations[j] = qa.slerp(weight(a, b), quat_align(*keys[b].rotation_of(j), qa)).normalized();
+  }
+  int a = -1, b = -1;
+  bracket(kRootChannel, a, b);
+  if (a < 0 && b < 0) return;
+  for (int r = 0; r < roots; ++r) {
+    const size_t ur = static_cast<size_t>(r);
+    if (a < 0 || b < 0) {
+      const TakeKey& k = keys[a < 0 ? b : a];
+      if (ur < k.root_translations.size()) root_translations[r] = k.root_translations[ur];
+      continue;
+    }
+    if (ur >= keys[a].root_translations.size() || ur >= keys[b].root_translations.size()) continue;
+    const double u = weight(a, b);
+    root_translations[r] = (1 - u) * keys[a].root_translations[ur] + u * keys[b].root_translations[ur];
+  }
 }
 
 }  // namespace tangible

@@ -7,9 +7,11 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <numbers>
+#include <set>
 
 #include "core/rig/clip_sampling.h"
 #include "core/rig/transform.h"
+#include "io/gltf_document.h"
 #include "io/gltf_import.h"
 #include "io/gltf_validator_support.h"
 #include "io/plan_json.h"
@@ -27,11 +29,38 @@ const Clip* find_clip(const Rig& rig, const std::string& name) {
   return nullptr;
 }
 
-// Records `rig` headless and checks the result; returns the largest driven-bone error in degrees.
-// `faults`: the simulator's --faults argument ("" = a clean link); `bound`: the largest driven-bone error
-// allowed at the sample times, degrees.
-double record_and_check(const std::filesystem::path& rig_path, const std::string& tag,
-                        const std::string& faults = "", double bound = 0.5) {
+// Bytes of the accessors (inputs and outputs) of the animation named `name` in a written file.
+size_t animation_accessor_bytes(const std::filesystem::path& file, const std::string& name) {
+  auto doc = io::load_gltf_document(file.string());
+  REQUIRE(doc.ok());
+  std::set<int> used;
+  for (const nlohmann::json& a : doc->json["animations"])
+    if (a.value("name", "") == name)
+      for (const nlohmann::json& s : a["samplers"]) {
+        used.insert(s["input"].get<int>());
+        used.insert(s["output"].get<int>());
+      }
+  size_t bytes = 0;
+  for (int i : used) {
+    const nlohmann::json& acc = doc->json["accessors"][i];
+    const std::string type = acc["type"].get<std::string>();
+    const size_t width = type == "SCALAR" ? 1 : type == "VEC3" ? 3 : type == "VEC4" ? 4 : 0;
+    CHECK(acc["componentType"] == 5126);  // float
+    bytes += acc["count"].get<size_t>() * width * 4;
+  }
+  return bytes;
+}
+
+struct Recorded {
+  double worst = 0;        // degrees: the largest driven-bone error at the sample times
+  size_t take_bytes = 0;   // the take's accessor bytes
+};
+
+// Records `rig` headless and checks the result. `faults`: the simulator's --faults argument ("" = a clean
+// link); `bound`: the largest driven-bone error allowed at the sample times, degrees; `extra`: more
+// arguments for `tangible record` (e.g. "--reduce 0").
+Recorded record_and_check(const std::filesystem::path& rig_path, const std::string& tag,
+                          const std::string& faults = "", double bound = 0.5, const std::string& extra = "") {
   INFO(rig_path);
   REQUIRE(std::filesystem::exists(test::tangible_exe()));
   const auto dir = test::scratch_dir("record_" + tag);
@@ -43,10 +72,26 @@ double record_and_check(const std::filesystem::path& rig_path, const std::string
   REQUIRE(reduce.status == 0);
   auto rec = test::run_tangible("record " + test::quote(rig_path) + " --plan " + test::quote(plan_path) +
                                 " --simulate --motion samples -o " + test::quote(out) +
-                                (faults.empty() ? "" : " --faults " + faults));
+                                (faults.empty() ? "" : " --faults " + faults) + (extra.empty() ? "" : " " + extra));
   INFO(rec.output);
   REQUIRE(rec.status == 0);
   CHECK(rec.output.find("animation: " + out.string()) != std::string::npos);
+  // Every key of a part is a distinct DATA message of it: no more keys than the decoder accepted, and
+  // (these links lose a few percent at most) nearly one for each.
+  int parts_seen = 0;
+  for (size_t at = rec.output.find("part "); at != std::string::npos; at = rec.output.find("part ", at + 1)) {
+    char label[32] = {};
+    unsigned long long keys = 0, messages = 0;
+    if (std::sscanf(rec.output.c_str() + at, "part %31s %llu keys from %llu DATA messages", label, &keys,
+                    &messages) != 3)
+      continue;
+    INFO("part " << label << ": " << keys << " keys, " << messages << " messages");
+    CHECK(keys <= messages);
+    CHECK(keys >= messages * 9 / 10);
+    CHECK(messages > 0);
+    ++parts_seen;
+  }
+  CHECK(parts_seen > 0);
   CHECK_FALSE(std::filesystem::exists(out.string() + ".journal"));  // removed after a good export
 
   test::check_gltf_validator_clean(out);
@@ -79,16 +124,29 @@ double record_and_check(const std::filesystem::path& rig_path, const std::string
       const double e =
           quat_angle(p.local[part.joint].rotation, plan->samples[i].local_rotations[part.joint]) / kDeg;
       worst = std::max(worst, e);
-      if (e > 0.3 && std::getenv("TANGIBLE_RECORD_DEBUG"))
+      if (e > 0.3 && std::getenv("TANGIBLE_RECORD_DEBUG")) {
         std::printf("  sample %d t=%.2f joint %d: %.3f deg\n", i, t, part.joint, e);
+        for (const Track& tr : take->tracks)
+          if (tr.joint == part.joint && tr.path == TrackPath::kRotation)
+            for (size_t k = 0; k < tr.times.size(); ++k)
+              if (std::abs(tr.times[k] - t) < 0.1) {
+                Pose q = sample_clip(back->skeleton, *take, tr.times[k]);
+                std::printf("    key %.4f err %.3f\n", tr.times[k],
+                            quat_angle(q.local[part.joint].rotation, plan->samples[i].local_rotations[part.joint]) / kDeg);
+              }
+      }
       ++checked;
     }
   }
   CHECK(checked > 0);
   CHECK(worst < bound);
-  std::printf("record %-12s %zu samples, driven-bone max error %.4f deg%s\n", tag.c_str(),
-              plan->samples.size(), worst, faults.empty() ? "" : (" (faults " + faults + ")").c_str());
-  return worst;
+  Recorded r;
+  r.worst = worst;
+  r.take_bytes = animation_accessor_bytes(out, "live take");
+  std::printf("record %-12s %zu samples, driven-bone max error %.4f deg, take %zu bytes%s%s\n", tag.c_str(),
+              plan->samples.size(), worst, r.take_bytes, faults.empty() ? "" : (" (faults " + faults + ")").c_str(),
+              extra.empty() ? "" : (" " + extra).c_str());
+  return r;
 }
 
 }  // namespace
@@ -108,13 +166,21 @@ TEST_CASE("record rejects bad invocations", "[record]") {
             .status != 0);
 }
 
+// Issue 16: the default export (bounded key reduction) is at least 4x smaller than every key, its take's
+// accessor bytes compared, with the driven bones within 0.5 degrees of the plan in both.
 TEST_CASE("headless record of the demo characters", "[record]") {
   for (const char* name : {"dragon", "horse", "scorpion", "dancer"}) {
     const auto path = test::source_dir() / "assets" / (std::string(name) + ".glb");
     if (!std::filesystem::exists(path)) {
       FAIL(path << " is missing");
     }
-    record_and_check(path, name);
+    const Recorded reduced = record_and_check(path, name);
+    const Recorded every = record_and_check(path, std::string(name) + "_every", "", 0.5, "--reduce 0");
+    INFO(name << ": every key " << every.take_bytes << " bytes, default " << reduced.take_bytes << " bytes");
+    CHECK(reduced.take_bytes * 4 <= every.take_bytes);
+    std::printf("record %-12s default take %zu bytes, every key %zu bytes: %.1fx smaller\n", name,
+                reduced.take_bytes, every.take_bytes,
+                static_cast<double>(every.take_bytes) / static_cast<double>(reduced.take_bytes));
   }
 }
 
@@ -133,10 +199,9 @@ TEST_CASE("headless record over a lossy link stays within half a degree", "[reco
                      "corrupt=1%,drop=1%");
 }
 
-// Not yet at issue 16's 0.5 degrees on three corpus rigs (Apatosaurus 0.67, Dragon 0.69, Wolf 0.89 with the
-// default key reduction): a key waits until every part has a new sample, so with about a quarter of the
-// messages lost keys come every ~75 ms and the glTF interpolation across the gaps misses the curve at some
-// sample times. Held at 1 degree here against regressions (the previous recorder was 4 to 8 degrees off).
+// The same on every corpus rig: each driven bone is keyed at its own part's samples, so a message lost by one
+// part does not hold back the others' keys (when a key waited for every part, Apatosaurus, Dragon and Wolf
+// were 0.67, 0.69 and 0.89 degrees off).
 TEST_CASE("headless record of the corpus characters over a lossy link", "[record][faults][corpus]") {
   TANGIBLE_REQUIRE_CORPUS();
   for (const char* path :
@@ -144,6 +209,18 @@ TEST_CASE("headless record of the corpus characters over a lossy link", "[record
         "QuaterniusHorse/Horse.glb", "QuaterniusSnake/Snake.glb", "QuaterniusWolf/Wolf.glb",
         "RiggedFigure/RiggedFigure.glb", "RiggedSimple/RiggedSimple.glb", "RobotExpressive/RobotExpressive.glb"}) {
     const std::filesystem::path p = test::corpus_dir() / path;
-    record_and_check(p, "lossy_" + p.stem().string(), "corrupt=1%,drop=1%", 1.0);
+    record_and_check(p, "lossy_" + p.stem().string(), "corrupt=1%,drop=1%");
   }
+}
+
+// The same bound under other fault patterns (the simulator's faults are seeded), on the rigs closest to it.
+TEST_CASE("headless record over a lossy link with other fault seeds", "[record][faults][corpus]") {
+  TANGIBLE_REQUIRE_CORPUS();
+  for (const char* path : {"QuaterniusApatosaurus/Apatosaurus.glb", "QuaterniusDragon/Dragon.glb",
+                           "QuaterniusWolf/Wolf.glb"})
+    for (const char* seed : {"2", "3"}) {
+      const std::filesystem::path p = test::corpus_dir() / path;
+      record_and_check(p, "lossy_seed" + std::string(seed) + "_" + p.stem().string(),
+                       std::string("corrupt=1%,drop=1%,seed=") + seed);
+    }
 }

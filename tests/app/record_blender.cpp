@@ -1,5 +1,5 @@
 // A real client reads the exported take: Blender 3.4 (headless) imports the file and finds the take as an
-// action whose rotation curves have the expected number of keyframes. Skipped with a WARN where blender
+// action whose rotation curves (each at its own times) have the expected number of keyframes. Skipped with a WARN where blender
 // is not installed (the test command does not install it: ~640 MB).
 #include <cstdlib>
 #include <fstream>
@@ -21,12 +21,14 @@ TEST_CASE("Blender imports the recorded take as an action with every keyframe", 
       test::run_tangible("reduce " + test::quote(rig) + " --max-samples 8 -q -o " + test::quote(plan));
   INFO(reduce.output);
   REQUIRE(reduce.status == 0);
-  // 3 s at 50 Hz: keys at 0, 0.02, ..., 3.00 = 151 per channel.
-  auto rec = test::run_tangible("record " + test::quote(rig) + " --plan " + test::quote(plan) +
-                                " --simulate --seconds 3 --take-name BlenderTake -o " + test::quote(out));
+  // 3 s at 50 Hz, every key: each channel keyed at its own times, 150 or 151 keys (a driven bone at its
+  // part's samples, the other bones every 20 ms of the take).
+  std::string args = "record " + test::quote(rig) + " --plan " + test::quote(plan);
+  args += " --simulate --seconds 3 --reduce 0 --take-name BlenderTake -o " + test::quote(out);
+  auto rec = test::run_tangible(args);
   INFO(rec.output);
   REQUIRE(rec.status == 0);
-  REQUIRE(rec.output.find("151 keys") != std::string::npos);
+  REQUIRE(rec.output.find("keys from 15") != std::string::npos);  // "part J1: 150 keys from 150 DATA messages"
 
   const auto script = dir / "check.py";
   std::ofstream(script) << R"PY(
@@ -44,8 +46,8 @@ if not takes:
 rot = [fc for fc in takes[0].fcurves if fc.data_path.endswith("rotation_quaternion")]
 counts = sorted(set(len(fc.keyframe_points) for fc in rot))
 print("rotation fcurves:", len(rot), "keyframe counts:", counts)
-if not rot or counts != [expected]:
-    sys.exit("expected %d keyframes on every rotation curve, got %s" % (expected, counts))
+if not rot or counts[0] < expected - 2 or counts[-1] > expected:
+    sys.exit("expected %d keyframes (or one or two fewer) on every rotation curve, got %s" % (expected, counts))
 print("BLENDER-OK")
 )PY";
   const std::string cmd = "blender -b --factory-startup --python-exit-code 1 --python " +

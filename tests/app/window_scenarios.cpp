@@ -1,18 +1,25 @@
 // Issue 15's scenario suite: the window driven by scripted input (app/gui/ui_script.h) under a virtual X
 // server, one numbered scenario per bullet, each ending in an assertion (a published widget value, a widget's
-// state, a pixel count on a screenshot, or a file on disk). Three runs of the executable in all (CI time):
+// state, a pixel count on a screenshot, or a file on disk). Four runs of the executable in all (CI time):
 //   run 1, the demo dragon (scenarios 1-11): reduce, names, progress, questions, save, layout, instructions,
 //          booklet, Help;
 //   run 2, the project saved by run 1, at --ui-scale 2 (scenarios 12-14): plan, curve and time back; the
 //          TrueType font at twice the size; a corpus bad file opened on top fails without an "opened" status;
-//   run 3, the corpus Fox (scenarios 15-17): names, layout, Open with an unsaved plan, save beside the file.
+//   run 3, the corpus Fox (scenarios 15-17): names, layout, Open with an unsaved plan, save beside the file;
+//   run 4, the project saved by run 1 at 1280x800, its Live tab (scenarios 18-23): Record take says why it
+//          is greyed out, the parts table names bound parts beside their ids, the counters explain
+//          themselves, the tab's layout with the parts table, the virtual device's part box, and another
+//          character (the corpus Fox) resetting the tab.
 // Bullets asserted by unit tests instead (tests/app/window_state.cpp), because one run cannot see them: the
 // progress never moving back and the complete device's error (a sequence of frames, not one value), and the
 // booklet captions' font (a rendered glyph's anti-aliasing against the pixel font).
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
+#include <regex>
 #include <set>
+#include <sstream>
 #include <string>
 
 #include "record_support.h"
@@ -69,12 +76,75 @@ int distinct_colours(const render::Image& im, int x0, int y0, int x1, int y1) {
   return static_cast<int>(seen.size());
 }
 
-// `expect layout.overflow_px <= 1` on each of the side panel's tabs (the Live tab is checked by its owner).
+// `expect layout.overflow_px <= 1` on each of the side panel's tabs (the Live tab with a device connected:
+// scenario 21). Instructions last: the scenarios after the check go on there.
 std::string layout_checks() {
   std::string s;
-  for (const char* tab : {"Inspect", "Kit", "Reduce", "Instructions"})
+  for (const char* tab : {"Inspect", "Kit", "Reduce", "Live", "Instructions"})
     s += std::string("click Tangible/steps/") + tab + "\nwait 3\nexpect layout.overflow_px <= 1\n";
   return s;
+}
+
+// Run 4's script (scenarios 18-23): the Live tab of the dragon's `project`, then the project opened again and
+// `fox` opened on top. Writes probes (dir/live_blocked.json, dir/live_bound.json) and screenshots.
+std::string live_tab_script(const fs::path& dir, const std::string& project, const fs::path& fox) {
+  const std::string dot = " \xC2\xB7 ";  // the middle dot of "J1 · neck3"
+  std::string d = "timeout 150\nwait 3\nclick Tangible/steps/Live\nwait 3\n";
+  // 18. Record take is never greyed out silently: no source, then a device that has not bound yet.
+  d += "expect widget \"Record take\" disabled\nexpect widget \"Key (K)\" disabled\n";
+  d += "expect live.record_why == \"Connect or start the simulator\"\n";
+  d += "screenshot " + (dir / "live_blocked.png").string() + "\n";
+  d += "probe " + (dir / "live_blocked.json").string() + "\n";  // where the Key button is
+  d += "click \"Start the built-in simulator\"\n";
+  d += "expect live.record_why == \"Device not bound yet\"\n";  // the frame of the click: no sample yet
+  d += "wait_until live.bound == true seconds=30\nwait 10\n";
+  d += "expect widget \"Record take\" enabled\n";
+  // 19. Bound parts: the plan's name beside the raw id (every row: the C++ checks below read the probe).
+  d += "expect live.parts contains \"J1" + dot + "\"\nexpect live.parts contains \"S1" + dot + "\"\n";
+  d += "probe " + (dir / "live_bound.json").string() + "\n";
+  // 20. The counters explain themselves: lost/crc and data/s (table headers), the link's percentage and
+  //     the fill's error (texts: moved to by the points the panel publishes).
+  d += "hover Tangible/steps/Live/parts/lost\\/crc\nwait 2\n";
+  d += "expect live.tooltip contains \"crc: damaged frames\"\nexpect live.tooltip contains \"Good:\"\n";
+  d += "screenshot " + (dir / "live_tooltip.png").string() + "\n";
+  d += "hover Tangible/steps/Live/parts/data\\/s\nwait 2\nexpect live.tooltip contains \"Good: 50\"\n";
+  d += "move @live.link\nwait 2\nexpect live.tooltip contains \"Good: above 99%\"\n";
+  // The simulator's clean link loses nothing, though the window steps only the newest state each frame.
+  d += "expect live.link_received >= 99\nexpect live.link_lost == 0\n";
+  d += "move @live.fill\nwait 2\nexpect live.tooltip contains \"under 1% is good\"\n";
+  d += "move 900,400\nwait 2\n";
+  // 21. No label cut off on the Live tab with the parts table (its headers included) at 1280x800.
+  d += "expect layout.overflow_px <= 1\n";
+  d += "screenshot " + (dir / "live_simulator.png").string() + "\n";
+  // 22. The virtual device's part box starts on the first joint part, with its sliders.
+  d += "click Disconnect\nwait 2\nclick \"Virtual device\"\nwait 2\n";
+  d += "expect live.source == \"virtual\"\nexpect live.part_box contains \"J1" + dot + "\"\n";
+  d += "expect widget \"twist 1\" exists\nexpect widget \"Record take\" enabled\n";
+  d += "expect layout.overflow_px <= 1\n";
+  // 23. Opening resets the tab to the opened character: the same project again (the source, the export
+  //     path typed), then another character (the message too; Record take says "Reduce first").
+  const std::string open = "key ctrl+o\nwait 3\nclick \"##path\"\nkey ctrl+a\ntype \"";
+  const std::string discard =
+      "\"\nkey enter\nwait 3\nexpect window.question contains \"recorded take\"\nclick Discard\nwait 5\n"
+      "click Tangible/steps/Live\nwait 3\n";
+  d += "click \"Key (K)\"\nwait 2\nexpect live.message contains \"key at\"\n";
+  d += "click \"export to\"\nkey ctrl+a\ntype \"" + (dir / "mine.glb").string() + "\"\nkey enter\nwait 2\n";
+  d += "expect live.export_path == \"" + (dir / "mine.glb").string() + "\"\n";
+  d += open + project + discard;
+  // Discard forgets the key take: its journal goes too, so reopening recovers nothing.
+  d += "expect plan.ready == true\nexpect live.source == \"none\"\nexpect live.message == \"\"\n";
+  d += "expect live.export_path == \"" + (fs::path(project).parent_path() / "dragon-takes.glb").string() +
+       "\"\n";
+  d += "expect live.record_why == \"Connect or start the simulator\"\n";
+  d += "click \"Virtual device\"\nwait 2\nclick \"Key (K)\"\nwait 2\nexpect live.message contains \"key "
+       "at\"\n";
+  d += open + fox.string() + discard;
+  d += "expect live.source == \"none\"\nexpect live.message == \"\"\n";
+  d += "expect live.export_path == \"" + (fs::weakly_canonical(dir) / "Fox-takes.glb").string() + "\"\n";
+  d += "expect widget \"Record take\" disabled\nexpect live.record_why == \"Reduce first\"\n";
+  d += "expect layout.overflow_px <= 1\n";
+  d += "screenshot " + (dir / "live_fox.png").string() + "\n";
+  return d;
 }
 
 }  // namespace
@@ -161,6 +231,40 @@ TEST_CASE("window scenarios: the demo dragon, then its project at UI scale 2", "
   CHECK(big->height == 1600);
   // Anti-aliased glyphs in the menu bar: many grey levels (the built-in pixel font has two).
   CHECK(distinct_colours(*big, 0, 0, 700, 40) > 20);
+
+  // Run 4: the saved project at the default size, its Live tab; then another character.
+  const fs::path fox = fs::weakly_canonical(dir) / "Fox.glb";  // a folder of the user's, writable
+  fs::copy_file(test::corpus_dir() / "KhronosFox/Fox.glb", fox, fs::copy_options::overwrite_existing);
+  const std::string d = live_tab_script(dir, project, fox);
+  CHECK(run_scenarios(dir, "live", project, d) == 0);
+  // 19. Every row of the bound device: "<plan name> (<8 hex digits>)", in the plan's naming.
+  std::ifstream probe_in(dir / "live_bound.json");
+  REQUIRE(probe_in);
+  const nlohmann::json probe = nlohmann::json::parse(probe_in, nullptr, false);
+  REQUIRE(probe.is_object());
+  REQUIRE(probe["values"]["live.parts"].is_string());
+  std::stringstream rows(probe["values"]["live.parts"].get<std::string>());
+  const std::regex named("[JS][0-9]+ \xC2\xB7 .+ \\([0-9a-f]{8}\\)");
+  int row_count = 0;
+  for (std::string row; std::getline(rows, row); ++row_count) CHECK(std::regex_match(row, named));
+  CHECK(row_count == probe["values"]["plan.parts"].get<double>());
+  // 18. The reason is on screen: grey text on the Key button's row, right of it (TextDisabled, 128 grey).
+  std::ifstream blocked_in(dir / "live_blocked.json");
+  REQUIRE(blocked_in);
+  const nlohmann::json blocked = nlohmann::json::parse(blocked_in, nullptr, false);
+  REQUIRE(blocked.is_object());
+  const nlohmann::json& key = blocked["widgets"]["Key (K)"];
+  REQUIRE(key.is_object());
+  auto blocked_shot = render::read_png((dir / "live_blocked.png").string());
+  REQUIRE(blocked_shot.ok());
+  const int kx = static_cast<int>(key["x"].get<double>() + key["w"].get<double>()) + 4;
+  const int ky = static_cast<int>(key["y"].get<double>());
+  CHECK(count_colour(*blocked_shot, kx, ky, 380, ky + static_cast<int>(key["h"].get<double>()), 128, 128, 128,
+                     40) > 40);
+  // 20. The tooltip is on screen: a box of the tooltip's background right of the side panel.
+  auto tip = render::read_png((dir / "live_tooltip.png").string());
+  REQUIRE(tip.ok());
+  CHECK(count_colour(*tip, 380, 0, 1280, 400, 20, 20, 20, 10) > 5000);
 }
 
 TEST_CASE("window scenarios: the corpus Fox", "[app][window][scenarios][corpus]") {

@@ -1,4 +1,5 @@
-// The window's state logic, without a window: the unsaved-work question before Quit/Open/New, the Reduce
+// The window's state logic, without a window: the unsaved-work question before Quit/Open/New, the take
+// journal (a crash's takes recovered, discarded ones not), the Reduce
 // progress that only moves forward, part names, where outputs go, the version, the booklet captions' font.
 // (The xvfb scenarios in tests/app/window_scenarios.cpp drive the same code through the real window.)
 #include <cstdlib>
@@ -11,6 +12,7 @@
 
 #include "app/caption_text.h"
 #include "app/gui/reduction_progress_view.h"
+#include "app/gui/take_journal_recovery.h"
 #include "app/gui/unsaved_work.h"
 #include "app/output_location.h"
 #include "app/part_names.h"
@@ -232,4 +234,80 @@ TEST_CASE("booklet captions are drawn with the window's TrueType font", "[app][w
   CHECK(grey > 100);
   CHECK(below == 0);
   CHECK(image.rgba != blank);
+}
+
+namespace {
+
+// A take of one key on a 2-joint, 1-root skeleton, journaled as the Live panel does (a fresh journal, then
+// the recorder's events appended), and the journal left open: what a session holds when it crashes.
+struct JournaledTake {
+  Recorder recorder{2, 1};
+  std::unique_ptr<io::TakeJournalWriter> journal;
+  std::string path;
+  explicit JournaledTake(const std::string& dir) : path((test::scratch_dir(dir) / "dragon.takes.journal").string()) {
+    auto w = io::TakeJournalWriter::create(path, 2, 1);
+    REQUIRE(w.ok());
+    journal = std::make_unique<io::TakeJournalWriter>(std::move(w.value()));
+    REQUIRE(recorder.begin_take("take 1", TakeMode::kKeyframe).ok());
+    TakeKey key;
+    key.rotations.assign(2, Eigen::Quaterniond::Identity());
+    key.root_translations.assign(1, Eigen::Vector3d::Zero());
+    REQUIRE(recorder.add_key(std::move(key)).ok());
+    recorder.end_take();
+    REQUIRE(journal->append(recorder.drain_events()).ok());
+  }
+};
+
+}  // namespace
+
+TEST_CASE("take journal: a crash's takes come back on reopening, discarded ones do not", "[app][window]") {
+  SECTION("no journal, an empty path, another skeleton's journal: nothing recovered") {
+    Recorder r(2, 1);
+    CHECK(recover_journal_takes(r, "").value() == 0);
+    CHECK(recover_journal_takes(r, (test::scratch_dir("journal_none") / "absent.journal").string()).value() == 0);
+    JournaledTake other("journal_other");
+    Recorder bigger(3, 1);
+    CHECK(recover_journal_takes(bigger, other.path).value() == 0);
+    CHECK(bigger.takes().empty());
+    std::unique_ptr<io::TakeJournalWriter> none;
+    CHECK(discard_journal_takes(r, none, "").ok());  // nothing to remove is not an error
+    CHECK(discard_journal_takes(r, none, (test::scratch_dir("journal_none") / "absent.journal").string()).ok());
+  }
+  SECTION("a journal that is not one: the error names the file") {
+    const fs::path bad = test::scratch_dir("journal_bad") / "dragon.takes.journal";
+    std::ofstream(bad) << "not a journal";
+    Recorder r(2, 1);
+    auto n = recover_journal_takes(r, bad.string());
+    REQUIRE_FALSE(n.ok());
+    CHECK(n.error().find(bad.string()) != std::string::npos);
+  }
+  SECTION("a crash (no answer): reopening recovers the take") {
+    JournaledTake crashed("journal_crash");
+    crashed.journal.reset();  // the process ends: the file stays
+    Recorder reopened(2, 1);
+    CHECK(recover_journal_takes(reopened, crashed.path).value() == 1);
+    REQUIRE(reopened.takes().size() == 1);
+    CHECK(reopened.takes()[0].name == "take 1");
+  }
+  SECTION("Discard: the takes and their journal go, reopening recovers nothing") {
+    JournaledTake discarded("journal_discard");
+    REQUIRE(discard_journal_takes(discarded.recorder, discarded.journal, discarded.path).ok());
+    CHECK(discarded.recorder.takes().empty());
+    CHECK_FALSE(discarded.journal);
+    CHECK_FALSE(fs::exists(discarded.path));
+    Recorder reopened(2, 1);
+    CHECK(recover_journal_takes(reopened, discarded.path).value() == 0);
+    CHECK(reopened.takes().empty());
+  }
+  SECTION("Discard while recording: the take being recorded goes too") {
+    JournaledTake recording("journal_discard_recording");
+    REQUIRE(recording.recorder.begin_take("take 2", TakeMode::kContinuous).ok());
+    REQUIRE(recording.journal->append(recording.recorder.drain_events()).ok());
+    REQUIRE(discard_journal_takes(recording.recorder, recording.journal, recording.path).ok());
+    CHECK_FALSE(recording.recorder.recording());
+    CHECK(recording.recorder.takes().empty());
+    CHECK_FALSE(recording.recorder.has_pending_events());
+    Recorder reopened(2, 1);
+    CHECK(recover_journal_takes(reopened, recording.path).value() == 0);
+  }
 }

@@ -4,7 +4,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <numbers>
+#include <set>
 
 #include "core/rig/clip_sampling.h"
 #include "core/rig/transform.h"
@@ -290,4 +292,97 @@ TEST_CASE("a take exported from a compressed source is written uncompressed and 
     CHECK(back->mesh.triangle_count() == rig->mesh.triangle_count());
     CHECK((back->mesh.positions - rig->mesh.positions).cwiseAbs().maxCoeff() < 1e-6);
   }
+}
+
+TEST_CASE("channel keys are written per channel, each at its own times", "[gltf_animation_export][corpus]") {
+  TANGIBLE_REQUIRE_CORPUS();
+  auto rig = io::import_gltf((test::corpus_dir() / "QuaterniusHorse/Horse.glb").string());
+  REQUIRE(rig.ok());
+  const Skeleton& s = rig->skeleton;
+  const int J = s.joint_count();
+  REQUIRE(J >= 3);
+  const auto dir = test::scratch_dir("anim_export_channels");
+  // Joint j keyed at its own times (20 keys, 20 ms apart, phase 7 ms * (j % 3)), joints 3 and up at one
+  // shared grid with the roots, as a live take is.
+  const Take wave = wave_take(s, "w", 1, 50, 20);
+  Take take;
+  take.name = "channels";
+  take.joint_count = J;
+  take.root_count = static_cast<int>(s.roots().size());
+  auto rotation = [&](int j, double time) {
+    const Eigen::Vector3d axis = Eigen::Vector3d(std::sin(j + 1.0), std::cos(2.0 * j), 0.5).normalized();
+    return Eigen::Quaterniond(s.default_local[j].rotation *
+                              Eigen::Quaterniond(Eigen::AngleAxisd(30 * kDeg * std::sin(3.0 * time + j), axis)));
+  };
+  std::map<double, TakeKey> by_time;
+  for (int k = 0; k < 20; ++k) {
+    for (int j = 0; j < 3; ++j) {
+      const double time = 0.02 * k + 0.007 * j;
+      TakeKey& key = by_time[time];
+      key.time = time;
+      key.partial = true;
+      key.joints.push_back(j);
+      key.rotations.push_back(rotation(j, time));
+    }
+    TakeKey& grid = by_time[0.02 * k];
+    for (int j = 3; j < J; ++j) {
+      grid.joints.push_back(j);
+      grid.rotations.push_back(rotation(j, grid.time));
+    }
+    grid.root_translations = wave.keys[0].root_translations;
+  }
+  for (auto& [time, key] : by_time) take.keys.push_back(key);
+  take.gaps.push_back({0.1, 0.25, {"J2"}});
+
+  SECTION("invalid channel keys name the take and key") {
+    Take bad = take;
+    bad.keys[2].joints = {J};
+    auto r = io::export_gltf_with_takes(*rig, {bad}, (dir / "bad.glb").string());
+    REQUIRE_FALSE(r.ok());
+    CHECK(r.error().find("take 'channels' key 2: joint " + std::to_string(J) + " is out of range") !=
+          std::string::npos);
+    bad = take;
+    bad.keys[1].rotations.clear();
+    r = io::export_gltf_with_takes(*rig, {bad}, (dir / "bad.glb").string());
+    REQUIRE_FALSE(r.ok());
+    CHECK(r.error().find("key 1: 0 rotations for 1 joints") != std::string::npos);
+  }
+
+  const auto out = dir / "channels.glb";
+  auto rep = io::export_gltf_with_takes(*rig, {take}, out.string());
+  REQUIRE(rep.ok());
+  // 20 keys on every rotation channel and on the roots' translations.
+  CHECK(rep->keys_recorded == 20 * (J + static_cast<long long>(s.roots().size())));
+  CHECK(rep->keys_written == rep->keys_recorded);
+  if (test::have_gltf_validator()) CHECK(test::validate_gltf_file(out).errors == 0);
+  auto doc = io::load_gltf_document(out.string());
+  REQUIRE(doc.ok());
+  const nlohmann::json& anim = doc->json["animations"].back();
+  CHECK(anim["extras"]["tangible_gaps"][0]["parts"][0] == "J2");
+  std::set<int> inputs;
+  for (const nlohmann::json& sampler : anim["samplers"]) {
+    const nlohmann::json& input = doc->json["accessors"][sampler["input"].get<int>()];
+    CHECK(input["count"] == 20);
+    inputs.insert(sampler["input"].get<int>());
+  }
+  CHECK(inputs.size() == 3);  // joints 0, 1, 2 at their own times (joint 0's shared with the grid)
+  auto back = io::import_gltf(out.string());
+  REQUIRE(back.ok());
+  const Clip* c = find_clip(*back, "channels");
+  REQUIRE(c != nullptr);
+  double worst = 0;
+  for (const TakeKey& key : take.keys) {
+    const Pose p = sample_clip(back->skeleton, *c, key.time);
+    for (size_t i = 0; i < key.joints.size(); ++i)
+      worst = std::max(worst, quat_angle(p.local[key.joints[i]].rotation, key.rotations[i]) / kDeg);
+  }
+  CHECK(worst < 0.01);
+
+  // Reduction per channel keeps each channel within the tolerance at its own keys.
+  io::AnimationExportOptions opt;
+  opt.reduction_tolerance_degrees = 0.25;
+  auto reduced = io::export_gltf_with_takes(*rig, {take}, (dir / "reduced.glb").string(), opt);
+  REQUIRE(reduced.ok());
+  CHECK(reduced->keys_written < reduced->keys_recorded);
+  CHECK(reduced->max_rotation_error_degrees <= 0.25);
 }

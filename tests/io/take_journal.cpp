@@ -1,5 +1,7 @@
 #include "io/take_journal.h"
 
+#include <algorithm>
+#include <cstring>
 #include <fstream>
 #include <random>
 
@@ -119,4 +121,115 @@ TEST_CASE("a new journal replaces the old one atomically with the recovered take
   REQUIRE(re2.takes().size() == 2);
   CHECK(re2.takes()[0].keys.size() == 2);
   CHECK(re2.takes()[1].name == "b");
+}
+
+TEST_CASE("take journal: channel keys round-trip, version 2 journals still read", "[take_journal]") {
+  // A version 2 record (full keys only, no flags byte), written as the old format did, with a bad one after.
+  auto crc32 = [](const std::vector<uint8_t>& b) {
+    uint32_t c = 0xFFFFFFFFu;
+    for (uint8_t x : b) {
+      c ^= x;
+      for (int k = 0; k < 8; ++k) c = (c & 1) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
+    }
+    return c ^ 0xFFFFFFFFu;
+  };
+  auto put = [](std::vector<uint8_t>& b, auto v) {
+    uint8_t raw[sizeof v];
+    std::memcpy(raw, &v, sizeof v);
+    b.insert(b.end(), raw, raw + sizeof v);
+  };
+  std::vector<uint8_t> v2 = {'T', 'G', 'J', '1'};
+  put(v2, uint32_t{2});
+  put(v2, uint32_t{2});  // joints
+  put(v2, uint32_t{1});  // roots
+  auto record = [&](std::vector<uint8_t> payload) {
+    put(v2, static_cast<uint32_t>(payload.size()));
+    put(v2, crc32(payload));
+    v2.insert(v2.end(), payload.begin(), payload.end());
+  };
+  std::vector<uint8_t> begin;
+  put(begin, uint8_t{1});   // kBeginTake
+  put(begin, int32_t{0});   // take
+  put(begin, uint8_t{1});   // continuous
+  put(begin, int32_t{-1});  // key
+  put(begin, uint32_t{1});
+  begin.push_back('a');
+  put(begin, uint32_t{0});
+  record(begin);
+  std::vector<uint8_t> keys;
+  put(keys, uint8_t{2});  // kKeys
+  put(keys, int32_t{0});
+  put(keys, uint8_t{1});
+  put(keys, int32_t{-1});
+  put(keys, uint32_t{0});
+  put(keys, uint32_t{1});  // one key
+  put(keys, 0.5);
+  for (int j = 0; j < 2; ++j)
+    for (float c : {0.0f, 0.0f, 0.0f, 1.0f}) put(keys, c);
+  for (float c : {1.0f, 2.0f, 3.0f}) put(keys, c);
+  record(keys);
+  auto old = io::parse_take_journal(v2.data(), v2.size(), "v2.tgj");
+  REQUIRE(old.ok());
+  REQUIRE(old->events.size() == 2);
+  CHECK(old->dropped_tail_bytes == 0);
+  REQUIRE(old->events[1].keys.size() == 1);
+  CHECK_FALSE(old->events[1].keys[0].partial);
+  CHECK(old->events[1].keys[0].root_translations.at(0).z() == 3.0);
+
+  // Channel keys, with and without the roots, next to a full key.
+  const std::string path = (test::scratch_dir("journal4") / "j.tgj").string();
+  Recorder rec(4, 1);
+  REQUIRE(rec.begin_take("c", TakeMode::kContinuous).ok());
+  TakeKey a;
+  a.time = 0.01;
+  a.partial = true;
+  a.joints = {1, 3};
+  a.rotations = {Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX())),
+                 Eigen::Quaterniond(Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitX()))};
+  REQUIRE(rec.add_key(a));
+  TakeKey b = a;
+  b.time = 0.02;
+  b.joints = {0};
+  b.rotations.resize(1);
+  b.root_translations = {Eigen::Vector3d(1, 2, 3)};
+  REQUIRE(rec.add_key(b));
+  REQUIRE(rec.add_key(make_key(0.05, 4, 1, 0.2)));
+  auto w = io::TakeJournalWriter::create(path, 4, 1, rec.drain_events());
+  REQUIRE(w.ok());
+  auto back = io::read_take_journal(path);
+  REQUIRE(back.ok());
+  CHECK(back->dropped_tail_bytes == 0);
+  Recorder re(4, 1);
+  int skipped = -1;
+  re.replay(back->events, &skipped);
+  CHECK(skipped == 0);
+  REQUIRE(re.takes().size() == 1);
+  const Take& t = re.takes()[0];
+  REQUIRE(t.keys.size() == 3);
+  CHECK(t.keys[0].partial);
+  CHECK(t.keys[0].joints == std::vector<int>{1, 3});
+  CHECK(t.keys[0].root_translations.empty());
+  CHECK(quat_angle(*t.keys[0].rotation_of(3), a.rotations[1]) < 1e-6);
+  CHECK(t.keys[1].joints == std::vector<int>{0});
+  CHECK(t.keys[1].root_translations.at(0).y() == 2.0);
+  CHECK_FALSE(t.keys[2].partial);
+  CHECK(t.keys[2].rotations.size() == 4);
+
+  // A channel key whose joint list is out of order or range ends the readable part of the journal.
+  std::vector<uint8_t> bytes = read_bytes(path);
+  std::vector<uint8_t> joint_list = {1, 0, 0, 0, 3, 0, 0, 0};  // joints 1, 3 as u32
+  auto at = std::search(bytes.begin(), bytes.end(), joint_list.begin(), joint_list.end());
+  REQUIRE(at != bytes.end());
+  at[4] = 9;  // joint 9 of 4, under a CRC that matches: the decoder itself refuses it
+  uint32_t first = 0;
+  std::memcpy(&first, bytes.data() + 16, 4);
+  const size_t second = 16 + 8 + first;
+  uint32_t len = 0;
+  std::memcpy(&len, bytes.data() + second, 4);
+  const uint32_t crc = crc32(std::vector<uint8_t>(bytes.begin() + second + 8, bytes.begin() + second + 8 + len));
+  std::memcpy(bytes.data() + second + 4, &crc, 4);
+  auto damaged = io::parse_take_journal(bytes.data(), bytes.size(), path);
+  REQUIRE(damaged.ok());
+  CHECK(damaged->events.size() == 1);  // the take's start only
+  CHECK(damaged->dropped_tail_bytes > 0);
 }

@@ -1,5 +1,11 @@
 #include "core/live/live_session.h"
 
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <functional>
+#include <optional>
+
 #include "pose_space_fixture.h"
 #include "test_support.h"
 
@@ -53,13 +59,19 @@ TEST_CASE("live session: no take while unbound, nor with a plan without joints",
   if (none.ok()) CHECK_FALSE((*none)->begin_take("t", 0.0, true).ok());
 }
 
-TEST_CASE("live session: binds on topology change only, keys only from new DATA", "[live_session]") {
+TEST_CASE("live session: binds on topology change only, each bone keyed at its own part's new DATA",
+          "[live_session]") {
   SessionFixture f;
   Recorder rec = Recorder::for_skeleton(f.ps.rig.skeleton);
   auto s = LiveSession::create(f.ps.rig, f.ps.plan, rec);
   REQUIRE(s.ok());
   LiveSession& live = **s;
   const DeviceCalibration cal;
+  const std::vector<int>& bones = live.live().retarget().bones;  // part k drives bones[k]
+  REQUIRE(bones.size() == 3);
+  // A bone no part drives (filled from the sample poses).
+  int filled = 0;
+  while (std::find(bones.begin(), bones.end(), filled) != bones.end()) ++filled;
   live.step(f.frame(0.0, 1), cal);
   REQUIRE(live.bound());
   REQUIRE(live.begin_take("t", 0.0).ok());
@@ -71,15 +83,37 @@ TEST_CASE("live session: binds on topology change only, keys only from new DATA"
     live.step(f.frame(t, seq), cal);
   }
   CHECK(live.rebinds() == 1);  // the same tree every frame
-  const size_t keys = live.recorder().takes().back().keys.size();
-  CHECK(keys == 5);  // seq 2..6: repeated values never make keys
-  // One part silent for 200 ms: no keys (its value would be stale), then a gap naming it.
+  auto keys_of = [&](int joint) { return channel_keys(live.recorder().takes().back(), joint).size(); };
+  for (int p = 0; p < 3; ++p) {
+    CHECK(keys_of(bones[p]) == 5);  // seq 2..6: repeated values never make keys
+    CHECK(live.part_keys()[p] == 5);
+    CHECK(live.last_key_sequences()[p] == 6);
+  }
+  // Each key of a part is its sample: the bone's rotation from that message's angles (0.1 * seq), the one
+  // the live pose gives the bone for them.
+  {
+    const Take& take = live.recorder().takes().back();
+    const std::vector<int> k1 = channel_keys(take, bones[1]);
+    for (size_t i = 0; i < k1.size(); ++i) {
+      std::vector<JointAngles> angles(3, JointAngles{0.1 * (2 + i), 0, 0, 0});
+      LivePose pose = live.live();
+      pose.update_from_angles(angles);
+      CHECK(quat_angle(*take.keys[k1[i]].rotation_of(bones[1]), pose.pose().local[bones[1]].rotation) < 1e-9);
+    }
+  }
+  const size_t filled_before = keys_of(filled);
+  CHECK(filled_before >= 4);  // every frame period, up to the parts' newest samples
+  // One part silent for 200 ms: its bone gets no key (its value would be stale), the others go on; the
+  // filled bones get none across the silence; then a gap naming it.
   for (int k = 0; k < 40; ++k) {
     t += 0.005;
     if (k % 4 == 3) ++seq;
     live.step(f.frame(t, seq, 1), cal);
   }
-  CHECK(live.recorder().takes().back().keys.size() == keys);
+  CHECK(keys_of(bones[1]) == 5);
+  CHECK(keys_of(bones[0]) == 15);
+  CHECK(keys_of(bones[2]) == 15);
+  CHECK(keys_of(filled) <= filled_before + 1);
   for (int k = 0; k < 8; ++k) {
     t += 0.005;
     if (k % 4 == 3) ++seq;
@@ -87,18 +121,61 @@ TEST_CASE("live session: binds on topology change only, keys only from new DATA"
   }
   REQUIRE(live.end_take(t).ok());
   const Take& take = live.recorder().takes().back();
-  CHECK(take.keys.size() > keys);
+  CHECK(keys_of(bones[1]) == 8);  // its newest message at once (seq 16), then 17 and 18
+  CHECK(keys_of(bones[0]) == 17);
   REQUIRE(take.gaps.size() == 1);
   CHECK(take.gaps[0].end - take.gaps[0].start > 0.19);
   REQUIRE(take.gaps[0].parts.size() == 1);
   CHECK(take.gaps[0].parts[0] == f.ps.plan.parts[1].label);
   for (size_t k = 1; k < take.keys.size(); ++k) CHECK(take.keys[k].time > take.keys[k - 1].time);
+  for (int k : channel_keys(take, filled))  // no filled key inside the silence
+    CHECK_FALSE((take.keys[k].time > take.gaps[0].start + 0.03 && take.keys[k].time < take.gaps[0].end - 0.03));
   // Unplugging the last part changes the tree: one more binding, unbound.
   DeviceFrame unplugged = f.frame(t + 0.005, seq);
   unplugged.parts.pop_back();
   live.step(unplugged, cal);
   CHECK(live.rebinds() == 2);
   CHECK_FALSE(live.bound());
+}
+
+TEST_CASE("live session: unsynchronised parts key their bones at their own sample times", "[live_session]") {
+  SessionFixture f;
+  Recorder rec = Recorder::for_skeleton(f.ps.rig.skeleton);
+  auto s = LiveSession::create(f.ps.rig, f.ps.plan, rec);
+  REQUIRE(s.ok());
+  LiveSession& live = **s;
+  const DeviceCalibration cal;
+  const std::vector<int>& bones = live.live().retarget().bones;
+  // Part k's DATA arrives k polls after part 0's; each message carries its own number. The take starts at
+  // poll 8 (0.04 s).
+  DeviceFrame frame = f.frame(0.0, 0);
+  for (PartSample& p : frame.samples) p.arrival = -1;  // nothing arrived yet
+  std::array<uint16_t, 3> seq{0, 0, 0};
+  double t = 0.0;
+  for (int poll = 0; poll <= 200; ++poll) {  // 1 s
+    t = 0.005 * poll;
+    for (int k = 0; k < 3; ++k)
+      if ((poll - k) % 4 == 0 && poll >= k) {
+        ++seq[k];
+        frame.samples[k] = {uint32_t(11 + k), seq[k], t, {0.01 * seq[k], 0, 0, 0}};
+      }
+    frame.time = t;
+    live.step(frame, cal);
+    if (poll == 8) REQUIRE(live.begin_take("t", t).ok());
+  }
+  REQUIRE(live.end_take(t).ok());
+  const Take& take = live.recorder().takes().back();
+  CHECK(take.gaps.empty());
+  for (int k = 0; k < 3; ++k) {
+    const std::vector<int> keys = channel_keys(take, bones[k]);
+    CHECK(keys.size() == live.part_keys()[k]);
+    CHECK(keys.size() >= 47);
+    for (size_t i = 0; i < keys.size(); ++i) {  // a distinct sample each, 20 ms apart, k polls late
+      if (i > 0) CHECK(take.keys[keys[i]].time - take.keys[keys[i - 1]].time == Approx(0.02).margin(1e-9));
+      const double arrival = take.keys[keys[i]].time + 0.04 + 0.0025;  // take start, half a poll latency
+      CHECK(std::remainder(arrival - 0.005 * k, 0.02) == Approx(0).margin(1e-9));
+    }
+  }
 }
 
 TEST_CASE("live session: journal sink gets the events at the journal period", "[live_session]") {
@@ -123,4 +200,116 @@ TEST_CASE("live session: journal sink gets the events at the journal period", "[
   REQUIRE(live.end_take(t).ok());
   CHECK_FALSE(live.recorder().has_pending_events());
   CHECK(events >= 3);
+}
+
+namespace {
+
+// One joint part's messages as the host decoder sees them: message k (sequence number k) is sent at
+// k * period and arrives then unless lost(k). Joints only send DATA here (TYPE shares the counter on the
+// real firmware; it only adds to both counts).
+struct DecodedLink {
+  double period = 0.02;
+  std::function<bool(int)> lost = [](int) { return false; };
+  // The part's PartSample at host time `now`: its newest arrived message and the decoder's counts (a loss
+  // is known once a later message arrived, by the gap in the sequence numbers).
+  std::optional<PartSample> at(uint32_t id, double now) const {
+    std::optional<PartSample> s;
+    int last_arrived = -1;
+    uint64_t arrived = 0, gap = 0;
+    for (int k = 0; k * period <= now + 1e-9; ++k) {
+      if (lost(k)) continue;
+      if (last_arrived >= 0) gap += static_cast<uint64_t>(k - last_arrived - 1);
+      last_arrived = k;
+      ++arrived;
+    }
+    if (last_arrived < 0) return s;
+    s = PartSample{id, static_cast<uint16_t>(last_arrived), last_arrived * period, {0.01 * last_arrived, 0, 0, 0},
+                   arrived, gap};
+    return s;
+  }
+};
+
+// A consumer that steps the session every `step` seconds up to `until` (skipping the samples in between).
+LinkQuality poll(LiveSession& live, const SessionFixture& f, const DecodedLink& link, double step, double until,
+                 double from = 0.0) {
+  for (double t = from; t <= until + 1e-9; t += step) {
+    DeviceFrame fr;
+    fr.time = t;
+    fr.connected = true;
+    fr.parts = f.tree();
+    for (int k = 0; k < 3; ++k)
+      if (auto s = link.at(uint32_t(11 + k), t)) fr.samples.push_back(*s);
+    live.step(fr, DeviceCalibration{});
+  }
+  return live.link_quality();
+}
+
+}  // namespace
+
+TEST_CASE("live session: link quality counts the messages the link lost, not the samples skipped",
+          "[live_session][link_quality]") {
+  SessionFixture f;
+  Recorder rec = Recorder::for_skeleton(f.ps.rig.skeleton);
+  DecodedLink clean;
+
+  SECTION("nothing counted while unbound or before any message") {
+    auto s = LiveSession::create(f.ps.rig, f.ps.plan, rec);
+    REQUIRE(s.ok());
+    DeviceFrame partial = f.frame(0.0, 1);
+    partial.parts.pop_back();
+    partial.samples[0].messages = 100;
+    partial.samples[0].lost = 50;
+    (*s)->step(partial, DeviceCalibration{});
+    CHECK((*s)->link_quality().received == 0);
+    CHECK((*s)->link_quality().lost == 0);
+    CHECK((*s)->link_quality().received_fraction() == 1.0);
+  }
+  SECTION("counts from before the session first saw a part are not its losses") {
+    auto s = LiveSession::create(f.ps.rig, f.ps.plan, rec);
+    REQUIRE(s.ok());
+    DecodedLink early_loss;  // 10 messages lost before the session starts looking at 1 s
+    early_loss.lost = [](int k) { return k >= 10 && k < 20; };
+    const LinkQuality q = poll(**s, f, early_loss, 0.07, 3.0, 1.0);
+    CHECK(q.lost == 0);
+    CHECK(q.received > 0);
+  }
+  SECTION("counts that go backwards (decoder reset, a new connection) restart, without wrapping") {
+    auto s = LiveSession::create(f.ps.rig, f.ps.plan, rec);
+    REQUIRE(s.ok());
+    DeviceFrame a = f.frame(0.0, 5);
+    for (PartSample& p : a.samples) p.messages = 1000, p.lost = 10;
+    (*s)->step(a, DeviceCalibration{});
+    DeviceFrame b = f.frame(0.02, 1);
+    for (PartSample& p : b.samples) p.messages = 1, p.lost = 0;
+    (*s)->step(b, DeviceCalibration{});
+    DeviceFrame c = f.frame(0.04, 3);
+    for (PartSample& p : c.samples) p.messages = 2, p.lost = 1;
+    (*s)->step(c, DeviceCalibration{});
+    CHECK((*s)->link_quality().received == 3);  // one more message of each of the 3 parts
+    CHECK((*s)->link_quality().lost == 3);
+  }
+  SECTION("a consumer slower than the device: ~100% on a clean link") {
+    auto s = LiveSession::create(f.ps.rig, f.ps.plan, rec);
+    REQUIRE(s.ok());
+    const LinkQuality q = poll(**s, f, clean, 0.07, 5.0);  // ~14 frames/s, the device sends at 50/s
+    CHECK(q.samples < q.received / 2);                      // most samples were skipped...
+    CHECK(q.received > 3 * 200);
+    CHECK(q.lost == 0);
+    CHECK(q.received_fraction() == 1.0);  // ...and none of them counts as missed
+  }
+  SECTION("a consumer slower than the device: the loss of a lossy link") {
+    auto s = LiveSession::create(f.ps.rig, f.ps.plan, rec);
+    REQUIRE(s.ok());
+    DecodedLink lossy;  // 1 message in 25 lost: 96% received
+    lossy.lost = [](int k) { return k % 25 == 7; };
+    const LinkQuality q = poll(**s, f, lossy, 0.07, 10.0);
+    CHECK(q.lost > 3 * 15);
+    CHECK(q.received_fraction() == Approx(0.96).margin(0.003));
+    // The same link stepped at every poll gives the same figure.
+    Recorder rec2 = Recorder::for_skeleton(f.ps.rig.skeleton);
+    auto every = LiveSession::create(f.ps.rig, f.ps.plan, rec2);
+    REQUIRE(every.ok());
+    const LinkQuality qe = poll(**every, f, lossy, 0.005, 10.0);
+    CHECK(qe.received_fraction() == Approx(q.received_fraction()).margin(0.003));
+  }
 }

@@ -151,3 +151,99 @@ TEST_CASE("keys can be inserted into a finished keyframe take", "[recorder]") {
   back.replay(r.drain_events());
   CHECK(back.find_take(*k)->keys.size() == 2);
 }
+
+namespace {
+
+// A channel key of `joints` (each rotated by `angle` about Z), with the roots' translations when `roots` > 0.
+TakeKey channel_key(double time, std::vector<int> joints, int roots, double angle) {
+  TakeKey k;
+  k.time = time;
+  k.partial = true;
+  k.joints = std::move(joints);
+  k.rotations.assign(k.joints.size(), Eigen::Quaterniond(Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ())));
+  k.root_translations.assign(roots, Eigen::Vector3d(angle, 0, 0));
+  return k;
+}
+
+double z_angle(const Eigen::Quaterniond& q) { return 2 * std::atan2(q.z(), q.w()); }
+
+}  // namespace
+
+TEST_CASE("channel keys: invalid ones are rejected", "[recorder]") {
+  Recorder r(3, 1);
+  REQUIRE(r.begin_take("a", TakeMode::kContinuous).ok());
+  CHECK_FALSE(r.add_key(channel_key(0, {}, 0, 0)));      // a key of no channel
+  CHECK_FALSE(r.add_key(channel_key(0, {3}, 0, 0)));     // joint out of range
+  CHECK_FALSE(r.add_key(channel_key(0, {-1}, 0, 0)));
+  CHECK_FALSE(r.add_key(channel_key(0, {2, 1}, 0, 0)));  // not increasing
+  CHECK_FALSE(r.add_key(channel_key(0, {1, 1}, 0, 0)));
+  CHECK_FALSE(r.add_key(channel_key(0, {1}, 2, 0)));     // wrong root count
+  TakeKey short_rotations = channel_key(0, {0, 1}, 0, 0);
+  short_rotations.rotations.pop_back();
+  CHECK_FALSE(r.add_key(short_rotations));
+  TakeKey full_with_joints = make_key(0, 3, 1, 0);
+  full_with_joints.joints = {0, 1, 2};  // a full key lists no joints
+  CHECK_FALSE(r.add_key(full_with_joints));
+  // Each channel in time order, channels independent of each other.
+  REQUIRE(r.add_key(channel_key(0.10, {0}, 0, 0.1)));
+  REQUIRE(r.add_key(channel_key(0.05, {1}, 0, 0.05)));  // joint 1's first key: earlier than joint 0's is fine
+  CHECK_FALSE(r.add_key(channel_key(0.08, {0}, 0, 0)));  // joint 0 has a later key already
+  REQUIRE(r.add_key(channel_key(0.02, {2}, 1, 0.02)));
+  CHECK_FALSE(r.add_key(channel_key(0.01, {}, 1, 0)));  // the roots have a later key already
+  CHECK(r.takes()[0].keys.size() == 3);
+  for (size_t k = 1; k < r.takes()[0].keys.size(); ++k)
+    CHECK(r.takes()[0].keys[k].time > r.takes()[0].keys[k - 1].time);
+}
+
+TEST_CASE("channel keys at one time merge, each channel plays back from its own keys", "[recorder]") {
+  Recorder r(3, 1);
+  REQUIRE(r.begin_take("a", TakeMode::kContinuous).ok());
+  // Joint 0 at 0, 0.1, 0.2; joint 1 at 0.05 and 0.15; joint 2 and the root at 0 and 0.2 (same times as 0).
+  REQUIRE(r.add_key(channel_key(0.0, {0}, 0, 0.0)));
+  REQUIRE(r.add_key(channel_key(0.0, {2}, 1, 0.0)));  // merges with joint 0's key
+  REQUIRE(r.add_key(channel_key(0.05, {1}, 0, 0.5)));
+  REQUIRE(r.add_key(channel_key(0.1, {0}, 0, 0.1)));
+  REQUIRE(r.add_key(channel_key(0.15, {1}, 0, 1.5)));
+  REQUIRE(r.add_key(channel_key(0.2, {0, 2}, 1, 0.2)));
+  r.end_take();
+  const Take& t = r.takes()[0];
+  REQUIRE(t.keys.size() == 5);
+  CHECK(t.keys[0].joints == std::vector<int>{0, 2});
+  CHECK(t.keys[0].has_roots());
+  CHECK(channel_keys(t, 0) == std::vector<int>{0, 2, 4});
+  CHECK(channel_keys(t, 1) == std::vector<int>{1, 3});
+  CHECK(channel_keys(t, 2) == std::vector<int>{0, 4});
+  CHECK(channel_keys(t, kRootChannel) == std::vector<int>{0, 4});
+  CHECK(t.keys[1].rotation_of(0) == nullptr);
+  CHECK(t.duration() == 0.2);
+
+  std::vector<Eigen::Quaterniond> rot;
+  std::vector<Eigen::Vector3d> tr;
+  sample_take(t, 0.1, rot, tr);
+  REQUIRE(rot.size() == 3);
+  REQUIRE(tr.size() == 1);
+  CHECK(z_angle(rot[0]) == Approx(0.1));
+  CHECK(z_angle(rot[1]) == Approx(1.0));  // halfway between its keys at 0.05 (0.5) and 0.15 (1.5)
+  CHECK(z_angle(rot[2]) == Approx(0.1));
+  CHECK(tr[0].x() == Approx(0.1));
+  sample_take(t, 0.0, rot, tr);
+  CHECK(z_angle(rot[1]) == Approx(0.5));  // before its first key: clamped to it
+
+  // A channel key at the time of a full key overwrites that channel only.
+  Recorder k(3, 1);
+  REQUIRE(k.begin_take("k", TakeMode::kKeyframe).ok());
+  REQUIRE(k.add_key(make_key(1.0, 3, 1, 0.3)));
+  REQUIRE(k.add_key(channel_key(1.0, {1}, 0, 0.7)));
+  const TakeKey& merged = k.takes()[0].keys.at(0);
+  CHECK_FALSE(merged.partial);
+  CHECK(z_angle(merged.rotations[0]) == Approx(0.3));
+  CHECK(z_angle(merged.rotations[1]) == Approx(0.7));
+
+  // Replay and snapshot carry channel keys.
+  Recorder back(3, 1);
+  int skipped = -1;
+  back.replay(r.snapshot(), &skipped);
+  CHECK(skipped == 0);
+  REQUIRE(back.takes().size() == 1);
+  CHECK(channel_keys(back.takes()[0], 1) == std::vector<int>{1, 3});
+}

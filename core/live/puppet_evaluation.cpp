@@ -111,6 +111,7 @@ Result<PoseEvalResult> evaluate_puppet_posing(const Rig& rig, const Plan& plan,
     fill.interpolator = interp.get();
     fill.controlled = rt->bones;
     fill.keep_roots = true;
+    fill.examples = others.keys;  // the example starts: the pose space's keys, without the held-out one
     auto filled = PuppetIk::create(sk, diagonal, std::move(fill));
     if (!filled) return Error(filled.error());
     if (Status st = filled->set_free(device_free); !st) return Error(st.error());

@@ -7,9 +7,12 @@
 // deforming joints of the joint distance to the held-out pose, / bind diagonal):
 //   start    the start pose;
 //   ik       device IK: the device's joints free, every other bone rigid (bind);
-//   ik_fill  device IK with the pose-space fill inside the solve (what the mouse puppet does);
+//   ik_fill  device IK with the pose-space fill inside the solve (what the mouse puppet does), the pose
+//            space's keys (without the held-out sample) as its example starts (PuppetIk: tried when the
+//            descent from the bind pose leaves an effector off by more than IkOptions::example_threshold);
 //   full_ik  every deforming bone free, no fill (a generic IK): same targets, start, solver,
-//            regularisation weight and iteration cap.
+//            regularisation (weight and displacement weight) and iteration cap; no pose space, so no
+//            example starts.
 // remaining = ik_fill / start (the paper's user study: 21.7% with the physical device in 130 s).
 #pragma once
 

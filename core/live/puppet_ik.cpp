@@ -51,6 +51,35 @@ Result<PuppetIk> PuppetIk::create(const Skeleton& skeleton, double diagonal, IkF
   ik.free_slot_.assign(J, -1);
   ik.controlled_flag_.assign(J, 0);
   for (int c : ik.fill_.controlled) ik.controlled_flag_[c] = 1;
+  for (size_t k = 0; k < ik.fill_.examples.size(); ++k)
+    if (ik.fill_.examples[k].size() != ik.fill_.controlled.size())
+      return Error("puppet ik: example " + std::to_string(k) + " has " +
+                   std::to_string(ik.fill_.examples[k].size()) + " rotations for " +
+                   std::to_string(ik.fill_.controlled.size()) + " controlled joints");
+  // G_j = (1/N) sum over deforming joints i strictly below j of (|y_i|^2 I - y_i y_i^T) / D^2, y_i = i's bind
+  // position in j's frame (axes without scale): w^T G_j w is the mean over the N deforming joints of the
+  // squared displacement / D^2 that a small turn w of j alone makes (its subtree rigid).
+  Matrix4dVector bind_world;
+  forward_kinematics(skeleton, bind_pose(skeleton), bind_world);
+  std::vector<Eigen::Matrix3d> axes(J);
+  for (int j = 0; j < J; ++j) {
+    axes[j] = bind_world[j].block<3, 3>(0, 0);
+    for (int k = 0; k < 3; ++k)
+      if (axes[j].col(k).norm() > 0) axes[j].col(k).normalize();
+    axes[j] = axes[j].inverse().eval();
+  }
+  int deforming = 0;
+  for (int i = 0; i < J; ++i) deforming += skeleton.deforming.empty() || skeleton.deforming[i];
+  ik.joint_metric_.assign(J, Eigen::Matrix3d::Zero());
+  for (int i = 0; i < J; ++i) {
+    if (!skeleton.deforming.empty() && !skeleton.deforming[i]) continue;
+    for (int j = skeleton.parents[i]; j >= 0; j = skeleton.parents[j]) {
+      const Eigen::Vector3d y =
+          axes[j] * (bind_world[i].block<3, 1>(0, 3) - bind_world[j].block<3, 1>(0, 3)) / diagonal;
+      ik.joint_metric_[j] += y.squaredNorm() * Eigen::Matrix3d::Identity() - y * y.transpose();
+    }
+  }
+  for (Eigen::Matrix3d& g : ik.joint_metric_) g /= std::max(1, deforming);
   return ik;
 }
 
@@ -72,8 +101,10 @@ Status PuppetIk::set_free(std::span<const int> free_joints) {
   std::fill(free_slot_.begin(), free_slot_.end(), -1);
   for (size_t f = 0; f < free_.size(); ++f) {
     const auto it = std::find(fill_.controlled.begin(), fill_.controlled.end(), free_[f]);
-    free_slot_[free_[f]] = it == fill_.controlled.end() ? -1 : static_cast<int>(it - fill_.controlled.begin());
+    free_slot_[free_[f]] =
+        it == fill_.controlled.end() ? -1 : static_cast<int>(it - fill_.controlled.begin());
   }
+  metric_.resize(free_.size());
   joint_rates_.resize(3 * J, n);
   normal_.resize(n, n);
   gradient_.resize(n);
@@ -139,23 +170,80 @@ double PuppetIk::target_objective(std::span<const IkTarget> targets, double* max
   return e;
 }
 
+double PuppetIk::regularisation(const Pose& p, std::span<const Eigen::Quaterniond> reference,
+                                double lambda) const {
+  double r = 0.0;
+  for (size_t f = 0; f < free_.size(); ++f) {
+    const Eigen::Vector3d g =
+        puppet_rotation_log(reference[free_[f]].conjugate() * p.local[free_[f]].rotation);
+    r += g.dot(metric_[f] * g);
+  }
+  return lambda * r;
+}
+
 IkResult PuppetIk::solve(Pose& pose, std::span<const Eigen::Quaterniond> reference,
                          std::span<const IkTarget> targets, const IkOptions& options) {
+  for (size_t f = 0; f < free_.size(); ++f)
+    metric_[f] = Eigen::Matrix3d::Identity() + options.displacement_weight * joint_metric_[free_[f]];
+  IkResult result = descend(pose, reference, targets, options);
+  const int starts = options.example_starts;
+  if (starts <= 0 || fill_.examples.empty() || free_.empty() || targets.empty() ||
+      result.max_error <= options.example_threshold)
+    return result;
+  const double lambda = options.regularization;
+  const int F = static_cast<int>(free_.size());
+  free_controlled_.assign(F, -1);
+  for (int f = 0; f < F; ++f) {
+    const auto it = std::find(fill_.controlled.begin(), fill_.controlled.end(), free_[f]);
+    if (it != fill_.controlled.end()) free_controlled_[f] = static_cast<int>(it - fill_.controlled.begin());
+  }
+  // Where each example stands: E on its filled pose.
+  example_order_.clear();
+  example_pose_ = pose;
+  for (size_t k = 0; k < fill_.examples.size(); ++k) {
+    for (int f = 0; f < F; ++f)
+      if (free_controlled_[f] >= 0)
+        example_pose_.local[free_[f]].rotation = fill_.examples[k][free_controlled_[f]];
+    fill(example_pose_);
+    const double e = target_objective(targets, nullptr) + regularisation(example_pose_, reference, lambda);
+    example_order_.emplace_back(e, static_cast<int>(k));
+  }
+  const int n = std::min<int>(starts, static_cast<int>(example_order_.size()));
+  std::partial_sort(example_order_.begin(), example_order_.begin() + n, example_order_.end());
+  best_pose_ = pose;
+  IkResult best = result;
+  for (int i = 0; i < n; ++i) {
+    example_pose_ = pose;
+    for (int f = 0; f < F; ++f)
+      if (free_controlled_[f] >= 0)
+        example_pose_.local[free_[f]].rotation =
+            fill_.examples[example_order_[i].second][free_controlled_[f]];
+    IkResult r = descend(example_pose_, reference, targets, options);
+    if (r.objective < best.objective) {
+      r.objective_start = result.objective_start;
+      r.iterations += best.iterations;
+      best = r;
+      std::swap(best_pose_.local, example_pose_.local);
+    } else {
+      best.iterations += r.iterations;
+    }
+  }
+  pose.local = best_pose_.local;
+  fill(pose);
+  return best;
+}
+
+IkResult PuppetIk::descend(Pose& pose, std::span<const Eigen::Quaterniond> reference,
+                           std::span<const IkTarget> targets, const IkOptions& options) {
   IkResult result;
   const int F = static_cast<int>(free_.size());
   const int T = static_cast<int>(targets.size());
   const int n = 3 * F;
   const double inv_d = 1.0 / diagonal_;
   const double lambda = options.regularization;
-  const auto regularisation = [&](const Pose& p) {
-    double r = 0.0;
-    for (int f = 0; f < F; ++f)
-      r += puppet_rotation_log(reference[free_[f]].conjugate() * p.local[free_[f]].rotation).squaredNorm();
-    return lambda * r;
-  };
   fill(pose);
   double max_error = 0.0;
-  double e = target_objective(targets, &max_error) + regularisation(pose);
+  double e = target_objective(targets, &max_error) + regularisation(pose, reference, lambda);
   result.objective_start = e;
   result.objective = e;
   result.max_error = max_error;
@@ -198,8 +286,8 @@ IkResult PuppetIk::solve(Pose& pose, std::span<const Eigen::Quaterniond> referen
     for (int f = 0; f < F; ++f) {
       const Eigen::Vector3d g =
           puppet_rotation_log(reference[free_[f]].conjugate() * pose.local[free_[f]].rotation);
-      gradient_.segment<3>(3 * f) += lambda * g;
-      normal_.block<3, 3>(3 * f, 3 * f).diagonal().array() += lambda;
+      gradient_.segment<3>(3 * f) += lambda * (metric_[f] * g);
+      normal_.block<3, 3>(3 * f, 3 * f) += lambda * metric_[f];
     }
     // Damped steps until one descends on the filled pose.
     bool accepted = false;
@@ -214,7 +302,8 @@ IkResult PuppetIk::solve(Pose& pose, std::span<const Eigen::Quaterniond> referen
       }
       fill(trial_);
       double trial_max = 0.0;
-      const double e_trial = target_objective(targets, &trial_max) + regularisation(trial_);
+      const double e_trial =
+          target_objective(targets, &trial_max) + regularisation(trial_, reference, lambda);
       if (e_trial < e) {
         const double decrease = e - e_trial;
         std::swap(pose.local, trial_.local);

@@ -3,11 +3,25 @@
 //
 // Unknowns: the local rotations of the free joints, updated on the right, R_f <- R_f exp([w_f]x) (w_f in the
 // joint's own rotated frame, radians). Objective (dimensionless, D = the bind diagonal):
-//   E = sum_t weight_t |p_t - target_t|^2 / D^2  +  lambda sum_f |log(R_ref_f^-1 R_f)|^2
+//   E = sum_t weight_t |p_t - target_t|^2 / D^2  +  lambda sum_f g_f^T (I + kappa G_f) g_f,
+//   g_f = log(R_ref_f^-1 R_f)
 // where p_t is the world position of target joint t on the FILLED pose: after every step the joints the
 // interpolator fills are recomputed from the controlled rotations (PoseInterpolator::query), so targets and
 // pins hold on the pose the user sees. lambda regularises toward the reference pose (the pose when the drag
 // began, or the start pose) so that nothing jumps.
+//
+// G_f (3x3, dimensionless) weighs a turn of f by how far it moves the skeleton: g^T G_f g is, for a small
+// turn g of f alone with its subtree rigid, the mean over the N deforming joints of their squared
+// displacement / D^2 (G_f = (1/N) sum over deforming joints i below f of |y_i|^2 I - y_i y_i^T, y_i = i's
+// bind position in f's frame / D). kappa = IkOptions::displacement_weight: a joint that carries the whole
+// body (hips, spine) costs more per radian than a wrist, so the solve bends the limbs toward a target
+// before it tips the body (with kappa = 0 every radian costs the same, and the nullspace of an
+// underdetermined reach went to the trunk: the dancer's spine 55 degrees off to raise a hand).
+//
+// Example starts (IkOptions::example_starts, IkFill::examples): a local minimum of E far from the answer
+// (a reach that needs a large turn the fill makes, the Apatosaurus' body turned 100 degrees) is escaped by
+// descending again from the pose space's sample poses that stand lowest in E, keeping the lowest E reached.
+//
 // Method: Levenberg-Marquardt. The Jacobian is analytic (the same first-order term as pose_fit's, derived
 // in docs/reduction.md): for target t below free joint f,
 //   dp_t / dw_f = -A_f [A_f^-1 (p_t - o_f)]x,   A_f = world linear map of f's frame without its scale,
@@ -17,7 +31,8 @@
 // are refreshed: every IkOptions::fill_rate_refresh iterations, as they change slowly with the pose). A
 // target below a filled joint (an effector past a filled wrist) so moves as the solve expects, and the
 // solve converges on the filled pose instead of stalling where the fill undoes the step.
-// Built once (allocates); solve() allocates nothing once the free set is set.
+// Built once (allocates); solve() allocates nothing once the free set is set, except when it tries the
+// example starts (a copy of the pose per start).
 #pragma once
 
 #include <Eigen/Core>
@@ -45,7 +60,19 @@ struct IkOptions {
   double regularization = 1e-4;      // lambda above (per rad^2, in units of D^2)
   double stop_error = 1e-5;          // stop when every target is within this fraction of D...
   double relative_tolerance = 1e-9;  // ...or when E decreases by less than this fraction
-  int fill_rate_refresh = 8;         // the fill's rates are recomputed every this many iterations (1 = always)
+  int fill_rate_refresh = 8;  // the fill's rates are recomputed every this many iterations (1 = always)
+  // kappa above (0: every radian of every free joint costs the same). 150 was chosen on pose-eval over the
+  // 13 demo and corpus rigs: mean remaining 18.7% at 150, 19.0% at 50, 19.6% at 0 (example starts tried
+  // after every descent); 19.1% at 150 with the 1% threshold below. Not tuned per rig.
+  double displacement_weight = 150.0;
+  // Example starts (IkFill::examples): when the descent from the given pose ends (stopped or capped) with
+  // some target still farther than example_threshold (fraction of D; 0 = always), the descent is repeated
+  // from the example_starts examples with the lowest E where they stand, and the lowest E of all is
+  // returned. A reach within the threshold costs nothing more; one beyond it the screening of every
+  // example (a fill each) and up to example_starts more descents. PuppetSession raises the threshold for
+  // its per-frame drags (PuppetOptions).
+  int example_starts = 4;
+  double example_threshold = 0.01;
 };
 
 struct IkResult {
@@ -64,12 +91,17 @@ struct IkFill {
   // root_prefix[k] * filled rotation, as live mode composes the root placement (LivePose).
   bool keep_roots = true;
   std::vector<Eigen::Quaterniond> root_prefix;  // Skeleton::roots() order (used when keep_roots is false)
+  // Optional example poses of the controlled joints (#K x #C, `controlled` order): the pose space's sample
+  // keys. A solve may also start from them (IkOptions::example_starts): the free joints take the example's
+  // rotations, the other joints keep the pose's.
+  std::vector<std::vector<Eigen::Quaterniond>> examples;
 };
 
 class PuppetIk {
  public:
   // Errors: a free joint out of range, repeated, or (with an interpolator) not among its controlled joints;
-  // a controlled joint out of range; a non-positive diagonal.
+  // a controlled joint out of range; an example without one rotation per controlled joint; a non-positive
+  // diagonal.
   static Result<PuppetIk> create(const Skeleton& skeleton, double diagonal, IkFill fill);
 
   // Chooses the unknowns (#F distinct skeleton joints). Same errors as create. Allocates.
@@ -96,6 +128,11 @@ class PuppetIk {
   // joint_rates_ at `pose` (filled): d(local rotation of joint j) / d(unknowns), the free joints' own
   // identity blocks plus, with an interpolator, what the fill does with them.
   void joint_rates(const Pose& pose);
+  // One Levenberg-Marquardt descent from `pose` (solve() without the example starts).
+  IkResult descend(Pose& pose, std::span<const Eigen::Quaterniond> reference,
+                   std::span<const IkTarget> targets, const IkOptions& options);
+  // E = target_objective + lambda * regularisation of `pose` (filled, world() current).
+  double regularisation(const Pose& pose, std::span<const Eigen::Quaterniond> reference, double lambda) const;
   // sum_t weight_t |p_t - target_t|^2 / D^2 on world(); *max_error = max |p_t - target_t| / D.
   double target_objective(std::span<const IkTarget> targets, double* max_error) const;
   const Skeleton* skeleton_ = nullptr;  // outlives the solver
@@ -107,10 +144,14 @@ class PuppetIk {
   Matrix4dVector world_;
   std::vector<Eigen::Quaterniond> controlled_, filled_;
   std::vector<Eigen::Quaterniond> perturbed_controlled_, perturbed_filled_;  // the fill's differences
-  std::vector<int> free_slot_;           // #J: index among fill_.controlled of a free joint, else -1
-  std::vector<uint8_t> controlled_flag_;  // #J: 1 for the interpolator's controlled joints
+  std::vector<int> free_slot_;                 // #J: index among fill_.controlled of a free joint, else -1
+  std::vector<uint8_t> controlled_flag_;       // #J: 1 for the interpolator's controlled joints
+  std::vector<Eigen::Matrix3d> joint_metric_;  // #J: G_j above (bind pose)
+  std::vector<Eigen::Matrix3d> metric_;        // #F: I + kappa G_f of the free joints (set by solve)
   Eigen::MatrixXd joint_rates_;  // 3#J x 3#F: rotation-vector rate of every joint's local rotation
-  Pose trial_;
+  Pose trial_, example_pose_, best_pose_;
+  std::vector<std::pair<double, int>> example_order_;
+  std::vector<int> free_controlled_;  // #F: index among fill_.controlled of each free joint (-1 if none)
   Eigen::MatrixXd jacobian_, normal_;
   Eigen::VectorXd residual_, gradient_, step_;
 };

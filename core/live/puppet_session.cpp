@@ -45,8 +45,8 @@ Result<PuppetSession> PuppetSession::create(const Rig& rig, const Plan& plan, st
   if (!rt) return Error("puppet: " + rt.error());
   s.retarget_ = std::move(*rt);
   if (s.retarget_.bones.empty()) return Error("puppet: the plan has no joint parts");
+  auto samples = pose_space_samples(plan, s.retarget_, rig.skeleton, rig.samples);
   if (!interpolator) {
-    auto samples = pose_space_samples(plan, s.retarget_, rig.skeleton, rig.samples);
     if (!samples) return Error("puppet: " + samples.error());
     const std::string_view name = method.empty() ? default_pose_interpolator() : method;
     std::unique_ptr<PoseInterpolator> made = make_pose_interpolator(name);
@@ -65,6 +65,9 @@ Result<PuppetSession> PuppetSession::create(const Rig& rig, const Plan& plan, st
   fill.controlled = s.retarget_.bones;
   fill.keep_roots = false;
   fill.root_prefix.assign(s.roots_.size(), Eigen::Quaterniond::Identity());
+  // The example starts of a reach the warm start cannot make (IkOptions::example_threshold): the pose
+  // space's sample keys (none when the samples cannot be made for an interpolator given from outside).
+  if (samples) fill.examples = samples->keys;
   auto ik = PuppetIk::create(rig.skeleton, s.diagonal_, std::move(fill));
   if (!ik) return Error(ik.error());
   s.ik_.emplace(std::move(*ik));

@@ -40,7 +40,11 @@ struct PuppetSnapshot {
 };
 
 struct PuppetOptions {
-  IkOptions ik;                // per edit (a drag calls reach() once a frame, warm-started)
+  // Per edit (a drag calls reach() once a frame, warm-started). The example starts (the pose space's keys)
+  // are tried only when a reach ends more than 5% of the bind diagonal off its target: a drag that fails
+  // visibly, not one a frame or two behind the mouse (whose next frames keep descending, and which must
+  // stay well under a millisecond: bench_puppet).
+  IkOptions ik{.example_threshold = 0.05};
   double pin_weight = 100.0;   // pins' weight relative to the dragged effector
   size_t history_limit = 200;  // undo steps kept
 };

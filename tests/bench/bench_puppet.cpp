@@ -12,6 +12,7 @@
 #include "core/device/retarget.h"
 #include "core/live/puppet_effectors.h"
 #include "core/live/puppet_ik.h"
+#include "core/live/puppet_session.h"
 #include "core/pose_space/pose_interpolator_factory.h"
 #include "core/pose_space/pose_space_samples.h"
 #include "core/reduction/reduction.h"
@@ -50,7 +51,12 @@ const PuppetBenchSetup& puppet_setup() {
 
 // Every effector reaches for its own point on a small circle (1% of the bind diagonal) that advances one
 // step per frame: one solve (every chain's joints free, all targets, warm start) with the fill inside.
+// Arg 1: the puppet's solver as PuppetSession runs it (displacement-weighted regularisation, the pose
+// space's keys as example starts past PuppetOptions' example_threshold); arg 0: every radian costs the same
+// and no example starts (the solver before them), for comparison.
 void puppet_drag_frame(benchmark::State& state) {
+  const bool current = state.range(0) != 0;
+
   const PuppetBenchSetup& s = puppet_setup();
   const Skeleton& sk = s.rig.skeleton;
   auto rt = make_retarget(s.plan, sk);
@@ -69,6 +75,7 @@ void puppet_drag_frame(benchmark::State& state) {
   fill.interpolator = interp.get();
   fill.controlled = rt->bones;
   fill.keep_roots = false;
+  if (current) fill.examples = samples->keys;
   auto made = PuppetIk::create(sk, bind_diagonal(sk), fill);
   if (!made.ok()) {
     state.SkipWithError(made.error().c_str());
@@ -91,7 +98,13 @@ void puppet_drag_frame(benchmark::State& state) {
   std::vector<IkTarget> targets(effectors.size());
   std::vector<Eigen::Quaterniond> reference(pose.local.size());
   const double radius = 0.01 * ik.diagonal();
-  const IkOptions options{.max_iterations = 8};
+  IkOptions options = PuppetOptions{}.ik;  // what the session solves with, 8 iterations a frame
+  options.max_iterations = 8;
+  if (!current) {
+    options.displacement_weight = 0.0;
+    options.example_starts = 0;
+  }
+  double iterations = 0.0;
   int frame = 0;
   double worst = 0.0;
   for (auto _ : state) {
@@ -104,13 +117,21 @@ void puppet_drag_frame(benchmark::State& state) {
     const IkResult r = ik.solve(pose, reference, targets, options);
     benchmark::DoNotOptimize(r.objective);
     worst = std::max(worst, r.max_error);
+    iterations += r.iterations;
   }
+  state.counters["iterations_per_frame"] = iterations / std::max<double>(1, frame);
   state.counters["effectors"] = static_cast<double>(effectors.size());
   state.counters["free_joints"] = static_cast<double>(free.size());
   state.counters["worst_error_pct_of_diag"] = 100.0 * worst;
   state.SetLabel(std::string("fill ") + std::string(interp->name()));
 }
-BENCHMARK(puppet_drag_frame)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(puppet_drag_frame)
+    ->ArgName("solver")
+    ->Arg(1)
+    ->Arg(0)
+    ->Unit(benchmark::kMicrosecond)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true);
 
 }  // namespace
 

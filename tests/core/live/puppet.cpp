@@ -1,6 +1,7 @@
 // The mouse puppet's core: effectors from the plan tree, the IK (with the fill inside), pins, rotate, root
 // placement, undo/redo, keys, and the pose-eval measurement, on the two-armed fixture (puppet_fixture.h).
 #include <cmath>
+#include <string>
 
 #include "core/live/puppet_effectors.h"
 #include "core/live/puppet_evaluation.h"
@@ -43,6 +44,93 @@ TEST_CASE("puppet ik rejects bad set-ups", "[puppet]") {
   CHECK_FALSE(ik->set_free(std::vector<int>{3, 3}));
   CHECK_FALSE(ik->set_free(std::vector<int>{sk.joint_count()}));
   CHECK(ik->set_free(std::vector<int>{3, 4}));
+  // An example start must give every controlled joint a rotation.
+  IkFill short_example;
+  short_example.controlled = {3, 4};
+  short_example.examples = {{Eigen::Quaterniond::Identity()}};
+  const auto rejected = PuppetIk::create(sk, 1.0, short_example);
+  REQUIRE_FALSE(rejected.ok());
+  CHECK(rejected.error().find("example 0") != std::string::npos);
+}
+
+TEST_CASE("puppet ik: the displacement weight turns the limb before the trunk", "[puppet]") {
+  const test::PuppetFixture& f = puppet_rig();
+  const Skeleton& sk = f.rig.skeleton;
+  const double d = bind_diagonal(sk);
+  // The left finger reaches for a point that the spine alone, or the shoulder and elbow, could bring it to.
+  Pose pose = bind_pose(sk);
+  Matrix4dVector world;
+  Pose reached = pose;
+  reached.local[3].rotation = Eigen::Quaterniond(Eigen::AngleAxisd(0.6, Eigen::Vector3d::UnitZ()));
+  reached.local[4].rotation = Eigen::Quaterniond(Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitZ()));
+  forward_kinematics(sk, reached, world);
+  const IkTarget targets[] = {{6, world[6].block<3, 1>(0, 3), 1.0}};
+  std::vector<Eigen::Quaterniond> reference;
+  for (const Trs& t : pose.local) reference.push_back(t.rotation);
+  const auto spine_turn = [&](double weight, double* max_error) {
+    auto ik = PuppetIk::create(sk, d, IkFill{});
+    REQUIRE(ik.ok());
+    REQUIRE(ik->set_free(std::vector<int>{1, 3, 4}));
+    Pose p = pose;
+    IkOptions o{.max_iterations = 80, .regularization = 1e-4};
+    o.displacement_weight = weight;
+    *max_error = ik->solve(p, reference, targets, o).max_error;
+    return Eigen::AngleAxisd(p.local[1].rotation).angle();
+  };
+  double uniform_error = 1, weighted_error = 1;
+  const double uniform = spine_turn(0.0, &uniform_error);
+  const double weighted = spine_turn(150.0, &weighted_error);
+  CHECK(uniform_error < 1e-2);
+  CHECK(weighted_error < 1e-2);
+  // The spine carries the head, chest and both arms: it turns less when a radian of it costs what it moves.
+  CHECK(uniform > 0.05);
+  CHECK(weighted < 0.75 * uniform);  // 0.14 vs 0.22 rad
+}
+
+TEST_CASE("puppet ik: example starts escape where the descent stalls, and cost nothing on a reach",
+          "[puppet]") {
+  const test::PuppetFixture& f = puppet_rig();
+  const Skeleton& sk = f.rig.skeleton;
+  const double d = bind_diagonal(sk);
+  // Only the left shoulder is free and the finger must point the other way (the arm turned 180 degrees
+  // about z): from the bind pose the residual lies along the arm, every turn of the shoulder is
+  // perpendicular to it, so the descent finds no step. An example pose near the answer gets there.
+  Pose pose = bind_pose(sk);
+  Matrix4dVector world;
+  Pose turned = pose;
+  turned.local[3].rotation = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitZ()));
+  forward_kinematics(sk, turned, world);
+  const IkTarget targets[] = {{6, world[6].block<3, 1>(0, 3), 1.0}};
+  std::vector<Eigen::Quaterniond> reference;
+  for (const Trs& t : pose.local) reference.push_back(t.rotation);
+  IkFill fill;
+  fill.controlled = {3, 4};
+  fill.examples = {
+      {Eigen::Quaterniond::Identity(), Eigen::Quaterniond::Identity()},
+      {Eigen::Quaterniond(Eigen::AngleAxisd(2.6, Eigen::Vector3d::UnitZ())), Eigen::Quaterniond::Identity()}};
+  auto ik = PuppetIk::create(sk, d, fill);
+  REQUIRE(ik.ok());
+  REQUIRE(ik->set_free(std::vector<int>{3}));
+  IkOptions without{.max_iterations = 40, .regularization = 1e-6};
+  without.example_starts = 0;
+  Pose stalled = pose;
+  CHECK(ik->solve(stalled, reference, targets, without).max_error > 0.1);
+  IkOptions with = without;
+  with.example_starts = 2;
+  Pose escaped = pose;
+  const IkResult r = ik->solve(escaped, reference, targets, with);
+  CHECK(r.max_error < 1e-3);
+  CHECK((ik->world()[6].block<3, 1>(0, 3) - targets[0].position).norm() / d < 1e-3);
+  // A reach the descent makes (within example_threshold) returns what it would without examples.
+  Pose near_turned = pose;
+  near_turned.local[3].rotation = Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()));
+  forward_kinematics(sk, near_turned, world);
+  const IkTarget near_targets[] = {{6, world[6].block<3, 1>(0, 3), 1.0}};
+  Pose a = pose, b = pose;
+  ik->solve(a, reference, near_targets, without);
+  const IkResult rb = ik->solve(b, reference, near_targets, with);
+  CHECK(rb.max_error < with.example_threshold);
+  CHECK(same_pose(a, b));
 }
 
 TEST_CASE("puppet session rejects a plan of another rig and unknown methods", "[puppet]") {

@@ -1,0 +1,348 @@
+#include "render/part_housings.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <numbers>
+#include <unordered_map>
+
+#include "core/rig/transform.h"
+
+namespace tangible::render {
+namespace {
+
+using Eigen::Isometry3d;
+using Eigen::Vector3d;
+
+// A convex primitive in its own frame; `to_local` maps piece mm to that frame.
+struct Shape {
+  enum Kind { kBox, kCylinderX, kSphere } kind = kBox;
+  Isometry3d to_local = Isometry3d::Identity();
+  Vector3d lo = Vector3d::Zero(), hi = Vector3d::Zero();  // box corners
+  double x0 = 0, x1 = 0, radius = 0;                        // cylinder along local x / sphere radius
+
+  // Signed distance, mm (exact for each primitive; < 0 inside).
+  double distance(const Vector3d& piece_point) const {
+    const Vector3d p = to_local * piece_point;
+    switch (kind) {
+      case kBox: {
+        const Vector3d q = (lo - p).cwiseMax(p - hi);
+        return q.cwiseMax(0.0).norm() + std::min(q.maxCoeff(), 0.0);
+      }
+      case kCylinderX: {
+        const double dx = std::max(x0 - p.x(), p.x() - x1);
+        const double dr = std::hypot(p.y(), p.z()) - radius;
+        return std::hypot(std::max(dx, 0.0), std::max(dr, 0.0)) + std::min(std::max(dx, dr), 0.0);
+      }
+      case kSphere: return p.norm() - radius;
+    }
+    return 0;
+  }
+  Eigen::AlignedBox3d bounds() const {
+    Eigen::AlignedBox3d local;
+    if (kind == kBox) local = Eigen::AlignedBox3d(lo, hi);
+    else if (kind == kCylinderX) local = Eigen::AlignedBox3d(Vector3d(x0, -radius, -radius), Vector3d(x1, radius, radius));
+    else local = Eigen::AlignedBox3d(Vector3d::Constant(-radius), Vector3d::Constant(radius));
+    const Isometry3d to_piece = to_local.inverse();
+    Eigen::AlignedBox3d out;
+    for (int c = 0; c < 8; ++c) out.extend(to_piece * local.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
+    return out;
+  }
+};
+
+Shape box(const Vector3d& lo, const Vector3d& hi, const Isometry3d& frame = Isometry3d::Identity()) {
+  Shape s;
+  s.kind = Shape::kBox;
+  s.to_local = frame.inverse();
+  s.lo = lo;
+  s.hi = hi;
+  return s;
+}
+// Cylinder along the +x axis of `frame`.
+Shape cylinder(double x0, double x1, double radius, const Isometry3d& frame = Isometry3d::Identity()) {
+  Shape s;
+  s.kind = Shape::kCylinderX;
+  s.to_local = frame.inverse();
+  s.x0 = x0;
+  s.x1 = x1;
+  s.radius = radius;
+  return s;
+}
+Shape sphere(const Vector3d& centre, double radius) {
+  Shape s;
+  s.kind = Shape::kSphere;
+  s.to_local = Isometry3d(Eigen::Translation3d(-centre));
+  s.radius = radius;
+  return s;
+}
+
+// A frame whose x, y, z axes are the given columns (right-handed, orthonormal) at `origin`.
+Isometry3d frame_of(const Vector3d& origin, const Vector3d& x, const Vector3d& y, const Vector3d& z) {
+  Isometry3d f = Isometry3d::Identity();
+  f.linear().col(0) = x;
+  f.linear().col(1) = y;
+  f.linear().col(2) = z;
+  f.translation() = origin;
+  return f;
+}
+
+// The solid: union of `adds` minus union of `cuts`.
+struct Solid {
+  std::vector<Shape> adds, cuts;
+  std::vector<HousingPocket> pockets;
+
+  double value(const Vector3d& p) const {
+    double inside = std::numeric_limits<double>::infinity();
+    for (const Shape& s : adds) inside = std::min(inside, s.distance(p));
+    double cut = std::numeric_limits<double>::infinity();
+    for (const Shape& s : cuts) cut = std::min(cut, s.distance(p));
+    return std::max(inside, -cut);
+  }
+
+  // A box pocket: `frame` at the floor centre, +z out; the cut runs 2 mm past the opening.
+  void box_pocket(const std::string& name, const Isometry3d& frame, double w, double h, double depth) {
+    cuts.push_back(box(Vector3d(-w / 2, -h / 2, 0), Vector3d(w / 2, h / 2, depth + 2.0), frame));
+    pockets.push_back({name, false, frame, Vector3d(w, h, depth)});
+  }
+  void round_pocket(const std::string& name, const Isometry3d& frame, double diameter, double depth) {
+    // cylinder() runs along local x: turn the pocket's +z onto it.
+    const Isometry3d along = frame * Eigen::AngleAxisd(-std::numbers::pi / 2, Vector3d::UnitY());
+    cuts.push_back(cylinder(0.0, depth + 2.0, diameter / 2, along));
+    pockets.push_back({name, true, frame, Vector3d(diameter, diameter, depth)});
+  }
+};
+
+// Marching tetrahedra over the Kuhn subdivision of a regular grid (six tetrahedra per cube around its main
+// diagonal; neighbouring cubes share their face triangles), so the surface is closed and every edge has
+// exactly two triangles. Grid values within kClear of 0 are moved to +kClear so that no surface vertex lands
+// on a grid point (which would make zero-area triangles); the grid is offset by a fraction of a cell so that
+// no axis-aligned face at a multiple of 0.1 mm lies on a grid plane.
+PartMesh surface_of(const Solid& solid, double cell) {
+  constexpr double kClear = 1e-3;  // mm
+  Eigen::AlignedBox3d bounds;
+  for (const Shape& s : solid.adds) bounds.extend(s.bounds());
+  const Vector3d origin = bounds.min() - Vector3d::Constant(1.5 * cell - 0.0371);
+  const Eigen::Vector3i n = ((bounds.max() - origin) / cell).array().ceil().cast<int>() + 2;
+  auto index = [&](int i, int j, int k) { return (static_cast<int64_t>(k) * n.y() + j) * n.x() + i; };
+  auto point = [&](int64_t g) {
+    const int64_t i = g % n.x(), j = (g / n.x()) % n.y(), k = g / (static_cast<int64_t>(n.x()) * n.y());
+    return Vector3d(origin.x() + i * cell, origin.y() + j * cell, origin.z() + k * cell);
+  };
+  std::vector<double> f(static_cast<size_t>(n.x()) * n.y() * n.z());
+  for (int k = 0; k < n.z(); ++k)
+    for (int j = 0; j < n.y(); ++j)
+      for (int i = 0; i < n.x(); ++i) {
+        double v = solid.value(point(index(i, j, k)));
+        if (std::abs(v) < kClear) v = kClear;
+        f[index(i, j, k)] = v;
+      }
+
+  PartMesh mesh;
+  std::unordered_map<uint64_t, uint32_t> edge_vertex;
+  std::vector<Vector3d> positions;
+  auto vertex_on = [&](int64_t a, int64_t b) {
+    if (a > b) std::swap(a, b);
+    const uint64_t key = static_cast<uint64_t>(a) * static_cast<uint64_t>(f.size()) + static_cast<uint64_t>(b);
+    auto [it, fresh] = edge_vertex.try_emplace(key, static_cast<uint32_t>(positions.size()));
+    if (fresh) {
+      // Bisection on the solid itself (not the linear blend of the two samples: max/min of distances is
+      // not linear near a pocket, the blend would move walls), kept 1 % of the edge away from its ends.
+      const Vector3d pa = point(a), pb = point(b);
+      double lo = 0, hi = 1;  // the sign of f[a] at lo, of f[b] at hi
+      for (int it = 0; it < 20; ++it) {
+        const double mid = 0.5 * (lo + hi);
+        double v = solid.value(pa + mid * (pb - pa));
+        if (std::abs(v) < kClear) v = kClear;
+        ((v < 0) == (f[a] < 0) ? lo : hi) = mid;
+      }
+      const double t = std::clamp(0.5 * (lo + hi), 0.01, 0.99);
+      positions.push_back(pa + t * (pb - pa));
+    }
+    return it->second;
+  };
+  std::vector<uint32_t>& tri = mesh.indices;
+  // Adds triangle (a, b, c), flipped if needed so that its normal points from `in` to `out`.
+  auto emit = [&](uint32_t a, uint32_t b, uint32_t c, const Vector3d& in, const Vector3d& out) {
+    const Vector3d normal = (positions[b] - positions[a]).cross(positions[c] - positions[a]);
+    if (normal.dot(out - in) >= 0) tri.insert(tri.end(), {a, b, c});
+    else tri.insert(tri.end(), {a, c, b});
+  };
+  constexpr int kPerm[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+  const int64_t step[3] = {1, n.x(), static_cast<int64_t>(n.x()) * n.y()};
+  for (int k = 0; k + 1 < n.z(); ++k)
+    for (int j = 0; j + 1 < n.y(); ++j)
+      for (int i = 0; i + 1 < n.x(); ++i) {
+        const int64_t c0 = index(i, j, k);
+        bool any_in = false, any_out = false;
+        for (int c = 0; c < 8; ++c) {
+          const double v = f[c0 + (c & 1 ? step[0] : 0) + (c & 2 ? step[1] : 0) + (c & 4 ? step[2] : 0)];
+          (v < 0 ? any_in : any_out) = true;
+        }
+        if (!any_in || !any_out) continue;
+        for (const auto& perm : kPerm) {
+          int64_t t[4];
+          t[0] = c0;
+          t[1] = t[0] + step[perm[0]];
+          t[2] = t[1] + step[perm[1]];
+          t[3] = t[2] + step[perm[2]];
+          int in[4], out[4], ni = 0, no = 0;
+          for (int v = 0; v < 4; ++v) (f[t[v]] < 0 ? in[ni++] : out[no++]) = v;
+          if (ni == 0 || no == 0) continue;
+          Vector3d in_c = Vector3d::Zero(), out_c = Vector3d::Zero();
+          for (int v = 0; v < ni; ++v) in_c += point(t[in[v]]) / ni;
+          for (int v = 0; v < no; ++v) out_c += point(t[out[v]]) / no;
+          if (ni == 1 || no == 1) {
+            const int apex = ni == 1 ? in[0] : out[0];
+            const int* others = ni == 1 ? out : in;
+            emit(vertex_on(t[apex], t[others[0]]), vertex_on(t[apex], t[others[1]]),
+                 vertex_on(t[apex], t[others[2]]), in_c, out_c);
+          } else {  // two in (a, b), two out (c, d): the quad ac, ad, bd, bc
+            const uint32_t ac = vertex_on(t[in[0]], t[out[0]]), ad = vertex_on(t[in[0]], t[out[1]]);
+            const uint32_t bd = vertex_on(t[in[1]], t[out[1]]), bc = vertex_on(t[in[1]], t[out[0]]);
+            emit(ac, ad, bd, in_c, out_c);
+            emit(ac, bd, bc, in_c, out_c);
+          }
+        }
+      }
+
+  // Area-weighted vertex normals (for drawing; the STL writer uses face normals).
+  std::vector<Vector3d> normals(positions.size(), Vector3d::Zero());
+  for (size_t t = 0; t < tri.size(); t += 3) {
+    const Vector3d nrm = (positions[tri[t + 1]] - positions[tri[t]]).cross(positions[tri[t + 2]] - positions[tri[t]]);
+    for (int v = 0; v < 3; ++v) normals[tri[t + v]] += nrm;
+  }
+  mesh.positions.reserve(positions.size());
+  for (size_t v = 0; v < positions.size(); ++v) {
+    mesh.positions.push_back(positions[v].cast<float>());
+    const double len = normals[v].norm();
+    mesh.normals.push_back(len > 0 ? Eigen::Vector3f((normals[v] / len).cast<float>()) : Eigen::Vector3f::UnitX());
+    mesh.tones.push_back(PartTone::kBody);
+  }
+  return mesh;
+}
+
+HousingPiece piece(const std::string& name, const Solid& solid, double cell) {
+  return HousingPiece{name, surface_of(solid, cell), solid.pockets};
+}
+
+std::string file_stem(const std::string& name) {
+  std::string out;
+  for (char c : name) out += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_') ? c : '_';
+  return out;
+}
+
+using F = HousingFits;
+
+}  // namespace
+
+std::vector<HousingPiece> joint_housings(const PartDimensions& dims, double cell) {
+  const double P = dims.joint_inlet_to_pivot, O = dims.joint_pivot_to_outlet;
+  const Vector3d X = Vector3d::UnitX(), Y = Vector3d::UnitY(), Z = Vector3d::UnitZ();
+  const double half_sensor = F::kSensorSide / 2, plate = half_sensor + 1.2;  // sensor plates: 1.2 mm rim
+  std::vector<HousingPiece> out;
+
+  // Cap: the inlet socket; the twist magnet in its +x face, 0.5 mm from the sensor chip of the inlet half.
+  Solid cap;
+  cap.adds.push_back(cylinder(0.0, 4.0, 8.5));
+  cap.round_pocket("magnet twist1", frame_of(Vector3d(4.0 - F::kMagnetDepth, 0, 0), Y, Z, X), F::kMagnetDiameter,
+                   F::kMagnetDepth);
+  out.push_back(piece("joint_inlet_cap", cap, cell));
+
+  // Inlet half: the board bay across the axis (x in [6, 22.4]), then the fork of hinge A.
+  Solid in;
+  const double bay_x0 = 6.0, bay_x1 = P - half_sensor - 0.3;  // 0.3 mm short of the +z sensor pocket
+  const double bay_y = F::kBoardLength / 2 + 2.0, bay_z = F::kBoardWidth / 2 + 2.0;
+  in.adds.push_back(box(Vector3d(bay_x0, -bay_y, -bay_z), Vector3d(bay_x1, bay_y, bay_z)));
+  // Twist sensor in the -x face, chip towards the cap (2 mm away: the chip stands 1.5 mm proud).
+  in.box_pocket("sensor twist1", frame_of(Vector3d(bay_x0 + F::kSensorDepth, 0, 0), Z, Y, -X), F::kSensorSide,
+                F::kSensorSide, F::kSensorDepth);
+  // Board: slides in from +y; 1.2 mm wall to the twist sensor, 1.0 mm behind it.
+  const double board_x0 = bay_x0 + F::kSensorDepth + 1.2;
+  in.box_pocket("board", frame_of(Vector3d(board_x0 + F::kBoardThickness / 2, bay_y - F::kBoardLength, 0), X, -Z, Y),
+                F::kBoardThickness, F::kBoardWidth, F::kBoardLength);
+  // Hinge A cheeks (inner faces at z = +-8.5); the +z one is the sensor plate, chip towards the cross's magnet.
+  in.adds.push_back(box(Vector3d(bay_x1, -4.5, -12.5), Vector3d(P + 4.5, 4.5, -8.5)));
+  in.adds.push_back(box(Vector3d(bay_x1, -plate, 8.5), Vector3d(P + plate, plate, 12.5)));
+  in.box_pocket("sensor bend_a", frame_of(Vector3d(P, 0, 8.5 + F::kSensorDepth), X, -Y, -Z), F::kSensorSide,
+                F::kSensorSide, F::kSensorDepth);
+  out.push_back(piece("joint_inlet_half", in, cell));
+
+  // Cross: hinge A arm along z (to +-6.5), hinge B arm along y (to +-11.5); magnets in the +z and +y ends.
+  Solid cross;
+  const Isometry3d along_z(Eigen::AngleAxisd(-std::numbers::pi / 2, Y)), along_y(Eigen::AngleAxisd(std::numbers::pi / 2, Z));
+  cross.adds.push_back(box(Vector3d::Constant(-4.0), Vector3d::Constant(4.0)));
+  cross.adds.push_back(cylinder(-6.5, 6.5, 4.5, along_z));
+  cross.adds.push_back(cylinder(-11.5, 11.5, 4.5, along_y));
+  cross.round_pocket("magnet bend_a", frame_of(Vector3d(0, 0, 6.5 - F::kMagnetDepth), X, Y, Z), F::kMagnetDiameter,
+                     F::kMagnetDepth);
+  cross.round_pocket("magnet bend_b", frame_of(Vector3d(0, 11.5 - F::kMagnetDepth, 0), Z, X, Y), F::kMagnetDiameter,
+                     F::kMagnetDepth);
+  out.push_back(piece("joint_cross", cross, cell));
+
+  // Outlet half: hinge B cheeks (inner faces at y = +-13.5, clear of the inlet half's plates), the +y one the
+  // sensor plate; then the plate, tube and outlet plug.
+  Solid o;
+  o.adds.push_back(box(Vector3d(-4.5, -17.5, -4.5), Vector3d(plate + 0.5, -13.5, 4.5)));
+  o.adds.push_back(box(Vector3d(-plate, 13.5, -plate), Vector3d(plate, 17.5, plate)));
+  o.box_pocket("sensor bend_b", frame_of(Vector3d(0, 13.5 + F::kSensorDepth, 0), X, Z, -Y), F::kSensorSide,
+               F::kSensorSide, F::kSensorDepth);
+  o.adds.push_back(box(Vector3d(plate, -17.5, -6.0), Vector3d(plate + 3.0, 17.5, 6.0)));
+  o.adds.push_back(cylinder(plate + 3.0, O - 4.6, 7.5));
+  o.adds.push_back(cylinder(O - 4.6, O, 6.0));
+  out.push_back(piece("joint_outlet_half", o, cell));
+  return out;
+}
+
+Result<HousingPiece> splitter_housing(const SplitterType& type, const PartDimensions& dims, double cell) {
+  const std::string what = "splitter type '" + type.name + "'";
+  if (type.outlet_directions.empty()) return Error{what + ": no outlets"};
+  if (type.outlet_twists.size() != type.outlet_directions.size())
+    return Error{what + ": " + std::to_string(type.outlet_directions.size()) + " outlet directions but " +
+                 std::to_string(type.outlet_twists.size()) + " twists"};
+  for (size_t k = 0; k < type.outlet_directions.size(); ++k) {
+    const Vector3d& d = type.outlet_directions[k];
+    if (!d.allFinite() || std::abs(d.norm() - 1.0) > 1e-6)
+      return Error{what + ": outlet " + std::to_string(k + 1) + ": direction is not a unit vector"};
+    if (d.x() < -0.3)
+      return Error{what + ": outlet " + std::to_string(k + 1) + ": direction points back into the inlet"};
+  }
+  // The board bay's side: of eight directions around the axis (-z first), one no outlet points to.
+  Vector3d side = Vector3d::Zero();
+  for (int a = 0; a < 8 && side.isZero(); ++a) {
+    const double t = -std::numbers::pi / 2 + a * std::numbers::pi / 4;
+    const Vector3d n(0, std::cos(t), std::sin(t));
+    bool free = true;
+    for (const Vector3d& d : type.outlet_directions) free = free && d.dot(n) <= 1e-6;
+    if (free) side = n;
+  }
+  if (side.isZero())
+    return Error{what + ": its outlets leave no side of the hub free for the board bay (a DIY splitter has at most "
+                        "three outlets, all on one side of a plane through the axis)"};
+
+  const double hub = dims.splitter_inlet_to_centre, arm = dims.splitter_centre_to_outlet;
+  Solid s;
+  s.adds.push_back(cylinder(0.0, 5.0, 8.5));
+  s.adds.push_back(cylinder(5.0, hub - 8.0, 7.5));
+  s.adds.push_back(sphere(Vector3d(hub, 0, 0), 10.0));
+  for (const Vector3d& d : type.outlet_directions) {
+    const Isometry3d frame = Eigen::Translation3d(hub, 0, 0) * from_two_vectors(Vector3d::UnitX(), d);
+    s.adds.push_back(cylinder(6.0, arm - 4.6, 7.0, frame));
+    s.adds.push_back(cylinder(arm - 4.6, arm, 6.0, frame));
+  }
+  // Bay frame: origin at the hub, axes (x, m, side); its top 8.7 mm from the axis, clear of the 8.5 mm
+  // sockets of the children; the board lies flat in it and slides in along +m.
+  const Vector3d m = side.cross(Vector3d::UnitX());
+  const Isometry3d bay = frame_of(Vector3d(hub, 0, 0), Vector3d::UnitX(), m, side);
+  const double wall = 1.2, top = 8.7, half_m = F::kBoardLength / 2 + 1.0;
+  const double a0 = -hub, a1 = a0 + F::kBoardWidth + 2 * wall;
+  s.adds.push_back(box(Vector3d(a0, -half_m - 1.4, top), Vector3d(a1, half_m, top + F::kBoardThickness + 2 * wall), bay));
+  s.box_pocket("board",
+               bay * frame_of(Vector3d((a0 + a1) / 2, half_m - F::kBoardLength, top + wall + F::kBoardThickness / 2),
+                              Vector3d::UnitX(), -Vector3d::UnitZ(), Vector3d::UnitY()),
+               F::kBoardWidth, F::kBoardThickness, F::kBoardLength);
+  return piece("splitter_" + file_stem(type.name), s, cell);
+}
+
+}  // namespace tangible::render

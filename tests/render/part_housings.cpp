@@ -1,0 +1,312 @@
+// The printable DIY bodies, checked on the STL files as written: closed and consistently wound, outlet axes
+// as in the kit file, pocket sizes as in the table of docs/hardware-diy.md ("Printing the parts").
+#include "render/part_housings.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <numbers>
+#include <tuple>
+
+#include "io/kit_json.h"
+#include "io/stl_write.h"
+#include "test_support.h"
+
+using namespace tangible;
+using namespace tangible::render;
+
+namespace {
+
+using Triangle = std::array<Eigen::Vector3f, 3>;
+
+// Reads a binary STL back (what a slicer sees).
+std::vector<Triangle> read_stl(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  REQUIRE(in);
+  char header[80];
+  uint32_t count = 0;
+  in.read(header, 80);
+  in.read(reinterpret_cast<char*>(&count), 4);
+  REQUIRE(std::filesystem::file_size(path) == 84 + 50ull * count);
+  std::vector<Triangle> tris(count);
+  int disagreeing = 0;
+  for (Triangle& t : tris) {
+    float r[12];
+    uint16_t attribute = 0;
+    in.read(reinterpret_cast<char*>(r), sizeof r);
+    in.read(reinterpret_cast<char*>(&attribute), 2);
+    for (int v = 0; v < 3; ++v) t[v] = Eigen::Vector3f(r[3 + 3 * v], r[4 + 3 * v], r[5 + 3 * v]);
+    const Eigen::Vector3f n(r[0], r[1], r[2]);
+    disagreeing += n.dot((t[1] - t[0]).cross(t[2] - t[0])) > 0 ? 0 : 1;
+  }
+  REQUIRE(in);
+  CHECK(disagreeing == 0);  // the stored normals agree with the winding
+  return tris;
+}
+
+struct Closure {
+  int triangles = 0, edges = 0;
+  int bad_edges = 0;       // an undirected edge not used exactly once each way
+  int degenerate = 0;      // repeated vertex or area below 1e-8 mm^2
+  double volume_mm3 = 0;   // signed: > 0 when wound counter-clockwise seen from outside
+};
+
+// Welds vertices by exact position (the file's floats) and counts each directed edge.
+Closure closure(const std::vector<Triangle>& tris) {
+  std::map<std::tuple<float, float, float>, int> ids;
+  auto id = [&](const Eigen::Vector3f& p) {
+    return ids.try_emplace({p.x(), p.y(), p.z()}, static_cast<int>(ids.size())).first->second;
+  };
+  std::map<std::pair<int, int>, int> directed;
+  Closure c;
+  c.triangles = static_cast<int>(tris.size());
+  for (const Triangle& t : tris) {
+    const int a = id(t[0]), b = id(t[1]), d = id(t[2]);
+    const double area = 0.5 * (t[1] - t[0]).cast<double>().cross((t[2] - t[0]).cast<double>()).norm();
+    if (a == b || b == d || a == d || area < 1e-8) ++c.degenerate;
+    ++directed[{a, b}];
+    ++directed[{b, d}];
+    ++directed[{d, a}];
+    c.volume_mm3 += t[0].cast<double>().dot(t[1].cast<double>().cross(t[2].cast<double>())) / 6.0;
+  }
+  for (const auto& [edge, n] : directed) {
+    if (edge.first > edge.second && directed.count({edge.second, edge.first})) continue;  // counted once
+    ++c.edges;
+    const auto back = directed.find({edge.second, edge.first});
+    if (n != 1 || back == directed.end() || back->second != 1) ++c.bad_edges;
+  }
+  return c;
+}
+
+// Distance along `dir` from `from` to the nearest triangle (Moller-Trumbore), or infinity.
+double ray_hit(const std::vector<Triangle>& tris, const Eigen::Vector3d& from, const Eigen::Vector3d& dir) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const Triangle& t : tris) {
+    const Eigen::Vector3d a = t[0].cast<double>(), e1 = t[1].cast<double>() - a, e2 = t[2].cast<double>() - a;
+    const Eigen::Vector3d p = dir.cross(e2);
+    const double det = e1.dot(p);
+    if (std::abs(det) < 1e-12) continue;
+    const Eigen::Vector3d s = from - a;
+    const double u = s.dot(p) / det;
+    if (u < 0 || u > 1) continue;
+    const Eigen::Vector3d q = s.cross(e1);
+    const double v = dir.dot(q) / det;
+    if (v < 0 || u + v > 1) continue;
+    const double d = e2.dot(q) / det;
+    if (d > 1e-9 && d < best) best = d;
+  }
+  return best;
+}
+
+struct Measured {
+  double width = 0, height = 0, depth = 0, floor = 0, rim = 0;
+  double opening_clear = 0;  // from the pocket's middle out through the opening to the next surface
+};
+
+// Measures a pocket in the mesh from its frame only (position and axes, not its size): walls by rays from
+// the middle, the floor by a ray down, the rim by a ray coming in just outside the pocket's side.
+Measured measure(const std::vector<Triangle>& tris, const HousingPocket& k, double guess_depth) {
+  const Eigen::Isometry3d& F = k.frame;
+  const Eigen::Vector3d mid = F * Eigen::Vector3d(0, 0, guess_depth / 2);
+  const Eigen::Vector3d X = F.linear().col(0), Y = F.linear().col(1), Z = F.linear().col(2);
+  Measured m;
+  if (k.cylinder) {
+    double sum = 0;
+    for (int i = 0; i < 12; ++i) {
+      const double t = 2 * std::numbers::pi * (i + 0.37) / 12;
+      sum += ray_hit(tris, mid, std::cos(t) * X + std::sin(t) * Y);
+    }
+    m.width = m.height = 2 * sum / 12;
+  } else {
+    m.width = ray_hit(tris, mid, X) + ray_hit(tris, mid, -X);
+    m.height = ray_hit(tris, mid, Y) + ray_hit(tris, mid, -Y);
+  }
+  const double floor = guess_depth / 2 - ray_hit(tris, mid, -Z);  // z of the floor in the frame
+  const double beside = m.width / 2 + 0.5;  // a cell away from the rim edge (MT bevels convex edges)
+  const Eigen::Vector3d outside = F * Eigen::Vector3d(beside, 0, guess_depth + 3.0);
+  const double rim = guess_depth + 3.0 - ray_hit(tris, outside, -Z);
+  m.depth = rim - floor;
+  m.floor = floor;
+  m.rim = rim;
+  m.opening_clear = ray_hit(tris, mid, Z);
+  return m;
+}
+
+std::filesystem::path write(const HousingPiece& p, const std::filesystem::path& dir) {
+  const std::filesystem::path path = dir / (p.name + ".stl");
+  const Status s = io::write_stl(path.string(), p.mesh.positions, p.mesh.indices, p.name);
+  REQUIRE(s.ok());
+  return path;
+}
+
+void check_closed(const std::vector<Triangle>& tris, const std::string& name) {
+  const Closure c = closure(tris);
+  INFO(name << ": " << c.triangles << " triangles, " << c.edges << " edges, volume " << c.volume_mm3 << " mm3");
+  CHECK(c.triangles > 100);
+  CHECK(c.bad_edges == 0);
+  CHECK(c.degenerate == 0);
+  CHECK(c.volume_mm3 > 0);
+  CHECK(3 * c.triangles == 2 * c.edges);  // closed: every edge has two triangles
+}
+
+// The DIY kit's bodies, made once for all the cases below (each takes about a second).
+const std::vector<HousingPiece>& diy_pieces();
+
+Kit diy_kit() {
+  Result<Kit> kit = io::read_kit((test::source_dir() / "assets/kits/diy.json").string());
+  REQUIRE(kit.ok());
+  return *kit;
+}
+
+const std::vector<HousingPiece>& diy_pieces() {
+  static const std::vector<HousingPiece> pieces = [] {
+    std::vector<HousingPiece> out = joint_housings();
+    for (const SplitterType& type : diy_kit().splitters) {
+      Result<HousingPiece> p = splitter_housing(type);
+      if (p.ok()) out.push_back(std::move(*p));
+    }
+    return out;
+  }();
+  return pieces;
+}
+
+}  // namespace
+
+TEST_CASE("part_housings: invalid kits and splitter types are errors naming the type", "[part_housings]") {
+  CHECK_FALSE(io::parse_kit("{\"format\": \"tangible-kit\"", "broken.json").ok());
+  CHECK_FALSE(io::read_kit((test::source_dir() / "assets/kits/no-such-kit.json").string()).ok());
+
+  SplitterType none{"none", 1, {}, {}};
+  Result<HousingPiece> r = splitter_housing(none);
+  REQUIRE_FALSE(r.ok());
+  CHECK(r.error().find("'none'") != std::string::npos);
+
+  SplitterType mismatched{"M", 1, {Eigen::Vector3d::UnitX()}, {}};
+  CHECK(splitter_housing(mismatched).error().find("twists") != std::string::npos);
+  SplitterType long_dir{"L", 1, {Eigen::Vector3d(2, 0, 0)}, {0.0}};
+  CHECK(splitter_housing(long_dir).error().find("unit vector") != std::string::npos);
+  SplitterType nan_dir{"N", 1, {Eigen::Vector3d(std::nan(""), 0, 0)}, {0.0}};
+  CHECK_FALSE(splitter_housing(nan_dir).ok());
+  SplitterType back{"B", 1, {-Eigen::Vector3d::UnitX()}, {0.0}};
+  CHECK(splitter_housing(back).error().find("back into the inlet") != std::string::npos);
+
+  // The paper's 5-way points to all four sides: no room for the DIY board.
+  Result<Kit> paper = io::read_kit((test::source_dir() / "assets/kits/default.json").string());
+  REQUIRE(paper.ok());
+  REQUIRE(paper->splitters.at(0).name == "5-way");
+  const Result<HousingPiece> five = splitter_housing(paper->splitters[0], {}, 1.0);
+  REQUIRE_FALSE(five.ok());
+  CHECK(five.error().find("'5-way'") != std::string::npos);
+  CHECK(five.error().find("board") != std::string::npos);
+}
+
+TEST_CASE("write_stl: unwritable folders and bad indices are errors naming the file", "[part_housings]") {
+  const std::filesystem::path dir = test::scratch_dir("stl_write_invalid");
+  const std::filesystem::path not_a_folder = dir / "file.txt";
+  std::ofstream(not_a_folder) << "x";
+  const std::vector<Eigen::Vector3f> p{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  const std::string bad_path = (not_a_folder / "part.stl").string();
+  const Status unwritable = io::write_stl(bad_path, p, {0, 1, 2});
+  REQUIRE_FALSE(unwritable.ok());
+  CHECK(unwritable.error().find(bad_path) != std::string::npos);
+  const Status out_of_range = io::write_stl((dir / "a.stl").string(), p, {0, 1, 3});
+  REQUIRE_FALSE(out_of_range.ok());
+  CHECK(out_of_range.error().find("a.stl") != std::string::npos);
+  CHECK_FALSE(io::write_stl((dir / "b.stl").string(), p, {0, 1}).ok());
+
+  // A valid triangle: 84 + 50 bytes, header never read as ASCII STL.
+  REQUIRE(io::write_stl((dir / "c.stl").string(), p, {0, 1, 2}, "solid looking header").ok());
+  CHECK(std::filesystem::file_size(dir / "c.stl") == 134);
+  std::ifstream in(dir / "c.stl", std::ios::binary);
+  char head[5];
+  in.read(head, 5);
+  CHECK(std::string(head, 5) != "solid");
+}
+
+TEST_CASE("part_housings: every written body is closed, consistently wound, of positive volume", "[part_housings]") {
+  const std::filesystem::path dir = test::scratch_dir("part_housings_closed");
+  const std::vector<HousingPiece>& pieces = diy_pieces();
+  REQUIRE(pieces.size() == 4 + 3);  // every DIY splitter type could be built
+  for (const HousingPiece& p : pieces) check_closed(read_stl(write(p, dir)), p.name);
+}
+
+TEST_CASE("part_housings: each splitter's outlet faces lie on the kit's outlet axes within 1 degree", "[part_housings]") {
+  const std::filesystem::path dir = test::scratch_dir("part_housings_outlets");
+  const PartDimensions dims;
+  const Eigen::Vector3d hub(dims.splitter_inlet_to_centre, 0, 0);
+  for (const SplitterType& type : diy_kit().splitters) {
+    const HousingPiece* p = nullptr;
+    for (const HousingPiece& q : diy_pieces())
+      if (q.name == "splitter_" + type.name) p = &q;
+    REQUIRE(p != nullptr);
+    const std::vector<Triangle> tris = read_stl(write(*p, dir));
+    // Flat faces whose plane lies splitter_centre_to_outlet from the hub: the outlets' end faces. Their
+    // normal is the outlet's axis, recovered from the geometry alone.
+    struct Face { Eigen::Vector3d normal_sum = Eigen::Vector3d::Zero(), centroid_sum = Eigen::Vector3d::Zero(); double area = 0; };
+    std::vector<Face> faces;
+    for (const Triangle& t : tris) {
+      const Eigen::Vector3d a = t[0].cast<double>(), b = t[1].cast<double>(), c = t[2].cast<double>();
+      const Eigen::Vector3d cross = (b - a).cross(c - a);
+      const double area = 0.5 * cross.norm();
+      if (area <= 0) continue;
+      const Eigen::Vector3d n = cross.normalized(), centroid = (a + b + c) / 3;
+      if (std::abs((centroid - hub).dot(n) - dims.splitter_centre_to_outlet) > 0.05) continue;
+      Face* into = nullptr;
+      for (Face& f : faces)
+        if (f.normal_sum.normalized().dot(n) > std::cos(2.0 * std::numbers::pi / 180)) into = &f;
+      if (!into) into = &faces.emplace_back();
+      into->normal_sum += area * n;
+      into->centroid_sum += area * centroid;
+      into->area += area;
+    }
+    std::vector<Eigen::Vector3d> axes;
+    for (const Face& f : faces)
+      if (f.area > 50.0) axes.push_back(f.normal_sum.normalized());  // an end face is ~113 mm^2 (6 mm radius)
+    INFO("splitter " << type.name);
+    REQUIRE(axes.size() == type.outlet_directions.size());
+    for (const Eigen::Vector3d& d : type.outlet_directions) {
+      double best = 180;
+      for (const Eigen::Vector3d& axis : axes)
+        best = std::min(best, std::acos(std::clamp(axis.dot(d.normalized()), -1.0, 1.0)) * 180 / std::numbers::pi);
+      INFO("outlet direction " << d.transpose() << ": nearest end-face normal " << best << " degrees");
+      CHECK(best < 1.0);
+    }
+  }
+}
+
+TEST_CASE("part_housings: pocket sizes in the mesh match the table of docs/hardware-diy.md", "[part_housings]") {
+  // The table "Pockets" of docs/hardware-diy.md: width x height x depth, mm.
+  struct Expected { double a, b, depth; int count; };
+  const std::map<std::string, Expected> table = {
+      {"board", {12.4, 38.4, 54.4, 4}},    // one per joint (inlet half) and per splitter (3 types)
+      {"sensor", {23.4, 23.4, 2.0, 3}},    // AS5600 module, one per joint angle
+      {"magnet", {6.2, 6.2, 2.6, 3}},      // diametric magnet 6 x 2.5
+  };
+  const std::filesystem::path dir = test::scratch_dir("part_housings_pockets");
+  const std::vector<HousingPiece>& pieces = diy_pieces();
+  REQUIRE(pieces.size() == 4 + 3);
+  std::map<std::string, int> seen;
+  for (const HousingPiece& p : pieces) {
+    const std::vector<Triangle> tris = read_stl(write(p, dir));
+    for (const HousingPocket& k : p.pockets) {
+      const std::string kind = k.name.substr(0, k.name.find(' '));
+      REQUIRE(table.count(kind) == 1);
+      const Expected& e = table.at(kind);
+      ++seen[kind];
+      const Measured m = measure(tris, k, e.depth);
+      INFO(p.name << " / " << k.name << ": measured " << m.width << " x " << m.height << " x " << m.depth
+                  << " (floor " << m.floor << ", rim " << m.rim << ")");
+      const double lateral_tol = k.cylinder ? 0.1 : 0.01;  // round pockets are polygons of the 0.5 mm grid
+      const double lo = std::min(m.width, m.height), hi = std::max(m.width, m.height);
+      CHECK(std::abs(lo - std::min(e.a, e.b)) < lateral_tol);
+      CHECK(std::abs(hi - std::max(e.a, e.b)) < lateral_tol);
+      CHECK(std::abs(m.depth - e.depth) < 0.01);
+      CHECK(m.opening_clear > e.depth / 2 + 0.5);  // open: nothing closes it at the rim
+    }
+  }
+  for (const auto& [kind, e] : table) CHECK(seen[kind] == e.count);
+}

@@ -53,7 +53,8 @@ run_ctest() {
   local status=0
   (cd "$dir" && ctest -j "$jobs" --no-tests=error --output-on-failure --output-junit ctest-junit.xml "$@") ||
     status=$?
-  python3 tests/check_test_count.py "$dir/ctest-junit.xml" "$dir" "${modules[@]}" || status=1
+  python3 tests/check_test_count.py ${TEST_SPEC:+"--spec=$TEST_SPEC"} "$dir/ctest-junit.xml" "$dir" "${modules[@]}" ||
+    status=1
   return $status
 }
 
@@ -79,7 +80,8 @@ echo "== AddressSanitizer + UndefinedBehaviorSanitizer build (clang): the librar
 # instrumentation). -g1: line tables only, enough for the sanitizers' stack traces.
 configure asan
 cmake --build build-asan -j "$jobs" --target test_core test_io test_hw test_render fuzz_decoder fuzz_gltf_import
-ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 run_ctest build-asan core io hw render -- \
+# Tests tagged [release] (algorithm results on corpus-sized data) are registered in the Release suite only.
+TEST_SPEC="~[release]" ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 run_ctest build-asan core io hw render -- \
   --timeout 900 -LE nosan
 
 echo "== short fuzz runs (libFuzzer): protocol decoder and glTF importer, 20 s each"

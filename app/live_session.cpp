@@ -72,6 +72,8 @@ Result<RecordingResult> export_takes(const Rig& rig, const Recorder& recorder, c
   result.out_path = out_path;
   result.keys_written = static_cast<int>(rep->keys_written);
   result.reduction_error_degrees = rep->max_rotation_error_degrees;
+  result.repairs = rep->repairs;
+  result.decompressed = rep->decompressed;
   for (const Take& t : recorder.takes()) result.gaps.insert(result.gaps.end(), t.gaps.begin(), t.gaps.end());
   return result;
 }

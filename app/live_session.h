@@ -60,6 +60,8 @@ struct RecordingResult {
   std::vector<uint64_t> data_messages;
   std::vector<uint64_t> part_keys;
   std::vector<std::string> notes;
+  std::vector<std::string> repairs;  // of the character's own content in the export (io AnimationExportReport)
+  std::string decompressed;          // "" unless the source was compressed (written uncompressed)
 };
 
 Result<RecordingResult> record_simulated_session(const SimulatedRecording& request);

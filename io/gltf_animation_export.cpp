@@ -111,7 +111,8 @@ void matrix_to_trs(json& node) {
 // The content the takes are added to: the character's file (repaired, `repairs` says how) or, for a rig
 // without a file, the rig as build_rig_gltf writes it. `joint_node`: #J node of each joint in it.
 Result<GltfBuilder> take_export_content(const Rig& rig, const std::string& out_name,
-                                        std::vector<int>& joint_node, std::vector<std::string>& repairs) {
+                                        std::vector<int>& joint_node, std::vector<std::string>& repairs,
+                                        std::string& decompressed) {
   const Skeleton& skel = rig.skeleton;
   if (rig.source_path.empty()) {
     auto built = build_rig_gltf(rig, out_name);
@@ -127,6 +128,18 @@ Result<GltfBuilder> take_export_content(const Rig& rig, const std::string& out_n
   auto repaired = repair_gltf_for_export(*source, *built);
   if (!repaired) return Error{repaired.error()};
   repairs = std::move(*repaired);
+  const GltfCompressionSummary& c = source->compression;
+  if (c.any()) {
+    decompressed = "written uncompressed: the source's";
+    if (c.draco_primitives > 0)
+      decompressed += " KHR_draco_mesh_compression (" + std::to_string(c.draco_primitives) + " primitive" +
+                      (c.draco_primitives == 1 ? ")" : "s)");
+    if (c.draco_primitives > 0 && c.meshopt_views > 0) decompressed += " and";
+    if (c.meshopt_views > 0)
+      decompressed += " EXT_meshopt_compression (" + std::to_string(c.meshopt_views) + " bufferView" +
+                      (c.meshopt_views == 1 ? ")" : "s)");
+    decompressed += " was decoded";
+  }
   joint_node = skel.gltf_nodes;
   for (int j = 0; j < skel.joint_count(); ++j)
     if (j >= static_cast<int>(joint_node.size()) || joint_node[j] < 0 ||
@@ -178,7 +191,7 @@ Result<AnimationExportReport> export_gltf_with_takes(const Rig& rig, const std::
 
   AnimationExportReport report;
   std::vector<int> joint_node;
-  auto content = take_export_content(rig, out_name, joint_node, report.repairs);
+  auto content = take_export_content(rig, out_name, joint_node, report.repairs, report.decompressed);
   if (!content) return Error{content.error()};
   GltfBuilder& built = *content;
   json& doc = built.doc;

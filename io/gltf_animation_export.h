@@ -44,6 +44,9 @@ struct AnimationExportReport {
   long long keys_written = 0;                // channel keys in the file
   double max_rotation_error_degrees = 0.0;   // largest error reduction introduced (0 without reduction)
   std::vector<std::string> repairs;          // what was fixed in the original content, one line each
+  // The source's compression, decoded and written uncompressed, e.g. "written uncompressed: the source's
+  // KHR_draco_mesh_compression (1 primitive) was decoded"; empty for an uncompressed source.
+  std::string decompressed;
 };
 
 // Inputs:  rig       the character; its file (rig.source_path, .glb or .gltf) is the content written out,

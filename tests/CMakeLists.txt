@@ -24,6 +24,13 @@ target_compile_definitions(tangible_test_main PUBLIC
   TANGIBLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   TANGIBLE_BINARY_DIR="${PROJECT_BINARY_DIR}")
 
+# The Catch2 test spec every module's tests are registered with: all of them, or in the sanitized build all
+# but those tagged [release].
+set(TANGIBLE_TEST_SPEC "")
+if(TANGIBLE_SANITIZE)
+  set(TANGIBLE_TEST_SPEC "~[release]")
+endif()
+
 # tangible_add_test_module(<module> <libraries...>): one executable from tests/<module>/*.cpp.
 function(tangible_add_test_module module)
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp)
@@ -42,7 +49,10 @@ function(tangible_add_test_module module)
   set_target_properties(test_${module} PROPERTIES UNITY_BUILD ${TANGIBLE_UNITY_BUILD} UNITY_BUILD_BATCH_SIZE 8)
   # Every test of the binary is registered (none filtered), so that tests/check_test_count.py can compare
   # what ctest ran with what the binary holds; a test that skips prints the marker of test_support.h.
-  catch_discover_tests(test_${module} TEST_PREFIX "${module}/"
+  # Tests tagged [release] check algorithm results on corpus-sized data (minutes under the sanitizers, and
+  # nothing there that the smaller tests do not run through): the sanitized build leaves them to the Release
+  # suite, and build.sh gives tests/check_test_count.py the same spec (TANGIBLE_TEST_SPEC).
+  catch_discover_tests(test_${module} TEST_PREFIX "${module}/" TEST_SPEC ${TANGIBLE_TEST_SPEC}
                        PROPERTIES ENVIRONMENT "TANGIBLE_TEST_TMP=${CMAKE_CURRENT_BINARY_DIR}/tmp"
                                   SKIP_REGULAR_EXPRESSION "TANGIBLE-TEST-SKIPPED")
 endfunction()

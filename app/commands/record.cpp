@@ -84,6 +84,8 @@ int run_record(RecordOptions& o) {
     std::printf(", reduction tolerance %.3f deg, max error %.3f deg", o.req.reduction_tolerance_degrees,
                 r->reduction_error_degrees);
   std::printf(")\n");
+  for (const std::string& line : r->repairs) std::printf("repaired: %s\n", line.c_str());
+  if (!r->decompressed.empty()) std::printf("%s\n", r->decompressed.c_str());
   if (!r->samples_path.empty()) std::printf("sample times: %s\n", r->samples_path.c_str());
   if (!r->journal_path.empty()) std::printf("journal: %s\n", r->journal_path.c_str());
   return 0;

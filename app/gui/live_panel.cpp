@@ -669,6 +669,10 @@ bool export_all_takes(LivePanelState& s, Workspace& ws, std::string* message) {
   std::snprintf(text, sizeof text, "exported %zu take(s), %lld of %lld keys", takes.size(), r->keys_written,
                 r->keys_recorded);
   *message = std::string(text) + " to " + s.export_path;
+  if (!r->repairs.empty())
+    *message += "; repaired " + std::to_string(r->repairs.size()) + " thing(s) of the source: " + r->repairs[0] +
+                (r->repairs.size() > 1 ? ", ..." : "");
+  if (!r->decompressed.empty()) *message += "; " + r->decompressed;
   if (!skipped.empty()) *message += "; not exported (no keys): " + skipped;
   return true;
 }

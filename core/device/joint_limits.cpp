@@ -6,9 +6,6 @@
 namespace tangible {
 
 namespace {
-Eigen::Matrix3d limits_rx(double t) {
-  return Eigen::AngleAxisd(t, Eigen::Vector3d::UnitX()).toRotationMatrix();
-}
 Eigen::Matrix3d limits_ry(double t) {
   return Eigen::AngleAxisd(t, Eigen::Vector3d::UnitY()).toRotationMatrix();
 }

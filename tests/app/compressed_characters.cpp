@@ -1,6 +1,6 @@
 // Issue 20: corpus characters compressed with the two common tools (versions pinned in
 // tests/validator/package.json) reduce to the plans of the uncompressed files, and their takes export as
-// uncompressed, validator-clean files with the original animations kept.
+// uncompressed, validator-clean files with the original animations kept, and `record` says so.
 //   - gltf-transform draco: KHR_draco_mesh_compression;
 //   - gltfpack -cc: EXT_meshopt_compression + KHR_mesh_quantization. gltfpack also resamples animations at
 //     30 Hz and quantizes their keys by default, which changes the sample poses themselves (the Wolf's plan
@@ -90,6 +90,7 @@ TEST_CASE("compressed corpus characters reduce like the uncompressed ones and ex
                                              " --simulate --seconds 2 -o " + test::quote(take));
       INFO(r.output);
       REQUIRE(r.status == 0);
+      CHECK(r.output.find("written uncompressed: the source's " + c.extension) != std::string::npos);
       test::check_gltf_validator_clean(take);
       auto take_doc = io::load_gltf_document(take.string());
       REQUIRE(take_doc.ok());

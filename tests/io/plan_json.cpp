@@ -161,7 +161,7 @@ TEST_CASE("plan_json: sha256 of known strings", "[plan_json]") {
 }
 
 TEST_CASE("plan_json: a corpus plan round-trips and the independent checker recomputes its errors",
-          "[plan_json][corpus]") {
+          "[plan_json][corpus][release]") {
   TANGIBLE_REQUIRE_CORPUS();
   for (const char* model :
        {"KhronosFox/Fox.glb", "QuaterniusHorse/Horse.glb", "RiggedFigure/RiggedFigure.glb"}) {
@@ -232,7 +232,7 @@ TEST_CASE("plan_json: a corpus plan round-trips and the independent checker reco
 }
 
 TEST_CASE("reduce: on corpus rigs a bigger kit does no worse and spare joints are placed",
-          "[reduction][corpus]") {
+          "[reduction][corpus][release]") {
   TANGIBLE_REQUIRE_CORPUS();
   io::ImportOptions io_opts;
   io_opts.load_mesh = true;

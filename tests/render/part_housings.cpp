@@ -227,14 +227,30 @@ TEST_CASE("write_stl: unwritable folders and bad indices are errors naming the f
   CHECK(std::string(head, 5) != "solid");
 }
 
-TEST_CASE("part_housings: every written body is closed, consistently wound, of positive volume", "[part_housings]") {
+// The three cases on the 0.5 mm bodies take minutes under the sanitizers: the sanitized build runs the
+// same meshing on a 2 mm grid instead (the next case), the Release suite both.
+TEST_CASE("part_housings: on a coarse 2 mm grid every written body is still closed", "[part_housings]") {
+  const std::filesystem::path dir = test::scratch_dir("part_housings_coarse");
+  std::vector<HousingPiece> pieces = joint_housings({}, 2.0);
+  for (const SplitterType& type : diy_kit().splitters) {
+    Result<HousingPiece> p = splitter_housing(type, {}, 2.0);
+    REQUIRE(p.ok());
+    pieces.push_back(std::move(*p));
+  }
+  REQUIRE(pieces.size() == 4 + 3);
+  for (const HousingPiece& p : pieces) check_closed(read_stl(write(p, dir)), p.name);
+}
+
+TEST_CASE("part_housings: every written body is closed, consistently wound, of positive volume",
+          "[part_housings][release]") {
   const std::filesystem::path dir = test::scratch_dir("part_housings_closed");
   const std::vector<HousingPiece>& pieces = diy_pieces();
   REQUIRE(pieces.size() == 4 + 3);  // every DIY splitter type could be built
   for (const HousingPiece& p : pieces) check_closed(read_stl(write(p, dir)), p.name);
 }
 
-TEST_CASE("part_housings: each splitter's outlet faces lie on the kit's outlet axes within 1 degree", "[part_housings]") {
+TEST_CASE("part_housings: each splitter's outlet faces lie on the kit's outlet axes within 1 degree",
+          "[part_housings][release]") {
   const std::filesystem::path dir = test::scratch_dir("part_housings_outlets");
   const PartDimensions dims;
   const Eigen::Vector3d hub(dims.splitter_inlet_to_centre, 0, 0);
@@ -278,7 +294,8 @@ TEST_CASE("part_housings: each splitter's outlet faces lie on the kit's outlet a
   }
 }
 
-TEST_CASE("part_housings: pocket sizes in the mesh match the table of docs/hardware-diy.md", "[part_housings]") {
+TEST_CASE("part_housings: pocket sizes in the mesh match the table of docs/hardware-diy.md",
+          "[part_housings][release]") {
   // The table "Pockets" of docs/hardware-diy.md: width x height x depth, mm.
   struct Expected { double a, b, depth; int count; };
   const std::map<std::string, Expected> table = {

@@ -193,7 +193,7 @@ TEST_CASE("pose interpolators keep the controlled joints at the device's rotatio
   }
 }
 
-TEST_CASE("pose interpolators are continuous along a path", "[pose_interpolator]") {
+TEST_CASE("pose interpolators are continuous along a path", "[pose_interpolator][release]") {
   const PoseSpaceFixture f = make_pose_space_fixture(40, 5, 25, 5);
   // The method's own continuity, on the fixture's smooth sample rotations (every joint filled).
   const PoseSpaceSamples s = fixture_samples(f, {PoseSpaceValues::kSample, PoseSpaceFill::kAll});
@@ -211,7 +211,8 @@ TEST_CASE("pose interpolators are continuous along a path", "[pose_interpolator]
   }
 }
 
-TEST_CASE("pose interpolators are continuous on the default (refit) sample data", "[pose_interpolator]") {
+TEST_CASE("pose interpolators are continuous on the default (refit) sample data",
+          "[pose_interpolator][release]") {
   // Refit values can change steeply between samples (they compensate for rigid bones), so only the
   // shrinking of the largest jump is required here, not a small absolute bound.
   const PoseSpaceFixture f = make_pose_space_fixture(40, 5, 25, 5);

@@ -40,7 +40,7 @@ TEST_CASE("evaluate_pose_space rejects what it cannot measure", "[pose_space_eva
 }
 
 TEST_CASE("evaluate_pose_space: interpolation beats rigid on a smooth pose family",
-          "[pose_space_evaluation]") {
+          "[pose_space_evaluation][release]") {
   const auto f = make_pose_space_fixture(40, 5, 30, 21);
   const Result<PoseSpaceEvalReport> r = evaluate_pose_space(f.plan, f.rig);
   REQUIRE(r.ok());

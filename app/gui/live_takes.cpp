@@ -1,0 +1,276 @@
+#include "app/gui/live_takes.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+
+#include "app/gui/live_widgets.h"
+#include "app/gui/take_journal_recovery.h"
+#include "app/gui/ui_script.h"
+#include "app/live_session.h"
+#include "io/gltf_animation_export.h"
+#include "io/take_journal.h"
+
+namespace tangible::app {
+
+Status ensure_journal(LivePanelState& s) {
+  if (s.journal || s.journal_path.empty() || !s.recorder) return {};
+  std::error_code ec;
+  std::filesystem::create_directories(std::filesystem::path(s.journal_path).parent_path(), ec);
+  auto w = io::TakeJournalWriter::create(s.journal_path, s.recorder->joint_count(), s.recorder->root_count(),
+                                         s.recorder->snapshot());
+  if (!w.ok()) return Error{w.error()};
+  s.journal = std::make_unique<io::TakeJournalWriter>(std::move(w.value()));
+  s.recorder->drain_events();  // the snapshot holds them
+  return {};
+}
+
+// Hands the recorder's pending events to the journal (edits outside a live take: keys, renames).
+void flush_journal(LivePanelState& s) {
+  if (!s.recorder || !s.recorder->has_pending_events()) return;
+  if (Status st = ensure_journal(s); !st) {
+    s.message = st.error();
+    return;
+  }
+  if (s.journal)
+    if (Status st = s.journal->append(s.recorder->drain_events()); !st) s.message = st.error();
+}
+
+// The takes a crashed session left in this character's journal (once per character).
+void recover_takes_once(LivePanelState& s) {
+  if (s.recovery_checked || !s.recorder) return;
+  s.recovery_checked = true;
+  auto n = recover_journal_takes(*s.recorder, s.journal_path);
+  if (!n.ok())
+    s.message = n.error();
+  else if (*n > 0)
+    s.message = "recovered " + std::to_string(*n) + " take(s) from " + s.journal_path;
+}
+
+namespace {
+
+// Record take / Key / Stop.
+void draw_record_buttons(LivePanelState& s, Workspace& ws) {
+  Recorder& rec = *s.recorder;
+  const Take* current = rec.recording() ? rec.find_take(rec.current_take()) : nullptr;
+  if (rec.recording()) {
+    ImGui::TextColored(ImVec4(1, 0.3f, 0.3f, 1), "REC %.1f s, %zu keys", current ? current->duration() : 0.0,
+                       current ? current->keys.size() : size_t(0));
+    ImGui::SameLine();
+    if (ImGui::Button("Stop")) {
+      if (s.session) {
+        const Status st = s.session->end_take(s.source == LiveSource::kVirtual ? s.clock : device_clock(s));
+        if (!st) s.message = st.error();
+      } else {
+        rec.end_take();
+      }
+      flush_journal(s);
+    }
+    return;
+  }
+  const std::string why = record_blocked_reason(s, ws);
+  if (!why.empty()) ImGui::BeginDisabled();
+  if (ImGui::Button("Record take")) {
+    const bool virtual_device = s.source == LiveSource::kVirtual;
+    auto id = s.session->begin_take("", virtual_device ? s.clock : device_clock(s), virtual_device);
+    if (id.ok())
+      s.selected_take = *id, s.playing = false;
+    else
+      s.message = id.error();
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Key (K)") ||
+      (why.empty() && ImGui::IsKeyPressed(75 /* GLFW_KEY_K */, false) && !ImGui::GetIO().WantTextInput)) {
+    const Take* sel = rec.find_take(s.selected_take);
+    // Keys go into the selected keyframe take, or a new one.
+    if (!sel || sel->mode != TakeMode::kKeyframe) {
+      auto id = rec.begin_take("", TakeMode::kKeyframe);
+      if (id.ok()) s.selected_take = *id, s.keyframe_cursor = 0;
+      rec.end_take();
+    }
+    const LivePose& live = s.session->live();
+    TakeKey key;
+    key.time = s.keyframe_cursor;
+    key.rotations.resize(rec.joint_count());
+    for (int j = 0; j < rec.joint_count(); ++j) key.rotations[j] = live.pose().local[j].rotation;
+    for (int r : live.roots()) key.root_translations.push_back(live.pose().local[r].translation);
+    const Status st = rec.insert_key(s.selected_take, std::move(key));
+    char text[64];
+    std::snprintf(text, sizeof text, "key at %.2f s", s.keyframe_cursor);
+    s.message = st ? text : st.error();
+    if (st) s.keyframe_cursor += s.keyframe_step;
+    flush_journal(s);
+  }
+  if (!why.empty()) {
+    ImGui::EndDisabled();
+    // Never greyed out silently: the reason beside the buttons (a running script reads it).
+    text_disabled_beside("(" + why + ")");
+    if (ScriptRegistry& r = script_registry(); r.active()) r.publish("live.record_why", why);
+  }
+}
+
+// The take's time slider with its gaps drawn over it in red.
+void draw_take_timeline(LivePanelState& s, const Take& take) {
+  float t = (float)s.play_time;
+  const float duration = (float)std::max(take.duration(), 0.01);
+  if (ImGui::SliderFloat("time", &t, 0.0f, duration, "%.2f s")) {
+    s.play_time = t;
+    s.playing = false;
+  }
+  const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
+  const float width = ImGui::CalcItemWidth();
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+  for (const TakeGap& g : take.gaps) {
+    const float a = lo.x + width * std::clamp((float)g.start / duration, 0.0f, 1.0f);
+    const float b = lo.x + width * std::clamp((float)g.end / duration, 0.0f, 1.0f);
+    draw->AddRectFilled(ImVec2(a, hi.y - 4), ImVec2(std::max(b, a + 2), hi.y), IM_COL32(230, 60, 50, 255));
+  }
+  if (!take.gaps.empty()) {
+    text_wrapped_coloured(ImVec4(1, 0.5f, 0.4f, 1), std::to_string(take.gaps.size()) +
+                                                        " gap(s) without device samples longer than 100 ms");
+    if (ImGui::IsItemHovered()) {
+      std::string tip;
+      for (const TakeGap& g : take.gaps) {
+        char line[96];
+        std::snprintf(line, sizeof line, "%.2f-%.2f s:", g.start, g.end);
+        tip += line;
+        for (const std::string& p : g.parts) tip += " " + p;
+        tip += "\n";
+      }
+      ImGui::SetTooltip("%s", tip.c_str());
+    }
+  }
+  ImGui::SameLine();
+  if (ImGui::Button(s.playing ? "Pause" : "Play")) s.playing = !s.playing;
+}
+
+void draw_take_list(LivePanelState& s) {
+  Recorder& rec = *s.recorder;
+  ImGui::TextUnformatted("Takes");
+  for (const Take& t : rec.takes()) {
+    char label[200];
+    std::snprintf(label, sizeof label, "%s  (%s, %zu keys, %.1f s)##%d", t.name.c_str(),
+                  t.mode == TakeMode::kKeyframe ? "keys" : "continuous", t.keys.size(), t.duration(), t.id);
+    if (ImGui::Selectable(label, t.id == s.selected_take)) {
+      s.selected_take = t.id;
+      std::snprintf(s.rename_buffer, sizeof s.rename_buffer, "%s", t.name.c_str());
+    }
+  }
+  const Take* sel = rec.find_take(s.selected_take);
+  if (!sel || rec.recording()) return;
+  ImGui::InputText("name", s.rename_buffer, sizeof s.rename_buffer);
+  ImGui::SameLine();
+  if (ImGui::Button("Rename")) {
+    const Status st = rec.rename_take(sel->id, s.rename_buffer);
+    s.message = st ? "renamed" : st.error();
+  }
+  draw_take_timeline(s, *sel);
+  // Nearest key to the cursor, for deletion.
+  int nearest = -1;
+  double best = 1e9;
+  for (int k = 0; k < (int)sel->keys.size(); ++k)
+    if (std::abs(sel->keys[k].time - s.play_time) < best)
+      best = std::abs(sel->keys[k].time - s.play_time), nearest = k;
+  if (nearest >= 0) {
+    ImGui::Text("nearest key %d at %.2f s", nearest, sel->keys[nearest].time);
+    ImGui::SameLine();
+    if (ImGui::Button("Delete key")) {
+      const Status st = rec.delete_key(sel->id, nearest);
+      s.message = st ? "key deleted" : st.error();
+    }
+  }
+  if (ImGui::Button("Delete take")) {
+    (void)rec.delete_take(sel->id);
+    s.selected_take = -1;
+  }
+}
+
+void draw_export(LivePanelState& s, Workspace& ws) {
+  ImGui::Separator();
+  ImGui::InputText("export to", s.export_path, sizeof s.export_path);
+  item_tooltip(s.export_path);  // the whole path: the field shows its start only
+  ImGui::SliderFloat("key reduction", &s.reduce_tolerance, 0.0f, 2.0f,
+                     s.reduce_tolerance > 0 ? "%.2f deg" : "off: every key");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip(
+        "Keys that linear interpolation between the kept keys reproduces within this many degrees are\n"
+        "dropped (default %.2f: the driven bones stay within 0.5 degrees of the plan). 0 keeps every key.",
+        kDefaultKeyToleranceDegrees);
+  if (ImGui::Button("Export takes as glTF") && ws.has_character()) {
+    std::string message;
+    export_all_takes(s, ws, &message);
+    s.message = message;
+  }
+}
+
+}  // namespace
+
+void draw_takes(LivePanelState& s, Workspace& ws) {
+  draw_record_buttons(s, ws);
+  draw_take_list(s);
+  draw_export(s, ws);
+  flush_journal(s);
+}
+
+void discard_takes(LivePanelState& s) {
+  if (!s.recorder) return;
+  if (Status st = discard_journal_takes(*s.recorder, s.journal, s.journal_path); !st) s.message = st.error();
+  s.exported.clear();
+  s.selected_take = -1;
+  s.playing = false;
+}
+
+int unexported_take_count(const LivePanelState& s) {
+  if (!s.recorder) return 0;
+  int n = 0;
+  for (const Take& t : s.recorder->takes()) {
+    auto it = s.exported.find(t.id);
+    n += it == s.exported.end() || it->second != t.keys.size();
+  }
+  return n;
+}
+
+bool export_all_takes(LivePanelState& s, Workspace& ws, std::string* message) {
+  if (!ws.has_character() || !s.recorder) {
+    *message = "no character open: nothing to export";
+    return false;
+  }
+  std::vector<Take> takes;
+  std::string skipped;
+  for (const Take& t : s.recorder->takes()) {
+    if (t.keys.empty())
+      skipped += (skipped.empty() ? "" : ", ") + ("'" + t.name + "'");
+    else if (s.recorder->recording() && t.id == s.recorder->current_take())
+      skipped += (skipped.empty() ? "" : ", ") + ("'" + t.name + "' (still recording)");
+    else
+      takes.push_back(t);
+  }
+  if (takes.empty()) {
+    *message = skipped.empty() ? "no takes to export" : "nothing exported: no keys in " + skipped;
+    return false;
+  }
+  io::AnimationExportOptions opt;
+  opt.reduction_tolerance_degrees = s.reduce_tolerance;
+  std::error_code ec;
+  std::filesystem::create_directories(std::filesystem::path(s.export_path).parent_path(), ec);
+  auto r = io::export_gltf_with_takes(ws.rig(), takes, s.export_path, opt);
+  if (!r.ok()) {
+    *message = r.error();
+    return false;
+  }
+  for (const Take& t : takes) s.exported[t.id] = t.keys.size();
+  char text[160];
+  std::snprintf(text, sizeof text, "exported %zu take(s), %lld of %lld keys", takes.size(), r->keys_written,
+                r->keys_recorded);
+  *message = std::string(text) + " to " + s.export_path;
+  if (!r->repairs.empty())
+    *message += "; repaired " + std::to_string(r->repairs.size()) + " thing(s) of the source: " + r->repairs[0] +
+                (r->repairs.size() > 1 ? ", ..." : "");
+  if (!r->decompressed.empty()) *message += "; " + r->decompressed;
+  if (!skipped.empty()) *message += "; not exported (no keys): " + skipped;
+  return true;
+}
+
+}  // namespace tangible::app

@@ -21,9 +21,20 @@ struct Track {
   std::vector<Eigen::Vector4d> values;
 };
 
+// A clip's morph-weight animation of one MorphGroup (glTF channel path "weights").
+struct WeightTrack {
+  int group = -1;  // into SkinnedMesh::morphs
+  Interpolation interpolation = Interpolation::kLinear;
+  std::vector<double> times;  // #K strictly increasing key times, seconds
+  // #K * #T values key-major (LINEAR, STEP), or 3 * #K * #T (CUBICSPLINE: in-tangents, values, out-tangents
+  // of a key, each #T long, as in glTF's output accessor); #T = the group's target count.
+  std::vector<float> values;
+};
+
 struct Clip {
   std::string name;             // unique within a rig; unnamed clips get "clip<N>"
   std::vector<Track> tracks;
+  std::vector<WeightTrack> weight_tracks;  // empty when the clip animates no blend shape
   std::vector<double> key_times;  // sorted distinct key times over all tracks, seconds
   double duration = 0.0;          // largest key time, seconds (clips play from t = 0)
 };

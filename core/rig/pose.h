@@ -10,6 +10,8 @@ namespace tangible {
 
 struct Pose {
   std::vector<Trs> local;  // #J local transforms
+  // #M morph-target weights in channel order (morph_targets.h), or empty: every channel at its default.
+  std::vector<float> weights{};
 };
 
 // A sample pose: a keyframe of a clip, used by the reduction and by pose-space interpolation.

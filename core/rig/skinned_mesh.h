@@ -16,6 +16,8 @@
 
 #include <Eigen/Core>
 
+#include "core/rig/morph_targets.h"
+
 namespace tangible {
 
 inline constexpr int kMaxInfluences = 8;  // two glTF JOINTS_n/WEIGHTS_n sets
@@ -75,9 +77,11 @@ struct SkinnedMesh {
   std::vector<uint32_t> indices;  // triangle list, 3 per triangle, each < #V
   std::vector<MeshPart> parts;
   std::vector<MeshImage> images;  // referred to by MeshPart::base_color_image
+  std::vector<MorphGroup> morphs; // blend shapes, applied to the bind-space vertices before skinning
 
   int vertex_count() const { return static_cast<int>(positions.rows()); }
   int triangle_count() const { return static_cast<int>(indices.size() / 3); }
+  int morph_channel_count() const { return tangible::morph_channel_count(morphs); }
 };
 
 }  // namespace tangible

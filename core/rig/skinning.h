@@ -18,4 +18,12 @@ void linear_blend_skinning(const SkinnedMesh& mesh, const Matrix4dVector& skin,
                            Eigen::Matrix<float, Eigen::Dynamic, 3, Eigen::RowMajor>& positions,
                            Eigen::Matrix<float, Eigen::Dynamic, 3, Eigen::RowMajor>* normals);
 
+// The same, skinning given bind-space vertices instead of the mesh's own (e.g. morphed ones, morphing.h):
+// bind_positions and bind_normals #V x 3 (bind_normals may be null when normals is).
+void linear_blend_skinning(const SkinnedMesh& mesh, const Matrix4dVector& skin,
+                           const Eigen::Matrix<float, Eigen::Dynamic, 3, Eigen::RowMajor>& bind_positions,
+                           const Eigen::Matrix<float, Eigen::Dynamic, 3, Eigen::RowMajor>* bind_normals,
+                           Eigen::Matrix<float, Eigen::Dynamic, 3, Eigen::RowMajor>& positions,
+                           Eigen::Matrix<float, Eigen::Dynamic, 3, Eigen::RowMajor>* normals);
+
 }  // namespace tangible

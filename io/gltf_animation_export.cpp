@@ -149,6 +149,38 @@ Result<GltfBuilder> take_export_content(const Rig& rig, const std::string& out_n
   return built;
 }
 
+// #groups: the output node of each morph group (SkinnedMesh::morphs), which a weights channel targets: the
+// group's own node in the character's file; for a rig without a file, the nodes with a morphed mesh in the
+// order build_rig_gltf writes them (one per group, in group order). Fails when they do not match the rig.
+Status morph_group_nodes(const Rig& rig, const json& doc, const std::string& out_name, std::vector<int>& out) {
+  out.clear();
+  const auto& groups = rig.mesh.morphs;
+  if (groups.empty()) return {};
+  const json& nodes = doc.contains("nodes") ? doc["nodes"] : json::array();
+  const json& meshes = doc.contains("meshes") ? doc["meshes"] : json::array();
+  auto target_count = [&](int node) -> int {
+    if (node < 0 || node >= static_cast<int>(nodes.size()) || !nodes[node].contains("mesh")) return 0;
+    const size_t m = nodes[node]["mesh"].get<size_t>();
+    if (m >= meshes.size() || !meshes[m].contains("primitives") || meshes[m]["primitives"].empty()) return 0;
+    const json& prim = meshes[m]["primitives"][0];
+    return prim.contains("targets") ? static_cast<int>(prim["targets"].size()) : 0;
+  };
+  if (rig.source_path.empty()) {
+    for (int n = 0; n < static_cast<int>(nodes.size()); ++n)
+      if (target_count(n) > 0) out.push_back(n);
+  } else {
+    for (const MorphGroup& g : groups) out.push_back(g.gltf_node);
+  }
+  if (out.size() != groups.size())
+    return Error{out_name + ": the written content has " + std::to_string(out.size()) +
+                 " morphed mesh nodes, the character has " + std::to_string(groups.size()) + " morph groups"};
+  for (size_t g = 0; g < groups.size(); ++g)
+    if (target_count(out[g]) != static_cast<int>(groups[g].targets.size()))
+      return Error{out_name + ": morph group " + groups[g].name + ": node " + std::to_string(out[g]) +
+                   " does not instance a mesh with " + std::to_string(groups[g].targets.size()) + " targets"};
+  return {};
+}
+
 }  // namespace
 
 Result<AnimationExportReport> export_gltf_with_takes(const Rig& rig, const std::vector<Take>& takes,
@@ -170,7 +202,7 @@ Result<AnimationExportReport> export_gltf_with_takes(const Rig& rig, const std::
                      std::to_string(key.root_translations.size()) + " root translations, the skeleton has " +
                      std::to_string(joints) + " joints and " + std::to_string(roots.size()) + " roots"};
       if (key.partial) {
-        if (key.joints.empty() && key.root_translations.empty())
+        if (key.joints.empty() && key.root_translations.empty() && key.weights.empty())
           return Error{where + "a channel key of no channel"};
         if (key.rotations.size() != key.joints.size())
           return Error{where + std::to_string(key.rotations.size()) + " rotations for " +
@@ -183,6 +215,9 @@ Result<AnimationExportReport> export_gltf_with_takes(const Rig& rig, const std::
             return Error{where + "joint " + std::to_string(key.joints[i]) +
                          " is out of range or out of order (the skeleton has " + std::to_string(joints) + " joints)"};
       }
+      if (key.has_weights() && static_cast<int>(key.weights.size()) != rig.mesh.morph_channel_count())
+        return Error{where + std::to_string(key.weights.size()) + " morph weights, the character has " +
+                     std::to_string(rig.mesh.morph_channel_count())};
       if (k > 0 && !(key.time > t.keys[k - 1].time))
         return Error{out_name + ": take '" + t.name + "' key " + std::to_string(k) +
                      ": time does not increase"};
@@ -197,6 +232,8 @@ Result<AnimationExportReport> export_gltf_with_takes(const Rig& rig, const std::
   json& doc = built.doc;
   const std::vector<Eigen::Quaterniond> fold = fold_rotations(doc, json_node_parents(doc), skel, joint_node);
   for (int j = 0; j < joints; ++j) matrix_to_trs(doc["nodes"][joint_node[j]]);
+  std::vector<int> group_node;
+  if (Status st = morph_group_nodes(rig, doc, out_name, group_node); !st) return Error{st.error()};
 
   if (!doc.contains("animations")) doc["animations"] = json::array();
   json& animations = doc["animations"];
@@ -311,6 +348,33 @@ Result<AnimationExportReport> export_gltf_with_takes(const Rig& rig, const std::
         for (int c = 0; c < 3; ++c) values.push_back(static_cast<float>(pos(i)[c]));
       kept_of(kept, source, times, written, written_times);
       add_channel(joint_node[roots[r]], "translation", written, written_times, values, 3, source.size());
+    }
+    // Morph weights: one "weights" channel per group, on the node that instances its mesh; the take's
+    // weights key holds all #M channels, each group writes its own #T of them.
+    channel_times(kWeightsChannel, source, times);
+    const int nw = static_cast<int>(source.size());
+    for (size_t g = 0; g < rig.mesh.morphs.size() && nw > 0; ++g) {
+      const int first = first_morph_channel(rig.mesh.morphs, static_cast<int>(g));
+      const int count = static_cast<int>(rig.mesh.morphs[g].targets.size());
+      auto w = [&](int i, int t) { return static_cast<double>(take.keys[source[i]].weights[first + t]); };
+      std::vector<int> kept(nw);
+      for (int i = 0; i < nw; ++i) kept[i] = i;
+      if (reduce) {
+        auto within = [&](int a, int b, int k) {
+          const double u = (times[k] - times[a]) / static_cast<double>(times[b] - times[a]);
+          for (int t = 0; t < count; ++t)
+            if (std::abs((1 - u) * w(a, t) + u * w(b, t) - w(k, t)) > options.reduction_weight_tolerance)
+              return false;
+          return true;
+        };
+        kept = reduce_keys(nw, within);
+      }
+      std::vector<float> values;
+      values.reserve(kept.size() * count);
+      for (int i : kept)
+        for (int t = 0; t < count; ++t) values.push_back(static_cast<float>(w(i, t)));
+      kept_of(kept, source, times, written, written_times);
+      add_channel(group_node[g], "weights", written, written_times, values, 1, source.size());
     }
     json animation = {{"name", name}, {"channels", channels}, {"samplers", samplers}};
     if (!take.gaps.empty()) {  // stretches without genuine samples of a part (core/live/recorder.h TakeGap)

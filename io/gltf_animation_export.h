@@ -11,7 +11,8 @@
 // Each take becomes one animation: a rotation channel for every joint keyed in it and a translation channel
 // for every skeleton root (the user's root placement), each channel at its own keys (the keys that hold it:
 // full keys hold every channel, channel keys their own, core/live/recorder.h) with its own input accessor
-// (shared by channels keyed at the same times). Rotations are converted from the skeleton's local frame to
+// (shared by channels keyed at the same times), and a weights channel for every morph group (the node that
+// instances the group's mesh) when the take holds morph weights. Rotations are converted from the skeleton's local frame to
 // the node's own frame (undoing folded non-joint nodes), normalised and sign-aligned key to key;
 // interpolation is always LINEAR. Optional keyframe reduction, per channel, drops keys that linear
 // interpolation between the channel's kept keys reproduces within a stated tolerance; the achieved maximum
@@ -34,6 +35,8 @@ struct AnimationExportOptions {
   double reduction_tolerance_degrees = 0.0;
   // Root translations under reduction: allowed error as a fraction of the skeleton's bind diagonal.
   double reduction_translation_fraction = 1e-4;
+  // Morph weights under reduction: allowed error of every weight (weights span [0, 1]).
+  double reduction_weight_tolerance = 0.002;
   std::string generator = "Tangible";  // asset.generator of the written file
 };
 

@@ -15,7 +15,7 @@ namespace tangible::io {
 namespace {
 
 constexpr char kMagic[4] = {'T', 'G', 'J', '1'};
-constexpr uint32_t kVersion = 3;  // 2: gap records (kind 7); 3: channel keys; 1 and 2 are still read
+constexpr uint32_t kVersion = 4;  // 2: gap records (kind 7); 3: channel keys; 4: morph weights; 1-3 still read
 constexpr size_t kHeaderBytes = 16;
 constexpr uint32_t kMaxPayload = 256u << 20;  // 256 MB: anything larger is garbage
 constexpr int kMaxJoints = 65536;
@@ -69,7 +69,8 @@ std::vector<uint8_t> encode_payload(const RecorderEvent& e) {
   o.put<uint32_t>(static_cast<uint32_t>(e.keys.size()));
   for (const TakeKey& k : e.keys) {
     o.put<double>(k.time);
-    o.put<uint8_t>(static_cast<uint8_t>((k.partial ? 1 : 0) | (k.partial && !k.root_translations.empty() ? 2 : 0)));
+    o.put<uint8_t>(static_cast<uint8_t>((k.partial ? 1 : 0) | (k.partial && !k.root_translations.empty() ? 2 : 0) |
+                                        (k.has_weights() ? 4 : 0)));
     if (k.partial) {
       o.put<uint32_t>(static_cast<uint32_t>(k.joints.size()));
       for (int j : k.joints) o.put<uint32_t>(static_cast<uint32_t>(j));
@@ -82,6 +83,10 @@ std::vector<uint8_t> encode_payload(const RecorderEvent& e) {
     }
     for (const Eigen::Vector3d& t : k.root_translations)
       for (int i = 0; i < 3; ++i) o.put<float>(static_cast<float>(t[i]));
+    if (k.has_weights()) {
+      o.put<uint32_t>(static_cast<uint32_t>(k.weights.size()));
+      for (float w : k.weights) o.put<float>(w);
+    }
   }
   if (e.kind == RecorderEvent::Kind::kGap) {
     o.put<double>(e.gap.start);
@@ -132,7 +137,7 @@ bool decode_key(In& in, uint32_t version, int joints, int roots, TakeKey& k) {
   if (!in.get(k.time)) return false;
   uint8_t flags = 0;
   if (version >= 3 && !in.get(flags)) return false;
-  if (flags > 3 || (flags & 2 && !(flags & 1))) return false;
+  if (flags > (version >= 4 ? 7 : 3) || (flags & 2 && !(flags & 1))) return false;
   k.partial = flags & 1;
   size_t n = static_cast<size_t>(joints);
   if (k.partial) {
@@ -155,6 +160,13 @@ bool decode_key(In& in, uint32_t version, int joints, int roots, TakeKey& k) {
     k.root_translations.resize(roots);
     for (Eigen::Vector3d& t : k.root_translations)
       if (!decode_translation(in, t)) return false;
+  }
+  if (flags & 4) {
+    uint32_t count = 0;
+    if (!in.get(count) || count == 0 || count > (in.n - in.at) / 4) return false;
+    k.weights.resize(count);
+    for (float& w : k.weights)
+      if (!in.get(w)) return false;
   }
   return true;
 }

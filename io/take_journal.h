@@ -3,13 +3,15 @@
 // reads the journal back and replays it.
 //
 // Format (little-endian; docs in this header only):
-//   header  "TGJ1" u32 version(=3; 1 and 2 are read too) u32 joint_count u32 root_count
+//   header  "TGJ1" u32 version(=4; 1 to 3 are read too) u32 joint_count u32 root_count
 //   record  u32 payload_bytes  u32 crc32(payload)  payload
 //   payload u8 kind  i32 take  u8 mode  i32 key  u32 name_bytes name  u32 key_count  key_count x key
 //           gap records (kind 7, key_count 0) then: f64 start  f64 end  u32 parts  parts x (u32 bytes, label)
-//   key     version 3: f64 time  u8 flags (bit 0: a channel key, bit 1: it holds the roots' translations)
+//   key     versions 3, 4: f64 time  u8 flags (bit 0: a channel key, bit 1: it holds the roots' translations,
+//                      bit 2 (version 4): it holds the morph weights)
 //                      a channel key: u32 n  n x u32 joint (increasing); a full key: n = #J, joints 0..#J-1
 //                      n x f32[4] quaternion xyzw  (full key or bit 1) #roots x f32[3] translation
+//                      (bit 2) u32 m > 0  m x f32 weight
 //           versions 1, 2: f64 time  #J x f32[4] quaternion xyzw  #roots x f32[3] translation (full keys)
 // Every append is written with one write() and fsync()ed, so a crash leaves whole records plus at most one
 // partial record at the tail; the reader stops at the first record that is truncated or fails its CRC and

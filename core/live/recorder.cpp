@@ -12,6 +12,7 @@ namespace {
 constexpr double kSameTime = 1e-9;  // seconds: keys closer than this are the same key
 
 bool has_channel(const TakeKey& k, int joint) {
+  if (joint == kWeightsChannel) return k.has_weights();
   return joint == kRootChannel ? k.has_roots() : k.rotation_of(joint) != nullptr;
 }
 
@@ -20,6 +21,7 @@ void merge_key(TakeKey& into, const TakeKey& k) {
   if (!into.partial) {
     for (size_t i = 0; i < k.joints.size(); ++i) into.rotations[k.joints[i]] = k.rotations[i];
     if (!k.root_translations.empty()) into.root_translations = k.root_translations;
+    if (!k.weights.empty()) into.weights = k.weights;
     return;
   }
   TakeKey m;
@@ -38,6 +40,7 @@ void merge_key(TakeKey& into, const TakeKey& k) {
     }
   }
   m.root_translations = k.root_translations.empty() ? into.root_translations : k.root_translations;
+  m.weights = k.weights.empty() ? into.weights : k.weights;
   into = std::move(m);
 }
 
@@ -58,10 +61,11 @@ std::vector<int> channel_keys(const Take& take, int joint) {
   return out;
 }
 
-Recorder::Recorder(int joint_count, int root_count) : joint_count_(joint_count), root_count_(root_count) {}
+Recorder::Recorder(int joint_count, int root_count, int morph_count)
+    : joint_count_(joint_count), root_count_(root_count), morph_count_(morph_count) {}
 
-Recorder Recorder::for_skeleton(const Skeleton& skeleton) {
-  return Recorder(skeleton.joint_count(), static_cast<int>(skeleton.roots().size()));
+Recorder Recorder::for_skeleton(const Skeleton& skeleton, int morph_count) {
+  return Recorder(skeleton.joint_count(), static_cast<int>(skeleton.roots().size()), morph_count);
 }
 
 Take* Recorder::find(int take_id) {
@@ -89,12 +93,15 @@ void Recorder::emit(RecorderEvent e) {
 
 bool Recorder::fits(const TakeKey& k) const {
   if (!std::isfinite(k.time)) return false;
+  if (!k.weights.empty() && static_cast<int>(k.weights.size()) != morph_count_) return false;
+  for (float w : k.weights)
+    if (!std::isfinite(w)) return false;
   if (!k.partial)
     return k.joints.empty() && static_cast<int>(k.rotations.size()) == joint_count_ &&
            static_cast<int>(k.root_translations.size()) == root_count_;
   if (k.rotations.size() != k.joints.size()) return false;
   if (!k.root_translations.empty() && static_cast<int>(k.root_translations.size()) != root_count_) return false;
-  if (k.joints.empty() && k.root_translations.empty()) return false;  // a key of no channel
+  if (k.joints.empty() && k.root_translations.empty() && k.weights.empty()) return false;  // of no channel
   for (size_t i = 0; i < k.joints.size(); ++i)
     if (k.joints[i] < 0 || k.joints[i] >= joint_count_ || (i > 0 && k.joints[i] <= k.joints[i - 1])) return false;
   return true;
@@ -111,6 +118,7 @@ bool Recorder::apply(const RecorderEvent& e) {
       t.mode = e.mode;
       t.joint_count = joint_count_;
       t.root_count = root_count_;
+      t.morph_count = morph_count_;
       takes_.push_back(std::move(t));
       next_id_ = std::max(next_id_, e.take + 1);
       current_ = e.take;
@@ -206,6 +214,12 @@ Status Recorder::add_key(double time, const Pose& pose, const std::vector<int>& 
     if (roots[r] < 0 || roots[r] >= joint_count_) return Error{"recorder: root index out of range"};
     key.root_translations[r] = pose.local[roots[r]].translation;
   }
+  if (morph_count_ > 0 && !pose.weights.empty()) {
+    if (static_cast<int>(pose.weights.size()) != morph_count_)
+      return Error{"recorder: pose has " + std::to_string(pose.weights.size()) + " morph weights, expected " +
+                   std::to_string(morph_count_)};
+    key.weights = pose.weights;
+  }
   return add_key(std::move(key));
 }
 
@@ -214,8 +228,8 @@ Status Recorder::add_key(TakeKey key) {
   if (!std::isfinite(key.time) || key.time < 0) return Error{"recorder: key time must be finite and >= 0"};
   if (!fits(key))
     return Error{key.partial ? "recorder: channel key has joints out of order or range, or the wrong number of "
-                               "rotations or roots"
-                             : "recorder: key has the wrong number of joints or roots"};
+                               "rotations, roots or morph weights"
+                             : "recorder: key has the wrong number of joints, roots or morph weights"};
   Take* t = find(current_);
   if (t->mode == TakeMode::kContinuous && !t->keys.empty()) {
     if (!key.partial) {
@@ -226,6 +240,8 @@ Status Recorder::add_key(TakeKey key) {
       for (auto it = t->keys.rbegin(); it != t->keys.rend() && it->time > key.time + kSameTime; ++it) {
         if (!key.root_translations.empty() && it->has_roots())
           return Error{"recorder: continuous samples of the roots must come in time order"};
+        if (key.has_weights() && it->has_weights())
+          return Error{"recorder: continuous samples of the morph weights must come in time order"};
         for (int j : key.joints)
           if (it->rotation_of(j))
             return Error{"recorder: continuous samples of joint " + std::to_string(j) + " must come in time order"};
@@ -259,7 +275,7 @@ Status Recorder::insert_key(int take_id, TakeKey key) {
   if (!t) return Error{"recorder: no take " + std::to_string(take_id)};
   if (take_id == current_) return add_key(std::move(key));
   if (t->mode != TakeMode::kKeyframe) return Error{"recorder: keys can be inserted into keyframe takes only"};
-  if (!fits(key)) return Error{"recorder: key has the wrong number of joints or roots"};
+  if (!fits(key)) return Error{"recorder: key has the wrong number of joints, roots or morph weights"};
   if (!std::isfinite(key.time) || key.time < 0) return Error{"recorder: key time must be finite and >= 0"};
   RecorderEvent e;
   e.kind = RecorderEvent::Kind::kKeys;
@@ -348,7 +364,7 @@ std::vector<RecorderEvent> Recorder::snapshot() const {
 }
 
 void sample_take(const Take& take, double time, std::vector<Eigen::Quaterniond>& rotations,
-                 std::vector<Eigen::Vector3d>& root_translations) {
+                 std::vector<Eigen::Vector3d>& root_translations, std::vector<float>* weights) {
   if (take.keys.empty()) return;
   const auto& keys = take.keys;
   int joints = take.joint_count, roots = take.root_count;
@@ -389,6 +405,18 @@ void sample_take(const Take& take, double time, std::vector<Eigen::Quaterniond>&
     }
     const Eigen::Quaterniond& qa = *keys[a].rotation_of(j);
     rotations[j] = qa.slerp(weight(a, b), quat_align(*keys[b].rotation_of(j), qa)).normalized();
+  }
+  if (weights) {
+    int a = -1, b = -1;
+    bracket(kWeightsChannel, a, b);
+    if (a >= 0 || b >= 0) {
+      const std::vector<float>& wa = keys[a < 0 ? b : a].weights;
+      const std::vector<float>& wb = keys[b < 0 ? a : b].weights;
+      const double u = a < 0 || b < 0 ? 0.0 : weight(a, b);
+      weights->resize(wa.size());
+      for (size_t m = 0; m < wa.size() && m < wb.size(); ++m)
+        (*weights)[m] = static_cast<float>((1 - u) * wa[m] + u * wb[m]);
+    }
   }
   int a = -1, b = -1;
   bracket(kRootChannel, a, b);

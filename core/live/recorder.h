@@ -3,8 +3,9 @@
 //
 // Sections: TakeKey, Take -> RecorderEvent -> Recorder.
 //
-// A full key stores the full local pose that the user saw: the local rotation of every joint and the local
-// translation of every skeleton root (roots carry the user's root placement). A channel key (partial) stores
+// A full key stores the full local pose that the user saw: the local rotation of every joint, the local
+// translation of every skeleton root (roots carry the user's root placement) and, on a rig with blend shapes,
+// every morph weight (core/rig/morph_targets.h). A channel key (partial) stores
 // only some channels at its time: the device's continuous takes key each driven bone at its own part's
 // genuine DATA samples and the other bones at their own times (core/live/live_session.h, docs/takes.md),
 // so that every channel is keyed at the times its data is known. Frames are those of core/rig/skeleton.h. Core never touches files: the app drains events (drain_events) at least once per
@@ -38,15 +39,19 @@ struct TakeKey {
   std::vector<Eigen::Quaterniond> rotations;       // full: #J local rotations (unit); partial: #joints
   std::vector<Eigen::Vector3d> root_translations;  // #roots local translations, Skeleton::roots() order;
                                                    // a partial key may leave it empty (no root channel)
+  // #M morph weights in channel order (core/rig/morph_targets.h), or empty: the key holds no weights. The
+  // weights are one channel: a key holds all of them or none. Full keys of a rig with blend shapes hold them.
+  std::vector<float> weights;
   // false: a full key (every channel). true: a channel key holding the rotations of `joints` only
-  // (strictly increasing joint indices; rotations[i] is joints[i]'s) and the roots' translations when
-  // root_translations is not empty.
+  // (strictly increasing joint indices; rotations[i] is joints[i]'s), the roots' translations when
+  // root_translations is not empty and the weights when weights is not empty.
   bool partial = false;
   std::vector<int> joints;
 
   // The key's rotation of joint j, nullptr when it does not key that channel.
   const Eigen::Quaterniond* rotation_of(int j) const;
   bool has_roots() const { return !partial || !root_translations.empty(); }
+  bool has_weights() const { return !weights.empty(); }
 };
 
 // A stretch of a continuous take without genuine device samples for longer than the interpolation between
@@ -61,6 +66,7 @@ struct Take {
   std::string name;
   TakeMode mode = TakeMode::kContinuous;
   int joint_count = 0, root_count = 0;  // #J and #roots of its keys (set by the Recorder; 0: from the keys)
+  int morph_count = 0;                  // #M weights of its keys that hold weights (0: the rig has none)
   std::vector<TakeKey> keys;  // strictly increasing times (full keys, channel keys, or both)
   std::vector<TakeGap> gaps;  // continuous takes: in the order found; one per silent part, so gaps of
                               // different parts may overlap
@@ -68,8 +74,9 @@ struct Take {
 };
 
 // Keys of one channel: indices into take.keys of the keys holding joint j's rotation (joint >= 0) or
-// the roots' translations (joint == kRootChannel), in time order.
+// the roots' translations (joint == kRootChannel) or the morph weights (joint == kWeightsChannel), in time order.
 inline constexpr int kRootChannel = -1;
+inline constexpr int kWeightsChannel = -2;
 std::vector<int> channel_keys(const Take& take, int joint);
 
 // One change to the recorder. Replaying the events of a session in order rebuilds its takes exactly.
@@ -95,12 +102,14 @@ struct RecorderEvent {
 
 class Recorder {
  public:
-  // joint_count #J and root_count (Skeleton::roots().size()) fix the size of every key.
-  Recorder(int joint_count, int root_count);
-  static Recorder for_skeleton(const Skeleton& skeleton);
+  // joint_count #J, root_count (Skeleton::roots().size()) and morph_count #M (the rig's morph channels,
+  // SkinnedMesh::morph_channel_count()) fix the size of every key; full keys hold #M weights when #M > 0.
+  Recorder(int joint_count, int root_count, int morph_count = 0);
+  static Recorder for_skeleton(const Skeleton& skeleton, int morph_count = 0);
 
   int joint_count() const { return joint_count_; }
   int root_count() const { return root_count_; }
+  int morph_count() const { return morph_count_; }
 
   // Starts a take; returns its id. Fails when a take is already being recorded.
   Result<int> begin_take(const std::string& name, TakeMode mode);
@@ -114,6 +123,7 @@ class Recorder {
   // the rate). Channel keys (partial): each channel's keys in time order (a key of a channel earlier than
   // that channel's newest key is an error), every one kept.
   // Keyframe mode: adds (or replaces) a key at `time` (the timeline cursor).
+  // From a pose: its rotations, its roots' translations and, when #M > 0, pose.weights (#M; empty: none).
   Status add_key(double time, const Pose& pose, const std::vector<int>& roots);
   Status add_key(TakeKey key);
   // Continuous mode: records a gap in the samples of the take being recorded (times in take seconds).
@@ -150,6 +160,7 @@ class Recorder {
 
   int joint_count_ = 0;
   int root_count_ = 0;
+  int morph_count_ = 0;
   int next_id_ = 0;
   int current_ = -1;
   std::vector<Take> takes_;
@@ -158,9 +169,10 @@ class Recorder {
 
 // Local pose of take `take` at `time` seconds: each channel's keys interpolated linearly (slerp for
 // rotations, clamped to the channel's first and last key), written into `rotations` (#J) and
-// `root_translations` (#roots); a channel without keys keeps the value passed in (identity / zero when the
+// `root_translations` (#roots) and, when `weights` is given and the take has weights, `weights` (#M, lerped
+// and clamped the same way); a channel without keys keeps the value passed in (identity / zero when the
 // vectors come empty). For playback.
 void sample_take(const Take& take, double time, std::vector<Eigen::Quaterniond>& rotations,
-                 std::vector<Eigen::Vector3d>& root_translations);
+                 std::vector<Eigen::Vector3d>& root_translations, std::vector<float>* weights = nullptr);
 
 }  // namespace tangible

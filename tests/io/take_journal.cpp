@@ -233,3 +233,38 @@ TEST_CASE("take journal: channel keys round-trip, version 2 journals still read"
   CHECK(damaged->events.size() == 1);  // the take's start only
   CHECK(damaged->dropped_tail_bytes > 0);
 }
+
+TEST_CASE("take journal: morph weights round-trip in full and channel keys", "[take_journal][morph]") {
+  const std::string path = (test::scratch_dir("journal_weights") / "j.tgj").string();
+  Recorder rec(2, 1, 2);
+  REQUIRE(rec.begin_take("face", TakeMode::kContinuous).ok());
+  TakeKey full = make_key(0.0, 2, 1, 0.1);
+  full.weights = {0.25f, 0.75f};
+  REQUIRE(rec.add_key(full));
+  TakeKey only;
+  only.partial = true;
+  only.time = 0.02;
+  only.weights = {1.0f, 0.0f};
+  REQUIRE(rec.add_key(only));
+  auto w = io::TakeJournalWriter::create(path, 2, 1, rec.drain_events());
+  REQUIRE(w.ok());
+  auto back = io::read_take_journal(path);
+  REQUIRE(back.ok());
+  Recorder re(2, 1, 2);
+  int skipped = -1;
+  re.replay(back->events, &skipped);
+  CHECK(skipped == 0);
+  REQUIRE(re.takes().size() == 1);
+  const Take& t = re.takes()[0];
+  REQUIRE(t.keys.size() == 2);
+  CHECK(t.keys[0].weights == std::vector<float>{0.25f, 0.75f});
+  CHECK_FALSE(t.keys[0].partial);
+  CHECK(t.keys[1].partial);
+  CHECK(t.keys[1].joints.empty());
+  CHECK_FALSE(t.keys[1].has_roots());
+  CHECK(t.keys[1].weights == std::vector<float>{1.0f, 0.0f});
+  // A recorder of another morph count skips those keys instead of misreading them.
+  Recorder other(2, 1, 3);
+  other.replay(back->events, &skipped);
+  CHECK(skipped == 1);
+}

@@ -247,3 +247,57 @@ TEST_CASE("channel keys at one time merge, each channel plays back from its own 
   REQUIRE(back.takes().size() == 1);
   CHECK(channel_keys(back.takes()[0], 1) == std::vector<int>{1, 3});
 }
+
+TEST_CASE("morph weights: keys of the wrong size are rejected, the weights channel merges and plays back",
+          "[recorder][morph]") {
+  Recorder r(2, 1, 3);
+  REQUIRE(r.begin_take("face", TakeMode::kContinuous).ok());
+  TakeKey bad = make_key(0, 2, 1, 0);
+  bad.weights = {0.1f, 0.2f};  // 2 of 3
+  CHECK_FALSE(r.add_key(bad));
+  bad.weights = {0.1f, NAN, 0.3f};
+  CHECK_FALSE(r.add_key(bad));
+  Pose p;
+  p.local.resize(2);
+  p.weights = {1.0f};  // a pose with the wrong number of weights
+  CHECK_FALSE(r.add_key(0, p, {0}));
+
+  // A full key from a pose keeps its weights; a weights-only channel key overwrites them at its time, and
+  // a later one is interpolated to.
+  p.weights = {0.0f, 0.5f, 1.0f};
+  REQUIRE(r.add_key(0.0, p, {0}));
+  TakeKey w;
+  w.partial = true;
+  w.time = 0.0;
+  w.weights = {0.2f, 0.5f, 1.0f};
+  REQUIRE(r.add_key(w));
+  w.time = 1.0;
+  w.weights = {1.0f, 0.0f, 1.0f};
+  REQUIRE(r.add_key(w));
+  w.time = 0.5;  // earlier than the weights channel's newest key
+  CHECK_FALSE(r.add_key(w));
+  r.end_take();
+  const Take& t = r.takes().at(0);
+  CHECK(t.morph_count == 3);
+  REQUIRE(t.keys.size() == 2);
+  CHECK(t.keys[0].weights == std::vector<float>{0.2f, 0.5f, 1.0f});
+  CHECK(channel_keys(t, kWeightsChannel) == std::vector<int>{0, 1});
+  CHECK(channel_keys(t, 0) == std::vector<int>{0});
+  std::vector<Eigen::Quaterniond> rot;
+  std::vector<Eigen::Vector3d> tr;
+  std::vector<float> weights;
+  sample_take(t, 0.25, rot, tr, &weights);
+  REQUIRE(weights.size() == 3);
+  CHECK(weights[0] == Approx(0.4));
+  CHECK(weights[1] == Approx(0.375));
+  CHECK(weights[2] == Approx(1.0));
+  sample_take(t, 7.0, rot, tr, &weights);  // clamped to the channel's last key
+  CHECK(weights[0] == Approx(1.0));
+
+  // Without a morph count, keys with weights do not fit; a pose's weights are ignored.
+  Recorder plain(2, 1);
+  REQUIRE(plain.begin_take("x", TakeMode::kKeyframe).ok());
+  CHECK_FALSE(plain.add_key(w));
+  REQUIRE(plain.add_key(0.0, p, {0}));
+  CHECK(plain.takes()[0].keys[0].weights.empty());
+}

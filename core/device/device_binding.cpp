@@ -1,5 +1,6 @@
 #include "core/device/device_binding.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <map>
 #include <unordered_map>
@@ -30,7 +31,7 @@ std::string describe_physical(const Plan& plan, const PhysicalPart& p) {
 
 }  // namespace
 
-DeviceBinding bind_device(const Plan& plan, const std::vector<PhysicalPart>& physical) {
+DeviceBinding bind_device(const Plan& plan, const std::vector<PhysicalPart>& physical, const BindOptions& options) {
   DeviceBinding out;
   const int n = static_cast<int>(plan.parts.size());
   out.part_ids.assign(n, 0);
@@ -116,9 +117,15 @@ DeviceBinding bind_device(const Plan& plan, const std::vector<PhysicalPart>& phy
       parent_plan = pi->second;
     }
     if (expected.count({parent_plan, q.port})) continue;  // a mismatch there is already reported
+    const bool leaf = std::none_of(physical.begin(), physical.end(), [&](const PhysicalPart& c) { return c.parent == q.id; });
+    if (options.accept_free_joints && q.type_known && q.kind == PartKind::kJoint && leaf) {
+      out.free_joints.push_back(q.id);
+      continue;
+    }
     out.differences.push_back(where(parent_plan, q.port) + ": " + describe_physical(plan, q) +
                               " is attached, the plan has nothing there");
   }
+  std::sort(out.free_joints.begin(), out.free_joints.end());
   out.bound = out.differences.empty();
   return out;
 }

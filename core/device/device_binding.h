@@ -7,6 +7,11 @@
 // Joints are interchangeable, so any joint in the right place binds. When the trees differ, every
 // difference is listed in words against the plan's labels and the instructions' 1-based outlet numbers,
 // e.g. "S1 outlet 3: expected joint J4, nothing attached".
+//
+// Free joints: with BindOptions::accept_free_joints, a joint part plugged where the plan has nothing (beside
+// the plan's tree: an outlet the plan leaves empty, the outlet of a plan leaf, or the host when the plan is
+// empty), with nothing plugged into it, is not a difference but a free joint: it drives no bone, and its
+// angles go to what core/device/morph_mapping.h maps them to (blend shapes).
 #pragma once
 
 #include <cstdint>
@@ -28,13 +33,20 @@ struct PhysicalPart {
 };
 
 struct DeviceBinding {
-  bool bound = false;                    // the whole plan is present and nothing else is attached
+  bool bound = false;                    // the whole plan is present and nothing else (but free joints)
   std::vector<uint32_t> part_ids;        // #plan parts: physical id bound to each plan part, 0 = none/phantom
   std::vector<std::string> differences;  // empty when bound; user-facing sentences
+  std::vector<uint32_t> free_joints;     // ids of the free joints, increasing (MorphSourceKind::kFreeJoint order)
+};
+
+struct BindOptions {
+  bool accept_free_joints = false;  // see above; false: an extra joint is a difference like any extra part
 };
 
 // Inputs:  plan      parents before children
 //          physical  attached parts, any order
-DeviceBinding bind_device(const Plan& plan, const std::vector<PhysicalPart>& physical);
+//          options   whether free joints are accepted
+DeviceBinding bind_device(const Plan& plan, const std::vector<PhysicalPart>& physical,
+                          const BindOptions& options = {});
 
 }  // namespace tangible

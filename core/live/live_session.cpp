@@ -36,6 +36,7 @@ LiveSession::LiveSession(const Rig& rig, const Plan& plan, Recorder& recorder, L
   clock.period = options_.frame_period;
   clock.latency = 0.5 * options_.poll_period;  // the earliest answers were formed in the poll period before
   clock.resync_after = options_.gap_seconds;
+  clock_options_ = clock;
   PartTrack track;
   track.clock = SampleClock(clock);
   tracks_.assign(plan.parts.size(), track);
@@ -51,6 +52,7 @@ LiveSession::LiveSession(const Rig& rig, const Plan& plan, Recorder& recorder, L
   for (int b : r.bones) driven_bone[b] = true;
   for (int j = 0; j < joints; ++j)
     if (!driven_bone[j]) filled_.push_back(j);
+  weights_ = default_morph_weights(rig.mesh.morphs);
 }
 
 Result<std::unique_ptr<LiveSession>> LiveSession::create(const Rig& rig, const Plan& plan, Recorder& recorder,
@@ -58,6 +60,9 @@ Result<std::unique_ptr<LiveSession>> LiveSession::create(const Rig& rig, const P
   if (recorder.joint_count() != rig.skeleton.joint_count() ||
       recorder.root_count() != static_cast<int>(rig.skeleton.roots().size()))
     return Error{"live session: the recorder was made for another skeleton"};
+  if (recorder.morph_count() != 0 && recorder.morph_count() != rig.mesh.morph_channel_count())
+    return Error{"live session: the recorder was made for " + std::to_string(recorder.morph_count()) +
+                 " morph weights, the character has " + std::to_string(rig.mesh.morph_channel_count())};
   auto live = LivePose::create(rig, plan, options.method);
   if (!live.ok()) return Error{live.error()};
   return std::unique_ptr<LiveSession>(
@@ -68,8 +73,19 @@ void LiveSession::rebind_if_changed(const std::vector<PhysicalPart>& parts) {
   if (have_tree_ && same_tree(parts, bound_parts_)) return;
   have_tree_ = true;
   bound_parts_ = parts;
-  binding_ = bind_device(*plan_, parts);
+  BindOptions bind;
+  bind.accept_free_joints = mapping_ != nullptr;
+  binding_ = bind_device(*plan_, parts, bind);
   ++rebinds_;
+  std::vector<PartTrack> free(binding_.free_joints.size(), PartTrack{});
+  for (size_t f = 0; f < free.size(); ++f) {
+    free[f].clock = SampleClock(clock_options_);
+    for (const PartTrack& old : free_tracks_)
+      if (old.id == binding_.free_joints[f]) free[f] = old;
+    free[f].id = binding_.free_joints[f];
+  }
+  free_tracks_ = std::move(free);
+  free_angles_.resize(free_tracks_.size());
   for (size_t i = 0; i < tracks_.size(); ++i) {
     const uint32_t id = binding_.bound && i < binding_.part_ids.size() ? binding_.part_ids[i] : 0;
     if (tracks_[i].id != id) {
@@ -109,10 +125,82 @@ bool LiveSession::step(const DeviceFrame& frame, const DeviceCalibration& calibr
     changed = true;
     if (recording) record_sample(i);
   }
+  // Free joints: their newest genuine samples (they drive no bone, only the mapping's weights).
+  bool free_changed = false;
+  double newest = -1.0;
+  for (size_t f = 0; f < free_tracks_.size(); ++f) {
+    PartTrack& t = free_tracks_[f];
+    const PartSample* s = nullptr;
+    for (const PartSample& c : frame.samples)
+      if (c.id == t.id) s = &c;
+    if (!s || s->arrival < 0 || (t.heard && s->data_seq == t.seq)) continue;
+    t.heard = true;
+    t.seq = s->data_seq;
+    t.sample_time = t.clock.on_sample(s->arrival);
+    free_angles_[f] = calibrated_angles(calibration, t.id, s->sensor_angles);
+    newest = std::max(newest, t.sample_time);
+    free_changed = true;
+  }
+  if (mapping_ && (changed || free_changed)) {
+    if (newest < 0)
+      for (const PartTrack& t : tracks_)
+        if (t.heard) newest = std::max(newest, t.sample_time);
+    update_weights(recording, newest - take_start_);
+  }
   const bool filled = recording && record_fill_keys();  // poses the live pose at the keys' times
   if (changed || filled) live_->update_from_angles(angles_, root_placement_);
   if (recording) journal_if_due(frame.time - take_start_);
-  return changed;
+  return changed || free_changed;
+}
+
+Status LiveSession::set_morph_mapping(const MorphMapping* mapping) {
+  if (mapping)
+    if (Status s = check_morph_mapping(*mapping, rig_->mesh.morph_channel_count(), plan_); !s) return s;
+  mapping_ = mapping;
+  have_tree_ = false;  // rebind: free joints are accepted only with a mapping
+  weights_ = default_morph_weights(rig_->mesh.morphs);
+  if (mapping_) update_weights(false, 0.0);
+  return {};
+}
+
+void LiveSession::set_slider_angles(std::span<const JointAngles> angles) {
+  slider_angles_.assign(angles.begin(), angles.end());
+  if (mapping_) update_weights(false, 0.0);
+}
+
+void LiveSession::update_weights(bool recording, double key_time) {
+  source_angles_.assign(mapping_->sources.size(), JointAngles{});
+  for (size_t i = 0; i < mapping_->sources.size(); ++i) {
+    const MorphSource& src = mapping_->sources[i];
+    const size_t k = static_cast<size_t>(src.index);
+    switch (src.kind) {
+      case MorphSourceKind::kFreeJoint:
+        if (k < free_angles_.size()) source_angles_[i] = free_angles_[k];
+        break;
+      case MorphSourceKind::kPlanJoint:
+        if (k < angles_.size()) source_angles_[i] = angles_[k];
+        break;
+      case MorphSourceKind::kSlider:
+        if (k < slider_angles_.size()) source_angles_[i] = slider_angles_[k];
+        break;
+      case MorphSourceKind::kPoseJoint:  // the window's puppet or clip pose: not a live-session source
+        break;
+    }
+  }
+  weights_ = default_morph_weights(rig_->mesh.morphs);
+  if (Status s = evaluate_morph_mapping(*mapping_, source_angles_, weights_); !s) {
+    error_ = s.error();
+    return;
+  }
+  if (!recording || recorder_->morph_count() == 0 || key_time < 0 || key_time <= weights_keyed_to_ + 1e-9) return;
+  TakeKey key;
+  key.time = key_time;
+  key.partial = true;
+  key.weights = weights_;
+  if (Status s = recorder_->add_key(std::move(key)); !s)
+    error_ = s.error();
+  else
+    weights_keyed_to_ = key_time;
 }
 
 void LiveSession::count_link(PartTrack& t, const PartSample& s) {
@@ -130,10 +218,19 @@ bool LiveSession::step_virtual(double time, std::span<const JointAngles> part_an
   const size_t n = std::min(part_angles.size(), angles_.size());
   std::copy_n(part_angles.begin(), n, angles_.begin());
   live_->update_from_angles(angles_, root_placement_);
+  if (mapping_) update_weights(false, 0.0);  // a virtual take keys the weights with its full keys
   if (recorder_->recording() && virtual_take_) {
     const double t = time - take_start_;
     if (last_key_time_ < 0 || t - last_key_time_ >= options_.frame_period - 1e-9) {
-      if (Status s = recorder_->add_key(t, live_->pose(), live_->roots()); !s)
+      Status s;
+      if (recorder_->morph_count() > 0) {
+        Pose pose = live_->pose();
+        pose.weights = weights_;
+        s = recorder_->add_key(t, pose, live_->roots());
+      } else {
+        s = recorder_->add_key(t, live_->pose(), live_->roots());
+      }
+      if (!s)
         error_ = s.error();
       else
         last_key_time_ = t;
@@ -252,6 +349,7 @@ Result<int> LiveSession::begin_take(const std::string& name, double time, bool v
   virtual_take_ = virtual_device;
   next_fill_ = 0.0;
   for (PartTrack& t : tracks_) t.keyed_to = 0.0;  // a part's keys use its samples from after the start
+  weights_keyed_to_ = -1.0;
   std::fill(part_keys_.begin(), part_keys_.end(), 0);
   std::fill(last_key_seq_.begin(), last_key_seq_.end(), -1);
   return id;

@@ -11,6 +11,10 @@
 //      samples around that time, once every part has sampled past it; a part silent for longer than
 //      gap_seconds becomes a TakeGap naming it, and the filled bones get no key across it)
 //   -> journal (the app's sink gets the recorder's events every journal_period seconds of take).
+// Blend shapes: with a morph mapping set (core/device/morph_mapping.h), the binding accepts free joints
+// (device_binding.h), and each step evaluates the mapping from its sources' newest angles into weights()
+// (#M: free joints' and plan joints' calibrated angles, the sliders the caller set); while recording, a
+// weights channel key is added at the newest genuine sample of a device source whenever one arrived.
 // Pure: the app converts hw::DeviceState into a DeviceFrame and owns the journal file.
 #pragma once
 
@@ -27,6 +31,7 @@
 #include "core/device/calibration.h"
 #include "core/device/device_binding.h"
 #include "core/device/joint_angles.h"
+#include "core/device/morph_mapping.h"
 #include "core/device/plan.h"
 #include "core/live/live_pose.h"
 #include "core/live/recorder.h"
@@ -104,6 +109,15 @@ class LiveSession {
   std::function<Status(std::vector<RecorderEvent>)> journal_sink;
   Status flush_journal();
 
+  // The mapping of joint angles to blend shapes (nullptr: none, weights() stays at the defaults); it must
+  // outlive the session or be reset. Errors: check_morph_mapping's on the rig and plan (the mapping is
+  // not set). Rebinds at the next step (free joints are accepted only with a mapping).
+  Status set_morph_mapping(const MorphMapping* mapping);
+  // Angles of the mapping's kSlider sources, by slider index (radians; missing sliders read 0).
+  void set_slider_angles(std::span<const JointAngles> angles);
+  // #M morph weights in channel order: the defaults, the driven channels from the mapping.
+  const std::vector<float>& weights() const { return weights_; }
+
   void set_root_placement(const Trs& placement) { root_placement_ = placement; }
   const Trs& root_placement() const { return root_placement_; }
 
@@ -130,6 +144,9 @@ class LiveSession {
   void record_sample(size_t part);  // the channel key of a part's new genuine sample
   bool record_fill_keys();          // the filled bones' keys now known; whether any was made
   void journal_if_due(double take_time);
+  // Evaluates the mapping into weights_ from the newest angles; while recording a device take, keys them at
+  // take time `key_time` (seconds) when it is later than the weights' newest key.
+  void update_weights(bool recording, double key_time);
 
   const Rig* rig_ = nullptr;
   const Plan* plan_ = nullptr;
@@ -174,6 +191,16 @@ class LiveSession {
   std::vector<uint64_t> part_keys_;
   LinkQuality quality_;
   double next_fill_ = 0.0;  // take seconds of the next filled key
+
+  // Blend shapes.
+  const MorphMapping* mapping_ = nullptr;
+  std::vector<float> weights_;                 // #M
+  std::vector<JointAngles> slider_angles_;     // by slider index
+  std::vector<JointAngles> source_angles_;     // #sources scratch
+  std::vector<PartTrack> free_tracks_;         // one per binding_.free_joints, same order
+  SampleClockOptions clock_options_;           // of every part's sample clock
+  std::vector<JointAngles> free_angles_;       // calibrated, newest, same order
+  double weights_keyed_to_ = -1.0;             // take seconds of the newest weights key, -1 none
 
   double take_start_ = 0.0;      // host seconds
   double last_key_time_ = -1.0;  // take seconds of the newest virtual-device (full) key, -1 none

@@ -80,3 +80,54 @@ TEST_CASE("binding matches the plan tree, phantoms skipped", "[device_binding]")
   REQUIRE(b.bound);
   CHECK(b.part_ids == std::vector<uint32_t>{10, 11, 12, 13, 0, 14});
 }
+
+TEST_CASE("free joints: only leaf joints where the plan has nothing, only when asked", "[device_binding][morph]") {
+  const Plan plan = small_plan();
+  const std::vector<PhysicalPart> tree = {joint(10, 0, 0), splitter(11, 0, 10, 0), joint(12, 11, 0),
+                                          joint(13, 11, 2), joint(14, 13, 0)};
+  BindOptions free;
+  free.accept_free_joints = true;
+  SECTION("a splitter where the plan has nothing is still a difference") {
+    auto parts = tree;
+    parts.push_back(splitter(20, 0, 11, 4));
+    const DeviceBinding b = bind_device(plan, parts, free);
+    CHECK_FALSE(b.bound);
+    CHECK(b.free_joints.empty());
+  }
+  SECTION("a joint with a part plugged into it is not free") {
+    auto parts = tree;
+    parts.push_back(joint(20, 11, 4));
+    parts.push_back(joint(21, 20, 0));
+    const DeviceBinding b = bind_device(plan, parts, free);
+    CHECK_FALSE(b.bound);
+  }
+  SECTION("a joint of unknown type is not free yet") {
+    auto parts = tree;
+    PhysicalPart unknown = joint(20, 11, 4);
+    unknown.type_known = false;
+    parts.push_back(unknown);
+    CHECK_FALSE(bind_device(plan, parts, free).bound);
+  }
+  SECTION("without the option an extra joint is a difference") {
+    auto parts = tree;
+    parts.push_back(joint(20, 11, 4));
+    const DeviceBinding b = bind_device(plan, parts);
+    CHECK_FALSE(b.bound);
+    CHECK(b.free_joints.empty());
+  }
+  SECTION("leaf joints at an empty outlet and below a plan leaf are free, in increasing id") {
+    auto parts = tree;
+    parts.push_back(joint(31, 11, 4));  // S1 outlet 5: empty in the plan
+    parts.push_back(joint(30, 14, 0));  // below J4, a plan leaf
+    const DeviceBinding b = bind_device(plan, parts, free);
+    INFO((b.differences.empty() ? std::string() : b.differences[0]));
+    REQUIRE(b.bound);
+    CHECK(b.part_ids == std::vector<uint32_t>{10, 11, 12, 13, 0, 14});
+    CHECK(b.free_joints == std::vector<uint32_t>{30, 31});
+  }
+  SECTION("an empty plan: a joint at the host is free") {
+    const DeviceBinding b = bind_device(Plan{}, {joint(40, 0, 0)}, free);
+    CHECK(b.bound);
+    CHECK(b.free_joints == std::vector<uint32_t>{40});
+  }
+}

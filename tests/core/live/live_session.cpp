@@ -313,3 +313,66 @@ TEST_CASE("live session: link quality counts the messages the link lost, not the
     CHECK(qe.received_fraction() == Approx(q.received_fraction()).margin(0.003));
   }
 }
+
+TEST_CASE("live session: a free joint beside the plan drives blend shapes and the take keys them",
+          "[live_session][morph]") {
+  SessionFixture f;
+  // Three blend shapes on no vertices: the weights are what is checked here, not the mesh.
+  MorphGroup g;
+  g.name = "face";
+  g.targets.resize(3);
+  g.default_weights = {0.0f, 0.25f, 0.0f};
+  f.ps.rig.mesh.morphs = {g};
+  MorphMapping mapping;
+  mapping.sources = {{MorphSourceKind::kFreeJoint, 0}};
+  mapping.rows = {{0, MorphAngle::kTwist1, 0, 0.0, 1.0}, {0, MorphAngle::kTwist1, 2, 0.0, -0.5}};
+  // Part 20 plugged into the last plan joint (13); it reports twist1 = 0.05 seq.
+  auto frame = [&](double time, uint16_t seq) {
+    DeviceFrame d = f.frame(time, seq);
+    d.parts.push_back({20, true, PartKind::kJoint, -1, 13, 0});
+    d.samples.push_back({20, seq, time, {0.05 * seq, 0, 0, 0}});
+    return d;
+  };
+  const DeviceCalibration cal;
+
+  Recorder wrong(f.ps.rig.skeleton.joint_count(), static_cast<int>(f.ps.rig.skeleton.roots().size()), 2);
+  CHECK_FALSE(LiveSession::create(f.ps.rig, f.ps.plan, wrong).ok());  // 2 weights for 3 channels
+  Recorder rec = Recorder::for_skeleton(f.ps.rig.skeleton, 3);
+  auto s = LiveSession::create(f.ps.rig, f.ps.plan, rec);
+  REQUIRE(s.ok());
+  LiveSession& live = **s;
+  MorphMapping bad = mapping;
+  bad.rows[0].channel = 3;
+  CHECK_FALSE(live.set_morph_mapping(&bad));
+
+  // Without a mapping the extra joint is a difference; with it, a free joint.
+  live.step(frame(0.0, 1), cal);
+  CHECK_FALSE(live.bound());
+  CHECK(live.weights() == std::vector<float>{0.0f, 0.25f, 0.0f});
+  REQUIRE(live.set_morph_mapping(&mapping));
+  live.step(frame(0.02, 2), cal);
+  REQUIRE(live.bound());
+  CHECK(live.binding().free_joints == std::vector<uint32_t>{20});
+  CHECK(live.weights()[0] == Approx(0.1));
+  CHECK(live.weights()[1] == Approx(0.25));  // undriven: its default
+  CHECK(live.weights()[2] == Approx(0.0));   // 0.1 / -0.5 < 0: clamped
+
+  REQUIRE(live.begin_take("face", 0.02).ok());
+  for (uint16_t seq = 3; seq <= 12; ++seq) live.step(frame(0.02 * (seq - 1), seq), cal);
+  // The same sample again adds nothing.
+  live.step(frame(0.23, 12), cal);
+  REQUIRE(live.end_take(0.24));
+  INFO(live.last_error());
+  CHECK(live.last_error().empty());
+  const Take& take = rec.takes().at(0);
+  const std::vector<int> keyed = channel_keys(take, kWeightsChannel);
+  REQUIRE(keyed.size() == 10);  // one per genuine sample of the free joint
+  for (size_t i = 0; i < keyed.size(); ++i) {
+    const TakeKey& k = take.keys[keyed[i]];
+    REQUIRE(k.weights.size() == 3);
+    CHECK(k.weights[0] == Approx(0.05 * (3 + i)).margin(1e-6));
+    CHECK(k.weights[1] == Approx(0.25));
+    if (i > 0) CHECK(k.time > take.keys[keyed[i - 1]].time);
+  }
+  CHECK(live.weights()[0] == Approx(0.6));
+}

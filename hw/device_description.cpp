@@ -105,4 +105,34 @@ Result<DeviceDescription> describe_device(const Plan& plan) {
   return d;
 }
 
+Status add_free_joints(DeviceDescription& device, int count) {
+  if (count < 0) return Error{"free joints: the count must be >= 0"};
+  std::vector<int> leaves;  // joint parts nothing is plugged into, last first
+  for (int i = static_cast<int>(device.parts.size()) - 1; i >= 0; --i) {
+    if (device.parts[i].kind != PartKind::kJoint) continue;
+    bool leaf = true;
+    for (const DevicePart& c : device.parts) leaf = leaf && c.parent != i;
+    if (leaf) leaves.push_back(i);
+  }
+  if (device.parts.empty()) leaves.push_back(-1);  // the host
+  if (count > static_cast<int>(leaves.size()))
+    return Error{"free joints: " + std::to_string(count) + " asked for, the device has " +
+                 std::to_string(leaves.size()) + " free outlets (a free joint plugs into a leaf joint)"};
+  for (int k = 0; k < count; ++k) {
+    DevicePart part;
+    part.label = "F" + std::to_string(k + 1);
+    const std::string key = "tangible:free:" + part.label;  // FNV-1a, like simulated_part_id
+    uint32_t h = 2166136261u;
+    for (unsigned char c : key) h = (h ^ c) * 16777619u;
+    part.id = h == 0 ? 1u : h;
+    if (device.index_of(part.id) >= 0) return Error{"free joints: " + part.label + " hashes to a taken id"};
+    part.kind = PartKind::kJoint;
+    part.parent = leaves[k];
+    part.port = 0;
+    part.colour = kPalette[device.parts.size() % kPalette.size()];
+    device.parts.push_back(std::move(part));
+  }
+  return {};
+}
+
 }  // namespace tangible::hw

@@ -19,7 +19,7 @@ struct DevicePart {
   PartKind kind = PartKind::kJoint;
   int subtype = -1;     // splitters: index into Kit::splitters
   std::string label;    // the plan's label ("J3", "S1")
-  int plan_index = -1;  // index into Plan::parts
+  int plan_index = -1;  // index into Plan::parts; -1: a free joint (add_free_joints)
   int parent = -1;      // index into DeviceDescription::parts; -1: plugged into the host
   int port = 0;         // outlet of the parent (0 below a joint)
   std::array<uint8_t, 3> colour{};
@@ -39,5 +39,10 @@ uint32_t simulated_part_id(const Plan& plan, int plan_index);
 // earlier in the list, a splitter type missing from the kit, an outlet out of range, two parts in one
 // outlet, or more than one part plugged into the host.
 Result<DeviceDescription> describe_device(const Plan& plan);
+
+// Adds `count` free joints (labels "F1", "F2", ...; core/device/device_binding.h: joints beside the plan's
+// tree that drive blend shapes), each plugged into a different leaf joint of the device, the last leaves
+// first, or into the host when the device is empty. Errors: fewer free outlets than `count`.
+Status add_free_joints(DeviceDescription& device, int count);
 
 }  // namespace tangible::hw

@@ -39,6 +39,12 @@ Result<Motion> Motion::from_samples(const Plan& plan, const DeviceDescription& d
     std::vector<JointAngles> key(device.parts.size());
     for (size_t i = 0; i < device.parts.size(); ++i) {
       if (device.parts[i].kind != PartKind::kJoint) continue;
+      if (device.parts[i].plan_index < 0) {  // a free joint
+        constexpr double q = std::numbers::pi / 4;
+        static const JointAngles kCycle[5] = {{}, {0, q, 0, 0}, {0, -q, 0, 0}, {q / 2, 0, 0, q / 2}, {0, 0, q, 0}};
+        key[i] = kCycle[m.keys_.size() % 5];
+        continue;
+      }
       key[i] = joint_angles_from_rotation(rotation_of(device.parts[i].plan_index),
                                           m.keys_.empty() ? nullptr : &previous[i]);
     }
@@ -46,17 +52,21 @@ Result<Motion> Motion::from_samples(const Plan& plan, const DeviceDescription& d
     m.times_.push_back(m.keys_.empty() ? 0.0 : m.times_.back() + seconds_per_sample);
     m.keys_.push_back(std::move(key));
   };
-  if (plan.samples.empty()) {
-    pose([&](int pi) { return plan.parts[pi].rest_rotation; });
-  } else {
-    for (size_t s = 0; s < plan.samples.size(); ++s) {
-      const PlanSample& sample = plan.samples[s];
-      if (sample.device_rotations.size() != plan.parts.size())
-        return Error{"plan: samples/" + std::to_string(s) + ": " +
-                     std::to_string(sample.device_rotations.size()) + " device rotations for " +
-                     std::to_string(plan.parts.size()) + " parts"};
-      pose([&](int pi) { return sample.device_rotations[pi]; });
-    }
+  for (size_t s = 0; s < plan.samples.size(); ++s)
+    if (plan.samples[s].device_rotations.size() != plan.parts.size())
+      return Error{"plan: samples/" + std::to_string(s) + ": " +
+                   std::to_string(plan.samples[s].device_rotations.size()) + " device rotations for " +
+                   std::to_string(plan.parts.size()) + " parts"};
+  // With free joints, at least one pass of their cycle (the plan's samples repeated as needed).
+  const bool free = std::any_of(device.parts.begin(), device.parts.end(),
+                                [](const DevicePart& p) { return p.kind == PartKind::kJoint && p.plan_index < 0; });
+  const size_t n = std::max<size_t>(plan.samples.size(), 1);
+  const size_t keys = free ? std::max<size_t>(n, 5) : n;
+  for (size_t k = 0; k < keys; ++k) {
+    if (plan.samples.empty())
+      pose([&](int pi) { return plan.parts[pi].rest_rotation; });
+    else
+      pose([&](int pi) { return plan.samples[k % n].device_rotations[pi]; });
   }
   close_loop(m.times_, m.keys_, seconds_per_sample);
   return m;

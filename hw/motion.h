@@ -20,7 +20,9 @@ class Motion {
   // All parts at zero angles, forever.
   static Motion still(const DeviceDescription& device);
   // Through the plan's sample poses (PlanSample::device_rotations), `seconds_per_sample` each, looped.
-  // A plan without samples holds each joint's rest rotation.
+  // A plan without samples holds each joint's rest rotation. Free joints (no plan part) cycle through
+  // neutral, bend a +45, bend a -45, twist +45 and bend b +45 degrees, one per sample (the four expressions
+  // of the default blend-shape mapping, core/device/morph_mapping.h).
   static Result<Motion> from_samples(const Plan& plan, const DeviceDescription& device,
                                      double seconds_per_sample = 2.0);
   // Random poses every `seconds_per_pose`: bends uniform in +-bend_limit, twists in +-pi (radians).

@@ -188,3 +188,57 @@ TEST_CASE("simulator: faults on every link are caught by the relays", "[hw][simu
   for (const auto& [id, c] : host.decoder().parts()) restarts += c.restarts;
   CHECK(restarts >= 1);  // power losses reboot parts
 }
+
+TEST_CASE("simulator: free joints plug into leaf joints and cycle through the four expressions",
+          "[hw][simulator][morph]") {
+  const Plan plan = test::ten_part_plan();
+  auto d = describe_device(plan);
+  REQUIRE(d.ok());
+  DeviceDescription too_many = *d;
+  CHECK_FALSE(add_free_joints(too_many, 50).ok());
+  CHECK_FALSE(add_free_joints(too_many, -1).ok());
+  DeviceDescription empty;
+  REQUIRE(add_free_joints(empty, 1).ok());
+  CHECK(empty.parts[0].parent == -1);
+  CHECK_FALSE(add_free_joints(empty, 1).ok());  // the host is taken and F1 is no longer free
+
+  REQUIRE(add_free_joints(*d, 1).ok());
+  REQUIRE(d->parts.size() == 11);
+  const DevicePart& f1 = d->parts.back();
+  CHECK(f1.label == "F1");
+  CHECK(f1.plan_index == -1);
+  REQUIRE(f1.parent >= 0);
+  CHECK(d->parts[f1.parent].kind == PartKind::kJoint);
+  auto motion = Motion::from_samples(plan, *d, 0.5);
+  REQUIRE(motion.ok());
+  std::vector<JointAngles> at;
+  motion->evaluate(0.5, at);  // the second key: bend a +45 degrees
+  CHECK(at.back().bend_a == Approx(std::numbers::pi / 4).margin(1e-9));
+  motion->evaluate(1.0, at);  // the third: bend a -45
+  CHECK(at.back().bend_a == Approx(-std::numbers::pi / 4).margin(1e-9));
+
+  // The host sees it below its leaf, and its angles.
+  DeviceSimulator sim(*d, *motion, FaultSpec{});
+  HostLink host;
+  const auto poll = HostLink::poll_frame();
+  for (int step = 1; step <= 120; ++step) {  // 0.6 s: into the second key
+    const double t = step * 0.005;
+    sim.host_write(poll.data(), poll.size());
+    sim.advance_to(t);
+    const auto up = sim.host_read();
+    host.feed(up.data(), up.size(), t);
+    host.tick(t);
+  }
+  const DeviceState s = host.snapshot(0.6);
+  const PartState* free = nullptr;
+  for (const PartState& p : s.parts)
+    if (p.id == f1.id) free = &p;
+  REQUIRE(free != nullptr);
+  CHECK(free->attached);
+  CHECK(free->parent == d->parts[f1.parent].id);
+  REQUIRE(free->has_angles);
+  const auto truth = sim.data_truth(free->id, free->data_seq);
+  REQUIRE(!truth.empty());
+  CHECK(std::abs(tangible::wrap_angle(free->angles[1] - truth.back().sensor[1])) < 4e-4);
+  CHECK(free->angles[1] > 0.5);  // on its way to +45 degrees
+}

@@ -59,14 +59,47 @@ void apply_fold(const FoldMap& f, Track& track) {
   }
 }
 
+Interpolation interpolation_of(const std::string& name) {
+  if (name == "STEP") return Interpolation::kStep;
+  if (name == "CUBICSPLINE") return Interpolation::kCubicSpline;
+  return Interpolation::kLinear;
+}
+
+// A weights channel's sampler as a WeightTrack (group left to the caller): SCALAR output of #K x #T values
+// (3 x for CUBICSPLINE), float or normalized integers.
+Result<WeightTrack> read_weight_track(const GltfDocument& doc, const tinygltf::AnimationSampler& smp,
+                                      const std::vector<double>& times, const std::string& user, int targets) {
+  WeightTrack track;
+  track.interpolation = interpolation_of(smp.interpolation);
+  track.times = times;
+  if (Status st = check_accessor_format(doc, smp.output, user, {TINYGLTF_TYPE_SCALAR},
+                                        {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_BYTE,
+                                         TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_SHORT,
+                                         TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT});
+      !st)
+    return Error{st.error()};
+  auto out = read_accessor(doc, smp.output, user);
+  if (!out) return Error{out.error()};
+  const size_t per_key = (track.interpolation == Interpolation::kCubicSpline ? 3 : 1) * size_t(targets);
+  if (out->count != per_key * times.size())
+    return Error{doc.filename + ": " + accessor_name(smp.output, user) + ": has " + std::to_string(out->count) +
+                 " values, expected " + std::to_string(per_key * times.size()) + " for " +
+                 std::to_string(times.size()) + " keys x " + std::to_string(targets) + " morph targets" +
+                 (track.interpolation == Interpolation::kCubicSpline ? " x 3 (CUBICSPLINE)" : "")};
+  track.values.assign(out->values.begin(), out->values.end());
+  return track;
+}
+
 }  // namespace
 
 Status import_gltf_clips(const GltfDocument& doc, const GltfRigFrames& frames, Rig& rig) {
   const auto& m = doc.model;
   const std::string& file = doc.filename;
   std::set<std::string> names;
-  int weight_channels = 0;
+  int ignored_weight_channels = 0;  // on nodes without a MorphGroup (skinned files only; morph mode refuses them)
   std::set<int> approximate_folds;
+  std::map<int, int> group_of_node;  // glTF node -> index into rig.mesh.morphs
+  for (size_t g = 0; g < rig.mesh.morphs.size(); ++g) group_of_node[rig.mesh.morphs[g].gltf_node] = static_cast<int>(g);
   for (size_t ai = 0; ai < m.animations.size(); ++ai) {
     const tinygltf::Animation& anim = m.animations[ai];
     const std::string aw = "animations/" + std::to_string(ai);
@@ -96,29 +129,49 @@ Status import_gltf_clips(const GltfDocument& doc, const GltfRigFrames& frames, R
     }
 
     std::map<std::pair<int, int>, size_t> track_of;  // (joint, path) -> index in clip.tracks
+    std::map<int, size_t> weight_track_of;           // morph group -> index in clip.weight_tracks
     std::set<std::string> non_joint_nodes;
     for (size_t ci = 0; ci < anim.channels.size(); ++ci) {
       const tinygltf::AnimationChannel& ch = anim.channels[ci];
       const std::string cw = aw + "/channels/" + std::to_string(ci);
       TrackPath path;
       int type;
+      const bool weights = ch.target_path == "weights";
       if (ch.target_path == "translation") path = TrackPath::kTranslation, type = TINYGLTF_TYPE_VEC3;
       else if (ch.target_path == "rotation") path = TrackPath::kRotation, type = TINYGLTF_TYPE_VEC4;
       else if (ch.target_path == "scale") path = TrackPath::kScale, type = TINYGLTF_TYPE_VEC3;
-      else {
-        if (ch.target_path == "weights") ++weight_channels;
-        continue;
-      }
+      else if (!weights) continue;
       if (ch.sampler < 0 || ch.sampler >= static_cast<int>(anim.samplers.size()))
         return Error{file + ": " + cw + ": sampler " + std::to_string(ch.sampler) + " does not exist"};
       if (ch.target_node < 0 || ch.target_node >= static_cast<int>(m.nodes.size()))
         return Error{file + ": " + cw + "/target: " + ch.target_path + " channel without a node"};
+      if (weights) {
+        const std::string user = aw + "/samplers/" + std::to_string(ch.sampler) + "/output";
+        auto group = group_of_node.find(ch.target_node);
+        if (group == group_of_node.end()) {
+          // glTF requires a mesh with targets; in morph mode the weights are all there is to play.
+          if (rig.report.morph_only)
+            return Error{file + ": " + cw + "/target: a weights channel on nodes/" + std::to_string(ch.target_node) +
+                         ", which has " + (m.nodes[ch.target_node].mesh < 0 ? "no mesh" : "no mesh with morph targets")};
+          ++ignored_weight_channels;
+          continue;
+        }
+        auto track = read_weight_track(doc, anim.samplers[ch.sampler], times[ch.sampler], user,
+                                       static_cast<int>(rig.mesh.morphs[group->second].targets.size()));
+        if (!track) return Error{track.error()};
+        track->group = group->second;
+        if (auto it = weight_track_of.find(group->second); it != weight_track_of.end()) {
+          clip.weight_tracks[it->second] = std::move(track.value());  // invalid glTF; the later channel wins
+        } else {
+          weight_track_of[group->second] = clip.weight_tracks.size();
+          clip.weight_tracks.push_back(std::move(track.value()));
+        }
+        continue;
+      }
       const tinygltf::AnimationSampler& smp = anim.samplers[ch.sampler];
       Track track;
       track.path = path;
-      if (smp.interpolation == "STEP") track.interpolation = Interpolation::kStep;
-      else if (smp.interpolation == "CUBICSPLINE") track.interpolation = Interpolation::kCubicSpline;
-      else track.interpolation = Interpolation::kLinear;
+      track.interpolation = interpolation_of(smp.interpolation);
       track.times = times[ch.sampler];
       const size_t keys = track.times.size() * (track.interpolation == Interpolation::kCubicSpline ? 3 : 1);
       const std::string user = aw + "/samplers/" + std::to_string(ch.sampler) + "/output";
@@ -176,8 +229,10 @@ Status import_gltf_clips(const GltfDocument& doc, const GltfRigFrames& frames, R
     clip.duration = clip.key_times.empty() ? 0.0 : clip.key_times.back();
     rig.clips.push_back(std::move(clip));
   }
-  if (weight_channels > 0)
-    rig.report.notes.push_back(std::to_string(weight_channels) + " morph-target weight channels are ignored");
+  if (ignored_weight_channels > 0)
+    rig.report.notes.push_back(std::to_string(ignored_weight_channels) +
+                               " morph-weight channel(s) animate nodes with no blend shapes in the rig (no mesh, a "
+                               "mesh without targets, or a mesh left out); they are ignored");
   for (int j : approximate_folds)
     rig.report.notes.push_back("joint \"" + rig.skeleton.names[j] +
                                "\" sits below non-joint nodes with non-uniform scale; its animation is approximated");

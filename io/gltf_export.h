@@ -7,12 +7,21 @@
 //   - one node per joint, with the joint's default_local as node TRS (the rest of clips), children in
 //     joint order; a root whose root_parent_world is not the identity gets a parent node with that matrix;
 //   - one skin over all joints, inverse bind matrices = inverse of the world bind matrices (bind_local);
-//   - one mesh node (scene root, no transform) with one primitive per MeshPart and a material each
-//     (baseColorFactor = MeshPart::base_color). Each primitive holds only the vertices its triangles use,
-//     in ascending index order (a vertex shared by two parts is written twice). Attributes POSITION,
-//     NORMAL, JOINTS_0/WEIGHTS_0 and JOINTS_1/WEIGHTS_1 when any vertex uses influences 5..8;
-//   - one animation per clip with at least one track; rotations are normalised and sign-aligned key to
-//     key so that LINEAR interpolation takes the short way.
+//   - mesh nodes (scene roots, no transform, all with the one skin) with one primitive per MeshPart and a
+//     material each (baseColorFactor = MeshPart::base_color). Each primitive holds only the vertices its
+//     triangles use, in ascending index order (a vertex shared by two parts is written twice). Attributes
+//     POSITION, NORMAL, JOINTS_0/WEIGHTS_0 and JOINTS_1/WEIGHTS_1 when any vertex uses influences 5..8;
+//   - blend shapes: one mesh (and node, named after the group) per MorphGroup, holding the parts whose
+//     triangles use the group's vertices (a part may not use two groups), and one mesh per run of
+//     consecutive parts outside every group ("body", "body_1", ...); meshes in the order of the first
+//     vertex they use, so that import_gltf gives vertices and groups back in order and the morphed nodes
+//     come in group order. A group's mesh has per primitive `targets` (POSITION deltas with min/max, NORMAL
+//     deltas when the target and the mesh have normals; a vertex of the part outside the group gets zero),
+//     `weights` = the default weights and `extras.targetNames`. Deltas are in the mesh node's frame, which
+//     is world bind space (the node has no transform);
+//   - one animation per clip with at least one track (or weight track, when the mesh is written); rotations
+//     are normalised and sign-aligned key to key so that LINEAR interpolation takes the short way; a weight
+//     track is a "weights" channel on its group's node (#K x #T values, times 3 for CUBICSPLINE).
 // The bytes depend only on the rig and the options (sorted JSON keys, shortest round-trip numbers).
 #pragma once
 

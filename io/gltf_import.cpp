@@ -1,5 +1,6 @@
-// import_gltf: the staged importer. container + JSON checks (gltf_document) -> skeleton (gltf_skeleton)
-// -> meshes and deforming joints (gltf_mesh) -> clips (gltf_clips) -> sample poses (core/sample_poses).
+// import_gltf: the staged importer. container + JSON checks (gltf_document) -> skeleton (gltf_skeleton; the
+// morph-mode skeleton for a file with morph targets and no skin) -> meshes, blend shapes and deforming joints
+// (gltf_mesh) -> clips and weight tracks (gltf_clips) -> sample poses with their weights (core/sample_poses).
 #include "io/gltf_import.h"
 
 #include "core/rig/sample_poses.h"
@@ -42,7 +43,8 @@ Result<Rig> import_document(const GltfDocument& doc, const std::string& path, co
   DuplicateThresholds thresholds;
   thresholds.rotation = options.duplicate_rotation;
   thresholds.translation = options.duplicate_translation * size;
-  rig.samples = sample_poses(rig.skeleton, rig.clips, thresholds, &rig.report.dropped_duplicate_poses);
+  rig.samples =
+      sample_poses(rig.skeleton, rig.clips, thresholds, &rig.report.dropped_duplicate_poses, rig.mesh.morphs);
   return rig;
 }
 

@@ -10,6 +10,7 @@
 #include "io/gltf_material.h"
 #include "io/gltf_primitive.h"
 #include "io/gltf_primitive_look.h"
+#include "io/gltf_primitive_morph.h"
 
 namespace tangible::io {
 namespace {
@@ -26,6 +27,14 @@ struct MeshBuilder {
   std::vector<Eigen::Vector2f> texcoords;
   std::vector<Eigen::Vector4f> colors;
   bool any_texcoords = false, any_colors = false;
+  // The morph targets of the mesh node being read (one MorphGroup per mesh instance): the first of its
+  // primitives that is read sets the target count; deltas are appended primitive after primitive, normal
+  // deltas as zeros where a primitive gives a target none (morph_has_normals says whether any did).
+  int morph_targets = -1;  // -1: no primitive read yet
+  std::string morph_first_primitive;
+  std::vector<std::vector<Eigen::Vector3f>> morph_positions, morph_normals;
+  std::vector<uint8_t> morph_has_normals;
+  std::vector<MorphGroup> morphs;
 };
 
 std::string name_or(const std::string& name, const std::string& fallback) {
@@ -207,6 +216,47 @@ void append_primitive(const PrimitiveSource& src, PrimitiveVertices&& pv, const 
   mb.weights.insert(mb.weights.end(), pv.weights.begin(), pv.weights.end());
   for (uint32_t i : pv.triangles) mb.indices.push_back(static_cast<uint32_t>(base + i));
   mb.parts.push_back(std::move(part));
+  for (size_t k = 0; k < pv.morph_positions.size(); ++k) {
+    auto& p = mb.morph_positions[k];
+    p.insert(p.end(), pv.morph_positions[k].begin(), pv.morph_positions[k].end());
+    auto& n = mb.morph_normals[k];
+    if (pv.morph_normals[k].empty()) {
+      n.resize(p.size(), Eigen::Vector3f::Zero());
+    } else {
+      n.insert(n.end(), pv.morph_normals[k].begin(), pv.morph_normals[k].end());
+      mb.morph_has_normals[k] = 1;
+    }
+  }
+}
+
+// Starts the morph targets of a mesh node.
+void begin_mesh_node(MeshBuilder& mb) {
+  mb.morph_targets = -1;
+  mb.morph_first_primitive.clear();
+  mb.morph_positions.clear();
+  mb.morph_normals.clear();
+  mb.morph_has_normals.clear();
+}
+
+// Ends a mesh node whose vertices start at `first_vertex`: a MorphGroup when its primitives have targets.
+void end_mesh_node(const GltfDocument& doc, int node, size_t first_vertex, MeshBuilder& mb, Rig& rig) {
+  if (mb.morph_targets <= 0) return;
+  MorphGroup g = morph_group_header(doc, node, mb.morph_targets, rig.report.warnings);
+  g.first_vertex = static_cast<int>(first_vertex);
+  g.vertex_count = static_cast<int>(mb.positions.size() - first_vertex);
+  for (int k = 0; k < mb.morph_targets; ++k) {
+    MorphTarget& t = g.targets[k];
+    const auto& p = mb.morph_positions[k];
+    t.position_deltas.resize(g.vertex_count, 3);
+    for (int v = 0; v < g.vertex_count; ++v) t.position_deltas.row(v) = p[v].transpose();
+    if (mb.morph_has_normals[k]) {
+      t.normal_deltas.resize(g.vertex_count, 3);
+      for (int v = 0; v < g.vertex_count; ++v) t.normal_deltas.row(v) = mb.morph_normals[k][v].transpose();
+    }
+  }
+  rig.report.notes.push_back(std::to_string(mb.morph_targets) + " blend shape" + (mb.morph_targets == 1 ? "" : "s") +
+                             " on mesh " + g.name);
+  mb.morphs.push_back(std::move(g));
 }
 
 // One primitive, stage after stage. Skin weights are read even when the mesh is not wanted: they decide
@@ -219,8 +269,18 @@ Status read_primitive(PrimitiveSource& src, const ImportOptions& options, Rig& r
     ++counters.skipped_primitives;
     return {};
   }
-  if (!prim.targets.empty()) ++counters.morph_primitives;
   if (Status st = check_positions(src); !st) return st;
+  // glTF: every primitive of a mesh has the same number of targets.
+  if (mb.morph_targets < 0) {
+    mb.morph_targets = static_cast<int>(prim.targets.size());
+    mb.morph_first_primitive = src.path;
+    mb.morph_positions.assign(prim.targets.size(), {});
+    mb.morph_normals.assign(prim.targets.size(), {});
+    mb.morph_has_normals.assign(prim.targets.size(), 0);
+  } else if (static_cast<int>(prim.targets.size()) != mb.morph_targets) {
+    return src.error(src.path + ": has " + std::to_string(prim.targets.size()) + " morph targets but " +
+                     mb.morph_first_primitive + " of the same mesh has " + std::to_string(mb.morph_targets));
+  }
 
   PrimitiveVertices pv;
   if (src.skinned()) {
@@ -235,6 +295,7 @@ Status read_primitive(PrimitiveSource& src, const ImportOptions& options, Rig& r
   if (mb.positions.size() + src.vertex_count > size_t(0xffffffffu)) return src.error("too many vertices");
   if (Status st = read_positions(src, place, pv); !st) return st;
   if (Status st = read_normals(src, place, rig, pv); !st) return st;
+  if (Status st = read_morph_targets(src, place, pv); !st) return st;
   GltfMaterial material = prim.material >= 0 && prim.material < static_cast<int>(mb.materials.size())
                               ? mb.materials[prim.material]
                               : default_gltf_material();
@@ -253,9 +314,6 @@ void add_mesh_notes(int detached, const MeshCounters& counters, ImportReport& re
   if (counters.skipped_primitives)
     report.notes.push_back(std::to_string(counters.skipped_primitives) +
                            " point/line primitive(s) are left out");
-  if (counters.morph_primitives)
-    report.notes.push_back(std::to_string(counters.morph_primitives) +
-                           " primitive(s) have morph targets, which are ignored");
   if (counters.partial_nan_weights)
     report.notes.push_back(std::to_string(counters.partial_nan_weights) +
                            " vertices have some NaN weights; renormalised over their finite weights");
@@ -290,6 +348,7 @@ void store_mesh(MeshBuilder&& mb, SkinnedMesh& out) {
   for (Eigen::Index v = 0; v < out.colors.rows(); ++v) out.colors.row(v) = mb.colors[v].transpose();
   out.indices = std::move(mb.indices);
   out.parts = std::move(mb.parts);
+  out.morphs = std::move(mb.morphs);
 }
 
 }  // namespace
@@ -315,6 +374,8 @@ Status import_gltf_meshes(const GltfDocument& doc, const GltfRigFrames& frames, 
       rigid_joint = frames.node_joint[a];
       rig.skeleton.deforming[rigid_joint] = 1;
     }
+    const size_t first_vertex = mb.positions.size();
+    begin_mesh_node(mb);
     for (int p = 0; p < static_cast<int>(m.meshes[node.mesh].primitives.size()); ++p) {
       PrimitiveSource src{doc,
                           frames,
@@ -326,6 +387,7 @@ Status import_gltf_meshes(const GltfDocument& doc, const GltfRigFrames& frames, 
                           0};
       if (Status st = read_primitive(src, options, rig, mb, counters); !st) return st;
     }
+    end_mesh_node(doc, n, first_vertex, mb, rig);
   }
   add_mesh_notes(detached, counters, rig.report);
   store_mesh(std::move(mb), rig.mesh);

@@ -1,7 +1,11 @@
 // import_gltf_meshes: the mesh stage of the importer (internal to io/). Every node with a mesh in the file
 // contributes: skinned meshes (node with a skin) in world bind space C * v, C = the skin's space
 // (GltfRigFrames::skin_space); rigid meshes below a joint placed at their bind world matrix with weight 1
-// on the nearest joint at or above them. Marks deforming joints (weight > 0, or a rigid mesh).
+// on the nearest joint at or above them. Marks deforming joints (weight > 0, or a rigid mesh). Blend shapes:
+// one MorphGroup per mesh node whose primitives have targets (SkinnedMesh::morphs, in node order, each over
+// the contiguous rows of that node's primitives), deltas placed like the vertices (gltf_primitive.h
+// read_morph_targets). Without options.load_mesh the groups are still made (names, default weights, so that
+// weight tracks and sample poses keep their numbering) with no vertices.
 #pragma once
 
 #include "core/rig/rig.h"

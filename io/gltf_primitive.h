@@ -2,6 +2,7 @@
 // import_gltf_meshes builds one PrimitiveSource per primitive and runs the stages on it, each filling its
 // part of PrimitiveVertices:
 //   check_positions -> read_skin_weights | rigid_weights -> read_triangles -> read_positions -> read_normals
+//   -> read_morph_targets
 // A new attribute group (texture coordinates, colours, morph targets) is one more stage: a function taking
 // the PrimitiveSource (and placement when it has a frame) and filling its own fields of PrimitiveVertices.
 #pragma once
@@ -24,7 +25,6 @@ using WeightRow = std::array<float, kMaxInfluences>;
 
 struct MeshCounters {
   int skipped_primitives = 0;  // points and lines
-  int morph_primitives = 0;
   int extra_influences = 0;  // vertices with more than kMaxInfluences non-zero weights
   // Weight repair (gltf_skin_weights.h): rows with some NaN entries; rows with no usable weight, by rule.
   int partial_nan_weights = 0;
@@ -80,6 +80,9 @@ struct PrimitiveVertices {
   std::vector<JointRow> joints;
   std::vector<WeightRow> weights;
   std::vector<uint32_t> triangles;  // 3 per triangle, front faces counter-clockwise after placement
+  // Morph targets (read_morph_targets): #T entries of #vertices rows each, world bind space. A target's
+  // normal deltas are empty when the primitive gives it no NORMAL.
+  std::vector<std::vector<Eigen::Vector3f>> morph_positions, morph_normals;
 };
 
 // Triangle list (local vertex numbers) from a primitive's elements (indices or 0..n-1) and its mode
@@ -111,5 +114,12 @@ Status read_positions(const PrimitiveSource& src, const PrimitivePlacement& plac
 // out.triangles (counted in rig.report.computed_normals).
 Status read_normals(const PrimitiveSource& src, const PrimitivePlacement& place, Rig& rig,
                     PrimitiveVertices& out);
+
+// Morph targets (io/gltf_primitive_morph.cpp): per target its POSITION deltas (VEC3; float, or byte/short as
+// KHR_mesh_quantization allows; sparse accessors included) by the placement's linear part, and its NORMAL
+// deltas by the normal matrix, scaled like the vertex's normal before it was made unit (so that base +
+// w * delta, renormalised, is the placed morphed normal). Each accessor must have #vertices elements;
+// TANGENT deltas are not read. Fills out.morph_positions and out.morph_normals.
+Status read_morph_targets(const PrimitiveSource& src, const PrimitivePlacement& place, PrimitiveVertices& out);
 
 }  // namespace tangible::io

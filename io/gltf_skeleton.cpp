@@ -56,7 +56,21 @@ Status import_gltf_skeleton(const GltfDocument& doc, Rig& rig, GltfRigFrames& fr
   const auto& m = doc.model;
   const std::string& file = doc.filename;
   const int node_count = static_cast<int>(m.nodes.size());
-  if (m.skins.empty()) return Error{file + ": has no skin: there is no skeleton to animate"};
+  // Morph mode (no skin): the nodes whose meshes have targets, and their ancestors, are the joints.
+  std::set<int> morph_nodes;
+  if (m.skins.empty()) {
+    for (int n = 0; n < node_count; ++n) {
+      const int mi = m.nodes[n].mesh;
+      if (mi < 0 || mi >= static_cast<int>(m.meshes.size())) continue;
+      for (const tinygltf::Primitive& p : m.meshes[mi].primitives)
+        if (!p.targets.empty()) {
+          morph_nodes.insert(n);
+          break;
+        }
+    }
+    if (morph_nodes.empty())
+      return Error{file + ": has no skin: there is no skeleton to animate and no morph target to drive"};
+  }
 
   frames.default_local.assign(node_count, Eigen::Matrix4d::Identity());
   frames.default_world.assign(node_count, Eigen::Matrix4d::Identity());
@@ -80,6 +94,8 @@ Status import_gltf_skeleton(const GltfDocument& doc, Rig& rig, GltfRigFrames& fr
       joint_nodes.insert(j);
     }
   }
+  for (int n : morph_nodes)
+    for (int a = n; a >= 0; a = doc.parent[a]) joint_nodes.insert(a);
   frames.node_joint.assign(node_count, -1);
   Skeleton& sk = rig.skeleton;
   sk = Skeleton{};
@@ -153,6 +169,12 @@ Status import_gltf_skeleton(const GltfDocument& doc, Rig& rig, GltfRigFrames& fr
         have_bind[j] = 1;
       }
     }
+  }
+  if (!morph_nodes.empty()) {  // no inverse bind matrices: the bind pose is the default pose
+    for (int j = 0; j < nj; ++j) joint_bind[j] = frames.default_world[sk.gltf_nodes[j]];
+    rig.report.morph_only = true;
+    rig.report.notes.push_back("no skin: morph mode, a skeleton of the " + std::to_string(nj) +
+                               " node(s) that carry the blend shapes and their ancestors");
   }
   if (conflict > 1e-5)
     rig.report.notes.push_back("skins disagree on the bind pose of a shared joint (by up to " + fmt("%.3g", conflict) +

@@ -1,6 +1,8 @@
 // import_gltf_skeleton: the skeleton stage of the importer (internal to io/). Builds the core Skeleton
 // (joints = union of skin joints, parents first; local bind and default transforms) and the per-node
-// matrices the mesh and clip stages need. Conventions in docs/import.md.
+// matrices the mesh and clip stages need. A file without a skin but with morph targets is in morph mode
+// (rig.report.morph_only): the joints are the nodes whose meshes have targets and their ancestors, bound at
+// their default world matrices. Conventions in docs/import.md.
 #pragma once
 
 #include <vector>

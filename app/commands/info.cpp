@@ -1,5 +1,6 @@
 // `tangible info FILE [--json]`: what the importer made of a rigged glTF character: joints (deforming /
-// control), roots, mesh, clips with keyframes and durations, sample poses and the fixes applied.
+// control), roots, mesh, blend shapes (morph groups, their targets and default weights), clips with keyframes,
+// durations and whether they animate blend shapes, sample poses and the fixes applied.
 // A file that cannot be loaded gives one line on stderr and exit status 1.
 #include <cmath>
 #include <cstdio>
@@ -51,10 +52,21 @@ nlohmann::json to_json(const Rig& rig) {
   j["mesh_parts"] = rig.mesh.parts.size();
   j["vertices"] = rig.mesh.vertex_count();
   j["triangles"] = rig.mesh.triangle_count();
+  j["morph_only"] = rig.report.morph_only;
+  nlohmann::json morphs = nlohmann::json::array();
+  for (const MorphGroup& g : rig.mesh.morphs) {
+    nlohmann::json targets = nlohmann::json::array();
+    for (size_t k = 0; k < g.targets.size(); ++k)
+      targets.push_back({{"name", g.targets[k].name},
+                         {"default_weight", k < g.default_weights.size() ? g.default_weights[k] : 0.0f},
+                         {"normals", g.targets[k].normal_deltas.rows() > 0}});
+    morphs.push_back({{"name", g.name}, {"node", g.gltf_node}, {"vertices", g.vertex_count}, {"targets", targets}});
+  }
+  j["blend_shapes"] = morphs;
   nlohmann::json clips = nlohmann::json::array();
   for (const Clip& c : rig.clips)
     clips.push_back({{"name", c.name}, {"keyframes", c.key_times.size()}, {"duration", c.duration},
-                     {"tracks", c.tracks.size()}});
+                     {"tracks", c.tracks.size()}, {"weight_tracks", c.weight_tracks.size()}});
   j["clips"] = clips;
   j["sample_poses"] = rig.samples.size();
   const ImportReport& r = rig.report;
@@ -76,9 +88,20 @@ void print_text(const Rig& rig) {
   std::printf("  roots         %zu: %s\n", s.roots().size(), root_names(s).c_str());
   std::printf("  mesh          %zu parts, %d vertices, %d triangles\n", rig.mesh.parts.size(), rig.mesh.vertex_count(),
               rig.mesh.triangle_count());
+  if (!rig.mesh.morphs.empty()) {
+    std::printf("  blend shapes  %d on %zu mesh%s%s\n", rig.mesh.morph_channel_count(), rig.mesh.morphs.size(),
+                rig.mesh.morphs.size() == 1 ? "" : "es",
+                rig.report.morph_only ? " (no skin: blend shapes only, driven by free joints or sliders)" : "");
+    for (const MorphGroup& g : rig.mesh.morphs) {
+      std::string names;
+      for (const MorphTarget& t : g.targets) names += (names.empty() ? "" : ", ") + t.name;
+      std::printf("    %-24s %5d vertices: %s\n", g.name.c_str(), g.vertex_count, names.c_str());
+    }
+  }
   std::printf("  clips         %zu\n", rig.clips.size());
   for (const Clip& c : rig.clips)
-    std::printf("    %-40s %4zu keyframes %8.3f s\n", c.name.c_str(), c.key_times.size(), c.duration);
+    std::printf("    %-40s %4zu keyframes %8.3f s%s\n", c.name.c_str(), c.key_times.size(), c.duration,
+                c.weight_tracks.empty() ? "" : "  (animates blend shapes)");
   const ImportReport& r = rig.report;
   std::printf("  sample poses  %zu (%d near-duplicates dropped)\n", rig.samples.size(), r.dropped_duplicate_poses);
   std::printf("  fixes         %d vertices with renormalised weights, %d computed normals\n", r.renormalised_weights,

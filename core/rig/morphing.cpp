@@ -9,8 +9,8 @@ void morph_bind_vertices(const SkinnedMesh& mesh, const std::vector<float>& weig
                          VertexRows3f* normals) {
   positions = mesh.positions;
   if (normals) *normals = mesh.normals;
-  const std::vector<float> weights = weights_in.empty() ? default_morph_weights(mesh.morphs) : weights_in;
-  assert(static_cast<int>(weights.size()) == mesh.morph_channel_count());
+  const bool given = static_cast<int>(weights_in.size()) == mesh.morph_channel_count();
+  const std::vector<float> weights = given ? weights_in : default_morph_weights(mesh.morphs);
   int channel = 0;
   for (const MorphGroup& g : mesh.morphs) {
     for (const MorphTarget& target : g.targets) {
@@ -66,6 +66,8 @@ void sample_clip_weights(const std::vector<MorphGroup>& groups, const Clip& clip
   for (const WeightTrack& track : clip.weight_tracks) {
     if (track.times.empty() || track.group < 0 || track.group >= static_cast<int>(groups.size())) continue;
     const int n = static_cast<int>(groups[track.group].targets.size());
+    const size_t per_key = track.interpolation == Interpolation::kCubicSpline ? 3u * n : static_cast<size_t>(n);
+    if (n == 0 || track.values.size() != per_key * track.times.size()) continue;  // malformed: defaults stay
     sample_weight_track(track, n, t, weights.data() + first_morph_channel(groups, track.group));
   }
 }

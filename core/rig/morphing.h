@@ -14,7 +14,7 @@ namespace tangible {
 using VertexRows3f = Eigen::Matrix<float, Eigen::Dynamic, 3, Eigen::RowMajor>;
 
 // Inputs:  mesh     #V vertices in world bind space, with its morph groups
-//          weights  #M morph weights in channel order (morph_targets.h), or empty: the defaults
+//          weights  #M morph weights in channel order (morph_targets.h); empty (or any other size): the defaults
 // Outputs: positions #V x 3 = mesh.positions + sum over channels of weight * position delta;
 //          normals   #V x 3 (may be null): mesh.normals + the weighted normal deltas, renormalised.
 //          Both world bind space. Vertices outside every group are copied.
@@ -26,7 +26,8 @@ void morph_bind_vertices(const SkinnedMesh& mesh, const std::vector<float>& weig
 void sample_weight_track(const WeightTrack& track, int target_count, double t, float* out);
 
 // Inputs:  groups   the rig's morph groups (SkinnedMesh::morphs)
-//          clip     its weight tracks name groups < groups.size()
+//          clip     its weight tracks (a track naming no group, or whose value count is not #K x #T, or
+//                   3 #K x #T for CUBICSPLINE, is skipped)
 //          t        seconds
 // Output:  weights  #M: the defaults, overwritten by the clip's tracks at t. Empty when the rig has no morphs.
 void sample_clip_weights(const std::vector<MorphGroup>& groups, const Clip& clip, double t,

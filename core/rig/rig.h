@@ -20,6 +20,10 @@ struct ImportReport {
   int computed_normals = 0;            // vertices whose normals were computed
   double bind_vs_default_max_angle = 0;  // radians: largest local rotation difference bind vs default
   int bind_vs_default_joints = 0;      // joints whose default node pose differs from the bind pose
+  // The file has morph targets and no skin ("morph mode"): the skeleton is the nodes that carry the morphed
+  // meshes and their ancestors, one joint per node, each mesh rigidly on its node's joint; only blend
+  // shapes (and those nodes' own animation) are there to drive.
+  bool morph_only = false;
   std::vector<std::string> notes;      // one line each, user-facing
   // Things that could not be read and were left out without failing the load (e.g. a texture whose image
   // is missing or corrupt: the part shows its base colour factor). One line each, user-facing, naming the

@@ -4,11 +4,14 @@
 
 #include "core/rig/clip_sampling.h"
 #include "core/rig/forward_kinematics.h"
+#include "core/rig/morphing.h"
 
 namespace tangible {
 
 bool near_duplicate(const Pose& a, const Pose& b, const DuplicateThresholds& thresholds) {
-  if (a.local.size() != b.local.size()) return false;
+  if (a.local.size() != b.local.size() || a.weights.size() != b.weights.size()) return false;
+  for (size_t m = 0; m < a.weights.size(); ++m)
+    if (!(std::abs(a.weights[m] - b.weights[m]) < thresholds.weight)) return false;
   // angle(qa, qb) < r  <=>  |qa . qb| > cos(r / 2) for unit quaternions: no trigonometry per joint.
   const double min_dot = std::cos(0.5 * thresholds.rotation);
   const double t2 = thresholds.translation * thresholds.translation;
@@ -23,7 +26,8 @@ bool near_duplicate(const Pose& a, const Pose& b, const DuplicateThresholds& thr
 }
 
 std::vector<SamplePose> sample_poses(const Skeleton& skeleton, const std::vector<Clip>& clips,
-                                     const DuplicateThresholds& thresholds, int* dropped) {
+                                     const DuplicateThresholds& thresholds, int* dropped,
+                                     const std::vector<MorphGroup>& morphs) {
   std::vector<SamplePose> out;
   int dropped_count = 0;
   const Pose base = default_pose(skeleton);
@@ -33,6 +37,7 @@ std::vector<SamplePose> sample_poses(const Skeleton& skeleton, const std::vector
       s.clip = static_cast<int>(c);
       s.time = t;
       sample_clip(clips[c], t, base, s.pose);
+      if (!morphs.empty()) sample_clip_weights(morphs, clips[c], t, s.pose.weights);
       bool duplicate = false;
       for (const SamplePose& kept : out)
         if (near_duplicate(kept.pose, s.pose, thresholds)) {

@@ -93,3 +93,24 @@ TEST_CASE("tangible info --json: counts of a corpus model", "[info_command][corp
   CHECK(text.out.find("joints        43 (36 deforming, 7 control)") != std::string::npos);
   CHECK(text.out.find("752 vertices with renormalised weights") != std::string::npos);
 }
+
+TEST_CASE("tangible info: blend shapes of a skinned and of a morph-only character", "[info_command][morph][corpus]") {
+  TANGIBLE_REQUIRE_CORPUS();
+  const auto corpus = tangible::test::corpus_dir();
+  const Output robot = run_info(q(corpus / "RobotExpressive/RobotExpressive.glb") + " --json");
+  REQUIRE(robot.status == 0);
+  const auto j = nlohmann::json::parse(robot.out);
+  CHECK(j["morph_only"] == false);
+  std::vector<std::string> names;
+  for (const auto& g : j["blend_shapes"])
+    for (const auto& t : g["targets"]) names.push_back(t["name"]);
+  CHECK(std::find(names.begin(), names.end(), "Angry") != names.end());
+  CHECK(std::find(names.begin(), names.end(), "Surprised") != names.end());
+  CHECK(std::find(names.begin(), names.end(), "Sad") != names.end());
+
+  const Output cube = run_info(q(corpus / "bad-inputs/AnimatedMorphCube_noskin/AnimatedMorphCube.glb"));
+  INFO(cube.err);
+  REQUIRE(cube.status == 0);
+  CHECK(cube.out.find("blend shapes  2 on 1 mesh (no skin") != std::string::npos);
+  CHECK(cube.out.find("(animates blend shapes)") != std::string::npos);
+}

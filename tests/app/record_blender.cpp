@@ -4,12 +4,13 @@
 #include <cstdlib>
 #include <fstream>
 
+#include "blender_support.h"
 #include "record_support.h"
 
 using namespace tangible;
 
 TEST_CASE("Blender imports the recorded take as an action with every keyframe", "[record][blender]") {
-  if (std::system("command -v blender > /dev/null 2>&1") != 0) {
+  if (!test::have_blender()) {
     TANGIBLE_SKIP("blender is not installed (Debian package blender 3.4 + python3-numpy)");
   }
   REQUIRE(std::filesystem::exists(test::tangible_exe()));
@@ -30,12 +31,7 @@ TEST_CASE("Blender imports the recorded take as an action with every keyframe", 
   REQUIRE(rec.status == 0);
   REQUIRE(rec.output.find("keys from 15") != std::string::npos);  // "part J1: 150 keys from 150 DATA messages"
 
-  const auto script = dir / "check.py";
-  std::ofstream(script) << R"PY(
-import sys
-import numpy
-numpy.bool = bool  # Blender 3.4's glTF importer uses numpy.bool, gone from newer numpy
-import bpy
+  const test::BlenderRun run = test::run_blender_script(dir, R"PY(
 path, expected = sys.argv[sys.argv.index("--") + 1], int(sys.argv[sys.argv.index("--") + 2])
 bpy.ops.import_scene.gltf(filepath=path)
 names = [a.name for a in bpy.data.actions]
@@ -49,16 +45,9 @@ print("rotation fcurves:", len(rot), "keyframe counts:", counts)
 if not rot or counts[0] < expected - 2 or counts[-1] > expected:
     sys.exit("expected %d keyframes (or one or two fewer) on every rotation curve, got %s" % (expected, counts))
 print("BLENDER-OK")
-)PY";
-  const std::string cmd = "blender -b --factory-startup --python-exit-code 1 --python " +
-                          test::quote(script) + " -- " + test::quote(out) + " 151 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  REQUIRE(p != nullptr);
-  std::string output;
-  char buf[4096];
-  while (fgets(buf, sizeof buf, p)) output += buf;
-  const int status = pclose(p);
-  INFO(output);
-  CHECK(status == 0);
-  CHECK(output.find("BLENDER-OK") != std::string::npos);
+)PY",
+                                                          test::quote(out) + " 151");
+  INFO(run.output);
+  CHECK(run.status == 0);
+  CHECK(run.output.find("BLENDER-OK") != std::string::npos);
 }

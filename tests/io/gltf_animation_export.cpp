@@ -10,6 +10,7 @@
 
 #include "core/rig/clip_sampling.h"
 #include "core/rig/transform.h"
+#include "blender_support.h"
 #include "gltf_validator_support.h"
 #include "io/gltf_accessor.h"
 #include "io/gltf_builder.h"
@@ -196,7 +197,7 @@ TEST_CASE("an export of a character that fails the validator passes it, saying w
 
 TEST_CASE("Blender imports a repaired export with its take", "[gltf_animation_export][corpus][blender]") {
   TANGIBLE_REQUIRE_CORPUS();
-  if (std::system("command -v blender > /dev/null 2>&1") != 0) {
+  if (!test::have_blender()) {
     TANGIBLE_SKIP("blender is not installed (Debian package blender 3.4 + python3-numpy)");
   }
   // RobotExpressive's own weights fail the validator; the export writes them renormalised.
@@ -208,12 +209,7 @@ TEST_CASE("Blender imports a repaired export with its take", "[gltf_animation_ex
       io::export_gltf_with_takes(*rig, {wave_take(rig->skeleton, "BlenderTake", 40, 50, 20)}, out.string());
   REQUIRE(rep.ok());
   REQUIRE_FALSE(rep->repairs.empty());
-  const auto script = dir / "check.py";
-  std::ofstream(script) << R"PY(
-import sys
-import numpy
-numpy.bool = bool  # Blender 3.4's glTF importer uses numpy.bool, gone from newer numpy
-import bpy
+  const test::BlenderRun run = test::run_blender_script(dir, R"PY(
 path, expected = sys.argv[sys.argv.index("--") + 1], int(sys.argv[sys.argv.index("--") + 2])
 bpy.ops.import_scene.gltf(filepath=path)
 takes = [a for a in bpy.data.actions if a.name.startswith("BlenderTake")]
@@ -225,18 +221,11 @@ print("actions:", len(bpy.data.actions), "rotation fcurves:", len(rot), "keyfram
 if not rot or counts != [expected]:
     sys.exit("expected %d keyframes on every rotation curve, got %s" % (expected, counts))
 print("BLENDER-OK")
-)PY";
-  const std::string cmd = "blender -b --factory-startup --python-exit-code 1 --python '" + script.string() +
-                          "' -- '" + out.string() + "' 40 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  REQUIRE(p != nullptr);
-  std::string output;
-  char buf[4096];
-  while (fgets(buf, sizeof buf, p)) output += buf;
-  const int status = pclose(p);
-  INFO(output);
-  CHECK(status == 0);
-  CHECK(output.find("BLENDER-OK") != std::string::npos);
+)PY",
+                                                          "'" + out.string() + "' 40");
+  INFO(run.output);
+  CHECK(run.status == 0);
+  CHECK(run.output.find("BLENDER-OK") != std::string::npos);
 }
 
 TEST_CASE("keyframe reduction keeps the stated tolerance", "[gltf_animation_export][corpus]") {

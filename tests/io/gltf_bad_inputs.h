@@ -12,7 +12,6 @@ struct BadInput {
 };
 
 inline constexpr BadInput kBadInputs[] = {
-    {"AnimatedMorphCube_noskin/AnimatedMorphCube.glb", "AnimatedMorphCube.glb", "has no skin"},
     {"RiggedFigure_glTF1/RiggedFigure.glb", "RiggedFigure.glb", "glTF 1.0) is not supported"},
     {"assimp_IndexOutOfRange/AllIndicesOutOfRange.gltf", "AllIndicesOutOfRange.gltf", "index 65535 at element 0 is out of range"},
     {"assimp_IndexOutOfRange/IndexOutOfRange.gltf", "IndexOutOfRange.gltf", "index 255 at element 0 is out of range"},
@@ -25,14 +24,17 @@ inline constexpr BadInput kBadInputs[] = {
     {"assimp_wrongTypes/badUint.gltf", "badUint.gltf", "expected an index into textures, got number -1"},
 };
 
-// Files of bad-inputs that are valid and open: the compressed ones are there for history only (issue 20:
-// they were refused before Draco and meshopt were decoded).
+// Files of bad-inputs that are valid and open: the compressed ones and the morph-only one are there for
+// history only (issues 20 and 18: they were refused before Draco and meshopt were decoded and before blend
+// shapes were read).
 struct OpeningInput {
   const char* path;  // under corpus/bad-inputs
   const char* note;  // a phrase one of the import's notes must contain, or nullptr
 };
 
 inline constexpr OpeningInput kOpeningInputs[] = {
+    // Morph targets and no skin: morph mode (issue 18; tests/io/gltf_morph_targets.cpp checks it in full).
+    {"AnimatedMorphCube_noskin/AnimatedMorphCube.glb", "2 blend shapes on mesh AnimatedMorphCube"},
     {"CesiumMan_Draco/CesiumMan.gltf", "compressed with KHR_draco_mesh_compression"},
     {"QuaterniusDragon_meshopt/Dragon.glb", "compressed with EXT_meshopt_compression"},
     {"assimp_simple_skin/simple_skin.gltf", nullptr},  // the mesh node is the parent of its joints

@@ -44,11 +44,11 @@ inline std::vector<unsigned char> join_glb_parts(const GlbParts& parts) {
   while (text.size() % 4) text += ' ';
   std::vector<unsigned char> bin = parts.bin;
   while (bin.size() % 4) bin.push_back(0);
-  std::vector<unsigned char> out;
+  // (Initialised rather than inserted into: GCC 12 warns falsely on inserting a list into an empty vector.)
+  std::vector<unsigned char> out = {'g', 'l', 'T', 'F'};
   auto word = [&](uint32_t v) {
     for (int i = 0; i < 4; ++i) out.push_back(static_cast<unsigned char>(v >> (8 * i)));
   };
-  out.insert(out.end(), {'g', 'l', 'T', 'F'});
   word(2);
   word(static_cast<uint32_t>(12 + 8 + text.size() + 8 + bin.size()));
   word(static_cast<uint32_t>(text.size()));

@@ -214,10 +214,11 @@ TEST_CASE("import_gltf repairs NaN weights and says how", "[gltf_import]") {
 }
 
 TEST_CASE("import_gltf rejects broken skins and animations", "[gltf_import]") {
+  // Neither a skin nor morph targets (a morph-only file opens in morph mode: tests/io/gltf_morph_targets.cpp).
   TestGltf g = test::make_test_gltf();
   g.doc.erase("skins");
   g.doc["nodes"][0].erase("skin");
-  CHECK_THAT(error_of(load(g)), Contains("has no skin"));
+  CHECK_THAT(error_of(load(g)), Contains("has no skin: there is no skeleton to animate and no morph target to drive"));
   g = test::make_test_gltf();
   for (int k = 0; k < 16; ++k) set_float(g, 4, 16 + k, 0.0f);
   CHECK_THAT(error_of(load(g)), Contains("the matrix of joint node 2 is singular"));

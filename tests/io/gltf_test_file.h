@@ -60,11 +60,11 @@ struct TestGltf {
     while (text.size() % 4) text += ' ';
     std::vector<unsigned char> b = bin;
     while (b.size() % 4) b.push_back(0);
-    std::vector<unsigned char> out;
+    // (Initialised rather than inserted into: GCC 12 warns falsely on inserting a list into an empty vector.)
+    std::vector<unsigned char> out = {'g', 'l', 'T', 'F'};
     auto u32 = [&](uint32_t v) {
       for (int i = 0; i < 4; ++i) out.push_back(static_cast<unsigned char>(v >> (8 * i)));
     };
-    out.insert(out.end(), {'g', 'l', 'T', 'F'});
     u32(version);
     u32(static_cast<uint32_t>(12 + 8 + text.size() + 8 + b.size()));
     u32(static_cast<uint32_t>(text.size()));

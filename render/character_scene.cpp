@@ -68,22 +68,27 @@ Status CharacterScene::set_pose(const Pose& pose) {
   forward_kinematics(skeleton, pose, world_);
   skin_.resize(world_.size());
   for (size_t j = 0; j < world_.size(); ++j) skin_[j].noalias() = world_[j] * inverse_bind_world_[j];
-  if (mesh_->mesh.vertex_count() > 0)
-    if (Status s = mesh_->mesh.set_skin(skin_); !s) return s;
   skeleton_->update(skeleton, joint_positions(world_), marks_, bone_scale_);
+  if (mesh_->mesh.vertex_count() > 0) {
+    if (Status s = mesh_->mesh.set_skin(skin_); !s) return s;
+    if (Status s = mesh_->mesh.set_weights(pose.weights); !s) return s;
+  }
   return {};
 }
 
-Status CharacterScene::set_skinned_pose(const Matrix4dVector& world, const Matrix4dVector& skin) {
+Status CharacterScene::set_skinned_pose(const Matrix4dVector& world, const Matrix4dVector& skin,
+                                        const std::vector<float>& weights) {
   const size_t joints = static_cast<size_t>(rig_->skeleton.joint_count());
   if (world.size() != joints || skin.size() != joints)
     return Error{"character scene: " + std::to_string(world.size()) + " world and " + std::to_string(skin.size()) +
                  " skinning matrices, the skeleton has " + std::to_string(joints) + " joints"};
   world_ = world;
   skin_ = skin;
-  if (mesh_->mesh.vertex_count() > 0)
-    if (Status s = mesh_->mesh.set_skin(skin_); !s) return s;
   skeleton_->update(rig_->skeleton, joint_positions(world_), marks_, bone_scale_);
+  if (mesh_->mesh.vertex_count() > 0) {
+    if (Status s = mesh_->mesh.set_skin(skin_); !s) return s;
+    if (Status s = mesh_->mesh.set_weights(weights); !s) return s;
+  }
   return {};
 }
 

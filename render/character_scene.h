@@ -37,11 +37,14 @@ class CharacterScene {
   void add_to(SceneRenderer& renderer) const;  // adds "grid", "mesh", "skeleton"
   void remove_from(SceneRenderer& renderer) const;
 
-  // Poses mesh and skeleton (#J local transforms). Invalid sizes leave the pose unchanged.
+  // Poses mesh and skeleton: #J local transforms and the morph weights (pose.weights: #M in channel order,
+  // or empty for every channel's default). Invalid sizes leave the pose (or the weights) unchanged.
   Status set_pose(const Pose& pose);
   // The same from a pose whose forward kinematics and skinning are already done (LivePose): #J world
-  // matrices and #J skinning matrices (world * inverse bind world), so a frame runs that pass once.
-  Status set_skinned_pose(const Matrix4dVector& world, const Matrix4dVector& skin);
+  // matrices and #J skinning matrices (world * inverse bind world), so a frame runs that pass once;
+  // `weights` as Pose::weights.
+  Status set_skinned_pose(const Matrix4dVector& world, const Matrix4dVector& skin,
+                          const std::vector<float>& weights = {});
   void set_marks(const BoneMarks& marks);  // from bone_marks_from_plan, or {} to clear
   void clear_marks() { set_marks({}); }
 

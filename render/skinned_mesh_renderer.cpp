@@ -42,7 +42,31 @@ mat4 joint_matrix(uint j) {
   int b = int(j) * 4;
   return mat4(texelFetch(u_skin, b), texelFetch(u_skin, b + 1), texelFetch(u_skin, b + 2), texelFetch(u_skin, b + 3));
 }
+#if MORPHS
+// Layout: render/morph_texels.h. Targets are added in channel order, as core::morph_bind_vertices does.
+uniform samplerBuffer u_morph_deltas;   // RGBA32F, xyz: one vertex's delta of one target
+uniform isamplerBuffer u_morph_active;  // RGBA32I: #G group ranges, then (position texel, normal texel, weight)
+layout(location = 8) in ivec2 a_morph;  // (group, index within the group); group -1: in no group
+void morph(inout vec3 position, inout vec3 normal) {
+  if (a_morph.x < 0) return;
+  ivec2 range = texelFetch(u_morph_active, a_morph.x).xy;
+  if (range.x == range.y) return;  // every weight of the group is 0
+  vec3 n = normal;
+  for (int e = range.x; e < range.y; ++e) {
+    ivec4 t = texelFetch(u_morph_active, e);
+    float w = intBitsToFloat(t.z);
+    position += w * texelFetch(u_morph_deltas, t.x + a_morph.y).xyz;
+    if (t.y >= 0) n += w * texelFetch(u_morph_deltas, t.y + a_morph.y).xyz;
+  }
+  float len = length(n);
+  normal = len > 0.0 ? n / len : normal;
+}
+#endif
 void skin(out vec3 position, out vec3 normal) {
+  vec3 bind_position = a_position, bind_normal = a_normal;
+#if MORPHS
+  morph(bind_position, bind_normal);
+#endif
   // Unused influences have weight 0 and joint 0, so they add nothing; SIMD shading runs all lanes anyway,
   // so there are no branches. Meshes with at most 4 influences compile without the second set.
   mat4 m = a_weights0.x * joint_matrix(a_joints0.x) + a_weights0.y * joint_matrix(a_joints0.y) +
@@ -51,15 +75,15 @@ void skin(out vec3 position, out vec3 normal) {
   m += a_weights1.x * joint_matrix(a_joints1.x) + a_weights1.y * joint_matrix(a_joints1.y) +
        a_weights1.z * joint_matrix(a_joints1.z) + a_weights1.w * joint_matrix(a_joints1.w);
 #endif
-  position = (m * vec4(a_position, 1.0)).xyz;
+  position = (m * vec4(bind_position, 1.0)).xyz;
   // Normals go by the inverse transpose of the linear part; the cofactor matrix is that times det, so
   // after normalising only det's sign matters (cheaper than inverse()).
   mat3 a = mat3(m);
   mat3 cof = mat3(cross(a[1], a[2]), cross(a[2], a[0]), cross(a[0], a[1]));
   float det = dot(a[0], cof[0]);
-  vec3 n = (det < 0.0 ? -1.0 : 1.0) * (cof * a_normal);
+  vec3 n = (det < 0.0 ? -1.0 : 1.0) * (cof * bind_normal);
   float len = length(n);
-  normal = len > 0.0 ? n / len : a_normal;
+  normal = len > 0.0 ? n / len : bind_normal;
 }
 )";
 
@@ -142,9 +166,9 @@ void main() { frag_color = vec4(1.0); }
 
 constexpr int kTexturedVariant = 1, kMaskVariant = 2;
 
-std::string vertex_source(const char* main_part, int influences) {
-  return std::string("#version 330 core\n#define INFLUENCES ") + std::to_string(influences) + "\n" + kSkinningGlsl +
-         main_part;
+std::string vertex_source(const char* main_part, int influences, bool morphs) {
+  return std::string("#version 330 core\n#define INFLUENCES ") + std::to_string(influences) + "\n#define MORPHS " +
+         (morphs ? "1" : "0") + "\n" + kSkinningGlsl + main_part;
 }
 
 std::string fragment_source(int variant) {
@@ -195,8 +219,15 @@ Result<SkinnedMeshRenderer> SkinnedMeshRenderer::create(const SkinnedMesh& mesh,
                    " bytes for " + std::to_string(im.width) + " x " + std::to_string(im.height) + " pixels"};
   }
 
+  GLint max_buffer_texels = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &max_buffer_texels);
+  auto morph = pack_morph_texels(mesh, max_buffer_texels);
+  if (!morph) return Error{morph.error()};
+  const bool morphs = morph->channel_count() > 0;
+
   // Vertices, duplicated where two parts (colours, textures) share one; unused influences are zeroed.
   std::vector<Vertex> vertices;
+  std::vector<int> vertex_origin;  // mesh vertex of each of `vertices`
   vertices.reserve(static_cast<size_t>(nv));
   std::vector<int> vertex_part(static_cast<size_t>(nv), -1);  // part that vertex_slot refers to
   std::vector<uint32_t> indices = mesh.indices;
@@ -237,6 +268,7 @@ Result<SkinnedMeshRenderer> SkinnedMeshRenderer::create(const SkinnedMesh& mesh,
         vertex_part[v] = static_cast<int>(p);
         vertex_slot[v] = static_cast<int>(vertices.size());
         vertices.emplace_back();
+        vertex_origin.push_back(static_cast<int>(v));
         if (Status st = make_vertex(static_cast<int>(v), color, part.base_color_image >= 0, vertices.back()); !st)
           return Error{st.error()};
       }
@@ -318,23 +350,35 @@ Result<SkinnedMeshRenderer> SkinnedMeshRenderer::create(const SkinnedMesh& mesh,
     if (Status st = make_vertex(v, glm::vec4(1.0f), false, original[v]); !st) return Error{st.error()};
   const int shader_influences = influences > 4 ? 8 : 4;
 
+  // Without morphs only the plain programs; with them both, the plain ones drawing while every weight is 0.
   SkinnedMeshRenderer r;
-  for (const DrawRange& d : draws) {
-    if (r.programs_[d.program].id()) continue;
-    auto program = GlProgram::build("skinned_mesh", vertex_source(kDrawVertex, shader_influences),
-                                    fragment_source(d.program));
-    if (!program) return Error{program.error()};
-    r.programs_[d.program] = std::move(*program);
+  for (int morphing = 0; morphing <= (morphs ? 1 : 0); ++morphing) {
+    for (const DrawRange& d : draws) {
+      if (r.programs_[morphing][d.program].id()) continue;
+      auto program = GlProgram::build("skinned_mesh", vertex_source(kDrawVertex, shader_influences, morphing == 1),
+                                      fragment_source(d.program));
+      if (!program) return Error{program.error()};
+      r.programs_[morphing][d.program] = std::move(*program);
+    }
+    auto feedback = GlProgram::build("skinned_mesh_feedback",
+                                     vertex_source(kFeedbackVertex, shader_influences, morphing == 1), kFeedbackFragment,
+                                     {"tf_position", "tf_normal"});
+    if (!feedback) return Error{feedback.error()};
+    r.feedback_programs_[morphing] = std::move(*feedback);
   }
-  auto feedback = GlProgram::build("skinned_mesh_feedback", vertex_source(kFeedbackVertex, shader_influences),
-                                   kFeedbackFragment, {"tf_position", "tf_normal"});
-  if (!feedback) return Error{feedback.error()};
-  r.feedback_program_ = std::move(*feedback);
   r.vertex_count_ = nv;
   r.joint_count_ = joint_count;
   r.influences_ = influences;
   r.draws_ = std::move(draws);
-  const auto upload = [](GLuint& vao, GLuint& vbo, const std::vector<Vertex>& data) {
+  // Morph references (group, index) per vertex, in drawing order and in the mesh's (feedback) order.
+  std::vector<int32_t> draw_refs;
+  if (morphs) {
+    draw_refs.resize(vertices.size() * 2);
+    for (size_t i = 0; i < vertices.size(); ++i)
+      for (int c = 0; c < 2; ++c) draw_refs[2 * i + c] = morph->vertex_refs[2 * vertex_origin[i] + c];
+  }
+  const auto upload = [](GLuint& vao, GLuint& vbo, const std::vector<Vertex>& data, GLuint& ref_vbo,
+                         const std::vector<int32_t>& refs) {
     glGenVertexArrays(1, &vao);
     glGenBuffers(1, &vbo);
     glBindVertexArray(vao);
@@ -357,14 +401,20 @@ Result<SkinnedMeshRenderer> SkinnedMeshRenderer::create(const SkinnedMesh& mesh,
     glVertexAttribPointer(6, 4, GL_FLOAT, GL_FALSE, sizeof(Vertex), offset(offsetof(Vertex, color)));
     glEnableVertexAttribArray(7);
     glVertexAttribPointer(7, 2, GL_FLOAT, GL_FALSE, sizeof(Vertex), offset(offsetof(Vertex, uv)));
+    if (refs.empty()) return;  // no morphs: no attribute 8, nothing more per vertex
+    glGenBuffers(1, &ref_vbo);
+    glBindBuffer(GL_ARRAY_BUFFER, ref_vbo);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(refs.size() * sizeof(int32_t)), refs.data(), GL_STATIC_DRAW);
+    glEnableVertexAttribArray(8);
+    glVertexAttribIPointer(8, 2, GL_INT, 2 * sizeof(int32_t), nullptr);
   };
-  upload(r.vao_, r.vbo_, vertices);
+  upload(r.vao_, r.vbo_, vertices, r.morph_vbo_, draw_refs);
   glGenBuffers(1, &r.ibo_);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, r.ibo_);
   glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(uint32_t)), indices.data(),
                GL_STATIC_DRAW);
   glBindVertexArray(0);
-  upload(r.feedback_vao_, r.feedback_vbo_, original);
+  upload(r.feedback_vao_, r.feedback_vbo_, original, r.feedback_morph_vbo_, morph->vertex_refs);
   glBindVertexArray(0);
 
   // Base colour textures: sRGB colour, linear alpha (glTF), rows top to bottom = v upwards from 0, which
@@ -410,6 +460,33 @@ Result<SkinnedMeshRenderer> SkinnedMeshRenderer::create(const SkinnedMesh& mesh,
   glTexBuffer(GL_TEXTURE_BUFFER, GL_RGBA32F, r.skin_buffer_);
   glBindTexture(GL_TEXTURE_BUFFER, 0);
   glBindBuffer(GL_TEXTURE_BUFFER, 0);
+
+  if (morphs) {
+    const auto buffer_texture = [](GLuint& buffer, GLuint& texture, GLenum format, GLsizeiptr bytes, const void* data,
+                                   GLenum usage) {
+      glGenBuffers(1, &buffer);
+      glGenTextures(1, &texture);
+      glBindBuffer(GL_TEXTURE_BUFFER, buffer);
+      glBufferData(GL_TEXTURE_BUFFER, bytes, data, usage);
+      glBindTexture(GL_TEXTURE_BUFFER, texture);
+      glTexBuffer(GL_TEXTURE_BUFFER, format, buffer);
+    };
+    // A group without deltas (no vertices) still needs a non-empty buffer to make a complete texture.
+    const std::vector<float> none(4, 0.0f);
+    const std::vector<float>& deltas = morph->deltas.empty() ? none : morph->deltas;
+    buffer_texture(r.morph_delta_buffer_, r.morph_delta_texture_, GL_RGBA32F,
+                   static_cast<GLsizeiptr>(deltas.size() * sizeof(float)), deltas.data(), GL_STATIC_DRAW);
+    // Room for every group's range and every target: the list never outgrows it.
+    const size_t active_texels = static_cast<size_t>(morph->group_count() + morph->channel_count());
+    buffer_texture(r.morph_active_buffer_, r.morph_active_texture_, GL_RGBA32I,
+                   static_cast<GLsizeiptr>(active_texels * 4 * sizeof(int32_t)), nullptr, GL_DYNAMIC_DRAW);
+    glBindTexture(GL_TEXTURE_BUFFER, 0);
+    glBindBuffer(GL_TEXTURE_BUFFER, 0);
+    morph->deltas = {};  // on the GPU now
+    morph->vertex_refs = {};
+    r.morph_ = std::move(*morph);
+    if (Status s = r.set_weights({}); !s) return Error{s.error()};
+  }
   if (Status s = check_gl("skinned mesh renderer: upload"); !s) return Error{s.error()};
   return r;
 }
@@ -420,15 +497,20 @@ void SkinnedMeshRenderer::release() {
   GLuint arrays[] = {vao_, feedback_vao_};
   for (GLuint a : arrays)
     if (a) glDeleteVertexArrays(1, &a);
-  GLuint buffers[] = {vbo_, ibo_, skin_buffer_, feedback_vbo_};
+  GLuint buffers[] = {vbo_, ibo_, skin_buffer_, feedback_vbo_, morph_vbo_, feedback_morph_vbo_, morph_delta_buffer_,
+                      morph_active_buffer_};
   for (GLuint b : buffers)
     if (b) glDeleteBuffers(1, &b);
-  if (skin_texture_) glDeleteTextures(1, &skin_texture_);
+  GLuint buffer_textures[] = {skin_texture_, morph_delta_texture_, morph_active_texture_};
+  for (GLuint t : buffer_textures)
+    if (t) glDeleteTextures(1, &t);
   if (!textures_.empty()) glDeleteTextures(static_cast<GLsizei>(textures_.size()), textures_.data());
   if (!samplers_.empty()) glDeleteSamplers(static_cast<GLsizei>(samplers_.size()), samplers_.data());
   textures_.clear();
   samplers_.clear();
   vao_ = vbo_ = ibo_ = skin_buffer_ = skin_texture_ = feedback_vao_ = feedback_vbo_ = 0;
+  morph_vbo_ = feedback_morph_vbo_ = morph_delta_buffer_ = morph_delta_texture_ = 0;
+  morph_active_buffer_ = morph_active_texture_ = 0;
 }
 
 SkinnedMeshRenderer::SkinnedMeshRenderer(SkinnedMeshRenderer&& o) noexcept { *this = std::move(o); }
@@ -437,7 +519,7 @@ SkinnedMeshRenderer& SkinnedMeshRenderer::operator=(SkinnedMeshRenderer&& o) noe
   if (this != &o) {
     release();
     programs_ = std::move(o.programs_);
-    feedback_program_ = std::move(o.feedback_program_);
+    feedback_programs_ = std::move(o.feedback_programs_);
     vao_ = std::exchange(o.vao_, 0);
     vbo_ = std::exchange(o.vbo_, 0);
     ibo_ = std::exchange(o.ibo_, 0);
@@ -445,6 +527,15 @@ SkinnedMeshRenderer& SkinnedMeshRenderer::operator=(SkinnedMeshRenderer&& o) noe
     skin_texture_ = std::exchange(o.skin_texture_, 0);
     feedback_vao_ = std::exchange(o.feedback_vao_, 0);
     feedback_vbo_ = std::exchange(o.feedback_vbo_, 0);
+    morph_vbo_ = std::exchange(o.morph_vbo_, 0);
+    feedback_morph_vbo_ = std::exchange(o.feedback_morph_vbo_, 0);
+    morph_delta_buffer_ = std::exchange(o.morph_delta_buffer_, 0);
+    morph_delta_texture_ = std::exchange(o.morph_delta_texture_, 0);
+    morph_active_buffer_ = std::exchange(o.morph_active_buffer_, 0);
+    morph_active_texture_ = std::exchange(o.morph_active_texture_, 0);
+    morph_ = std::exchange(o.morph_, {});
+    morph_active_staging_ = std::move(o.morph_active_staging_);
+    active_morphs_ = o.active_morphs_;
     textures_ = std::exchange(o.textures_, {});
     samplers_ = std::exchange(o.samplers_, {});
     vertex_count_ = o.vertex_count_;
@@ -468,6 +559,40 @@ Status SkinnedMeshRenderer::set_skin(const Matrix4dVector& skin) {
   glBufferSubData(GL_TEXTURE_BUFFER, 0, static_cast<GLsizeiptr>(staging_.size() * sizeof(float)), staging_.data());
   glBindBuffer(GL_TEXTURE_BUFFER, 0);
   return {};
+}
+
+Status SkinnedMeshRenderer::set_weights(const std::vector<float>& weights) {
+  if (morph_.channel_count() == 0) {
+    if (weights.empty()) return {};
+    return Error{"skinned mesh renderer: " + std::to_string(weights.size()) + " morph weights for a mesh without morph targets"};
+  }
+  if (Status s = active_morph_texels(morph_, weights, morph_active_staging_); !s) return s;
+  active_morphs_ = static_cast<int>(morph_active_staging_.size() / 4) - morph_.group_count();
+  glBindBuffer(GL_TEXTURE_BUFFER, morph_active_buffer_);
+  glBufferSubData(GL_TEXTURE_BUFFER, 0, static_cast<GLsizeiptr>(morph_active_staging_.size() * sizeof(int32_t)),
+                  morph_active_staging_.data());
+  glBindBuffer(GL_TEXTURE_BUFFER, 0);
+  return {};
+}
+
+void SkinnedMeshRenderer::bind_morph_textures(const GlProgram& program) const {
+  if (!morph_delta_texture_) return;
+  glUniform1i(program.uniform("u_morph_deltas"), 2);
+  glUniform1i(program.uniform("u_morph_active"), 3);
+  glActiveTexture(GL_TEXTURE2);
+  glBindTexture(GL_TEXTURE_BUFFER, morph_delta_texture_);
+  glActiveTexture(GL_TEXTURE3);
+  glBindTexture(GL_TEXTURE_BUFFER, morph_active_texture_);
+  glActiveTexture(GL_TEXTURE0);
+}
+
+void SkinnedMeshRenderer::unbind_morph_textures() const {
+  if (!morph_delta_texture_) return;
+  for (GLenum unit : {GL_TEXTURE2, GL_TEXTURE3}) {
+    glActiveTexture(unit);
+    glBindTexture(GL_TEXTURE_BUFFER, 0);
+  }
+  glActiveTexture(GL_TEXTURE0);
 }
 
 int SkinnedMeshRenderer::culled_triangle_count() const {
@@ -494,7 +619,7 @@ void SkinnedMeshRenderer::draw(const glm::mat4& view, const glm::mat4& projectio
   glFrontFace(GL_CCW);
   int current = -1;
   for (const DrawRange& d : draws_) {
-    const GlProgram& program = programs_[d.program];
+    const GlProgram& program = programs_[active_morphs_ > 0][d.program];
     if (d.program != current) {
       current = d.program;
       program.use();
@@ -504,6 +629,7 @@ void SkinnedMeshRenderer::draw(const glm::mat4& view, const glm::mat4& projectio
       glUniform1f(program.uniform("u_opacity"), opacity);
       glUniform1i(program.uniform("u_skin"), 0);
       glUniform1i(program.uniform("u_base_color"), 1);
+      if (active_morphs_ > 0) bind_morph_textures(program);
     }
     glUniform1f(program.uniform("u_use_alpha"), d.blend ? 1.0f : 0.0f);
     if (d.program & kMaskVariant) glUniform1f(program.uniform("u_alpha_cutoff"), d.alpha_cutoff);
@@ -537,6 +663,7 @@ void SkinnedMeshRenderer::draw(const glm::mat4& view, const glm::mat4& projectio
   glActiveTexture(GL_TEXTURE0);
   glBindVertexArray(0);
   glBindTexture(GL_TEXTURE_BUFFER, 0);
+  unbind_morph_textures();
 }
 
 Status SkinnedMeshRenderer::skin_on_gpu(Eigen::Matrix<float, Eigen::Dynamic, 3, Eigen::RowMajor>& positions,
@@ -560,10 +687,12 @@ Status SkinnedMeshRenderer::skin_on_gpu(Eigen::Matrix<float, Eigen::Dynamic, 3, 
   glBufferData(GL_TRANSFORM_FEEDBACK_BUFFER, static_cast<GLsizeiptr>(vertex_count_) * 6 * sizeof(float), nullptr,
                GL_STATIC_READ);
   glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, out);
-  feedback_program_.use();
+  const GlProgram& feedback_program = feedback_programs_[active_morphs_ > 0];
+  feedback_program.use();
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_BUFFER, skin_texture_);
-  glUniform1i(feedback_program_.uniform("u_skin"), 0);
+  glUniform1i(feedback_program.uniform("u_skin"), 0);
+  if (active_morphs_ > 0) bind_morph_textures(feedback_program);
   glBindVertexArray(feedback_vao_);
   glEnable(GL_RASTERIZER_DISCARD);
   glBeginTransformFeedback(GL_POINTS);
@@ -577,6 +706,7 @@ Status SkinnedMeshRenderer::skin_on_gpu(Eigen::Matrix<float, Eigen::Dynamic, 3, 
   glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, 0);
   glDeleteBuffers(1, &out);
   glBindTexture(GL_TEXTURE_BUFFER, 0);
+  unbind_morph_textures();
   if (scratch_fbo) {
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(previous_fbo));
     glDeleteFramebuffers(1, &scratch_fbo);

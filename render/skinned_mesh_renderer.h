@@ -20,6 +20,14 @@
 // inside of closed pieces through its holes, so it is culled only as glTF says: back faces of single-sided
 // parts; double-sided ones are drawn two-sided.
 //
+// Morph targets (blend shapes, core/rig/morph_targets.h) are added to the bind-space vertices in the vertex
+// shader before skinning, for any number of targets: their deltas live in a buffer texture, stored per group
+// (a target covers its group's vertices only), and each frame only the list of targets with a non-zero
+// weight is uploaded (render/morph_texels.h), so zero weights cost nothing and vertices outside every
+// group one comparison. Normals get the weighted normal deltas and are renormalised, then skinned as
+// without morphs. Meshes without morphs compile the shaders without any of it (no per-vertex cost), and
+// meshes with morphs draw with those same shaders while every weight is 0.
+//
 // Draw calls: triangles are grouped by (texture, sampler, alpha mode, culling), not by part, so an
 // untextured mesh of many colours stays at most three calls (llvmpipe shades vertices per call).
 // Needs a current GL 3.3 core context for its whole life.
@@ -35,6 +43,7 @@
 #include "core/rig/forward_kinematics.h"
 #include "core/rig/skinned_mesh.h"
 #include "render/gl_program.h"
+#include "render/morph_texels.h"
 
 namespace tangible::render {
 
@@ -50,6 +59,9 @@ class SkinnedMeshRenderer {
 
   // #J skinning matrices (world frame). Sizes other than #J are ignored with an error.
   Status set_skin(const Matrix4dVector& skin);
+  // #M morph weights in channel order (core/rig/morph_targets.h; any real, as glTF allows), or empty: every
+  // channel at its default. Other sizes are ignored with an error. The defaults hold until the first call.
+  Status set_weights(const std::vector<float>& weights);
 
   // Draws into the bound framebuffer with depth test. `opacity` < 1 draws the whole mesh see-through
   // (blended, two-sided). Blending is switched on only for the draws that blend (with the blend function
@@ -57,13 +69,16 @@ class SkinnedMeshRenderer {
   void draw(const glm::mat4& view, const glm::mat4& projection, const glm::vec3& eye,
             float opacity = 1.0f) const;
 
-  // Runs the same vertex skinning as draw() through transform feedback and reads the result back:
-  // #V x 3 world positions and unit normals. For tests comparing the GPU with core::linear_blend_skinning.
+  // Runs the same vertex morphing and skinning as draw() through transform feedback and reads the result
+  // back: #V x 3 world positions and unit normals. For tests comparing the GPU with core::morph_bind_vertices
+  // then core::linear_blend_skinning.
   Status skin_on_gpu(Eigen::Matrix<float, Eigen::Dynamic, 3, Eigen::RowMajor>& positions,
                      Eigen::Matrix<float, Eigen::Dynamic, 3, Eigen::RowMajor>& normals) const;
 
   int vertex_count() const { return vertex_count_; }
   int influences() const { return influences_; }  // most influences any vertex uses (1..8)
+  int morph_channel_count() const { return static_cast<int>(morph_.channel_count()); }  // #M
+  int active_morph_count() const { return active_morphs_; }  // targets with a non-zero weight now
   // Triangles whose back faces draw() culls when opaque: those of closed pieces (render/closed_surface.h).
   int culled_triangle_count() const;
   int draw_call_count() const { return static_cast<int>(draws_.size()); }  // per frame, opaque opacity
@@ -76,16 +91,26 @@ class SkinnedMeshRenderer {
 
  private:
   void release();
-  // Programs by variant: bit 0 textured, bit 1 alpha mask (discard: llvmpipe then tests depth late, so
-  // only the draws that need it pay).
-  std::array<GlProgram, 4> programs_;
-  GlProgram feedback_program_;
+  void bind_morph_textures(const GlProgram& program) const;  // units 2 and 3, for a program in use
+  void unbind_morph_textures() const;
+  // Programs by [morphing][variant], variant bit 0 textured, bit 1 alpha mask (discard: llvmpipe then tests
+  // depth late, so only the draws that need it pay). Morphing programs exist for meshes with morphs only and
+  // draw while some weight is not 0.
+  std::array<std::array<GlProgram, 4>, 2> programs_;
+  std::array<GlProgram, 2> feedback_programs_;
   GLuint vao_ = 0, vbo_ = 0, ibo_ = 0, skin_buffer_ = 0, skin_texture_ = 0;
   GLuint feedback_vao_ = 0, feedback_vbo_ = 0;  // the mesh's own vertex order, for skin_on_gpu
+  // Morph targets (all 0 without): per-vertex (group, index) attributes in draw and in feedback order, the
+  // deltas and the active list as buffer textures.
+  GLuint morph_vbo_ = 0, feedback_morph_vbo_ = 0;
+  GLuint morph_delta_buffer_ = 0, morph_delta_texture_ = 0, morph_active_buffer_ = 0, morph_active_texture_ = 0;
+  MorphTexels morph_;               // the layout (its deltas freed once uploaded)
+  std::vector<int32_t> morph_active_staging_;
+  int active_morphs_ = 0;
   std::vector<GLuint> textures_, samplers_;
   int vertex_count_ = 0, joint_count_ = 0, influences_ = 0;
   struct DrawRange {
-    int program = 0;        // into programs_
+    int program = 0;        // variant, into programs_[*]
     int texture = -1;       // into textures_, -1 untextured
     int sampler = -1;       // into samplers_
     bool closed = false;    // culled only when cull_closed_parts (a closed piece of an opaque part)

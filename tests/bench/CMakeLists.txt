@@ -29,3 +29,9 @@ add_executable(bench_puppet bench_puppet.cpp)
 target_include_directories(bench_puppet PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(bench_puppet PRIVATE tangible_core tangible_io benchmark::benchmark)
 target_compile_definitions(bench_puppet PRIVATE TANGIBLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# GPU morph targets (issue 18): offscreen frames of the demo dragon without morphs and with 96 generated targets.
+add_executable(bench_morph_render bench_morph_render.cpp)
+target_include_directories(bench_morph_render PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(bench_morph_render PRIVATE tangible_render tangible_io benchmark::benchmark)
+target_compile_definitions(bench_morph_render PRIVATE TANGIBLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,7 +1,9 @@
 #include "app/instructions_export.h"
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <numbers>
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "app/caption_text.h"
@@ -9,6 +11,7 @@
 #include "app/ui_font_file.h"
 #include "core/device/device_layout.h"
 #include "io/booklet_html.h"
+#include "io/kit_json.h"
 #include "render/character_scene.h"
 #include "render/device_renderer.h"
 #include "render/image_io.h"
@@ -71,6 +74,34 @@ Result<render::Image> captioned_image(render::SceneRenderer& scene, const render
 
 glm::mat4 millimetres_to_metres() { return glm::scale(glm::mat4(1.0f), glm::vec3(0.001f)); }
 
+// The printed bodies of a kit with printed housings, for the parts this plan uses: the files `tangible parts`
+// writes (render/part_housings.h: four pieces per joint, one body per splitter type), in parts/ beside the
+// booklet. The kit is written beside the booklet as kit.json, so the command runs there as it stands.
+Status add_printed_parts(const Plan& plan, const std::string& out_dir, io::BookletInfo& info) {
+  namespace fs = std::filesystem;
+  if (!plan.kit.printed_housings) return {};
+  int joints = 0;
+  std::vector<int> splitters(plan.kit.splitters.size(), 0);
+  for (const PlanPart& p : plan.parts) {
+    if (p.phantom) continue;
+    if (p.kind == PartKind::kJoint) ++joints;
+    else if (p.splitter_type >= 0 && p.splitter_type < static_cast<int>(splitters.size())) ++splitters[p.splitter_type];
+  }
+  if (joints > 0)
+    for (const char* piece : {"joint_inlet_cap", "joint_inlet_half", "joint_cross", "joint_outlet_half"})
+      info.printed.push_back({"joint", std::string("parts/") + piece + ".stl", joints});
+  for (size_t t = 0; t < splitters.size(); ++t)
+    if (splitters[t] > 0)
+      info.printed.push_back({plan.kit.splitters[t].name + " splitter",
+                              "parts/splitter_" + plan.kit.splitters[t].name + ".stl", splitters[t]});
+  if (Status s = io::write_kit(plan.kit, (fs::path(out_dir) / "kit.json").string()); !s) return s;
+  info.printed_command = "tangible parts --kit kit.json -o parts";
+  info.printed_present = true;
+  for (const io::BookletPrintedPiece& p : info.printed)
+    info.printed_present = info.printed_present && fs::exists(fs::path(out_dir) / p.file);
+  return {};
+}
+
 }  // namespace
 
 std::string resolve_plan_rig(const Plan& plan, const std::string& plan_path) {
@@ -104,6 +135,23 @@ Result<InstructionsExportReport> export_instructions(const Plan& plan, const Rig
   info.facts.push_back("Kit: " + plan.kit.name + " (" + std::to_string(plan.kit.joints) + " joints)");
   info.facts.push_back(std::to_string(steps->steps.size()) + " parts, " +
                        std::to_string(steps->steps.size()) + " steps; build from the base outward.");
+  if (plan.kit.link_baud != kPaperLinkBaud)  // `tangible monitor --plan` and the Live tab open it at this speed
+    info.facts.push_back("Serial link: " + std::to_string(plan.kit.link_baud) + " baud");
+  if (!plan.kit.joint.unrestricted()) {
+    static const char* const kAngle[4] = {"twist 1", "bend a", "bend b", "twist 2"};
+    std::string stops;
+    for (int k = 0; k < 4; ++k) {
+      if (!plan.kit.joint.has_angle[k]) continue;
+      const double lo = plan.kit.joint.min_angle[k], hi = plan.kit.joint.max_angle[k];
+      char range[64];
+      if (std::isfinite(lo) || std::isfinite(hi))
+        std::snprintf(range, sizeof range, " %.0f to %.0f\xC2\xB0", lo * 180.0 / std::numbers::pi, hi * 180.0 / std::numbers::pi);
+      else
+        std::snprintf(range, sizeof range, " endless");
+      stops += (stops.empty() ? "" : ", ") + std::string(kAngle[k]) + range;
+    }
+    info.facts.push_back("Joint angles: " + stops + " (the plan keeps every pose within them)");
+  }
 
   // Overview: the device beside the character, lines to the bones.
   {
@@ -171,6 +219,7 @@ Result<InstructionsExportReport> export_instructions(const Plan& plan, const Rig
     ++report.images;
   }
 
+  if (Status st = add_printed_parts(plan, out_dir, info); !st) return Error{st.error()};
   report.index_path = (fs::path(out_dir) / "index.html").string();
   if (Status st = io::write_booklet_html(*steps, info, report.index_path); !st) return Error{st.error()};
   report.steps = count;

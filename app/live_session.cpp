@@ -51,6 +51,8 @@ DeviceFrame device_frame(const hw::DeviceState& state) {
   return f;
 }
 
+int serial_link_baud(const Plan* plan) { return plan ? plan->kit.link_baud : kPaperLinkBaud; }
+
 LiveSessionOptions live_session_options(const std::string& method) {
   LiveSessionOptions o;
   o.frame_period = hw::kDataPeriodSeconds;

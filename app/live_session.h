@@ -24,6 +24,9 @@ namespace tangible::app {
 std::vector<PhysicalPart> physical_parts(const hw::DeviceState& state);
 // The session step's input: attached parts and the newest DATA of every part that sent one.
 DeviceFrame device_frame(const hw::DeviceState& state);
+// The speed a real device's serial port opens at: the link of the plan's kit (Kit::link_baud, 250000 for the
+// DIY kit), the paper's 230400 without a plan.
+int serial_link_baud(const Plan* plan);
 // Session options with the firmware's timing (hw/host_link.h) and pose interpolator `method`.
 LiveSessionOptions live_session_options(const std::string& method = "");
 

@@ -27,4 +27,15 @@ bool set_custom_baud(int fd, int baud) {
 #endif
 }
 
+int tty_baud(int fd) {
+#if defined(__linux__) && defined(BOTHER)
+  termios2 t{};
+  if (ioctl(fd, TCGETS2, &t) != 0) return -1;
+  return static_cast<int>(t.c_ospeed);
+#else
+  (void)fd;
+  return -1;
+#endif
+}
+
 }  // namespace tangible::hw

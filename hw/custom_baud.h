@@ -8,4 +8,8 @@ namespace tangible::hw {
 // the driver refuses, or on systems without termios2.
 bool set_custom_baud(int fd, int baud);
 
+// The output speed the tty `fd` is set to, in bits per second (termios2 c_ospeed; for a pseudo-terminal's
+// master: its slave's, as the client set it); -1 when it cannot be read.
+int tty_baud(int fd);
+
 }  // namespace tangible::hw

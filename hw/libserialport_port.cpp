@@ -63,6 +63,7 @@ Status LibSerialPort::write(const uint8_t* bytes, size_t n) {
 }
 
 Result<std::unique_ptr<SerialPort>> open_serial_port(const std::string& path, int baud) {
+  if (baud <= 0) return Error{path + ": " + std::to_string(baud) + " baud: expected a positive speed"};
   std::error_code ec;
   const std::string real = std::filesystem::canonical(path, ec).string();
   if (ec) return Error{path + ": " + ec.message()};

@@ -10,7 +10,7 @@ namespace tangible::hw {
 
 class LibSerialPort final : public SerialPort {
  public:
-  static Result<std::unique_ptr<SerialPort>> open(const std::string& path, int baud = kDeviceBaud);
+  static Result<std::unique_ptr<SerialPort>> open(const std::string& path, int baud);
   ~LibSerialPort() override;
   Result<size_t> read(uint8_t* buf, size_t cap, int timeout_ms) override;
   Status write(const uint8_t* bytes, size_t n) override;

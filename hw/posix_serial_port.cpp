@@ -54,8 +54,8 @@ bool set_raw_mode(int fd, int baud) {
   cfsetispeed(&t, speed == B0 ? B230400 : speed);
   cfsetospeed(&t, speed == B0 ? B230400 : speed);
   if (tcsetattr(fd, TCSANOW, &t) != 0) return false;
-  // E.g. 250000 baud (the DIY kit's link): a real tty takes it through termios2; a pseudo-terminal has
-  // no speed at all, so a refusal there is no failure.
+  // E.g. 250000 baud (the DIY kit's link): through termios2. Linux keeps it on a pseudo-terminal too
+  // (Pty::client_baud reads it back); elsewhere a pty may refuse it, which is no failure there.
   return speed != B0 || set_custom_baud(fd, baud) || !isatty(fd) || is_pseudo_terminal(fd);
 }
 

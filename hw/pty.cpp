@@ -8,6 +8,7 @@
 #include <cerrno>
 #include <cstring>
 
+#include "hw/custom_baud.h"
 #include "hw/posix_serial_port.h"
 
 namespace tangible::hw {
@@ -24,6 +25,8 @@ Result<Pty> Pty::open() {
   fcntl(p.slave_, F_SETFD, FD_CLOEXEC);
   return p;
 }
+
+int Pty::client_baud() const { return tty_baud(master_); }
 
 Pty::Pty(Pty&& o) noexcept { *this = std::move(o); }
 

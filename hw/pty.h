@@ -25,6 +25,9 @@ class Pty {
   Result<size_t> read(uint8_t* buf, size_t cap, int timeout_ms);
   // Writes everything to the client (waits for room).
   Status write(const uint8_t* bytes, size_t n);
+  // The speed the client last set on the slave (bits per second; Pty::open sets kDeviceBaud), so that a
+  // test sees the baud a host opened the port at; -1 where the system cannot tell (custom_baud.h).
+  int client_baud() const;
 
  private:
   Pty() = default;

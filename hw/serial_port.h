@@ -13,6 +13,8 @@
 
 namespace tangible::hw {
 
+// The paper's parts' link speed (core/device/kit.h kPaperLinkBaud). Every port is opened at the speed of the
+// kit it serves (Kit::link_baud, e.g. 250000 for the DIY kit): there is no default.
 constexpr int kDeviceBaud = 230400;
 
 class SerialPort {
@@ -31,9 +33,9 @@ struct PortInfo {
   std::string description;  // from libserialport, may be empty
 };
 
-// Opens `path` at `baud` 8N1 raw: termios for pseudo-terminals (or when libserialport refuses), else
-// libserialport.
-Result<std::unique_ptr<SerialPort>> open_serial_port(const std::string& path, int baud = kDeviceBaud);
+// Opens `path` at `baud` (bits per second, > 0) 8N1 raw: termios for pseudo-terminals (or when libserialport
+// refuses), else libserialport. Errors name the path (and the speed when it is refused).
+Result<std::unique_ptr<SerialPort>> open_serial_port(const std::string& path, int baud);
 
 // The serial ports libserialport sees (pseudo-terminals are not listed).
 Result<std::vector<PortInfo>> list_serial_ports();

@@ -18,6 +18,7 @@ th { background: #eeece6; }
 .step h3 { margin: 0 0 0.3em; }
 .rest { background: #fff4d6; border-left: 4px solid #f0b400; padding: 0.3em 0.7em; }
 .bone { color: #666; font-size: 0.92em; }
+code.command { background: #eeece6; padding: 0.1em 0.4em; border-radius: 3px; }
 )";
 
 }  // namespace
@@ -42,6 +43,8 @@ Result<std::string> booklet_html(const AssemblyInstructions& steps, const Bookle
   if (!info.step_images.empty() && info.step_images.size() != steps.steps.size())
     return Error{"booklet: " + std::to_string(info.step_images.size()) + " step images for " +
                  std::to_string(steps.steps.size()) + " steps"};
+  if (!info.printed.empty() && info.printed_command.empty())
+    return Error{"booklet: printed parts without the command that makes their files"};
   std::string h;
   h += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
   h += "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n";
@@ -70,6 +73,22 @@ Result<std::string> booklet_html(const AssemblyInstructions& steps, const Bookle
   if (steps.phantom_count > 0)
     h += "<p class=\"facts\">" + std::to_string(steps.phantom_count) +
          " branch point(s) of the design need no splitter: the joint there plugs straight on.</p>\n";
+  if (!info.printed.empty()) {
+    h += "<h2>Printed parts</h2>\n<p>The bodies of this kit are printed (binary STL, millimetres, each in its "
+         "part's frame; print settings, boards, sensors and magnets: docs/hardware-diy.md). ";
+    h += info.printed_present ? "The files are in the folder beside this page; to make them again, run "
+                              : "Make the files first: in the folder of this page, run ";
+    h += "<code class=\"command\">" + html_escape(info.printed_command) + "</code></p>\n";
+    h += "<table class=\"printed\">\n<tr><th>Part</th><th>File</th><th>Print</th></tr>\n";
+    for (const BookletPrintedPiece& p : info.printed) {
+      const std::string name = p.file.substr(p.file.find_last_of('/') + 1);
+      h += "<tr data-kind=\"" + html_escape(p.part_kind) + "\" data-file=\"" + html_escape(p.file) +
+           "\" data-prints=\"" + std::to_string(p.prints) + "\"><td>" + html_escape(p.part_kind) +
+           "</td><td><a href=\"" + html_escape(p.file) + "\">" + html_escape(name) + "</a></td><td>" +
+           std::to_string(p.prints) + "</td></tr>\n";
+    }
+    h += "</table>\n";
+  }
   h += "<p>Outlets are numbered on each splitter. In every picture the new part is in full colour, pulled out "
        "of the outlet it goes into (marked with a yellow ring); the parts already built are pale.</p>\n";
 

@@ -119,6 +119,11 @@ Result<Kit> kit_from_json(const OrderedJson& j, const std::string& where) {
       }
     }
   }
+  if (j.contains("housings")) {
+    if (j["housings"] != "printed")
+      return err("housings", "expected \"printed\" (bodies from `tangible parts`); leave it out for moulded parts");
+    kit.printed_housings = true;
+  }
   if (j.contains("link")) {
     const OrderedJson& l = j["link"];
     if (!l.is_object()) return err("link", "expected an object");
@@ -185,6 +190,7 @@ std::string kit_to_json_text(const Kit& kit) {
     if (!limits.empty()) j["joint"]["limits_deg"] = limits;
   }
   if (kit.link_baud != kPaperLinkBaud) j["link"] = {{"baud", kit.link_baud}};
+  if (kit.printed_housings) j["housings"] = "printed";
   return j.dump(2) + "\n";
 }
 

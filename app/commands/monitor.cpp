@@ -1,4 +1,6 @@
-// `tangible monitor PORT [--seconds S] [--json]` (or `--list`): connects to a device as the host does
+// `tangible monitor PORT [--kit KIT | --plan PLAN] [--seconds S] [--json]` (or `--list`): connects to a
+// device as the host does, at the link speed of its kit (Kit::link_baud: 250000 for assets/kits/diy.json,
+// the paper's 230400 without --kit/--plan)
 // (polls every 5 ms, reconnects when the port vanishes) and prints the topology (parts, types, parents,
 // ports), the per-part message rates (data/type/child per second) and counters (received, CRC errors,
 // lost, restarts, last seen). It is how a user checks a real device, and how the simulator is checked
@@ -12,8 +14,11 @@
 #include <numbers>
 
 #include "app/command.h"
+#include "core/device/kit.h"
 #include "hw/serial_port.h"
 #include "hw/serial_reader.h"
+#include "io/kit_json.h"
+#include "io/plan_json.h"
 
 namespace tangible::app {
 
@@ -25,6 +30,7 @@ namespace {
 
 struct MonitorOptions {
   std::string port;
+  std::string kit, plan;  // whose link speed the port opens at (at most one)
   double seconds = 3.0;
   bool json = false;
   bool list = false;
@@ -151,8 +157,29 @@ int run_monitor(const MonitorOptions& opt) {
     std::fprintf(stderr, "monitor: give a PORT (or --list)\n");
     return 2;
   }
+  int baud = kPaperLinkBaud;
+  if (!opt.kit.empty() && !opt.plan.empty()) {
+    std::fprintf(stderr, "monitor: give --kit or --plan, not both\n");
+    return 2;
+  }
+  if (!opt.kit.empty()) {
+    Result<Kit> kit = io::read_kit(opt.kit);
+    if (!kit) {
+      std::fprintf(stderr, "monitor: %s\n", kit.error().c_str());
+      return 1;
+    }
+    baud = kit->link_baud;
+  } else if (!opt.plan.empty()) {
+    Result<Plan> plan = io::read_plan(opt.plan);
+    if (!plan) {
+      std::fprintf(stderr, "monitor: %s\n", plan.error().c_str());
+      return 1;
+    }
+    baud = plan->kit.link_baud;
+  }
   const std::string path = opt.port;
-  hw::SerialReader reader([path] { return hw::open_serial_port(path); });
+  if (!opt.json) std::printf("%s at %d baud\n", path.c_str(), baud);
+  hw::SerialReader reader([path, baud] { return hw::open_serial_port(path, baud); });
   reader.start();
   std::vector<hw::TopologyEvent> events;
   const auto t_end = std::chrono::steady_clock::now() + std::chrono::duration<double>(opt.seconds);
@@ -180,6 +207,8 @@ RegisterCommand register_monitor{
      [](CLI::App& cmd) -> Runner {
        auto opts = std::make_shared<MonitorOptions>();
        cmd.add_option("port", opts->port, "Serial port or pty path (e.g. /dev/ttyUSB0, /dev/pts/3)");
+       cmd.add_option("--kit", opts->kit, "Kit file: open the port at its link.baud (default: the paper's 230400)");
+       cmd.add_option("--plan", opts->plan, "Plan file: open the port at its kit's link.baud");
        cmd.add_option("--seconds", opts->seconds, "How long to listen (default 3)");
        cmd.add_flag("--json", opts->json, "Print the result as JSON");
        cmd.add_flag("--list", opts->list, "List the serial ports and exit");

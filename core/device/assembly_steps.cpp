@@ -89,7 +89,7 @@ Result<AssemblyInstructions> assembly_steps(const Plan& plan, const Skeleton* sk
     }
     if (p.kind == PartKind::kJoint) {
       if (!s.bone.empty()) s.text += " It drives the bone \"" + s.bone + "\".";
-      s.rest = drawn_joint_angles(p.rest_rotation);
+      s.rest = drawn_joint_angles(p.rest_rotation, plan.kit.joint);
       const std::pair<const char*, double> angles[] = {{"twist 1", s.rest.twist1},
                                                        {"bend A", s.rest.bend_a},
                                                        {"bend B", s.rest.bend_b},

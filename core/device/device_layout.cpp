@@ -3,6 +3,8 @@
 #include <cmath>
 #include <string>
 
+#include "core/device/joint_limits.h"
+
 namespace tangible {
 namespace {
 
@@ -20,7 +22,10 @@ Eigen::Isometry3d translation_x(double mm) {
 
 }  // namespace
 
-JointAngles drawn_joint_angles(const Eigen::Quaterniond& R) { return joint_angles_with_twist1(R, 0.0); }
+JointAngles drawn_joint_angles(const Eigen::Quaterniond& R, const JointType& type) {
+  if (type.has_angle[0] && !type.has_angle[3]) return joint_angles_without_twist2(R);
+  return joint_angles_with_twist1(R, 0.0);
+}
 
 Result<DeviceLayout> device_layout(const Plan& plan, const std::vector<Eigen::Quaterniond>& rotations,
                                    const Eigen::Isometry3d& base, const PartDimensions& dims) {
@@ -36,7 +41,7 @@ Result<DeviceLayout> device_layout(const Plan& plan, const std::vector<Eigen::Qu
     const Eigen::Isometry3d plug = p.parent < 0 ? base : layout.parts[p.parent].outlets[p.parent_outlet];
     if (p.kind == PartKind::kJoint) {
       const Eigen::Quaterniond R = rotations.empty() ? p.rest_rotation : rotations[i];
-      place.angles = drawn_joint_angles(R);
+      place.angles = drawn_joint_angles(R, plan.kit.joint);
       const JointAngles& a = place.angles;
       place.inlet = plug;
       place.inlet_half = plug * Eigen::AngleAxisd(a.twist1, Eigen::Vector3d::UnitX());

@@ -28,8 +28,9 @@ struct PartDimensions {
 };
 
 // Joints are drawn with the angles joint_angles_with_twist1(R, 0) (core/device/joint_angles.h): twist ring 1
-// at zero, the whole twist on ring 2, which is also what the assembly steps ask the user to set.
-JointAngles drawn_joint_angles(const Eigen::Quaterniond& R);
+// at zero, the whole twist on ring 2, which is also what the assembly steps ask the user to set. A joint
+// type without ring 2 (the DIY joint, kit.h) turns ring 1 instead: joint_angles_without_twist2(R).
+JointAngles drawn_joint_angles(const Eigen::Quaterniond& R, const JointType& type = {});
 
 using IsometryVector = std::vector<Eigen::Isometry3d, Eigen::aligned_allocator<Eigen::Isometry3d>>;
 

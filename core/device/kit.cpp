@@ -1,5 +1,7 @@
 #include "core/device/kit.h"
 
+#include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "core/rig/transform.h"
@@ -10,6 +12,23 @@ bool JointType::unrestricted() const {
   for (int i = 0; i < 4; ++i)
     if (!has_angle[i] || min_angle[i] > -kEndless || max_angle[i] < kEndless) return false;
   return true;
+}
+
+Status check_joint_type(const JointType& type, const std::string& what) {
+  static const char* const kNames[4] = {"twist1", "bend_a", "bend_b", "twist2"};
+  bool any = false;
+  for (int i = 0; i < 4; ++i) {
+    if (!type.has_angle[i]) continue;
+    any = true;
+    const double lo = type.min_angle[i], hi = type.max_angle[i];
+    if (std::isnan(lo) || std::isnan(hi) || lo > 0.0 || hi < 0.0) {
+      char range[96];
+      std::snprintf(range, sizeof range, "[%g, %g]", lo * 180.0 / std::numbers::pi, hi * 180.0 / std::numbers::pi);
+      return Error{what + ": " + kNames[i] + ": end stops " + range + " degrees: expected min <= 0 <= max"};
+    }
+  }
+  if (!any) return Error{what + ": has no angle (twist1, bend_a, bend_b, twist2)"};
+  return {};
 }
 
 Eigen::Quaterniond outlet_rotation(const SplitterType& type, int outlet) {

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "core/common/result.h"
+
 namespace tangible {
 
 struct SplitterType {
@@ -32,6 +34,10 @@ struct JointType {
   bool unrestricted() const;
 };
 
+// Errors (prefixed with `what`, e.g. "kit diy: joint"): no angle at all; an end stop that is NaN, or a
+// range that leaves out 0 (every part's zero pose must be reachable: min <= 0 <= max).
+Status check_joint_type(const JointType& type, const std::string& what);
+
 // The link of the kit's parts: a UART speed the parts' clock reaches exactly (230400 baud from the
 // STM32F051's 8 MHz; 250000 from a 16 MHz AVR).
 inline constexpr int kPaperLinkBaud = 230400;
@@ -42,6 +48,9 @@ struct Kit {
   std::vector<SplitterType> splitters;
   JointType joint;                 // the same for every joint part of the kit
   int link_baud = kPaperLinkBaud;  // serial speed the host opens the base part's port at
+  // The bodies are printed by the maker (`tangible parts` writes them: docs/hardware-diy.md), not the
+  // paper's moulded parts: the booklet then says which STL files to print for which part.
+  bool printed_housings = false;
 };
 
 // Rotation of outlet `outlet` of `type` in the splitter's frame: the shortest rotation taking +x to the

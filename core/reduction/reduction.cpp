@@ -9,6 +9,7 @@
 
 #include "core/reduction/bone_frames.h"
 #include "core/reduction/device_objective.h"
+#include "core/reduction/joint_reach.h"
 #include "core/reduction/joint_assignment.h"
 #include "core/reduction/local_search.h"
 #include "core/reduction/node_weights.h"
@@ -356,6 +357,8 @@ Result<Plan> reduce(const Rig& rig, const Kit& kit, const ReductionOptions& opti
   if (kit.joints < 0) return Error{"kit " + kit.name + ": joints must be >= 0"};
   for (const SplitterType& t : kit.splitters)
     if (t.count < 0) return Error{"kit " + kit.name + ": splitter " + t.name + ": count must be >= 0"};
+  if (Status stops = check_joint_type(kit.joint, "kit " + kit.name + ": joint"); !stops)
+    return Error{stops.error()};
   for (const SamplePose& s : rig.samples)
     if (static_cast<int>(s.pose.local.size()) != n)
       return Error{rig.source_path + ": a sample pose has " + std::to_string(s.pose.local.size()) +
@@ -376,7 +379,11 @@ Result<Plan> reduce(const Rig& rig, const Kit& kit, const ReductionOptions& opti
   for (int r = 0; r < n; ++r)
     if (c.model.anchor[r] >= 0) plan.attachments.push_back({r, c.model.anchor[r]});
 
-  // Samples: fit, then the checker's numbers from the device-reached rotations.
+  // Samples: fit within the kit joint's end stops (the plan's pre and post are known only now), then the
+  // checker's numbers from the device-reached rotations.
+  const JointReach reach = joint_reach(plan);
+  PoseFitOptions fit = options.fit;
+  if (!reach.bones.empty()) fit.reach = &reach;
   const std::vector<uint8_t> none(n, 0);
   plan.samples.resize(c.sample_index.size());
   std::vector<double> pos(c.sample_index.size()), pos_rigid(pos.size()), att(pos.size()),
@@ -388,7 +395,7 @@ Result<Plan> reduce(const Rig& rig, const Kit& kit, const ReductionOptions& opti
     out.clip_name =
         sp.clip >= 0 && sp.clip < static_cast<int>(rig.clips.size()) ? rig.clips[sp.clip].name : "";
     out.time = sp.time;
-    out.error = fit_pose(sk, c.model, c.objective.samples[i], dev->driven, options.fit, &out.local_rotations)
+    out.error = fit_pose(sk, c.model, c.objective.samples[i], dev->driven, fit, &out.local_rotations)
                     .objective;
     rigid[i] = fit_pose(sk, c.model, c.objective.samples[i], none, options.fit).objective;
     Matrix4dVector world_sample, world_dev;

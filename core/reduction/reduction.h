@@ -46,7 +46,11 @@ struct ReductionOptions {
   int max_rounds = 6;            // joint/splitter alternations
 };
 
-// Errors: no joints, no sample poses, a kit with negative counts, cancellation.
+// The plan's samples are fitted within the kit joint's angles and end stops (Kit::joint, joint_reach.h), so
+// every PlanSample::device_rotations entry of a joint part is a rotation the part takes; the search that
+// places joints and splitters ranks candidates without them (the part frames are known only at the end).
+// Errors: no joints, no sample poses, a kit with negative counts or invalid end stops (check_joint_type),
+// cancellation.
 Result<Plan> reduce(const Rig& rig, const Kit& kit, const ReductionOptions& options);
 
 struct CurvePoint {

@@ -221,3 +221,63 @@ TEST_CASE("the booklet opens in headless Chromium with every image loaded", "[in
   // The DOM as Chromium parsed it still has one step section per picture (minus the overview).
   CHECK(static_cast<int>(booklet_steps(dom).size()) == total - 1);
 }
+
+// Issue 19: the bundled DIY plan of the dragon (assets/plans/dragon-diy.plan.json). Its booklet names the DIY
+// part types and links the printed bodies relative to itself; the command it offers writes exactly those files.
+TEST_CASE("instructions: the DIY dragon's booklet names the DIY parts and links their STL files",
+          "[instructions][diy]") {
+  const fs::path plan_path = test::source_dir() / "assets" / "plans" / "dragon-diy.plan.json";
+  auto plan = io::read_plan(plan_path.string());
+  REQUIRE(plan.ok());
+  REQUIRE(plan->kit.printed_housings);
+  // The plan matches the committed dragon (rig.sha256). After the dragon changes, remake it (docs/hardware-diy.md):
+  // cd assets/plans && ../../build/app/tangible reduce ../dragon.glb --kit ../kits/diy.json -o dragon-diy.plan.json
+  std::string warnings;
+  for (const std::string& w : plan->warnings) warnings += w + "\n";
+  INFO(warnings);
+  CHECK(plan->warnings.empty());
+  const fs::path dir = test::scratch_dir("instructions/diy");
+  fs::remove_all(dir / "booklet");
+  const std::string export_cmd = tangible_exe() + " instructions --width 480 --height 360 '" + plan_path.string() +
+                                 "' -o '" + (dir / "booklet").string() + "'";
+  REQUIRE(run(export_cmd, dir / "instructions.log") == 0);
+  std::string html = slurp(dir / "booklet" / "index.html");
+
+  // The bill names the DIY kit's part types (its splitters: Y, H, T), nothing of the paper's kit.
+  std::map<std::string, int> expected;
+  for (const PlanPart& p : plan->parts)
+    if (!p.phantom)
+      ++expected[p.kind == PartKind::kJoint ? "joint" : plan->kit.splitters.at(p.splitter_type).name + " splitter"];
+  std::map<std::string, int> bill = booklet_bill(html);
+  for (auto it = bill.begin(); it != bill.end();) it = it->second == 0 ? bill.erase(it) : std::next(it);
+  CHECK(bill == expected);
+  CHECK(html.find("5-way") == std::string::npos);
+  CHECK(html.find("Serial link: 250000 baud") != std::string::npos);
+
+  // Printed parts: one row per file, linked relative to the booklet, prints = pieces x parts used.
+  const std::regex row("<tr data-kind=\"([^\"]*)\" data-file=\"([^\"]*)\" data-prints=\"([0-9]+)\"><td>[^<]*</td>"
+                       "<td><a href=\"([^\"]*)\">");
+  std::map<std::string, int> prints;
+  std::set<std::string> files;
+  for (auto it = std::sregex_iterator(html.begin(), html.end(), row); it != std::sregex_iterator(); ++it) {
+    CHECK((*it)[2] == (*it)[4]);  // the link is the file
+    CHECK(fs::path((*it)[2].str()).is_relative());
+    files.insert((*it)[2]);
+    prints[(*it)[1]] += std::stoi((*it)[3]);
+  }
+  REQUIRE_FALSE(files.empty());
+  for (const auto& [kind, count] : expected)
+    CHECK(prints[kind] == (kind == "joint" ? 4 * count : count));  // a joint prints as four pieces
+  CHECK(html.find("Make the files first") != std::string::npos);
+
+  // The offered command, run where the booklet is, writes every linked file.
+  const std::string command = "tangible parts --kit kit.json -o parts";
+  REQUIRE(html.find("<code class=\"command\">" + command + "</code>") != std::string::npos);
+  REQUIRE(run("cd '" + (dir / "booklet").string() + "' && " + tangible_exe() + command.substr(8) + " --cell 2",
+              dir / "parts.log") == 0);
+  for (const std::string& f : files) CHECK(fs::file_size(dir / "booklet" / f) > 84);  // binary STL, triangles
+  // Exported again, the booklet says the files are there.
+  REQUIRE(run(export_cmd, dir / "instructions2.log") == 0);
+  html = slurp(dir / "booklet" / "index.html");
+  CHECK(html.find("The files are in the folder beside this page") != std::string::npos);
+}

@@ -111,7 +111,7 @@ void BM_LatencyPty(benchmark::State& state) {
     return;
   }
   const std::string path = pty->slave_path();
-  SerialReader reader([path] { return open_serial_port(path); });
+  SerialReader reader([path] { return open_serial_port(path, kDeviceBaud); });
   reader.start();
   while (!reader.status().connected) std::this_thread::sleep_for(std::chrono::milliseconds(1));
   uint16_t seq = 0;

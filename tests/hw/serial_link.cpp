@@ -17,7 +17,7 @@ using namespace tangible::hw;
 using namespace std::chrono_literals;
 
 TEST_CASE("serial: bad paths are errors naming the path", "[hw][serial]") {
-  auto r = open_serial_port("/dev/does-not-exist-tangible");
+  auto r = open_serial_port("/dev/does-not-exist-tangible", kDeviceBaud);
   REQUIRE(!r.ok());
   CHECK(r.error().find("/dev/does-not-exist-tangible") != std::string::npos);
   const auto dir = test::scratch_dir("serial_bad");
@@ -26,17 +26,47 @@ TEST_CASE("serial: bad paths are errors naming the path", "[hw][serial]") {
     std::FILE* f = std::fopen(file.c_str(), "w");
     std::fclose(f);
   }
-  auto p = PosixSerialPort::open(file.string());
+  auto p = PosixSerialPort::open(file.string(), kDeviceBaud);
   REQUIRE(!p.ok());
   CHECK(p.error().find("not a terminal") != std::string::npos);
   CHECK(list_serial_ports().ok());  // may be empty in a container; must not fail
+}
+
+TEST_CASE("serial: the port opens at the kit's link speed (a pty keeps it), a speed <= 0 is an error",
+          "[hw][serial][baud]") {
+  auto pty = Pty::open();
+  REQUIRE(pty.ok());
+  for (int bad : {0, -250000}) {
+    auto r = open_serial_port(pty->slave_path(), bad);
+    REQUIRE(!r.ok());
+    CHECK(r.error() == pty->slave_path() + ": " + std::to_string(bad) + " baud: expected a positive speed");
+  }
+  if (pty->client_baud() < 0) TANGIBLE_SKIP("this system cannot read a pty's speed (no termios2)");
+  CHECK(pty->client_baud() == kDeviceBaud);  // as Pty::open leaves it
+  // 250000 (the DIY kit: no termios constant, set through termios2), then back to the paper's 230400.
+  for (int baud : {250000, kDeviceBaud, 115200}) {
+    auto port = open_serial_port(pty->slave_path(), baud);
+    REQUIRE(port.ok());
+    CHECK(pty->client_baud() == baud);
+    const uint8_t byte = 0x5a;
+    REQUIRE(pty->write(&byte, 1).ok());  // and the port works at that speed
+    uint8_t got = 0;
+    size_t n = 0;
+    for (int i = 0; i < 50 && n == 0; ++i) {
+      auto r = (*port)->read(&got, 1, 20);
+      REQUIRE(r.ok());
+      n = *r;
+    }
+    CHECK(n == 1);
+    CHECK(got == byte);
+  }
 }
 
 TEST_CASE("serial: bytes cross a pty both ways, raw (0x00, 0x0D, 0x11 intact), closing is seen",
           "[hw][serial]") {
   auto pty = Pty::open();
   REQUIRE(pty.ok());
-  auto port = open_serial_port(pty->slave_path());
+  auto port = open_serial_port(pty->slave_path(), kDeviceBaud);
   REQUIRE(port.ok());
   std::vector<uint8_t> all(256);
   for (int i = 0; i < 256; ++i) all[i] = static_cast<uint8_t>(i);
@@ -93,7 +123,7 @@ TEST_CASE("serial reader: live state over a pty, and reconnect when the port van
   REQUIRE(pty.ok());
   std::filesystem::create_symlink(pty->slave_path(), link);
 
-  SerialReader reader([link] { return open_serial_port(link); });
+  SerialReader reader([link] { return open_serial_port(link, kDeviceBaud); });
   reader.start();
   std::atomic<bool> stop{false};
   std::thread device([&] { serve(*pty, sim, stop); });

@@ -92,7 +92,7 @@ TEST_CASE("soak: 10-part device over a real pty, 1% corrupt + 1% drop, random un
 
   auto pty = Pty::open();
   REQUIRE(pty.ok());
-  auto opened = open_serial_port(pty->slave_path());
+  auto opened = open_serial_port(pty->slave_path(), kDeviceBaud);
   REQUIRE(opened.ok());
   SerialPort& port = **opened;
 

@@ -111,6 +111,8 @@ TEST_CASE("kit_json: the DIY kit's joint angles, end stops and link speed", "[ki
   CHECK(error_of(R"({"version": 1, "joints": 2, "link": {"baud": 250000.5}})") ==
         "kit.json: link.baud: expected an integer from 1200 to 4000000");
   CHECK(error_of(R"({"version": 1, "joints": 2, "link": 3})") == "kit.json: link: expected an object");
+  CHECK(error_of(R"({"version": 1, "joints": 2, "housings": "moulded"})") ==
+        "kit.json: housings: expected \"printed\" (bodies from `tangible parts`); leave it out for moulded parts");
 
   const auto dir = test::source_dir() / "assets" / "kits";
   Result<Kit> def = io::read_kit((dir / "default.json").string());
@@ -120,6 +122,8 @@ TEST_CASE("kit_json: the DIY kit's joint angles, end stops and link speed", "[ki
   Result<Kit> diy = io::read_kit((dir / "diy.json").string());
   REQUIRE(diy);
   CHECK(diy->link_baud == 250000);
+  CHECK(diy->printed_housings);
+  CHECK_FALSE(def->printed_housings);
   CHECK(diy->joint.has_angle == std::array<bool, 4>{true, true, true, false});
   CHECK(diy->joint.max_angle[1] == Approx(75.0 * std::numbers::pi / 180.0));
   CHECK(diy->joint.min_angle[0] == Approx(-170.0 * std::numbers::pi / 180.0));
@@ -130,6 +134,7 @@ TEST_CASE("kit_json: the DIY kit's joint angles, end stops and link speed", "[ki
   Result<Kit> back = io::read_kit(tmp.string());
   REQUIRE(back);
   CHECK(back->link_baud == 250000);
+  CHECK(back->printed_housings);
   CHECK(back->joint.has_angle == diy->joint.has_angle);
   for (int k = 0; k < 3; ++k) {
     CHECK(back->joint.min_angle[k] == Approx(diy->joint.min_angle[k]));

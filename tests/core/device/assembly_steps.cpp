@@ -98,3 +98,23 @@ TEST_CASE("rest angles put twist ring 1 at zero and reproduce the rest rotation"
         CHECK(joint_rotation(r->steps[0].rest).angularDistance(plan.parts[0].rest_rotation) < 1e-9);
       }
 }
+
+TEST_CASE("rest angles of a joint without twist ring 2 (the DIY joint) turn ring 1, and the drawing agrees",
+          "[assembly_steps]") {
+  Plan plan = test::branching_test_plan();
+  plan.kit.joint.has_angle = {true, true, true, false};
+  for (double t : {-2.5, 0.0, 0.9})
+    for (double a : {-1.2, 0.0, 0.7})
+      for (double b : {-1.3, 0.0, 0.4}) {
+        plan.parts[0].rest_rotation = joint_rotation({t, a, b, 0.0});
+        auto r = assembly_steps(plan);
+        REQUIRE(r.ok());
+        CHECK(r->steps[0].rest.twist2 == 0.0);
+        CHECK(r->steps[0].rest.twist1 == Approx(t).margin(1e-9));
+        CHECK(joint_rotation(r->steps[0].rest).angularDistance(plan.parts[0].rest_rotation) < 1e-9);
+        CHECK(r->steps[0].rest_text.find("twist 2") == std::string::npos);
+        auto layout = device_layout(plan);
+        REQUIRE(layout.ok());
+        CHECK(layout->parts[0].angles.twist1 == Approx(t).margin(1e-9));  // the picture turns the same ring
+      }
+}

@@ -1,5 +1,9 @@
 #include "core/reduction/reduction.h"
 
+#include <cmath>
+#include <numbers>
+
+#include "core/device/joint_limits.h"
 #include "core/reduction/node_weights.h"
 #include "core/rig/transform.h"
 #include "reduction_test_rigs.h"
@@ -58,7 +62,12 @@ void check_plan(const Rig& rig, const Kit& kit, const Plan& plan) {
     total += s.error;
   }
   CHECK(plan.error_total == Approx(total));
-  CHECK(plan.error_total <= plan.error_rigid);
+  // All-rigid (every bone at bind) is a device pose only if every joint reaches its rest rotation.
+  bool rest_reachable = true;
+  for (const PlanPart& p : plan.parts)
+    if (p.kind == PartKind::kJoint)
+      rest_reachable &= reachable_joint_rotation(p.rest_rotation, kit.joint).angularDistance(p.rest_rotation) < 1e-9;
+  if (rest_reachable) CHECK(plan.error_total <= plan.error_rigid);
 }
 
 }  // namespace
@@ -79,6 +88,86 @@ TEST_CASE("reduce: invalid inputs are errors", "[reduction]") {
   ReductionOptions o;
   o.cancel = &cancel;
   CHECK(reduce(rig, test::kit_with_splitters(3, 1, 1, 1), o).error() == "reduction cancelled");
+}
+
+// A DIY-like joint (no twist2) with tight end stops, so that random sample poses run into them.
+JointType tight_joint() {
+  const double d = std::numbers::pi / 180.0;
+  JointType t;
+  t.has_angle = {true, true, true, false};
+  t.min_angle = {-20 * d, -15 * d, -15 * d, -JointType::kEndless};
+  t.max_angle = {20 * d, 15 * d, 15 * d, JointType::kEndless};
+  return t;
+}
+
+TEST_CASE("reduce: a kit joint with invalid end stops is an error", "[reduction][limits]") {
+  const Rig rig = test::make_chain_rig(4, 2, 1);
+  Kit kit = test::kit_with_splitters(3, 0, 0, 0);
+  kit.joint = tight_joint();
+  kit.joint.min_angle[1] = 5 * std::numbers::pi / 180.0;  // 0 out of reach
+  CHECK(reduce(rig, kit, {}).error() ==
+        "kit test: joint: bend_a: end stops [5, 15] degrees: expected min <= 0 <= max");
+  kit.joint = tight_joint();
+  kit.joint.max_angle[0] = std::nan("");
+  CHECK(reduce(rig, kit, {}).error().find("kit test: joint: twist1: end stops") == 0);
+  kit.joint.has_angle.fill(false);
+  CHECK(reduce(rig, kit, {}).error() == "kit test: joint: has no angle (twist1, bend_a, bend_b, twist2)");
+}
+
+TEST_CASE("reduce: with the kit joint's end stops every fitted angle is within them", "[reduction][limits]") {
+  const Rig rig = test::make_branching_rig(8, 4);
+  const Kit free_kit = test::kit_with_splitters(8, 1, 1, 1);
+  Kit kit = free_kit;
+  kit.joint = tight_joint();
+  Result<Plan> plan = reduce(rig, kit, {});
+  Result<Plan> free_plan = reduce(rig, free_kit, {});
+  REQUIRE(plan);
+  REQUIRE(free_plan);
+  check_plan(rig, kit, *plan);
+  const double eps = 1e-9;
+  int at_stop = 0, free_out_of_reach = 0;
+  for (const PlanSample& s : plan->samples)
+    for (size_t i = 0; i < plan->parts.size(); ++i) {
+      if (plan->parts[i].kind != PartKind::kJoint) continue;
+      // The device rotation is one the joint takes: its own angles, within the stops, give it back.
+      const JointAngles a = reachable_joint_angles(s.device_rotations[i], kit.joint);
+      CHECK(joint_rotation(a).angularDistance(s.device_rotations[i]) < 1e-9);
+      const double v[4] = {a.twist1, a.bend_a, a.bend_b, a.twist2};
+      CHECK(a.twist2 == 0.0);  // the joint has no second twist ring
+      for (int k = 0; k < 3; ++k) {
+        CHECK(v[k] >= kit.joint.min_angle[k] - eps);
+        CHECK(v[k] <= kit.joint.max_angle[k] + eps);
+        at_stop += std::abs(v[k] - kit.joint.min_angle[k]) < 1e-6 || std::abs(v[k] - kit.joint.max_angle[k]) < 1e-6;
+      }
+    }
+  for (const PlanSample& s : free_plan->samples)
+    for (size_t i = 0; i < free_plan->parts.size(); ++i)
+      if (free_plan->parts[i].kind == PartKind::kJoint)
+        free_out_of_reach +=
+            reachable_joint_rotation(s.device_rotations[i], kit.joint).angularDistance(s.device_rotations[i]) > 1e-6;
+  INFO("angles at a stop " << at_stop << ", free rotations out of reach " << free_out_of_reach);
+  REQUIRE(free_out_of_reach > 0);  // the stops matter for this rig
+  CHECK(at_stop > 0);
+  CHECK(plan->error_total >= free_plan->error_total * (1.0 - 1e-9));
+  // The same device (the search ranks candidates without the stops): clamping the free fit afterwards is
+  // a feasible answer, and the fit within the stops does at least as well on every sample.
+  REQUIRE(plan->parts.size() == free_plan->parts.size());
+  const Skeleton& sk = rig.skeleton;
+  const ErrorModel m = make_error_model(sk, node_weights(sk, rig.mesh));
+  for (size_t si = 0; si < plan->samples.size(); ++si) {
+    std::vector<Eigen::Quaterniond> clamped = free_plan->samples[si].local_rotations;
+    for (const PlanPart& p : free_plan->parts)
+      if (p.kind == PartKind::kJoint)
+        clamped[p.joint] = p.pre *
+                           reachable_joint_rotation(
+                               (p.pre.conjugate() * clamped[p.joint] * p.post.conjugate()).normalized(), kit.joint) *
+                           p.post;
+    Matrix4dVector dev, ref;
+    const Pose& pose = rig.samples[si].pose;
+    device_pose_world(sk, m, pose, clamped, true, dev);
+    device_pose_world(sk, m, pose, local_rotations_of(pose), true, ref);
+    CHECK(plan->samples[si].error <= pose_objective(m, dev, ref) * (1.0 + 1e-9) + 1e-15);
+  }
 }
 
 TEST_CASE("reduce: a chain needs no splitter and uses the joints it can", "[reduction]") {

@@ -1,4 +1,5 @@
-# assets: the bundled demo characters and the kits; the generator that makes the characters.
+# assets: the bundled demo characters (four creatures, and a creature head with expression blend shapes,
+# face.glb) and the kits; the generator that makes the characters.
 add_subdirectory(generator)
 
 # `generate_assets` rewrites the committed creatures in the source tree (run it after changing the generator;
@@ -6,5 +7,5 @@ add_subdirectory(generator)
 add_custom_target(generate_assets
   COMMAND tangible_generate ${CMAKE_CURRENT_SOURCE_DIR}
   DEPENDS tangible_generate
-  COMMENT "Writing assets/{dragon,scorpion,horse,dancer}.glb"
+  COMMENT "Writing assets/{dragon,scorpion,horse,dancer,face}.glb"
   VERBATIM)

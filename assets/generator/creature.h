@@ -32,6 +32,10 @@ struct Shape {
   Eigen::Vector3d radii{0.1, 0.1, 0.1};    // ellipsoid: semi-axes in its own frame (metres)
   Eigen::Matrix3d frame = Eigen::Matrix3d::Identity();  // ellipsoid: columns = its axes in world
   double blend = 0.03;  // smooth-union width with what came before (metres)
+  // Carves the solid (a capsule) out of what came before (smooth subtraction, same blend) instead of
+  // adding it: a groove such as a mouth. Vertices on the carved surface take this shape's part; their skin
+  // comes from the other shapes (a carved shape has no joint of its own to follow).
+  bool subtract = false;
 };
 
 // A wing membrane panel: a thin closed slab spanned between two chains of anchors. A chain is a polyline
@@ -56,6 +60,14 @@ struct Part {
 struct KeyPose {
   std::vector<Eigen::Vector3d> euler_deg;  // #J
   Eigen::Vector3d root_offset{0, 0, 0};    // metres, added to the root's bind translation
+  std::vector<double> weights;             // #Creature::morphs blend-shape weights in [0, 1] (zeroed)
+};
+
+// A blend shape (morph target) of the body: every vertex's offset from its bind position (world bind
+// space, metres), given that position and the vertex's part. Normal offsets follow from the displaced mesh.
+struct MorphSpec {
+  std::string name;
+  std::function<Eigen::Vector3d(const Eigen::Vector3d& position, int part)> displacement;
 };
 
 struct ClipSpec {
@@ -78,6 +90,7 @@ struct Creature {
   std::vector<Membrane> membranes;
   std::vector<Part> parts;
   std::vector<ClipSpec> clips;
+  std::vector<MorphSpec> morphs;  // blend shapes, written as one morph group over the whole body
 
   int joint(const std::string& name, int parent, const Eigen::Vector3d& position);
   int find(const std::string& name) const;  // -1 when absent
@@ -92,11 +105,12 @@ struct Creature {
   int joint_count() const { return static_cast<int>(names.size()); }
 };
 
-// The four demo creatures.
+// The demo creatures.
 Creature make_dragon();
 Creature make_scorpion();
 Creature make_horse();
 Creature make_dancer();
+Creature make_face();  // a creature head with expression blend shapes (issue 18)
 
 // Helpers for symmetric designs: x mirrored.
 inline Eigen::Vector3d mirror(const Eigen::Vector3d& p) { return {-p.x(), p.y(), p.z()}; }

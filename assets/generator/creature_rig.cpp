@@ -53,8 +53,13 @@ void skin_body(const Creature& c, const SurfaceMesh& body, WeightedMesh& out) {
     std::vector<double> d(nj, 1e9);
     int best_shape = 0;
     double best = 1e9;
+    int carved = -1;  // a carved shape whose surface this is: its part (the skin ignores carved shapes)
     for (size_t s = 0; s < c.shapes.size(); ++s) {
       const double ds = shape_distance(c.shapes[s], p);
+      if (c.shapes[s].subtract) {
+        if (std::abs(ds) < 0.3 * std::min(c.shapes[s].ra, c.shapes[s].rb)) carved = static_cast<int>(s);
+        continue;
+      }
       const int j = c.shapes[s].joint;
       d[j] = std::min(d[j], ds);
       if (ds < best) {
@@ -84,7 +89,7 @@ void skin_body(const Creature& c, const SurfaceMesh& body, WeightedMesh& out) {
     out.normals.push_back(body.normals[v]);
     out.joints.push_back(js);
     out.weights.push_back(ws);
-    vertex_part[v] = c.shapes[best_shape].part;
+    vertex_part[v] = c.shapes[carved >= 0 ? carved : best_shape].part;
   }
   for (const Eigen::Vector3i& t : body.triangles) {
     out.triangles.push_back(t);
@@ -109,6 +114,7 @@ Clip sample_clip(const Creature& c, const ClipSpec& spec, const Skeleton& skelet
     const double phase = spec.keys > 1 ? double(k) / (spec.keys - 1) : 0.0;
     times[k] = phase * spec.duration;
     keys[k].euler_deg.assign(nj, Eigen::Vector3d::Zero());
+    keys[k].weights.assign(c.morphs.size(), 0.0);
     spec.pose(spec.loop && k == spec.keys - 1 ? 0.0 : phase, keys[k]);
   }
   Clip clip;
@@ -142,7 +148,67 @@ Clip sample_clip(const Creature& c, const ClipSpec& spec, const Skeleton& skelet
     }
     clip.tracks.push_back(t);
   }
+  bool moves_weights = false;
+  for (const KeyPose& k : keys)
+    for (double w : k.weights) moves_weights |= w != 0.0;
+  if (moves_weights) {
+    WeightTrack w;
+    w.group = 0;
+    w.times = times;
+    for (const KeyPose& k : keys)
+      for (double v : k.weights) w.values.push_back(static_cast<float>(std::clamp(v, 0.0, 1.0)));
+    clip.weight_tracks.push_back(w);
+  }
   return clip;
+}
+
+// Area-weighted vertex normals of a triangle mesh (unit; +Y where a vertex has no area around it).
+std::vector<Eigen::Vector3d> mesh_normals(const std::vector<Eigen::Vector3d>& positions,
+                                          const std::vector<Eigen::Vector3i>& triangles) {
+  std::vector<Eigen::Vector3d> n(positions.size(), Eigen::Vector3d::Zero());
+  for (const Eigen::Vector3i& t : triangles) {
+    const Eigen::Vector3d a = (positions[t[1]] - positions[t[0]]).cross(positions[t[2]] - positions[t[0]]);
+    for (int k = 0; k < 3; ++k) n[t[k]] += a;
+  }
+  for (Eigen::Vector3d& v : n) v = v.norm() > 0 ? Eigen::Vector3d(v.normalized()) : Eigen::Vector3d::UnitY();
+  return n;
+}
+
+// The creature's blend shapes as one morph group over every vertex: position offsets from the specs, normal
+// offsets = the displaced mesh's normals minus the bind mesh's (both from the triangles, so a vertex whose
+// neighbourhood does not move gets exactly zero). Offsets below 1e-7 are written as zero.
+MorphGroup body_morphs(const Creature& c, const WeightedMesh& mesh) {
+  MorphGroup g;
+  g.name = c.name;
+  g.first_vertex = 0;
+  g.vertex_count = static_cast<int>(mesh.positions.size());
+  // A vertex's part: that of the first triangle using it.
+  std::vector<int> vertex_part(mesh.positions.size(), -1);
+  for (size_t t = 0; t < mesh.triangles.size(); ++t)
+    for (int k = 0; k < 3; ++k)
+      if (vertex_part[mesh.triangles[t][k]] < 0) vertex_part[mesh.triangles[t][k]] = mesh.triangle_part[t];
+  const std::vector<Eigen::Vector3d> bind_normals = mesh_normals(mesh.positions, mesh.triangles);
+  for (const MorphSpec& spec : c.morphs) {
+    MorphTarget target;
+    target.name = spec.name;
+    std::vector<Eigen::Vector3d> moved = mesh.positions;
+    target.position_deltas.setZero(g.vertex_count, 3);
+    target.normal_deltas.setZero(g.vertex_count, 3);
+    for (size_t v = 0; v < moved.size(); ++v) {
+      const Eigen::Vector3d d = spec.displacement(mesh.positions[v], vertex_part[v]);
+      if (d.norm() < 1e-7) continue;
+      moved[v] += d;
+      target.position_deltas.row(static_cast<Eigen::Index>(v)) = d.cast<float>().transpose();
+    }
+    const std::vector<Eigen::Vector3d> moved_normals = mesh_normals(moved, mesh.triangles);
+    for (size_t v = 0; v < moved.size(); ++v) {
+      const Eigen::Vector3d d = moved_normals[v] - bind_normals[v];
+      if (d.norm() >= 1e-7) target.normal_deltas.row(static_cast<Eigen::Index>(v)) = d.cast<float>().transpose();
+    }
+    g.targets.push_back(std::move(target));
+  }
+  g.default_weights.assign(g.targets.size(), 0.0f);
+  return g;
 }
 
 }  // namespace
@@ -199,6 +265,7 @@ Rig creature_rig(const Creature& c, RigStats* stats) {
     part.index_count = static_cast<uint32_t>(mesh.indices.size()) - part.first_index;
     if (part.index_count > 0) mesh.parts.push_back(part);
   }
+  if (!c.morphs.empty()) mesh.morphs.push_back(body_morphs(c, all));
   for (const ClipSpec& spec : c.clips) rig.clips.push_back(sample_clip(c, spec, s));
 
   if (stats) {

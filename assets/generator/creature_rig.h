@@ -1,5 +1,7 @@
 // creature_rig: turns a Creature design into a core Rig: skeleton (identity bind rotations), the meshed
-// and skinned body plus membranes, one MeshPart per material, and the clips sampled at their keys.
+// and skinned body plus membranes, one MeshPart per material, the blend shapes (Creature::morphs) as one
+// MorphGroup over every vertex, and the clips sampled at their keys (with a weight track when a clip sets
+// any weight).
 #pragma once
 
 #include "core/rig/rig.h"

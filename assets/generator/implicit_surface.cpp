@@ -38,6 +38,11 @@ Box influence_box(const Shape& s, double cell) {
   return box;
 }
 
+// What came before (f) with one more shape at signed distance d: smooth union, or smooth subtraction.
+double combine(double f, const Shape& s, double d) {
+  return s.subtract ? -smooth_min(-f, d, s.blend) : smooth_min(f, d, s.blend);
+}
+
 bool inside(const Box& b, const Eigen::Vector3d& p) {
   return (p.array() >= b.lo.array()).all() && (p.array() <= b.hi.array()).all();
 }
@@ -72,7 +77,7 @@ double shape_distance(const Shape& s, const Eigen::Vector3d& p) {
 double field(const std::vector<Shape>& shapes, const Eigen::Vector3d& p, double cell) {
   double f = kOutside;
   for (const Shape& s : shapes)
-    if (inside(influence_box(s, cell), p)) f = smooth_min(f, shape_distance(s, p), s.blend);
+    if (inside(influence_box(s, cell), p)) f = combine(f, s, shape_distance(s, p));
   return f;
 }
 
@@ -101,7 +106,7 @@ SurfaceMesh implicit_surface(const std::vector<Shape>& shapes, double cell) {
       for (int j = lo.y(); j <= hi.y(); ++j)
         for (int i = lo.x(); i <= hi.x(); ++i) {
           double& v = f[point_index(i, j, k)];
-          v = smooth_min(v, shape_distance(shapes[si], point(i, j, k)), shapes[si].blend);
+          v = combine(v, shapes[si], shape_distance(shapes[si], point(i, j, k)));
         }
   }
 

@@ -1,5 +1,6 @@
 // The bundled creatures in assets/: a fresh run of tangible_generate reproduces them byte for byte, the
-// Khronos glTF-Validator reports no errors, and our importer finds the joints, mesh and clips of each.
+// Khronos glTF-Validator reports no errors, and our importer finds the joints, mesh and clips of each; the
+// face's blend shapes, their clips, and the joint-to-weights mapping its head proposes (issue 18).
 #include <array>
 #include <cstdlib>
 #include <fstream>
@@ -9,6 +10,7 @@
 #include <sys/wait.h>
 #include <numbers>
 
+#include "core/device/morph_mapping.h"
 #include "io/gltf_import.h"
 #include "test_support.h"
 
@@ -29,6 +31,7 @@ const std::vector<Expected>& creatures() {
       {"scorpion", 62, {"walk", "attack", "defend"}, {"walk"}},
       {"horse", 29, {"walk", "gallop", "rear-up"}, {"walk", "gallop"}},
       {"dancer", 22, {"walk", "wave", "dance"}, {"walk", "dance"}},
+      {"face", 5, {"expressions", "talk", "look-around"}, {"expressions", "talk", "look-around"}},
   };
   return list;
 }
@@ -162,4 +165,93 @@ TEST_CASE("the creatures' surfaces are closed", "[assets]") {
     }
     REQUIRE(open == 0);
   }
+}
+
+// The face: one morph group with the paper's four expressions, in order, moving the head only; normal
+// offsets where the surface bends; the two expression clips animate them, the third does not.
+TEST_CASE("the face has four named expression targets on its head and clips that animate them", "[assets][morph]") {
+  auto rig = io::import_gltf(asset("face").string());
+  INFO(rig.error());
+  REQUIRE(rig.ok());
+  const SkinnedMesh& m = rig->mesh;
+  REQUIRE(m.morphs.size() == 1);
+  const MorphGroup& g = m.morphs[0];
+  REQUIRE(g.targets.size() == 4);
+  const char* names[4] = {"smile", "frown", "mouth open", "brows up"};
+  const int head = rig->skeleton.find_name("head");
+  REQUIRE(head >= 0);
+  // Halfway up the neck (world bind space; the neck is the root, the head its child).
+  const double neck_y = rig->skeleton.bind_local[0].translation.y();
+  const double half_neck = neck_y + 0.5 * rig->skeleton.bind_local[head].translation.y();
+  for (size_t k = 0; k < 4; ++k) {
+    INFO(names[k]);
+    const MorphTarget& t = g.targets[k];
+    CHECK(t.name == names[k]);
+    REQUIRE(t.position_deltas.rows() == g.vertex_count);
+    REQUIRE(t.normal_deltas.rows() == g.vertex_count);
+    int moved = 0;
+    double largest = 0;
+    for (int v = 0; v < g.vertex_count; ++v) {
+      const double d = t.position_deltas.row(v).norm();
+      largest = std::max(largest, d);
+      if (d > 1e-6) {
+        ++moved;
+        REQUIRE(m.positions(g.first_vertex + v, 1) > half_neck);  // the face moves, the neck and bust do not
+      }
+    }
+    CHECK(moved > 100);               // a region, not a few vertices
+    CHECK(moved < g.vertex_count / 3);
+    CHECK(largest > 0.01);            // visible: a centimetre or more on a 0.6 m bust
+    CHECK(largest < 0.05);
+    CHECK(t.normal_deltas.rowwise().norm().maxCoeff() > 0.1);  // the surface turns where it moves
+  }
+  REQUIRE(rig->clips.size() == 3);
+  CHECK(rig->clips[0].weight_tracks.size() == 1);
+  CHECK(rig->clips[1].weight_tracks.size() == 1);
+  CHECK(rig->clips[2].weight_tracks.empty());
+}
+
+// The expression clips key the head from joint angles linear in the weights (assets/generator/face.cpp), as
+// the paper's joint would drive the faces: the mapping proposed from the head's angles explains the weights
+// (RMS 1.6e-8 in the generator; the file holds floats) and reads like Fig. 15: smile on bend a up (full at
+// 16 degrees), frown on bend a down, mouth open on twist (-14), brows on bend b (18), one row each.
+TEST_CASE("the face's head proposes a mapping that explains its expression weights", "[assets][morph]") {
+  auto rig = io::import_gltf(asset("face").string());
+  REQUIRE(rig.ok());
+  const int head = rig->skeleton.find_name("head");
+  REQUIRE(head >= 0);
+  auto fit = propose_morph_mapping(*rig, MorphSource{MorphSourceKind::kPoseJoint, head},
+                                   morph_fit_joint_of_skeleton(rig->skeleton, head));
+  INFO(fit.error());
+  REQUIRE(fit.ok());
+  CHECK(fit->fitted);
+  CHECK(fit->sample_count >= 15);
+  CHECK(fit->rms < 1e-3);
+  CHECK(fit->max_error < 1e-2);
+  CHECK(fit->mapping.rows.size() == 4);
+  auto dominant = [&](int channel) {  // the row of the channel with the steepest slope
+    const MorphMappingRow* best = nullptr;
+    for (const MorphMappingRow& r : fit->mapping.rows)
+      if (r.channel == channel && (!best || std::abs(r.angle_one - r.angle_zero) < std::abs(best->angle_one - best->angle_zero)))
+        best = &r;
+    REQUIRE(best);
+    return *best;
+  };
+  CHECK(dominant(0).angle == MorphAngle::kBendA);
+  CHECK(dominant(0).angle_one > dominant(0).angle_zero);
+  CHECK(dominant(1).angle == MorphAngle::kBendA);
+  CHECK(dominant(1).angle_one < dominant(1).angle_zero);
+  CHECK(dominant(2).angle == MorphAngle::kTwist);
+  CHECK(dominant(3).angle == MorphAngle::kBendB);
+  const double degree = std::numbers::pi / 180.0;
+  CHECK(std::abs(dominant(0).angle_one - dominant(0).angle_zero) == Approx(16 * degree).epsilon(0.01));
+  CHECK(std::abs(dominant(2).angle_one - dominant(2).angle_zero) == Approx(14 * degree).epsilon(0.01));
+  // A simulated joint at the fitted angles of full smile drives the smile to 1 and the frown to 0.
+  const MorphMappingRow smile = dominant(0);
+  JointAngles a;
+  a.bend_a = smile.angle_one;
+  std::vector<float> w(4, 0.0f);
+  REQUIRE(evaluate_morph_mapping(fit->mapping, std::span(&a, 1), w).ok());
+  CHECK(w[0] > 0.95f);
+  CHECK(w[1] == 0.0f);
 }

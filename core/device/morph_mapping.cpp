@@ -251,14 +251,18 @@ Result<MorphFit> fit_morph_mapping(std::span<const JointAngles> angles, const Ei
     const Eigen::VectorXd w = weights.col(c);
     if (w.maxCoeff() - w.minCoeff() < options.flat_channel) continue;  // left at its default weight
     std::vector<int> terms;
+    // An angle that hardly varies over the samples (round-off of a joint that does not turn) explains
+    // nothing: its gain would be huge and its row's angles for weight 0 and 1 closer than kMinSpan.
+    constexpr double kMinAngleRange = 1e-3;  // radians, 0.06 degrees
     for (int k = 0; k < kFitAngles; ++k)
-      if (range[k] > 0.0) terms.push_back(k);
+      if (range[k] > kMinAngleRange) terms.push_back(k);
     ChannelFit f = fit_channel(x, w, terms, options.max_iterations);
     // Prune the terms that hardly change the weight, then refit with the rest (until none is pruned).
     for (;;) {
       std::vector<int> kept;
       for (int k : terms)
-        if (const double v = std::abs(f.gain[k]) * range[k]; v >= options.term_threshold && v > 0.0)
+        if (const double v = std::abs(f.gain[k]) * range[k];
+            v >= options.term_threshold && v > 0.0 && std::abs(f.gain[k]) * kMinSpan < 1.0)
           kept.push_back(k);
       if (kept.size() == terms.size()) break;
       terms = kept;

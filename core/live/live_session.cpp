@@ -103,6 +103,8 @@ bool LiveSession::step(const DeviceFrame& frame, const DeviceCalibration& calibr
   if (!binding_.bound) return false;
   const bool recording = recorder_->recording() && !virtual_take_;
   bool changed = false;
+  fresh_.assign(tracks_.size(), 0);
+  free_fresh_.assign(free_tracks_.size(), 0);
   for (size_t i = 0; i < tracks_.size(); ++i) {
     PartTrack& t = tracks_[i];
     if (plan_->parts[i].kind != PartKind::kJoint || t.id == 0) continue;
@@ -119,6 +121,7 @@ bool LiveSession::step(const DeviceFrame& frame, const DeviceCalibration& calibr
     t.heard = true;
     t.seq = s->data_seq;
     t.sample_time = sample_time;
+    fresh_[i] = 1;
     angles_[i] = calibrated_angles(calibration, t.id, s->sensor_angles);
     if (t.history.size() == kHistory) t.history.erase(t.history.begin());
     t.history.push_back({sample_time, angles_[i]});
@@ -138,19 +141,33 @@ bool LiveSession::step(const DeviceFrame& frame, const DeviceCalibration& calibr
     t.seq = s->data_seq;
     t.sample_time = t.clock.on_sample(s->arrival);
     free_angles_[f] = calibrated_angles(calibration, t.id, s->sensor_angles);
-    newest = std::max(newest, t.sample_time);
+    free_fresh_[f] = 1;
     free_changed = true;
   }
-  if (mapping_ && (changed || free_changed)) {
-    if (newest < 0)
-      for (const PartTrack& t : tracks_)
-        if (t.heard) newest = std::max(newest, t.sample_time);
+  if (mapping_ && mapping_sources_fresh()) {
+    // Keyed at the newest of the sources' new samples.
+    for (const MorphSource& src : mapping_->sources) {
+      const size_t k = static_cast<size_t>(src.index);
+      if (src.kind == MorphSourceKind::kFreeJoint && k < free_fresh_.size() && free_fresh_[k])
+        newest = std::max(newest, free_tracks_[k].sample_time);
+      if (src.kind == MorphSourceKind::kPlanJoint && k < fresh_.size() && fresh_[k])
+        newest = std::max(newest, tracks_[k].sample_time);
+    }
     update_weights(recording, newest - take_start_);
   }
   const bool filled = recording && record_fill_keys();  // poses the live pose at the keys' times
   if (changed || filled) live_->update_from_angles(angles_, root_placement_);
   if (recording) journal_if_due(frame.time - take_start_);
   return changed || free_changed;
+}
+
+bool LiveSession::mapping_sources_fresh() const {
+  for (const MorphSource& src : mapping_->sources) {
+    const size_t k = static_cast<size_t>(src.index);
+    if (src.kind == MorphSourceKind::kFreeJoint && k < free_fresh_.size() && free_fresh_[k]) return true;
+    if (src.kind == MorphSourceKind::kPlanJoint && k < fresh_.size() && fresh_[k]) return true;
+  }
+  return false;
 }
 
 Status LiveSession::set_morph_mapping(const MorphMapping* mapping) {

@@ -14,7 +14,8 @@
 // Blend shapes: with a morph mapping set (core/device/morph_mapping.h), the binding accepts free joints
 // (device_binding.h), and each step evaluates the mapping from its sources' newest angles into weights()
 // (#M: free joints' and plan joints' calibrated angles, the sliders the caller set); while recording, a
-// weights channel key is added at the newest genuine sample of a device source whenever one arrived.
+// weights channel key is added at the newest genuine sample of a mapping source whenever one arrived
+// (never from a part the mapping does not read: the weights keys are genuine samples of their sources).
 // Pure: the app converts hw::DeviceState into a DeviceFrame and owns the journal file.
 #pragma once
 
@@ -200,6 +201,8 @@ class LiveSession {
   std::vector<PartTrack> free_tracks_;         // one per binding_.free_joints, same order
   SampleClockOptions clock_options_;           // of every part's sample clock
   std::vector<JointAngles> free_angles_;       // calibrated, newest, same order
+  std::vector<char> fresh_, free_fresh_;       // per plan part / free joint: a new sample in this step
+  bool mapping_sources_fresh() const;          // a source of the mapping had a new sample in this step
   double weights_keyed_to_ = -1.0;             // take seconds of the newest weights key, -1 none
 
   double take_start_ = 0.0;      // host seconds

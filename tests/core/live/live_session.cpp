@@ -359,9 +359,15 @@ TEST_CASE("live session: a free joint beside the plan drives blend shapes and th
 
   REQUIRE(live.begin_take("face", 0.02).ok());
   for (uint16_t seq = 3; seq <= 12; ++seq) live.step(frame(0.02 * (seq - 1), seq), cal);
-  // The same sample again adds nothing.
+  // The same sample again adds nothing, nor do new samples of the plan's parts alone (the mapping does not
+  // read them: a weights key is a genuine sample of its source).
   live.step(frame(0.23, 12), cal);
-  REQUIRE(live.end_take(0.24));
+  for (uint16_t seq = 13; seq <= 15; ++seq) {
+    DeviceFrame d = frame(0.02 * (seq - 1), seq);
+    d.samples.back().data_seq = 12;
+    live.step(d, cal);
+  }
+  REQUIRE(live.end_take(0.30));
   INFO(live.last_error());
   CHECK(live.last_error().empty());
   const Take& take = rec.takes().at(0);

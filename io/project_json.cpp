@@ -1,5 +1,6 @@
 #include "io/project_json.h"
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -24,6 +25,80 @@ std::string resolve_project_path(const std::string& project_path, const std::str
   if (s.is_absolute()) return stored;
   return (fs::path(project_path).parent_path() / s).lexically_normal().string();
 }
+
+namespace {
+
+// "morph_mapping": {"sources": [...], "rows": [...]} (project_json.h).
+Result<MorphMapping> parse_morph_mapping(const json& m, const std::string& where) {
+  const std::string at = where + ": morph_mapping";
+  if (!m.is_object()) return Error{at + ": expected {\"sources\": [...], \"rows\": [...]}"};
+  MorphMapping out;
+  if (m.contains("sources")) {
+    if (!m["sources"].is_array()) return Error{at + ".sources: expected an array"};
+    for (size_t i = 0; i < m["sources"].size(); ++i) {
+      const json& s = m["sources"][i];
+      const std::string si = at + ".sources[" + std::to_string(i) + "]";
+      if (!s.is_object() || !s.contains("kind") || !s["kind"].is_string())
+        return Error{si + ": expected {\"kind\": \"slider\", \"index\": 0}"};
+      MorphSource src;
+      if (!parse_morph_source_kind(s["kind"].get<std::string>(), src.kind))
+        return Error{si + ".kind: unknown kind \"" + s["kind"].get<std::string>() +
+                     "\" (free joint, plan joint, slider, pose joint)"};
+      if (!s.contains("index") || !s["index"].is_number_integer() || s["index"].get<int>() < 0)
+        return Error{si + ".index: expected an integer >= 0"};
+      src.index = s["index"].get<int>();
+      out.sources.push_back(src);
+    }
+  }
+  if (m.contains("rows")) {
+    if (!m["rows"].is_array()) return Error{at + ".rows: expected an array"};
+    for (size_t i = 0; i < m["rows"].size(); ++i) {
+      const json& r = m["rows"][i];
+      const std::string ri = at + ".rows[" + std::to_string(i) + "]";
+      if (!r.is_object()) return Error{ri + ": expected an object"};
+      MorphMappingRow row;
+      if (!r.contains("source") || !r["source"].is_number_integer() || r["source"].get<int>() < 0 ||
+          r["source"].get<size_t>() >= out.sources.size())
+        return Error{ri + ".source: expected the index of one of the " + std::to_string(out.sources.size()) +
+                     " sources"};
+      row.source = r["source"].get<int>();
+      if (!r.contains("angle") || !r["angle"].is_string() || !parse_morph_angle(r["angle"].get<std::string>(), row.angle))
+        return Error{ri + ".angle: expected \"twist 1\", \"bend a\", \"bend b\", \"twist 2\" or \"twist\""};
+      if (!r.contains("channel") || !r["channel"].is_number_integer() || r["channel"].get<int>() < 0)
+        return Error{ri + ".channel: expected a morph channel index >= 0"};
+      row.channel = r["channel"].get<int>();
+      for (auto [name, value] : {std::pair<const char*, double*>{"angle_zero", &row.angle_zero},
+                                 {"angle_one", &row.angle_one}}) {
+        if (!r.contains(name) || !r[name].is_number() || !std::isfinite(r[name].get<double>()))
+          return Error{ri + "." + name + ": expected a finite angle in radians"};
+        *value = r[name].get<double>();
+      }
+      if (std::abs(row.angle_one - row.angle_zero) < 1e-6)
+        return Error{ri + ": angle_one must differ from angle_zero (by 1e-6 rad at least)"};
+      out.rows.push_back(row);
+    }
+  }
+  return out;
+}
+
+json morph_mapping_to_json(const MorphMapping& m, const std::vector<std::string>& channel_names) {
+  json j;
+  j["sources"] = json::array();
+  for (const MorphSource& s : m.sources)
+    j["sources"].push_back({{"kind", morph_source_kind_name(s.kind)}, {"index", s.index}});
+  j["rows"] = json::array();
+  for (const MorphMappingRow& r : m.rows) {
+    json row = {{"source", r.source}, {"angle", morph_angle_name(r.angle)}, {"channel", r.channel}};
+    if (r.channel >= 0 && static_cast<size_t>(r.channel) < channel_names.size())
+      row["target"] = channel_names[r.channel];
+    row["angle_zero"] = r.angle_zero;
+    row["angle_one"] = r.angle_one;
+    j["rows"].push_back(std::move(row));
+  }
+  return j;
+}
+
+}  // namespace
 
 Result<Project> parse_project(const std::string& text, const std::string& where) {
   json j = json::parse(text, nullptr, false);
@@ -86,6 +161,11 @@ Result<Project> parse_project(const std::string& text, const std::string& where)
       p.curve.push_back(point);
     }
   }
+  if (j.contains("morph_mapping") && !j["morph_mapping"].is_null()) {
+    auto m = parse_morph_mapping(j["morph_mapping"], where);
+    if (!m) return Error{m.error()};
+    p.morph_mapping = std::move(m.value());
+  }
   if (j.contains("calibration")) p.calibration_json = j["calibration"].dump();
   if (j.contains("takes")) p.takes_json = j["takes"].dump();
   return p;
@@ -116,6 +196,8 @@ std::string project_to_json_text(const Project& p) {
                           {"ratio", c.ratio},
                           {"position_ratio", c.position_ratio},
                           {"greedy_ratio", c.greedy_ratio}});
+  if (!p.morph_mapping.sources.empty() || !p.morph_mapping.rows.empty())
+    j["morph_mapping"] = morph_mapping_to_json(p.morph_mapping, p.morph_channel_names);
   j["calibration"] = json::parse(p.calibration_json, nullptr, false);
   if (j["calibration"].is_discarded()) j["calibration"] = nullptr;
   j["takes"] = json::parse(p.takes_json, nullptr, false);

@@ -8,6 +8,13 @@
 //     "reduction_seconds": 12.5,            // wall time of the reduction that made the plan (0 = unknown)
 //     "curve": [{"joints": 0, "error": 3.1, "ratio": 1, "position_ratio": 1, "greedy_ratio": 1}, ...],
 //                                           // the error-vs-joints curve computed with the plan ([] = none)
+//     "morph_mapping": {                    // blend shapes driven by joints or sliders (issue 18); absent = none
+//       "sources": [{"kind": "slider", "index": 0}],   // morph_source_kind_name: free joint, plan joint,
+//                                                      // slider, pose joint; index >= 0 (meaning per kind)
+//       "rows": [{"source": 0, "angle": "bend a",      // morph_angle_name; source indexes "sources"
+//                 "channel": 2, "target": "smile",     // morph channel of the character; "target" is its
+//                                                      // name, written for the reader and not read back
+//                 "angle_zero": 0.0, "angle_one": 0.785398}]},  // radians (weight 0 / weight 1)
 //     "calibration": null, "takes": [] }    // filled in by the live-mode features; kept verbatim
 #pragma once
 
@@ -16,6 +23,7 @@
 #include <vector>
 
 #include "core/device/kit.h"
+#include "core/device/morph_mapping.h"
 #include "core/reduction/reduction.h"
 #include "core/common/result.h"
 
@@ -31,6 +39,11 @@ struct Project {
   std::vector<std::string> sample_clips;  // clip names; empty = all clips
   double reduction_seconds = 0.0;         // wall time of the reduction (and curve) that made the plan
   std::vector<CurvePoint> curve;          // error-vs-joints curve that came with the plan; empty = none
+  // Blend-shape mapping (core/device/morph_mapping.h). The parser checks its form (kinds, angle names,
+  // indices >= 0, sources named by rows exist, finite angles); check_morph_mapping against the character's
+  // channel count is the opener's job, which knows the character.
+  MorphMapping morph_mapping;
+  std::vector<std::string> morph_channel_names;  // written as the rows' "target" (may be empty); not read
   std::string calibration_json = "null";  // verbatim JSON owned by later features
   std::string takes_json = "[]";
 };

@@ -63,7 +63,7 @@ tangible_add_test_module(io tangible_io)
 tangible_add_test_module(hw tangible_hw)
 tangible_add_test_module(render tangible_render tangible_io)
 if(TANGIBLE_BUILD_APP)
-  tangible_add_test_module(app tangible_io tangible_render)
+  tangible_add_test_module(app tangible_io tangible_render tangible_hw)
 endif()
 if(TARGET test_app AND TARGET tangible_generate)
   add_dependencies(test_app tangible_generate)  # tests/app/demo_assets.cpp runs the generator
@@ -95,6 +95,6 @@ if(TARGET test_app)
     ${PROJECT_SOURCE_DIR}/app/part_names.cpp ${PROJECT_SOURCE_DIR}/app/output_location.cpp
     ${PROJECT_SOURCE_DIR}/app/assets_dir.cpp ${PROJECT_SOURCE_DIR}/app/ui_font_file.cpp
     ${PROJECT_SOURCE_DIR}/app/caption_text.cpp
-    ${PROJECT_SOURCE_DIR}/app/gui/take_journal_recovery.cpp)
+    ${PROJECT_SOURCE_DIR}/app/gui/take_journal_recovery.cpp ${PROJECT_SOURCE_DIR}/app/gui/blend_shape_control.cpp)
   target_compile_definitions(test_app PRIVATE TANGIBLE_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 endif()

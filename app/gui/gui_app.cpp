@@ -165,8 +165,8 @@ class TestHooks {
       if (!reduction_started_) std::fprintf(stderr, "tangible: reduce: %s\n", ws.reduction_error.c_str());
     }
     if (frames_since_ready_ == 1 && !options_.tab.empty()) {
-      static const char* const kTabs[] = {"inspect", "kit", "reduce", "instructions", "live", "pose"};
-      for (int i = 0; i < 6; ++i)
+      static const char* const kTabs[] = {"inspect", "kit", "reduce", "instructions", "live", "pose", "blend"};
+      for (int i = 0; i < 7; ++i)
         if (options_.tab == kTabs[i]) ui.select_tab = i;
     }
   }

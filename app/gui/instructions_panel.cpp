@@ -123,6 +123,11 @@ render::OrbitCamera step_camera(const Plan& plan, const AssemblyInstructions& in
 }
 
 void draw_instructions_panel(InstructionsPanelState& s, Workspace& ws) {
+  if (ws.has_character() && morph_only(ws.rig())) {
+    ImGui::TextWrapped("No device to assemble: this character has only blend shapes (no skin). Drive them in "
+                       "the Blend shapes tab.");
+    return;
+  }
   if (!ws.has_character() || !ws.plan) {
     ImGui::TextWrapped(
         "No device yet: design one in the Reduce tab, then its assembly instructions appear here.");

@@ -111,7 +111,9 @@ void rebuild_live(LivePanelState& s, Workspace& ws) {
     s.exported.clear();
     s.selected_part = -1;
     if (!rig) return;
-    s.recorder = std::make_unique<Recorder>(Recorder::for_skeleton(rig->skeleton));
+    // Keys hold the morph weights too (the shown ones: a clip's, the mapping's, the sliders').
+    s.recorder =
+        std::make_unique<Recorder>(Recorder::for_skeleton(rig->skeleton, rig->mesh.morph_channel_count()));
     const std::filesystem::path folder = ws.output_folder();
     const std::string stem =
         std::filesystem::path(rig->source_path.empty() ? "character" : rig->source_path).stem().string();
@@ -138,7 +140,6 @@ void rebuild_live(LivePanelState& s, Workspace& ws) {
       s.virtual_angles[i] = joint_angles_from_rotation(plan->parts[i].rest_rotation);
 }
 
-double device_clock(const LivePanelState& s) { return s.reader ? s.reader->clock() : s.clock; }
 
 void draw_connect(LivePanelState& s, Workspace& ws) {
   ImGui::TextUnformatted("Device");
@@ -165,7 +166,8 @@ void draw_connect(LivePanelState& s, Workspace& ws) {
       ImGui::SameLine();
       if (ImGui::Button("Connect")) {
         const std::string path = s.ports[std::clamp(s.port_index, 0, (int)s.ports.size() - 1)];
-        s.reader = std::make_unique<hw::SerialReader>([path] { return hw::open_serial_port(path); });
+        const int baud = serial_link_baud(ws.plan ? &*ws.plan : nullptr);  // the plan's kit's link
+        s.reader = std::make_unique<hw::SerialReader>([path, baud] { return hw::open_serial_port(path, baud); });
         s.reader->start();
         s.source = LiveSource::kSerial;
         s.connect_error.clear();
@@ -406,7 +408,12 @@ void draw_live_panel(LivePanelState& s, Workspace& ws) {
   }
   if (!ws.has_character()) {
     ImGui::TextDisabled("Open a character first.");
+  } else if (morph_only(ws.rig()) && !s.recorder) {
+    ImGui::TextDisabled("No recorder for this character.");
   } else {
+    if (morph_only(ws.rig()))
+      text_wrapped_disabled("This character has only blend shapes: there is no device plan to bind. Its "
+                            "blend shapes follow the sliders of the Blend shapes tab.");
     draw_connect(s, ws);
     draw_parts(s, ws);
     draw_virtual_device(s, ws);
@@ -462,11 +469,11 @@ void update_live(LivePanelState& s, Workspace& ws, double dt) {
     }
     std::vector<Eigen::Quaterniond> rot;
     std::vector<Eigen::Vector3d> tr;
-    sample_take(*sel, s.play_time, rot, tr);
     Pose p = session.live().pose();
+    sample_take(*sel, s.play_time, rot, tr, &p.weights);
     for (size_t j = 0; j < rot.size() && j < p.local.size(); ++j) p.local[j].rotation = rot[j];
     for (size_t r = 0; r < tr.size(); ++r) p.local[session.live().roots()[r]].translation = tr[r];
-    (void)ws.scene().set_pose(p);
+    ws.show_pose(std::move(p));
     return;
   }
   if (live_input && s.drive_character) {
@@ -474,7 +481,17 @@ void update_live(LivePanelState& s, Workspace& ws, double dt) {
     s.live_drives = true;
     ws.playback.playing = false;
     ws.live_drives_pose = true;
-    (void)ws.scene().set_skinned_pose(session.live().world(), session.live().skinning());
+    ws.show_skinned_pose(session.live().pose(), session.live().world(), session.live().skinning());
+    // The weights the mapping gives the device's pose: a channel key of the take being recorded (the
+    // session keys the bones; the weights are the window's).
+    if (rec.recording() && rec.morph_count() > 0 &&
+        static_cast<int>(ws.blend_shapes.shown().size()) == rec.morph_count()) {
+      TakeKey key;
+      key.partial = true;
+      key.time = (s.source == LiveSource::kVirtual ? s.clock : device_clock(s)) - s.take_start;
+      key.weights = ws.blend_shapes.shown();
+      if (Status st = rec.add_key(std::move(key)); !st) s.message = st.error();
+    }
   }
 }
 

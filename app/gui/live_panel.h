@@ -68,6 +68,7 @@ struct LivePanelState {
   double keyframe_cursor = 0.0;  // seconds: where the next key goes in a keyframe take
   double keyframe_step = 0.5;
   int selected_take = -1;  // take id
+  double take_start = 0.0;  // device (or virtual) clock at Record take: the take's time 0
   bool playing = false;
   double play_time = 0.0;
   char rename_buffer[128] = {};

@@ -10,10 +10,13 @@
 #include "app/gui/take_journal_recovery.h"
 #include "app/gui/ui_script.h"
 #include "app/live_session.h"
+#include "hw/serial_reader.h"
 #include "io/gltf_animation_export.h"
 #include "io/take_journal.h"
 
 namespace tangible::app {
+
+double device_clock(const LivePanelState& s) { return s.reader ? s.reader->clock() : s.clock; }
 
 Status ensure_journal(LivePanelState& s) {
   if (s.journal || s.journal_path.empty() || !s.recorder) return {};
@@ -74,7 +77,8 @@ void draw_record_buttons(LivePanelState& s, Workspace& ws) {
   if (!why.empty()) ImGui::BeginDisabled();
   if (ImGui::Button("Record take")) {
     const bool virtual_device = s.source == LiveSource::kVirtual;
-    auto id = s.session->begin_take("", virtual_device ? s.clock : device_clock(s), virtual_device);
+    s.take_start = virtual_device ? s.clock : device_clock(s);
+    auto id = s.session->begin_take("", s.take_start, virtual_device);
     if (id.ok())
       s.selected_take = *id, s.playing = false;
     else
@@ -96,6 +100,8 @@ void draw_record_buttons(LivePanelState& s, Workspace& ws) {
     key.rotations.resize(rec.joint_count());
     for (int j = 0; j < rec.joint_count(); ++j) key.rotations[j] = live.pose().local[j].rotation;
     for (int r : live.roots()) key.root_translations.push_back(live.pose().local[r].translation);
+    if (rec.morph_count() > 0 && static_cast<int>(ws.blend_shapes.shown().size()) == rec.morph_count())
+      key.weights = ws.blend_shapes.shown();  // the face on screen
     const Status st = rec.insert_key(s.selected_take, std::move(key));
     char text[64];
     std::snprintf(text, sizeof text, "key at %.2f s", s.keyframe_cursor);

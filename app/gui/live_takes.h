@@ -16,6 +16,8 @@ Status ensure_journal(LivePanelState& s);
 void flush_journal(LivePanelState& s);
 // The takes a crashed session left in this character's journal (once per character).
 void recover_takes_once(LivePanelState& s);
+// Seconds on the device's clock (the serial reader's), else the panel's (virtual device, playback).
+double device_clock(const LivePanelState& s);
 // Record take / Key / Stop, the take list and the export, then the journal flush. Needs s.recorder.
 void draw_takes(LivePanelState& s, Workspace& ws);
 

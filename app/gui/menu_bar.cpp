@@ -24,6 +24,7 @@ constexpr int kKeyF1 = 290;  // GLFW_KEY_F1
 UnsavedWork unsaved_work(const Workspace& ws, const UiState& ui) {
   UnsavedWork w;
   w.plan = ws.plan.has_value() && ws.plan_unsaved;
+  w.mapping = ws.has_character() && ws.blend_shapes.unsaved;
   w.takes = unexported_take_count(ui.live);
   return w;
 }
@@ -81,7 +82,7 @@ void unsaved_question(Workspace& ws, UiState& ui) {
   if (ImGui::Button("Save")) {
     std::string error;
     bool ok = true;
-    if (guard.work().plan && !ws.save_project()) ok = false, error = ws.save_feedback;
+    if (guard.work().project() && !ws.save_project()) ok = false, error = ws.save_feedback;
     if (ok && guard.work().takes > 0 && !export_all_takes(ui.live, ws, &error)) ok = false;
     run = guard.saved(ok, error);
     close = ok;

@@ -2,6 +2,7 @@
 // and changes it only through its fields and actions.
 #pragma once
 
+#include "app/gui/blend_shapes_panel.h"
 #include "app/gui/file_browser.h"
 #include "app/gui/instructions_panel.h"
 #include "app/gui/live_panel.h"
@@ -23,10 +24,14 @@ struct UiState {
   bool show_shortcuts = false, show_guide = false, show_about = false;  // Help windows
   std::string guide_message;
   float ui_scale = 1.0f;  // content scale (high-DPI) times --ui-scale
-  int select_tab = -1;    // 0 Inspect, 1 Kit, 2 Reduce, 3 Instructions, 4 Live: selected next frame
+  int select_tab = -1;    // 0 Inspect, 1 Kit, 2 Reduce, 3 Instructions, 4 Live, 5 Pose, 6 Blend shapes:
+                          // selected next frame
   InstructionsPanelState instructions;  // owns GL resources: destroyed with the UiState, before the context
   LivePanelState live;
   PuppetPanelState puppet;  // Pose tab (puppet_panel.h)
+  BlendShapesPanelState blend_shapes;  // Blend shapes tab (blend_shapes_panel.h)
+  std::shared_ptr<const Rig> tabs_for;  // the character the tabs were first shown for (a morph-only one
+                                       // opens on Blend shapes)
 };
 
 void draw_menu_bar(Workspace& ws, UiState& ui);       // menu_bar.cpp: File, View, Help, unsaved question

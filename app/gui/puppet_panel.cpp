@@ -207,11 +207,16 @@ const Take* puppet_edited_take(PuppetPanelState& s, LivePanelState& live, bool c
   return rec->find_take(s.take_id);
 }
 
-void puppet_set_key_now(PuppetPanelState& s, LivePanelState& live) {
+void puppet_set_key_now(PuppetPanelState& s, LivePanelState& live, const Workspace& ws) {
   const Take* t = puppet_edited_take(s, live, true);
   if (!t || !s.session) return;
   puppet_remember_keys(s, *t);
-  const Status st = puppet_recorder(live)->insert_key(s.take_id, s.session->key(s.time));
+  TakeKey key = s.session->key(s.time);
+  // The face on screen (the Blend shapes panel's sliders and mapping), when the character has one.
+  if (const int m = puppet_recorder(live)->morph_count();
+      m > 0 && static_cast<int>(ws.blend_shapes.shown().size()) == m)
+    key.weights = ws.blend_shapes.shown();
+  const Status st = puppet_recorder(live)->insert_key(s.take_id, std::move(key));
   char buf[96];
   std::snprintf(buf, sizeof buf, "key at %.2f s", s.time);
   s.message = st ? buf : st.error();
@@ -258,8 +263,8 @@ void register_puppet_actions(PuppetPanelState& s, LivePanelState& live, Workspac
     puppet_scrub_to(s, live, std::atof(a[0].c_str()));
     return "";
   });
-  r.action("puppet.key", [&s, &live](const ScriptArgs&) -> std::string {
-    puppet_set_key_now(s, live);
+  r.action("puppet.key", [&s, &live, &ws](const ScriptArgs&) -> std::string {
+    puppet_set_key_now(s, live, ws);
     return s.message.rfind("key at", 0) == 0 ? "" : s.message;
   });
   r.action("puppet.export", [&s, &live, &ws](const ScriptArgs& a) -> std::string {
@@ -531,7 +536,7 @@ void draw_puppet_keyframes(PuppetPanelState& s, LivePanelState& live, Workspace&
   if (ImGui::SliderFloat("time##puppet", &time, 0.0f,
                          static_cast<float>(std::max(duration + s.key_step, 1.0)), "%.2f s"))
     puppet_scrub_to(s, live, time);
-  if (ImGui::Button("Key (K)")) puppet_set_key_now(s, live);
+  if (ImGui::Button("Key (K)")) puppet_set_key_now(s, live, ws);
   ImGui::SameLine();
   if (!t || t->keys.empty()) ImGui::BeginDisabled();
   if (ImGui::Button(s.playing ? "Stop##puppet" : "Play##puppet")) {
@@ -623,6 +628,12 @@ void draw_puppet_panel(PuppetPanelState& s, LivePanelState& live, Workspace& ws,
       "a "
       "key at the cursor; Ctrl+Z / Ctrl+Shift+Z undo and redo.");
   if (!ws.has_character()) return;
+  if (!s.session && morph_only(ws.rig())) {
+    ImGui::TextWrapped("No puppet: this character has only blend shapes (no skin, no bones to pose). Drive "
+                       "them in the Blend shapes tab.");
+    publish_puppet(s, live, PuppetView{});
+    return;
+  }
   if (!s.session) {
     ImGui::TextWrapped("%s", s.error.empty()
                                  ? "Reduce first (Reduce tab): the puppet's handles are the device's joints."
@@ -638,7 +649,7 @@ void draw_puppet_panel(PuppetPanelState& s, LivePanelState& live, Workspace& ws,
   if (!io.WantTextInput) {
     if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_Z, false)) puppet_undo(s, live, io.KeyShift);
     if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_Y, false)) puppet_undo(s, live, true);
-    if (!io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_K, false)) puppet_set_key_now(s, live);
+    if (!io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_K, false)) puppet_set_key_now(s, live, ws);
   }
 
   ImGui::Text("%zu handles, %zu effectors, %zu pinned", s.bone_end.size(), ps.effectors().size(),
@@ -685,15 +696,15 @@ void draw_puppet_panel(PuppetPanelState& s, LivePanelState& live, Workspace& ws,
     }
     std::vector<Eigen::Quaterniond> rotations;
     std::vector<Eigen::Vector3d> roots;
-    sample_take(*t, s.time, rotations, roots);
     Pose p = ps.pose();
+    sample_take(*t, s.time, rotations, roots, &p.weights);
     for (size_t j = 0; j < rotations.size() && j < p.local.size(); ++j) p.local[j].rotation = rotations[j];
     const std::vector<int> rig_roots = ws.rig().skeleton.roots();
     for (size_t r = 0; r < roots.size() && r < rig_roots.size(); ++r)
       p.local[rig_roots[r]].translation = roots[r];
-    (void)ws.scene().set_pose(p);
+    ws.show_pose(std::move(p));
   } else {
-    (void)ws.scene().set_pose(ps.pose());
+    ws.show_pose(ps.pose());
     draw_puppet_handles(s, view, ui_scale);
   }
   publish_puppet(s, live, view);

@@ -216,6 +216,14 @@ void plan_view(Workspace& ws, UiState& ui) {
 }  // namespace
 
 void draw_reduce_tab(Workspace& ws, UiState& ui) {
+  if (morph_only(ws.rig())) {
+    // No skin: no bone to drive, nothing to reduce (issue 18's morph mode).
+    ImGui::TextWrapped("Nothing to reduce: this character has only blend shapes (morph targets, no skin). Map "
+                       "joints or sliders to them in the Blend shapes tab.");
+    if (ImGui::Button("Open Blend shapes")) ui.select_tab = 6;
+    if (ScriptRegistry& r = script_registry(); r.active()) r.publish("reduce.morph_only", true);
+    return;
+  }
   const auto used = ws.used_samples();
   ImGui::TextWrapped("Kit: %s, %d joints. %zu sample poses from the ticked clips.", ws.kit.name.c_str(),
                      ws.kit.joints, used.size());

@@ -1,6 +1,7 @@
 // Side panel: a fixed window on the left, below the menu bar, full height minus the timeline. Shows a load
 // error banner (with a Dismiss button) above the tabs: Inspect, Kit, Reduce,
-// Instructions, Live.
+// Instructions, Live, Pose and, for a character with blend shapes, Blend shapes (where a morph-only
+// character opens).
 #include <imgui.h>
 
 #include "app/gui/layout_check.h"
@@ -32,7 +33,11 @@ void draw_side_panel(Workspace& ws, UiState& ui) {
                        "recent file.");
     for (const auto& p : ws.recent.paths())
       if (ImGui::Selectable(p.c_str())) request_action(ws, ui, GuardedAction::kOpen, p);
-  } else if (ImGui::BeginTabBar("steps")) {
+  } else if (ImGui::BeginTabBar("steps", ImGuiTabBarFlags_FittingPolicyResizeDown)) {
+    if (ui.tabs_for != ws.rig_ptr()) {
+      ui.tabs_for = ws.rig_ptr();  // held: a new character never has the old one's address
+      if (morph_only(ws.rig())) ui.select_tab = 6;
+    }
     const char* drawn = "";
     if (ImGui::BeginTabItem("Inspect", nullptr, ui.select_tab == 0 ? ImGuiTabItemFlags_SetSelected : 0)) {
       draw_inspect_tab(ws, ui);
@@ -63,6 +68,12 @@ void draw_side_panel(Workspace& ws, UiState& ui) {
       draw_puppet_panel(ui.puppet, ui.live, ws, ui.side_panel_width, ui.timeline_height, ui.ui_scale,
                         ImGui::GetIO().DeltaTime);
       drawn = "Pose";
+      ImGui::EndTabItem();
+    }
+    if (blend_shapes_tab_wanted(ws) &&
+        ImGui::BeginTabItem("Blend shapes", nullptr, ui.select_tab == 6 ? ImGuiTabItemFlags_SetSelected : 0)) {
+      draw_blend_shapes_panel(ui.blend_shapes, ws);
+      drawn = "Blend shapes";
       ImGui::EndTabItem();
     }
     ImGui::EndTabBar();

@@ -373,7 +373,8 @@ bool lookup_script_value(const std::string& word, const std::map<std::string, Sc
       error = "'" + word + "': index out of range or not a list";
       return false;
     }
-    out = (*vec)[static_cast<size_t>(index)];
+    const double element = (*vec)[static_cast<size_t>(index)];  // copied: assigning to `out` frees *vec
+    out = element;
   }
   return true;
 }

@@ -5,6 +5,7 @@ namespace tangible::app {
 std::string UnsavedWork::describe() const {
   std::string s;
   if (plan) s = "the device plan";
+  if (mapping) s += std::string(s.empty() ? "" : takes > 0 ? ", " : " and ") + "the blend-shape mapping";
   if (takes > 0) {
     if (!s.empty()) s += " and ";
     s += std::to_string(takes) + (takes == 1 ? " recorded take" : " recorded takes");

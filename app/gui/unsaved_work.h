@@ -11,10 +11,12 @@ namespace tangible::app {
 enum class GuardedAction { kNone, kQuit, kOpen, kNew };
 
 struct UnsavedWork {
-  bool plan = false;  // a reduction's plan not saved in a project
-  int takes = 0;      // live takes not exported
-  bool any() const { return plan || takes > 0; }
-  // "the device plan and 2 takes", for the question.
+  bool plan = false;     // a reduction's plan not saved in a project
+  int takes = 0;         // live takes not exported
+  bool mapping = false;  // a blend-shape mapping edited since the project was saved (saved with the project)
+  bool any() const { return plan || mapping || takes > 0; }
+  bool project() const { return plan || mapping; }  // what Save project keeps
+  // "the device plan, the blend-shape mapping and 2 takes", for the question.
   std::string describe() const;
 };
 

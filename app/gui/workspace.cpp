@@ -7,6 +7,7 @@
 #include "app/output_location.h"
 #include "core/rig/clip_sampling.h"
 #include "core/rig/forward_kinematics.h"
+#include "core/rig/morphing.h"
 #include "io/calibration_json.h"
 #include "io/gltf_import.h"
 #include "io/kit_json.h"
@@ -108,6 +109,7 @@ void Workspace::close() {
   clear_plan_state();
   load_error.clear();
   clip_used.clear();
+  blend_shapes.reset(nullptr);
   source = PoseSource::kBind;
   playback = {};
   status_line = "closed: open a character to start";
@@ -135,6 +137,7 @@ bool Workspace::open_character(const std::string& path, const std::vector<std::s
   scene_->add_to(renderer);
   load_error.clear();
   clear_plan_state();
+  blend_shapes.reset(rig_.get());
   clip_used.assign(rig_->clips.size(), 1);
   if (sample_clips && !sample_clips->empty())
     for (size_t c = 0; c < rig_->clips.size(); ++c)
@@ -189,6 +192,11 @@ bool Workspace::open_project(const std::string& path) {
       }
     }
   }
+  if (!project->morph_mapping.sources.empty() || !project->morph_mapping.rows.empty()) {
+    const Plan* shown_plan = plan ? &*plan : nullptr;
+    if (Status s = blend_shapes.restore(*rig_, shown_plan, project->morph_mapping, path); !s)
+      load_error = s.error();
+  }
   if (project->calibration_json != "null") {
     auto c = io::parse_calibration(project->calibration_json, path + ": calibration");
     if (c)
@@ -221,6 +229,10 @@ bool Workspace::start_reduction() {
     return false;
   }
   if (job.running()) return false;
+  if (morph_only(*rig_)) {
+    reduction_error = "this character has only blend shapes: map joints or sliders to them in Blend shapes";
+    return false;
+  }
   // The reduction sees only the chosen clips' sample poses.
   auto subset = std::make_shared<Rig>(*rig_);
   subset->samples.clear();
@@ -247,6 +259,7 @@ void Workspace::poll_reduction() {
   plan_unsaved = true;
   save_feedback.clear();
   apply_plan_marks();
+  blend_shapes.plan_changed(&*plan);  // plan joints of the mapping must still be joint parts
   status_line = "reduced in " + std::to_string(static_cast<int>(outcome.seconds + 0.5)) + " s";
 }
 
@@ -284,6 +297,7 @@ void Workspace::update(double dt) {
         }
       }
       pose = sample_clip(skeleton, clip, playback.time);
+      sample_clip_weights(rig_->mesh.morphs, clip, playback.time, pose.weights);
       break;
     }
     case PoseSource::kSample: {
@@ -293,7 +307,11 @@ void Workspace::update(double dt) {
         break;
       }
       sample_cursor = std::clamp(sample_cursor, 0, static_cast<int>(used.size()) - 1);
-      pose = rig_->samples[used[sample_cursor]].pose;
+      const SamplePose& sample = rig_->samples[used[sample_cursor]];
+      pose = sample.pose;
+      if (static_cast<int>(pose.weights.size()) != rig_->mesh.morph_channel_count() && sample.clip >= 0 &&
+          sample.clip < static_cast<int>(rig_->clips.size()))
+        sample_clip_weights(rig_->mesh.morphs, rig_->clips[sample.clip], sample.time, pose.weights);
       break;
     }
     case PoseSource::kDeviceSample: {
@@ -303,17 +321,31 @@ void Workspace::update(double dt) {
       }
       device_sample_cursor = std::clamp(device_sample_cursor, 0, static_cast<int>(plan->samples.size()) - 1);
       const PlanSample& s = plan->samples[device_sample_cursor];
-      if (s.clip >= 0 && s.clip < static_cast<int>(rig_->clips.size()))
+      if (s.clip >= 0 && s.clip < static_cast<int>(rig_->clips.size())) {
         pose = sample_clip(skeleton, rig_->clips[s.clip], s.time);
-      else
+        sample_clip_weights(rig_->mesh.morphs, rig_->clips[s.clip], s.time, pose.weights);
+      } else {
         pose = default_pose(skeleton);
+      }
       // The device-reached local rotations replace the clip's (translations stay the sample's).
       if (static_cast<int>(s.local_rotations.size()) == skeleton.joint_count())
         for (int j = 0; j < skeleton.joint_count(); ++j) pose.local[j].rotation = s.local_rotations[j];
       break;
     }
   }
-  if (pose.local.size() == static_cast<size_t>(skeleton.joint_count())) (void)scene_->set_pose(pose);
+  if (pose.local.size() == static_cast<size_t>(skeleton.joint_count())) show_pose(std::move(pose));
+}
+
+void Workspace::show_pose(Pose pose) {
+  if (!rig_ || !scene_) return;
+  blend_shapes.apply(*rig_, plan ? &*plan : nullptr, pose);
+  (void)scene_->set_pose(pose);
+}
+
+void Workspace::show_skinned_pose(Pose pose, const Matrix4dVector& world, const Matrix4dVector& skin) {
+  if (!rig_ || !scene_) return;
+  blend_shapes.apply(*rig_, plan ? &*plan : nullptr, pose);
+  (void)scene_->set_skinned_pose(world, skin, pose.weights);
 }
 
 std::string Workspace::output_folder() const {
@@ -354,11 +386,15 @@ bool Workspace::save_project() {
     project.reduction_seconds = reduction_seconds;
     project.curve = curve;
   }
+  project.morph_mapping = blend_shapes.mapping;
+  for (int c = 0; c < rig_->mesh.morph_channel_count(); ++c)
+    project.morph_channel_names.push_back(morph_channel_name(rig_->mesh, c));
   if (!calibration.parts.empty()) project.calibration_json = io::calibration_to_json_text(calibration);
   if (Status s = io::write_project(project, path); !s) return fail(s.error());
   recent.add(path);
   opened_project_ = path;
   plan_unsaved = false;
+  blend_shapes.unsaved = false;
   save_feedback = "Saved to " + path;
   save_feedback_ok = true;
   status_line = "saved " + path;

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "app/gui/blend_shape_control.h"
 #include "app/gui/recent_files.h"
 #include "app/gui/reduction_job.h"
 #include "core/device/calibration.h"
@@ -95,6 +96,16 @@ class Workspace {
   // Set by the Pose tab each frame the mouse puppet poses the character; update() clears it and, while it
   // was set, leaves the scene to the puppet (the clip player is paused and says so).
   bool puppet_drives_pose = false;
+
+  // Blend shapes (issue 18): the morph weights of every pose shown (a clip's, the mapping's, the Blend
+  // shapes panel's sliders); its mapping is saved in the project. Reset when a character opens.
+  BlendShapeControl blend_shapes;
+  // Shows `pose` on the character, with its weights completed by blend_shapes (every pose the window shows
+  // goes through here: the clip player, the puppet, the live device, a take's playback).
+  void show_pose(Pose pose);
+  // The same for a pose whose skinning is done (the live device's pass): `pose` gives the locals the
+  // mapping reads, world/skin the matrices.
+  void show_skinned_pose(Pose pose, const Matrix4dVector& world, const Matrix4dVector& skin);
 
   // Live mode: the zero of every physical joint part (by part id). It belongs to the device, not the
   // character, so it stays when another character is opened; saved in and restored from the project.

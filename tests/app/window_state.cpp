@@ -96,6 +96,18 @@ TEST_CASE("unsaved work: nothing to lose runs the action at once, else save/disc
   CHECK(guard.save_error() == "disk full");
   CHECK(guard.saved(true, "") == GuardedAction::kNew);
   CHECK_FALSE(guard.asking());
+  // An edited blend-shape mapping alone asks too (it lives in the project), and is named with the rest.
+  CHECK(guard.request(GuardedAction::kQuit, "", {false, 0, true}) == GuardedAction::kNone);
+  REQUIRE(guard.asking());
+  CHECK(guard.work().project());
+  CHECK(guard.work().describe() == "the blend-shape mapping");
+  CHECK(guard.discard() == GuardedAction::kQuit);
+  guard.request(GuardedAction::kQuit, "", {true, 0, true});
+  CHECK(guard.work().describe() == "the device plan and the blend-shape mapping");
+  (void)guard.cancel();
+  guard.request(GuardedAction::kQuit, "", {true, 3, true});
+  CHECK(guard.work().describe() == "the device plan, the blend-shape mapping and 3 recorded takes");
+  (void)guard.cancel();
 }
 
 TEST_CASE("reduce progress only moves forward, in named phases, with the complete device's error",

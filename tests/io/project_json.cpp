@@ -115,3 +115,60 @@ TEST_CASE("a project keeps the reduction time and the error curve (a reopened pr
   CHECK(back->curve[1].position_ratio == 0.625);
   CHECK(back->curve[1].greedy_ratio == 0.5);
 }
+
+TEST_CASE("a project keeps the blend-shape mapping (the window's Blend shapes table)", "[io][project][morph]") {
+  const std::string head = R"({"format":"tangible-project","version":1,"character":"a.glb","morph_mapping":)";
+  const auto error_of = [&](const std::string& mapping) {
+    auto r = io::parse_project(head + mapping + "}", "p.json");
+    return r.ok() ? std::string("(accepted)") : r.error();
+  };
+  const std::string source = R"({"sources":[{"kind":"slider","index":0}],"rows":[)";
+  CHECK_THAT(error_of("[]"), Catch::Contains("p.json: morph_mapping: expected"));
+  CHECK_THAT(error_of(R"({"sources":{}})"), Catch::Contains("morph_mapping.sources: expected an array"));
+  CHECK_THAT(error_of(R"({"sources":[{"kind":"elbow","index":0}]})"),
+             Catch::Contains("morph_mapping.sources[0].kind: unknown kind \"elbow\""));
+  CHECK_THAT(error_of(R"({"sources":[{"kind":"slider","index":-1}]})"),
+             Catch::Contains("morph_mapping.sources[0].index"));
+  CHECK_THAT(error_of(R"({"sources":[{"kind":"slider"}]})"), Catch::Contains("morph_mapping.sources[0].index"));
+  CHECK_THAT(error_of(R"({"sources":[],"rows":[{"source":0,"angle":"bend a","channel":0,"angle_zero":0,"angle_one":1}]})"),
+             Catch::Contains("morph_mapping.rows[0].source"));
+  CHECK_THAT(error_of(source + R"({"source":0,"angle":"bend c","channel":0,"angle_zero":0,"angle_one":1}]})"),
+             Catch::Contains("morph_mapping.rows[0].angle"));
+  CHECK_THAT(error_of(source + R"({"source":0,"angle":"bend a","channel":-2,"angle_zero":0,"angle_one":1}]})"),
+             Catch::Contains("morph_mapping.rows[0].channel"));
+  CHECK_THAT(error_of(source + R"({"source":0,"angle":"bend a","channel":0,"angle_one":1}]})"),
+             Catch::Contains("morph_mapping.rows[0].angle_zero"));
+  CHECK_THAT(error_of(source + R"({"source":0,"angle":"bend a","channel":0,"angle_zero":0,"angle_one":"x"}]})"),
+             Catch::Contains("morph_mapping.rows[0].angle_one"));
+  CHECK_THAT(error_of(source + R"({"source":0,"angle":"bend a","channel":0,"angle_zero":0.5,"angle_one":0.5}]})"),
+             Catch::Contains("morph_mapping.rows[0]: angle_one must differ"));
+  // Older projects have no mapping; a null one is none.
+  auto old = io::parse_project(R"({"format":"tangible-project","version":1,"character":"a.glb"})", "p.json");
+  REQUIRE(old.ok());
+  CHECK(old->morph_mapping.sources.empty());
+  CHECK(old->morph_mapping.rows.empty());
+  CHECK(io::parse_project(head + "null}", "p.json").ok());
+  // Nothing to map: no key written.
+  CHECK(io::project_to_json_text(*old).find("morph_mapping") == std::string::npos);
+
+  io::Project p;
+  p.character = "face.glb";
+  p.morph_mapping.sources = {{MorphSourceKind::kSlider, 0}, {MorphSourceKind::kPoseJoint, 7},
+                             {MorphSourceKind::kPlanJoint, 2}, {MorphSourceKind::kFreeJoint, 1}};
+  p.morph_mapping.rows = {{0, MorphAngle::kBendA, 0, 0.0, 0.7853981633974483},
+                          {0, MorphAngle::kBendA, 1, 0.0, -0.7853981633974483},
+                          {1, MorphAngle::kTwist, 2, 0.1, 1.1},
+                          {2, MorphAngle::kTwist1, 3, -0.3, 0.123456789012345},
+                          {3, MorphAngle::kTwist2, 3, 1e-3, -2.5},
+                          {3, MorphAngle::kBendB, 1, 0.0, 1.0}};
+  p.morph_channel_names = {"smile", "frown", "mouth open", "blink"};
+  const auto dir = test::scratch_dir("project_morph_mapping");
+  const std::string path = (dir / "face.tangible.json").string();
+  REQUIRE(io::write_project(p, path).ok());
+  auto back = io::read_project(path);
+  INFO(back.error());
+  REQUIRE(back.ok());
+  CHECK(back->morph_mapping == p.morph_mapping);  // radians written in full, read back bit for bit
+  // The targets' names are written beside the channels for whoever reads the file.
+  CHECK(io::project_to_json_text(p).find("\"target\": \"mouth open\"") != std::string::npos);
+}

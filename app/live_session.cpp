@@ -87,12 +87,43 @@ Result<RecordingResult> record_simulated_session(const SimulatedRecording& req) 
   if (!rig.ok()) return Error{rig.error()};
   auto plan = io::read_plan(req.plan_path);
   if (!plan.ok()) return Error{plan.error()};
-  Recorder recorder = Recorder::for_skeleton(rig->skeleton);
+  const int morph_channels = rig->mesh.morph_channel_count();
+  if (req.free_joints > 0 && morph_channels == 0)
+    return Error{req.rig_path + ": has no blend shapes for the free joints to drive"};
+  Recorder recorder = Recorder::for_skeleton(rig->skeleton, req.free_joints > 0 ? morph_channels : 0);
   auto session = LiveSession::create(*rig, *plan, recorder, live_session_options(req.method));
   if (!session.ok()) return Error{req.plan_path + ": does not fit " + req.rig_path + ": " + session.error()};
   LiveSession& live = **session;
   auto device = hw::describe_device(*plan);
   if (!device.ok()) return Error{req.plan_path + ": " + device.error()};
+  MorphMapping mapping;
+  RecordingResult result;
+  if (req.free_joints > 0) {
+    if (Status s = hw::add_free_joints(*device, req.free_joints); !s) return Error{req.plan_path + ": " + s.error()};
+    const MorphSource f1{MorphSourceKind::kFreeJoint, 0};
+    mapping = default_morph_mapping(morph_channels, f1);
+    result.mapping_note = "the default mapping (bend a +/-, twist, bend b -> the first four blend shapes)";
+    if (req.propose_mapping) {
+      // Fitted to the clips through the joint whose angles explain the weights best (smallest RMS).
+      Result<MorphFit> fit = Error{"no joint"};
+      int joint = -1;
+      for (int j = 0; j < rig->skeleton.joint_count(); ++j) {
+        auto f = propose_morph_mapping(*rig, f1, morph_fit_joint_of_skeleton(rig->skeleton, j));
+        if (!f.ok()) return Error{req.rig_path + ": " + f.error()};
+        if (!fit.ok() || f->rms < fit->rms) {
+          fit = std::move(f);
+          joint = j;
+        }
+      }
+      if (!fit.ok()) return Error{req.rig_path + ": " + fit.error()};
+      mapping = fit->mapping;
+      char line[200];
+      std::snprintf(line, sizeof line, "fitted to %d sample poses through joint %s (RMS weight error %.3f)",
+                    fit->sample_count, rig->skeleton.names[joint].c_str(), fit->rms);
+      result.mapping_note = fit->fitted ? line : result.mapping_note + " (no clip animates the blend shapes)";
+    }
+    if (Status s = live.set_morph_mapping(&mapping); !s) return Error{req.rig_path + ": " + s.error()};
+  }
   auto faults = hw::parse_fault_spec(req.faults);
   if (!faults.ok()) return Error{faults.error()};
   Result<hw::Motion> motion = Error{"--motion must be samples, random or file"};
@@ -111,7 +142,6 @@ Result<RecordingResult> record_simulated_session(const SimulatedRecording& req) 
   hw::HostLink link;
   const std::vector<uint8_t> poll = hw::HostLink::poll_frame();
 
-  RecordingResult result;
   result.journal_path = req.journal.empty() ? req.out_path + ".journal" : req.journal;
   auto journal =
       io::TakeJournalWriter::create(result.journal_path, recorder.joint_count(), recorder.root_count());
@@ -159,6 +189,12 @@ Result<RecordingResult> record_simulated_session(const SimulatedRecording& req) 
   while (t < t0 - 1e-9) step();
   const double length = req.seconds > 0 ? req.seconds : loop;
   std::vector<uint64_t> data_before;
+  auto free_data = [&]() -> uint64_t {
+    if (live.binding().free_joints.empty()) return 0;
+    auto it = link.decoder().parts().find(live.binding().free_joints.front());
+    return it == link.decoder().parts().end() ? 0 : it->second.data;
+  };
+  const uint64_t free_before = free_data();
   auto data_counts = [&] {
     std::vector<uint64_t> out;
     for (size_t i = 0; i < plan->parts.size(); ++i) {
@@ -177,6 +213,7 @@ Result<RecordingResult> record_simulated_session(const SimulatedRecording& req) 
   }
   if (Status s = live.end_take(t); !s) return Error{s.error()};
   result.data_messages = data_counts();
+  result.free_data_messages = free_data() - free_before;
   for (size_t k = 0; k < result.data_messages.size(); ++k) result.data_messages[k] -= data_before[k];
   for (size_t i = 0; i < plan->parts.size(); ++i) {
     if (plan->parts[i].kind != PartKind::kJoint) continue;
@@ -187,6 +224,7 @@ Result<RecordingResult> record_simulated_session(const SimulatedRecording& req) 
 
   const Take& recorded = recorder.takes().back();
   result.keys = static_cast<int>(recorded.keys.size());
+  result.weights_keys = static_cast<int>(channel_keys(recorded, kWeightsChannel).size());
   result.duration = recorded.duration();
 
   if (req.motion == "samples" && !plan->samples.empty()) {

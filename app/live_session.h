@@ -43,6 +43,13 @@ struct SimulatedRecording {
   bool realtime = false;  // pace the simulated clock to the wall clock
   bool keep_journal = false;
   double reduction_tolerance_degrees = kDefaultKeyToleranceDegrees;  // on export; 0 = every key
+  // Blend shapes: free joints plugged beside the plan (F1, F2, ... at leaf joints), cycling through the
+  // default mapping's four expressions (hw/motion.h); F1 drives the character's blend shapes through the
+  // default mapping (core/device/morph_mapping.h), or, with `propose_mapping`, through the mapping fitted to
+  // the clips that animate them. The take then holds the weights. 0: none. Errors: a character without
+  // blend shapes.
+  int free_joints = 0;
+  bool propose_mapping = false;
   // After every journal append, with the take time of the latest key now on disk (seconds).
   std::function<void(double take_seconds)> on_journal_flush;
 };
@@ -62,6 +69,9 @@ struct RecordingResult {
   std::vector<std::string> part_labels;
   std::vector<uint64_t> data_messages;
   std::vector<uint64_t> part_keys;
+  int weights_keys = 0;       // keys of the take that hold the blend-shape weights (free joints)
+  uint64_t free_data_messages = 0;  // DATA messages of free joint F1 the decoder accepted during the take
+  std::string mapping_note;   // how the free joint maps to the blend shapes, one line
   std::vector<std::string> notes;
   std::vector<std::string> repairs;  // of the character's own content in the export (io AnimationExportReport)
   std::string decompressed;          // "" unless the source was compressed (written uncompressed)

@@ -67,6 +67,9 @@ int run_record(RecordOptions& o) {
     std::printf("part %s: %llu keys from %llu DATA messages\n", r->part_labels[i].c_str(),
                 static_cast<unsigned long long>(r->part_keys[i]),
                 static_cast<unsigned long long>(r->data_messages[i]));
+  if (o.req.free_joints > 0)
+    std::printf("blend shapes: %d weights keys from %llu DATA messages of free joint F1, %s\n", r->weights_keys,
+                static_cast<unsigned long long>(r->free_data_messages), r->mapping_note.c_str());
   std::printf("link: %.1f%% of the messages received (%llu lost), longest silence %.0f ms\n",
               100.0 * r->link.received_fraction(), static_cast<unsigned long long>(r->link.lost),
               1000.0 * r->link.worst_silence);
@@ -113,6 +116,10 @@ RegisterCommand register_record{
                       "Keyframe reduction tolerance in degrees (default " + default_tolerance() +
                           "; 0 writes every key)");
        cmd.add_flag("--progress", o->progress, "Print each journal flush");
+       cmd.add_option("--free-joints", o->req.free_joints,
+                      "Simulate N joints beside the plan; the first drives the blend shapes");
+       cmd.add_flag("--propose-mapping", o->req.propose_mapping,
+                    "Map the free joint to the blend shapes by a fit to the clips (default: the paper's layout)");
        cmd.add_option("--recover", o->recover, "Export the takes of a crashed session's journal");
        cmd.add_option("-o,--output", o->req.out_path, "Output .glb or .gltf")->required();
        return [o] { return run_record(*o); };

@@ -8,6 +8,7 @@
 
 #include "app/command.h"
 #include "core/rig/clip_sampling.h"
+#include "core/rig/morphing.h"
 #include "io/gltf_import.h"
 #include "io/plan_json.h"
 #include "render/character_scene.h"
@@ -53,6 +54,7 @@ int run_render(const RenderOptions& o) {
       return fail_render(o.rig + ": no clip named '" + name + "' (clips: " + (names.empty() ? "none" : names) + ")");
     }
     pose = sample_clip(rig->skeleton, rig->clips[clip], time);
+    sample_clip_weights(rig->mesh.morphs, rig->clips[clip], time, pose.weights);  // its blend shapes too
   }
   auto context = render::OffscreenContext::create();
   if (!context) return fail_render(context.error());

@@ -104,7 +104,7 @@ JointAngles BlendShapeControl::read_source(const Rig& rig, const Plan* plan, con
       return fj ? angles_at(*fj) : JointAngles{};
     }
     case MorphSourceKind::kFreeJoint:
-      return {};
+      return source.index < static_cast<int>(free_joints.size()) ? free_joints[source.index] : JointAngles{};
   }
   return {};
 }

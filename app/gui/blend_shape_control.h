@@ -9,7 +9,8 @@
 //        kPoseJoint  the local rotation of a skeleton joint of the pose on screen, relative to bind,
 //        kPlanJoint  what the plan's joint part reads off the pose on screen (the puppet's, the device's:
 //                    both pose the bone the part drives, so the pose carries the part's angles),
-//        kFreeJoint  a joint part plugged beside the plan: not read by the window yet (angles 0);
+//        kFreeJoint  a joint part plugged beside the plan (`free_joints`, set by the Live tab from the live
+//                    session; angles 0 while none is bound);
 //   3. pinned channels: a channel whose weight slider the user moved keeps that weight until released.
 #pragma once
 
@@ -61,6 +62,10 @@ class BlendShapeControl {
   // `where`.
   Status restore(const Rig& rig, const Plan* plan, const MorphMapping& saved, const std::string& where);
   bool unsaved = false;  // the mapping changed since the last save or open
+
+  // Angles of the device's free joints (kFreeJoint sources), DeviceBinding::free_joints order (radians);
+  // the Live tab sets them every frame from its session, empty when no device is bound.
+  std::vector<JointAngles> free_joints;
 
   // Slider sets (kSlider sources): sliders[i] are the four angles of slider source index i (radians).
   std::vector<JointAngles> sliders;

@@ -102,7 +102,8 @@ Status propose_for(BlendShapesPanelState& st, Workspace& ws, MorphSource source)
                   fit.sample_count, fit.rms, fit.max_error);
   else
     std::snprintf(text, sizeof text, "%s: the default layout (bend a: V / ^, twist: mouth, bend b)",
-                  source.kind == MorphSourceKind::kSlider ? "a slider has no clip to learn from"
+                  source.kind == MorphSourceKind::kSlider      ? "a slider has no clip to learn from"
+                  : source.kind == MorphSourceKind::kFreeJoint ? "a free joint has no clip to learn from"
                   : fit.sample_count > 0                  ? "the clips keep every blend shape constant"
                                                           : "no clip animates the blend shapes");
   st.message = text;
@@ -170,6 +171,7 @@ void publish(const BlendShapesPanelState& st, const Workspace& ws) {
   r.publish("blend.pinned", static_cast<double>(bs.pinned_count()));
   r.publish("blend.rows", static_cast<double>(bs.mapping.rows.size()));
   r.publish("blend.sources", static_cast<double>(bs.mapping.sources.size()));
+  r.publish("blend.free_joints", static_cast<double>(bs.free_joints.size()));  // bound by the Live tab
   std::vector<double> angles;
   for (const JointAngles& a : bs.source_angles())
     for (double v : {a.twist1, a.bend_a, a.bend_b, a.twist2}) angles.push_back(v * kDegrees);
@@ -230,8 +232,8 @@ void draw_weights(Workspace& ws) {
   }
 }
 
-// The source picker of a row: the mapping's sources, then new ones (a new slider, a skeleton joint, a plan
-// joint part). Returns the source index chosen (adding it), or -1 when unchanged.
+// The source picker of a row: the mapping's sources, then new ones (a new slider, a free joint of the
+// device, a plan joint part, a skeleton joint). Returns the source index chosen (adding it), or -1 when unchanged.
 int source_combo(Workspace& ws, int current) {
   BlendShapeControl& bs = ws.blend_shapes;
   const Rig& rig = ws.rig();
@@ -247,6 +249,10 @@ int source_combo(Workspace& ws, int current) {
   const int slider = next_slider_number(bs.mapping);
   if (ImGui::Selectable(("new: slider " + std::to_string(slider + 1)).c_str()))
     chosen = find_or_add_morph_source(bs.mapping, {MorphSourceKind::kSlider, slider});
+  // Joint parts plugged beside the plan's tree (the Live tab binds them; the built-in simulator plugs one).
+  for (int f = 0; f < std::max<int>(2, static_cast<int>(bs.free_joints.size()) + 1); ++f)
+    if (ImGui::Selectable(("device: free joint " + std::to_string(f + 1) + "##f" + std::to_string(f)).c_str()))
+      chosen = find_or_add_morph_source(bs.mapping, {MorphSourceKind::kFreeJoint, f});
   if (ws.plan)
     for (int p = 0; p < static_cast<int>(ws.plan->parts.size()); ++p)
       if (ws.plan->parts[p].kind == PartKind::kJoint &&
@@ -353,7 +359,10 @@ void draw_mapping(Workspace& ws) {
       const JointAngles& a = bs.source_angles()[s];
       const std::string text = source_label(ws, src);
       ImGui::TextWrapped("%s%s: twist %.0f°, bend a %.0f°, bend b %.0f°", text.c_str(),
-                         src.kind == MorphSourceKind::kFreeJoint ? " (not read yet)" : "",
+                         src.kind == MorphSourceKind::kFreeJoint &&
+                                 src.index >= static_cast<int>(bs.free_joints.size())
+                             ? " (none bound: plug a joint beside the plan, Live tab)"
+                             : "",
                          (a.twist1 + a.twist2) * kDegrees, a.bend_a * kDegrees, a.bend_b * kDegrees);
     }
     ImGui::PopID();

@@ -129,6 +129,8 @@ void rebuild_live(LivePanelState& s, Workspace& ws) {
     return;
   }
   s.session = std::move(session).value();
+  // A character with blend shapes: joints plugged beside the plan are free joints for the mapping.
+  s.session->set_accept_free_joints(rig->mesh.morph_channel_count() > 0);
   s.session->journal_sink = [&s](std::vector<RecorderEvent> events) -> Status {
     if (Status st = ensure_journal(s); !st) return st;
     return s.journal ? s.journal->append(events) : Status{};
@@ -177,6 +179,9 @@ void draw_connect(LivePanelState& s, Workspace& ws) {
     if (!can_sim) ImGui::BeginDisabled();
     if (ImGui::Button("Start the built-in simulator")) {
       auto device = hw::describe_device(*ws.plan);
+      // With blend shapes to drive, one free joint (F1) beside the plan, cycling through the expressions.
+      if (device.ok() && ws.has_character() && ws.rig().mesh.morph_channel_count() > 0)
+        if (Status st = hw::add_free_joints(*device, 1); !st) device = Error{st.error()};
       auto motion = device.ok() ? hw::Motion::from_samples(*ws.plan, *device)
                                 : Result<hw::Motion>(Error{device.error()});
       if (!motion.ok()) {
@@ -458,6 +463,7 @@ void update_live(LivePanelState& s, Workspace& ws, double dt) {
     live_input = true;
   }
   if (!session.last_error().empty()) s.message = session.last_error();
+  ws.blend_shapes.free_joints = session.free_joint_angles();
 
   // Playback of the selected take wins over live input when playing or scrubbed (not while recording).
   Recorder& rec = *s.recorder;

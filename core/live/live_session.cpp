@@ -74,7 +74,7 @@ void LiveSession::rebind_if_changed(const std::vector<PhysicalPart>& parts) {
   have_tree_ = true;
   bound_parts_ = parts;
   BindOptions bind;
-  bind.accept_free_joints = mapping_ != nullptr;
+  bind.accept_free_joints = mapping_ != nullptr || accept_free_joints_;
   binding_ = bind_device(*plan_, parts, bind);
   ++rebinds_;
   std::vector<PartTrack> free(binding_.free_joints.size(), PartTrack{});
@@ -178,6 +178,12 @@ Status LiveSession::set_morph_mapping(const MorphMapping* mapping) {
   weights_ = default_morph_weights(rig_->mesh.morphs);
   if (mapping_) update_weights(false, 0.0);
   return {};
+}
+
+void LiveSession::set_accept_free_joints(bool accept) {
+  if (accept == accept_free_joints_) return;
+  accept_free_joints_ = accept;
+  have_tree_ = false;  // rebind at the next step
 }
 
 void LiveSession::set_slider_angles(std::span<const JointAngles> angles) {

@@ -114,6 +114,11 @@ class LiveSession {
   // outlive the session or be reset. Errors: check_morph_mapping's on the rig and plan (the mapping is
   // not set). Rebinds at the next step (free joints are accepted only with a mapping).
   Status set_morph_mapping(const MorphMapping* mapping);
+  // Free joints without a mapping here: the binding accepts them and their angles are read
+  // (free_joint_angles) for a caller that evaluates the mapping itself (the window) and keys the weights.
+  void set_accept_free_joints(bool accept);
+  // Calibrated angles of the bound free joints, newest, in DeviceBinding::free_joints order (radians).
+  const std::vector<JointAngles>& free_joint_angles() const { return free_angles_; }
   // Angles of the mapping's kSlider sources, by slider index (radians; missing sliders read 0).
   void set_slider_angles(std::span<const JointAngles> angles);
   // #M morph weights in channel order: the defaults, the driven channels from the mapping.
@@ -195,6 +200,7 @@ class LiveSession {
 
   // Blend shapes.
   const MorphMapping* mapping_ = nullptr;
+  bool accept_free_joints_ = false;
   std::vector<float> weights_;                 // #M
   std::vector<JointAngles> slider_angles_;     // by slider index
   std::vector<JointAngles> source_angles_;     // #sources scratch

@@ -354,3 +354,53 @@ expect live.message contains "exported"
   test::check_gltf_validator_clean(key_glb);
   test::check_gltf_validator_clean(dir / "face-takes.glb");
 }
+
+TEST_CASE("window: a free joint of the built-in simulator drives the demo face's expressions",
+          "[app][window][morph]") {
+  const fs::path source = test::source_dir() / "assets/face.glb";
+  if (!fs::exists(source)) {
+    TANGIBLE_SKIP("assets/face.glb is not generated yet");
+  }
+  if (!blend_have_xvfb()) {
+    TANGIBLE_SKIP("xvfb-run is not installed");
+  }
+  const fs::path dir = test::scratch_dir("window_blend_shapes_free_joint");
+  const fs::path face = dir / "face.glb";
+  fs::copy_file(source, face, fs::copy_options::overwrite_existing);
+  // Reduce, map free joint 1 with the paper's layout, start the simulator (it plugs F1 beside the plan and
+  // cycles it through neutral, bend a +45, bend a -45, twist, bend b): smile, then frown, follow it.
+  const std::string script = R"(timeout 300
+wait 3
+click Reduce
+click Tangible/steps/Reduce/Reduce
+wait_job 200
+expect plan.ready == true
+click "Blend shapes"
+wait 2
+expect blend.free_joints == 0
+action blend.propose "free joint" 0
+wait 1
+expect blend.mapping_error == ""
+expect blend.rows == 4
+click Live
+wait 2
+click "Start the built-in simulator"
+wait 10
+expect live.bound == true
+click "Blend shapes"
+wait_until blend.free_joints == 1 seconds=10
+wait_until blend.weights[0] > 0.9 seconds=10
+expect blend.weights[1] == 0
+screenshot )" + (dir / "smile.png").string() + R"(
+wait_until blend.weights[1] > 0.9 seconds=10
+expect blend.weights[0] == 0
+screenshot )" + (dir / "frown.png").string() + R"(
+)";
+  REQUIRE(run_blend_script(dir, "free_joint", face, script) == 0);
+  auto smile = render::read_png((dir / "smile.png").string());
+  auto frown = render::read_png((dir / "frown.png").string());
+  REQUIRE(smile.ok());
+  REQUIRE(frown.ok());
+  // The face changed between the two (the mouth and around it), in the 3D view right of the side panel.
+  CHECK(changed_pixels(*smile, *frown, 380, 0, 1280, 800, 30) > 500);
+}

@@ -5,6 +5,8 @@
 #include <random>
 #include <numbers>
 
+#include "core/device/joint_limits.h"
+
 namespace tangible::hw {
 
 namespace {
@@ -35,6 +37,10 @@ Result<Motion> Motion::from_samples(const Plan& plan, const DeviceDescription& d
   if (seconds_per_sample <= 0) return Error{"motion: seconds per sample must be > 0"};
   Motion m;
   std::vector<JointAngles> previous(device.parts.size());
+  // A kit joint with fewer angles or with end stops (the DIY joint: twist on ring 1 only, stops) takes only
+  // its own angles: the nearest reachable ones, as the reduction fitted them (core/device/joint_limits.h).
+  const JointType& type = plan.kit.joint;
+  const bool restricted = !type.unrestricted();
   auto pose = [&](auto rotation_of) {
     std::vector<JointAngles> key(device.parts.size());
     for (size_t i = 0; i < device.parts.size(); ++i) {
@@ -42,11 +48,13 @@ Result<Motion> Motion::from_samples(const Plan& plan, const DeviceDescription& d
       if (device.parts[i].plan_index < 0) {  // a free joint
         constexpr double q = std::numbers::pi / 4;
         static const JointAngles kCycle[5] = {{}, {0, q, 0, 0}, {0, -q, 0, 0}, {q / 2, 0, 0, q / 2}, {0, 0, q, 0}};
-        key[i] = kCycle[m.keys_.size() % 5];
+        const JointAngles& c = kCycle[m.keys_.size() % 5];
+        key[i] = restricted ? reachable_joint_angles(joint_rotation(c), type) : c;
         continue;
       }
-      key[i] = joint_angles_from_rotation(rotation_of(device.parts[i].plan_index),
-                                          m.keys_.empty() ? nullptr : &previous[i]);
+      const Eigen::Quaterniond r = rotation_of(device.parts[i].plan_index);
+      key[i] = restricted ? reachable_joint_angles(r, type)
+                          : joint_angles_from_rotation(r, m.keys_.empty() ? nullptr : &previous[i]);
     }
     previous = key;
     m.times_.push_back(m.keys_.empty() ? 0.0 : m.times_.back() + seconds_per_sample);

@@ -20,7 +20,9 @@ class Motion {
   // All parts at zero angles, forever.
   static Motion still(const DeviceDescription& device);
   // Through the plan's sample poses (PlanSample::device_rotations), `seconds_per_sample` each, looped.
-  // A plan without samples holds each joint's rest rotation. Free joints (no plan part) cycle through
+  // A plan without samples holds each joint's rest rotation. A kit joint with fewer angles or end stops
+  // (plan.kit.joint, e.g. the DIY joint: no twist 2) takes the nearest angles it can
+  // (reachable_joint_angles, core/device/joint_limits.h), free joints included. Free joints (no plan part) cycle through
   // neutral, bend a +45, bend a -45, twist +45 and bend b +45 degrees, one per sample (the four expressions
   // of the default blend-shape mapping, core/device/morph_mapping.h).
   static Result<Motion> from_samples(const Plan& plan, const DeviceDescription& device,

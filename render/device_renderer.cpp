@@ -125,12 +125,10 @@ Result<std::unique_ptr<DeviceRenderer>> DeviceRenderer::create(const Plan& plan,
   auto overlay = ColorBatch::create();
   if (!overlay) return Error{overlay.error()};
   r->overlay_ = std::move(*overlay);
-  const JointMeshes joint = joint_meshes(dims);
-  for (auto [mesh, out] : {std::pair{&joint.inlet_half, &r->joint_in_}, std::pair{&joint.cross, &r->joint_cross_},
-                           std::pair{&joint.outlet_half, &r->joint_out_}}) {
-    auto gpu = r->upload(*mesh);
+  for (const JointPiece& piece : drawn_joint_pieces(plan.kit, dims)) {
+    auto gpu = r->upload(piece.mesh);
     if (!gpu) return Error{gpu.error()};
-    *out = *gpu;
+    r->joint_pieces_.push_back({*gpu, piece.frame});
   }
   auto marker = r->upload(marker_mesh());
   if (!marker) return Error{marker.error()};
@@ -155,7 +153,8 @@ Result<std::unique_ptr<DeviceRenderer>> DeviceRenderer::create(const Plan& plan,
 }
 
 DeviceRenderer::~DeviceRenderer() {
-  std::vector<GpuMesh*> all = {&joint_in_, &joint_cross_, &joint_out_, &marker_};
+  std::vector<GpuMesh*> all = {&marker_};
+  for (GpuPiece& p : joint_pieces_) all.push_back(&p.mesh);
   for (GpuMesh& s : splitters_) all.push_back(&s);
   for (GpuMesh* m : all) {
     if (m->vbo) glDeleteBuffers(1, &m->vbo);
@@ -202,6 +201,12 @@ void DeviceRenderer::draw_mesh(const GpuMesh& mesh, const glm::mat4& model, cons
   glDrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);
 }
 
+int DeviceRenderer::joint_triangle_count() const {
+  int n = 0;
+  for (const GpuPiece& p : joint_pieces_) n += p.mesh.index_count / 3;
+  return n;
+}
+
 glm::vec3 DeviceRenderer::part_color(int part) const {
   return part >= 0 && part < static_cast<int>(colors_.size()) ? colors_[part] : glm::vec3(0.7f);
 }
@@ -227,9 +232,13 @@ void DeviceRenderer::draw(const FrameContext& frame, const DeviceView& view) {
     const PartPlacement& place = view.layout->parts[i];
     const glm::vec3 color = colors_[i];
     if (p.kind == PartKind::kJoint) {
-      draw_mesh(joint_in_, shift[i] * to_glm(place.inlet_half), color, state);
-      draw_mesh(joint_cross_, shift[i] * to_glm(place.cross), color, state);
-      draw_mesh(joint_out_, shift[i] * to_glm(place.outlet_half), color, state);
+      for (const GpuPiece& piece : joint_pieces_) {
+        const Eigen::Isometry3d& frame = piece.frame == JointPieceFrame::kInlet       ? place.inlet
+                                         : piece.frame == JointPieceFrame::kInletHalf ? place.inlet_half
+                                         : piece.frame == JointPieceFrame::kCross     ? place.cross
+                                                                                      : place.outlet_half;
+        draw_mesh(piece.mesh, shift[i] * to_glm(frame), color, state);
+      }
     } else {
       draw_mesh(splitters_[p.splitter_type], shift[i] * to_glm(place.inlet), color, state);
     }

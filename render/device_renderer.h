@@ -1,5 +1,5 @@
 // DeviceRenderer: draws an assembled (or half-built) device from its DeviceLayout with the procedural
-// part meshes: one distinct colour per part, part states (hidden, faded, shown, highlighted), an outlet
+// part meshes (joints: drawn_joint_pieces, so a DIY kit's joints are its printed pieces): one distinct colour per part, part states (hidden, faded, shown, highlighted), an outlet
 // marker, screen-space labels (J1, S1, ...) and link lines (e.g. from parts to the bones they drive).
 // DevicePass wraps it as a SceneRenderer pass, so it draws beside or over a CharacterScene.
 // Needs a current GL 3.3 core context for its whole life.
@@ -42,7 +42,8 @@ struct DeviceView {
 
 class DeviceRenderer {
  public:
-  // Uploads one mesh per part kind of `plan`'s kit. The plan is copied (labels, kinds).
+  // Uploads the joint's pieces (drawn_joint_pieces of the plan's kit) and one mesh per splitter type of the
+  // kit. The plan is copied (labels, kinds).
   static Result<std::unique_ptr<DeviceRenderer>> create(const Plan& plan, const PartDimensions& dims = {});
   ~DeviceRenderer();
   DeviceRenderer(const DeviceRenderer&) = delete;
@@ -53,6 +54,7 @@ class DeviceRenderer {
 
   glm::vec3 part_color(int part) const;  // distinct per physical part (phantoms grey)
   const Plan& plan() const { return plan_; }
+  int joint_triangle_count() const;  // of one joint part, all its pieces
 
  private:
   DeviceRenderer() = default;
@@ -65,7 +67,12 @@ class DeviceRenderer {
 
   Plan plan_;
   GlProgram program_;
-  GpuMesh joint_in_, joint_cross_, joint_out_, marker_;
+  struct GpuPiece {
+    GpuMesh mesh;
+    JointPieceFrame frame;
+  };
+  std::vector<GpuPiece> joint_pieces_;  // drawn for every joint part
+  GpuMesh marker_;
   std::vector<GpuMesh> splitters_;  // one per kit splitter type
   std::vector<glm::vec3> colors_;
   ColorBatch overlay_;

@@ -87,11 +87,13 @@ std::pair<glm::vec3, glm::vec3> view_bounds(const DeviceView& view, const Plan& 
     const PartPlacement& p = view.layout->parts[i];
     std::vector<glm::vec3> pts = {to_glm(p.inlet.translation()), to_glm(p.centre)};
     for (const auto& o : p.outlets) pts.push_back(to_glm(o.translation()));
+    // Parts are ~10 mm thick around their axis points; a printed joint's board bay reaches ~30 mm from its
+    // axis (render/part_housings.h: the 54 x 38 mm board stands across it).
+    const float r = plan.kit.printed_housings && plan.parts[i].kind == PartKind::kJoint ? 30.0f : 11.0f;
     for (const glm::vec3& q : pts) {
-      // Parts are ~10 mm thick around their axis points.
-      for (float dx : {-11.0f, 11.0f})
-        for (float dy : {-11.0f, 11.0f})
-          for (float dz : {-11.0f, 11.0f}) {
+      for (float dx : {-r, r})
+        for (float dy : {-r, r})
+          for (float dz : {-r, r}) {
             const glm::vec3 w = glm::vec3(view.model * glm::vec4(q + off + glm::vec3(dx, dy, dz), 1.0f));
             lo = glm::min(lo, w);
             hi = glm::max(hi, w);

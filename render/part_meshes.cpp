@@ -1,9 +1,14 @@
 #include "render/part_meshes.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <map>
 #include <numbers>
+#include <tuple>
 
 #include "core/rig/transform.h"
+#include "render/part_housings.h"
 
 namespace tangible::render {
 namespace {
@@ -216,6 +221,163 @@ PartMesh splitter_mesh(const SplitterType& type, const PartDimensions& dims) {
     m.append(digit_mesh((k + 1) % 10, 7.0f, 0.9f, PartTone::kLabel), glyph);
   }
   return m;
+}
+
+}  // namespace tangible::render
+
+namespace tangible::render {
+
+PartMesh creased(const PartMesh& mesh, float crease_degrees,
+                 const std::function<PartTone(const Eigen::Vector3f&)>& tone_of) {
+  const int faces = mesh.triangle_count();
+  std::vector<Eigen::Vector3f> area(faces), unit(faces);  // area-weighted (x2) and unit face normals
+  std::vector<std::vector<int>> around(mesh.vertex_count());
+  for (int f = 0; f < faces; ++f) {
+    const Eigen::Vector3f& a = mesh.positions[mesh.indices[3 * f]];
+    area[f] = (mesh.positions[mesh.indices[3 * f + 1]] - a).cross(mesh.positions[mesh.indices[3 * f + 2]] - a);
+    const float len = area[f].norm();
+    unit[f] = len > 0 ? Eigen::Vector3f(area[f] / len) : Eigen::Vector3f::Zero();
+    for (int c = 0; c < 3; ++c) around[mesh.indices[3 * f + c]].push_back(f);
+  }
+  const float cos_crease = std::cos(crease_degrees * std::numbers::pi_v<float> / 180.0f);
+  PartMesh out;
+  out.indices.reserve(mesh.indices.size());
+  // (source vertex, normal, tone) -> output vertex
+  std::map<std::tuple<uint32_t, float, float, float, uint8_t>, uint32_t> made;
+  for (int f = 0; f < faces; ++f) {
+    PartTone tone = mesh.tones[mesh.indices[3 * f]];
+    if (tone_of) {
+      Eigen::Vector3f centre = Eigen::Vector3f::Zero();
+      for (int c = 0; c < 3; ++c) centre += mesh.positions[mesh.indices[3 * f + c]] / 3.0f;
+      tone = tone_of(centre);
+    }
+    for (int c = 0; c < 3; ++c) {
+      const uint32_t v = mesh.indices[3 * f + c];
+      Eigen::Vector3f n = Eigen::Vector3f::Zero();
+      for (int g : around[v])
+        if (unit[g].dot(unit[f]) >= cos_crease) n += area[g];
+      n = n.norm() > 0 ? Eigen::Vector3f(n.normalized()) : mesh.normals[v];
+      auto [it, fresh] = made.try_emplace({v, n.x(), n.y(), n.z(), static_cast<uint8_t>(tone)},
+                                          static_cast<uint32_t>(out.positions.size()));
+      if (fresh) {
+        out.positions.push_back(mesh.positions[v]);
+        out.normals.push_back(n);
+        out.tones.push_back(tone);
+      }
+      out.indices.push_back(it->second);
+    }
+  }
+  return out;
+}
+
+PartMesh planar_simplified(const PartMesh& closed) {
+  constexpr float kFlat = 0.99999f;  // cos of 0.26 degrees: faces counted as one plane
+  const auto& P = closed.positions;
+  std::vector<std::array<uint32_t, 3>> tri(closed.triangle_count());
+  for (size_t f = 0; f < tri.size(); ++f) tri[f] = {closed.indices[3 * f], closed.indices[3 * f + 1], closed.indices[3 * f + 2]};
+  std::vector<bool> alive(tri.size(), true);
+  std::vector<std::vector<int>> around(P.size());
+  for (size_t f = 0; f < tri.size(); ++f)
+    for (uint32_t v : tri[f]) around[v].push_back(static_cast<int>(f));
+  auto normal = [&](const std::array<uint32_t, 3>& t) { return (P[t[1]] - P[t[0]]).cross(P[t[2]] - P[t[0]]); };
+  auto live_faces = [&](uint32_t v) {
+    std::vector<int> out;
+    for (int f : around[v])
+      if (alive[f]) out.push_back(f);
+    around[v] = out;
+    return out;
+  };
+  auto ring = [&](uint32_t v) {
+    std::vector<uint32_t> out;
+    for (int f : live_faces(v))
+      for (uint32_t w : tri[f])
+        if (w != v && std::find(out.begin(), out.end(), w) == out.end()) out.push_back(w);
+    return out;
+  };
+  for (int pass = 0; pass < 4; ++pass) {
+    bool changed = false;
+    for (uint32_t v = 0; v < P.size(); ++v) {
+      const std::vector<int> faces = live_faces(v);
+      if (faces.size() < 3) continue;
+      const std::vector<uint32_t> rv = ring(v);
+      for (uint32_t u : rv) {
+        const std::vector<uint32_t> ru = ring(u);
+        int common = 0;
+        for (uint32_t w : rv) common += std::find(ru.begin(), ru.end(), w) != ru.end();
+        if (common != 2) continue;  // the link condition: the surface stays a closed manifold
+        bool ok = true;
+        for (int f : faces) {
+          std::array<uint32_t, 3> t = tri[f];
+          if (std::find(t.begin(), t.end(), u) != t.end()) continue;  // one of the two faces on edge (v, u)
+          const Eigen::Vector3f before = normal(t).normalized();
+          for (uint32_t& w : t) w = w == v ? u : w;
+          const Eigen::Vector3f n = normal(t);
+          ok = ok && n.norm() > 1e-6f && n.normalized().dot(before) > kFlat;
+        }
+        if (!ok) continue;
+        for (int f : faces) {
+          std::array<uint32_t, 3>& t = tri[f];
+          if (std::find(t.begin(), t.end(), u) != t.end()) {
+            alive[f] = false;
+            continue;
+          }
+          for (uint32_t& w : t) w = w == v ? u : w;
+          around[u].push_back(f);
+        }
+        around[v].clear();
+        changed = true;
+        break;
+      }
+    }
+    if (!changed) break;
+  }
+  PartMesh out;
+  std::vector<int64_t> remap(P.size(), -1);
+  for (size_t f = 0; f < tri.size(); ++f) {
+    if (!alive[f]) continue;
+    for (uint32_t v : tri[f]) {
+      if (remap[v] < 0) {
+        remap[v] = static_cast<int64_t>(out.positions.size());
+        out.positions.push_back(P[v]);
+        out.normals.push_back(closed.normals[v]);
+        out.tones.push_back(closed.tones[v]);
+      }
+      out.indices.push_back(static_cast<uint32_t>(remap[v]));
+    }
+  }
+  return out;
+}
+
+std::vector<JointPiece> drawn_joint_pieces(const Kit& kit, const PartDimensions& dims) {
+  std::vector<JointPiece> out;
+  if (!kit.printed_housings) {
+    JointMeshes j = joint_meshes(dims);
+    out.push_back({std::move(j.inlet_half), JointPieceFrame::kInletHalf});
+    out.push_back({std::move(j.cross), JointPieceFrame::kCross});
+    out.push_back({std::move(j.outlet_half), JointPieceFrame::kOutletHalf});
+    return out;
+  }
+  constexpr float kCrease = 40.0f;
+  const float plug = static_cast<float>(dims.joint_pivot_to_outlet) - 4.6f;  // part_housings: the 6 mm plug
+  for (HousingPiece& p : joint_housings(dims, kDrawnHousingCellMm)) {
+    p.mesh = planar_simplified(p.mesh);
+    JointPiece piece;
+    if (p.name == "joint_inlet_cap") {
+      piece = {creased(p.mesh, kCrease, [](const Eigen::Vector3f&) { return PartTone::kInlet; }),
+               JointPieceFrame::kInlet};
+    } else if (p.name == "joint_inlet_half") {
+      piece = {creased(p.mesh, kCrease), JointPieceFrame::kInletHalf};
+    } else if (p.name == "joint_cross") {
+      piece = {creased(p.mesh, kCrease, [](const Eigen::Vector3f&) { return PartTone::kAccent; }),
+               JointPieceFrame::kCross};
+    } else {  // joint_outlet_half
+      piece = {creased(p.mesh, kCrease,
+                       [plug](const Eigen::Vector3f& c) { return c.x() > plug ? PartTone::kOutlet : PartTone::kBody; }),
+               JointPieceFrame::kOutletHalf};
+    }
+    out.push_back(std::move(piece));
+  }
+  return out;
 }
 
 }  // namespace tangible::render

@@ -13,6 +13,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -50,6 +51,38 @@ struct JointMeshes {
 
 JointMeshes joint_meshes(const PartDimensions& dims = {});
 PartMesh splitter_mesh(const SplitterType& type, const PartDimensions& dims = {});
+
+// The PartPlacement transform a drawn joint piece moves with (core/device/device_layout.h).
+enum class JointPieceFrame : uint8_t { kInlet, kInletHalf, kCross, kOutletHalf };
+struct JointPiece {
+  PartMesh mesh;  // piece frame, mm
+  JointPieceFrame frame = JointPieceFrame::kInletHalf;
+};
+
+// Grid of the printed joint pieces as drawn, mm: 2 mm keeps a DIY joint near 10k triangles (the STL files
+// use 0.5 mm, ~25 times more); plane faces stay exact, convex edges are bevelled by up to a cell.
+inline constexpr double kDrawnHousingCellMm = 2.0;
+
+// The pieces a joint of `kit` is drawn with. The paper's parts: joint_meshes (inlet half, cross, outlet
+// half; the whole twist drawn on ring 2 is not seen, ring 1 turns with the inlet half). A kit with printed
+// housings (Kit::printed_housings, the DIY kit): the four printed pieces of render/part_housings.h on a
+// kDrawnHousingCellMm grid, flat regions merged (planar_simplified): the inlet cap stays with the parent's outlet (kInlet) and the inlet half turns
+// against it by twist 1, as the DIY joint does; cross and outlet half as the paper's. Tones: the cap is the
+// inlet socket, the cross accent, the outlet plug metal, the rest body; normals creased at 40 degrees.
+std::vector<JointPiece> drawn_joint_pieces(const Kit& kit, const PartDimensions& dims = {});
+
+// A closed surface with fewer triangles, none of its planes moved: a vertex is collapsed into a neighbour
+// (a half-edge collapse) where the surface stays a closed manifold and every remaining face keeps its
+// plane (within 0.26 degrees): so vertices inside flat faces and along straight edges go, corners and
+// curved parts stay. Normals and tones of the kept vertices are kept.
+PartMesh planar_simplified(const PartMesh& closed);
+
+// `mesh` with each corner's normal the area-weighted mean of the faces around its vertex that lie within
+// `crease_degrees` of the corner's own face (sharp edges stay sharp, curved faces shade smoothly), and each
+// face's tone tone_of(face centroid) (empty: the tone of its first vertex). Vertices are split where corners
+// disagree; positions and triangles (order and winding) are kept.
+PartMesh creased(const PartMesh& mesh, float crease_degrees,
+                 const std::function<PartTone(const Eigen::Vector3f&)>& tone_of = {});
 
 // Primitives (exposed for tests and overlays).
 PartMesh cylinder_x(float x0, float x1, float radius, PartTone tone, int segments = 28);  // capped, axis +x

@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "plan_fixtures.h"
+#include "core/device/joint_limits.h"
 #include "hw/device_description.h"
 #include "hw/device_simulator.h"
 #include "hw/fault_spec.h"
@@ -241,4 +242,75 @@ TEST_CASE("simulator: free joints plug into leaf joints and cycle through the fo
   REQUIRE(!truth.empty());
   CHECK(std::abs(tangible::wrap_angle(free->angles[1] - truth.back().sensor[1])) < 4e-4);
   CHECK(free->angles[1] > 0.5);  // on its way to +45 degrees
+}
+
+TEST_CASE("simulator: a DIY plan's joints take only the angles a DIY joint has", "[hw][simulator][diy]") {
+  constexpr double kDeg = std::numbers::pi / 180;
+  Plan plan = test::ten_part_plan();
+  JointType& diy = plan.kit.joint;  // assets/kits/diy.json: no twist ring 2, end stops
+  diy.has_angle = {true, true, true, false};
+  diy.min_angle = {-170 * kDeg, -75 * kDeg, -75 * kDeg, -JointType::kEndless};
+  diy.max_angle = {170 * kDeg, 75 * kDeg, 75 * kDeg, JointType::kEndless};
+  auto d = describe_device(plan);
+  REQUIRE(d.ok());
+
+  // Invalid: no time per sample; samples that do not cover the parts.
+  CHECK_FALSE(Motion::from_samples(plan, *d, 0.0).ok());
+  Plan short_samples = plan;
+  PlanSample three;
+  three.device_rotations.assign(3, Eigen::Quaterniond::Identity());
+  short_samples.samples = {three};
+  auto bad = Motion::from_samples(short_samples, *d, 1.0);
+  REQUIRE_FALSE(bad.ok());
+  CHECK(bad.error().find("3 device rotations") != std::string::npos);
+
+  // Sample 0: J0 a paper joint's rotation with both twists, J1 a bend past the stops, J2 a pure twist.
+  // Sample 1: the rest. Plus a free joint, whose cycle has a twist (key 3).
+  PlanSample s;
+  s.device_rotations.assign(plan.parts.size(), Eigen::Quaterniond::Identity());
+  s.device_rotations[0] = joint_rotation(JointAngles{0.3, -0.4, 0.5, 0.2});
+  s.device_rotations[2] = Eigen::Quaterniond(Eigen::AngleAxisd(100 * kDeg, Eigen::Vector3d::UnitZ()));
+  s.device_rotations[3] = Eigen::Quaterniond(Eigen::AngleAxisd(1.0, Eigen::Vector3d::UnitX()));
+  PlanSample rest;
+  rest.device_rotations.assign(plan.parts.size(), Eigen::Quaterniond::Identity());
+  plan.samples = {s, rest};
+  REQUIRE(add_free_joints(*d, 1).ok());
+  const double step = 0.5;
+  auto motion = Motion::from_samples(plan, *d, step);
+  REQUIRE(motion.ok());
+
+  std::vector<JointAngles> at;
+  // Everywhere on the loop (keys and in between): twist 2 stays 0 and every angle within its stops.
+  for (double t = 0; t <= motion->duration(); t += 0.05) {
+    motion->evaluate(t, at);
+    REQUIRE(at.size() == d->parts.size());
+    for (size_t i = 0; i < at.size(); ++i) {
+      if (d->parts[i].kind != PartKind::kJoint) continue;
+      INFO("t " << t << " part " << d->parts[i].label);
+      CHECK(at[i].twist2 == 0.0);
+      const double v[3] = {at[i].twist1, at[i].bend_a, at[i].bend_b};
+      for (int a = 0; a < 3; ++a) {
+        CHECK(v[a] >= diy.min_angle[a] - 1e-12);
+        CHECK(v[a] <= diy.max_angle[a] + 1e-12);
+      }
+    }
+  }
+  // At the keys: the reachable rotation nearest each sample's (the same the reduction fits to).
+  for (int k = 0; k < 5; ++k) {
+    motion->evaluate(k * step, at);
+    const PlanSample& sample = plan.samples[k % 2];
+    for (size_t i = 0; i < at.size(); ++i) {
+      const int pi = d->parts[i].plan_index;
+      if (d->parts[i].kind != PartKind::kJoint || pi < 0) continue;
+      INFO("key " << k << " part " << d->parts[i].label);
+      const Eigen::Quaterniond want = reachable_joint_rotation(sample.device_rotations[pi], diy);
+      CHECK(joint_rotation(at[i]).angularDistance(want) < 1e-6);
+    }
+  }
+  motion->evaluate(0.0, at);
+  CHECK(at[3].twist1 == Approx(1.0).margin(1e-9));  // J2's whole twist on ring 1
+  CHECK(joint_rotation(at[0]).angularDistance(s.device_rotations[0]) < 1e-6);  // reachable: kept exactly
+  motion->evaluate(3 * step, at);  // the free joint's twist key: +45 degrees, on ring 1
+  CHECK(at.back().twist1 == Approx(std::numbers::pi / 4).margin(1e-9));
+  CHECK(at.back().twist2 == 0.0);
 }

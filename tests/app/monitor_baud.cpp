@@ -34,7 +34,7 @@ MonitorRun run_monitor_on(const std::string& port, const std::string& flags, con
 
 }  // namespace
 
-TEST_CASE("monitor: the port opens at the kit's link speed; a bad kit or both --kit and --plan are errors",
+TEST_CASE("monitor: the port opens at the kit's link speed, and a bad kit or both --kit and --plan are errors",
           "[app][monitor][baud]") {
   auto pty = tangible::hw::Pty::open();
   REQUIRE(pty.ok());

@@ -64,7 +64,9 @@ Rig synthetic_rig(int samples) {
     }
     rig.samples.push_back(sp);
   }
-  rig.clips.push_back(Clip{"random", {}, {}, 0.0});
+  Clip clip;
+  clip.name = "random";
+  rig.clips.push_back(clip);
   return rig;
 }
 

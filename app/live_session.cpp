@@ -85,21 +85,25 @@ Result<RecordingResult> export_takes(const Rig& rig, const Recorder& recorder, c
 Result<RecordingResult> record_simulated_session(const SimulatedRecording& req) {
   auto rig = io::import_gltf(req.rig_path);
   if (!rig.ok()) return Error{rig.error()};
-  auto plan = io::read_plan(req.plan_path);
+  // No plan: a character with only blend shapes (nothing to reduce), driven by free joints alone.
+  auto plan = req.plan_path.empty() ? Result<Plan>(Plan{}) : io::read_plan(req.plan_path);
   if (!plan.ok()) return Error{plan.error()};
+  if (req.plan_path.empty() && (req.free_joints == 0 || !rig->report.morph_only))
+    return Error{req.rig_path + ": a plan is needed (--plan): the character has bones to drive"};
+  const std::string plan_name = req.plan_path.empty() ? req.rig_path + " (no plan)" : req.plan_path;
   const int morph_channels = rig->mesh.morph_channel_count();
   if (req.free_joints > 0 && morph_channels == 0)
     return Error{req.rig_path + ": has no blend shapes for the free joints to drive"};
   Recorder recorder = Recorder::for_skeleton(rig->skeleton, req.free_joints > 0 ? morph_channels : 0);
   auto session = LiveSession::create(*rig, *plan, recorder, live_session_options(req.method));
-  if (!session.ok()) return Error{req.plan_path + ": does not fit " + req.rig_path + ": " + session.error()};
+  if (!session.ok()) return Error{plan_name + ": does not fit " + req.rig_path + ": " + session.error()};
   LiveSession& live = **session;
   auto device = hw::describe_device(*plan);
-  if (!device.ok()) return Error{req.plan_path + ": " + device.error()};
+  if (!device.ok()) return Error{plan_name + ": " + device.error()};
   MorphMapping mapping;
   RecordingResult result;
   if (req.free_joints > 0) {
-    if (Status s = hw::add_free_joints(*device, req.free_joints); !s) return Error{req.plan_path + ": " + s.error()};
+    if (Status s = hw::add_free_joints(*device, req.free_joints); !s) return Error{plan_name + ": " + s.error()};
     const MorphSource f1{MorphSourceKind::kFreeJoint, 0};
     mapping = default_morph_mapping(morph_channels, f1);
     result.mapping_note = "the default mapping (bend a +/-, twist, bend b -> the first four blend shapes)";
@@ -174,7 +178,7 @@ Result<RecordingResult> record_simulated_session(const SimulatedRecording& req) 
   while (!live.bound()) {
     step();
     if (t > kBindTimeout) {
-      std::string why = req.plan_path + ": the device did not bind within 10 s:";
+      std::string why = plan_name + ": the device did not bind within 10 s:";
       for (const std::string& d : live.binding().differences) why += "\n  " + d;
       return Error{why};
     }

@@ -48,6 +48,8 @@ struct SimulatedRecording {
   // default mapping (core/device/morph_mapping.h), or, with `propose_mapping`, through the mapping fitted to
   // the clips that animate them. The take then holds the weights. 0: none. Errors: a character without
   // blend shapes.
+  // With no plan_path, a character with only blend shapes (ImportReport::morph_only) runs on an empty plan:
+  // F1 plugs into the host.
   int free_joints = 0;
   bool propose_mapping = false;
   // After every journal append, with the take time of the latest key now on disk (seconds).

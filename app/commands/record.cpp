@@ -45,8 +45,10 @@ int run_record(RecordOptions& o) {
                  "panel for a real device\n");
     return 2;
   }
-  if (o.req.plan_path.empty()) {
-    std::fprintf(stderr, "tangible record: --plan is required with --simulate\n");
+  if (o.req.plan_path.empty() && o.req.free_joints == 0) {
+    std::fprintf(stderr,
+                 "tangible record: --plan is required with --simulate (or, for a character with only blend "
+                 "shapes, --free-joints 1)\n");
     return 2;
   }
   if (o.progress)

@@ -77,12 +77,19 @@ void disconnect(LivePanelState& s) {
   s.source = LiveSource::kNone;
 }
 
+// The plan the live session runs on: the workspace's, or for a character with only blend shapes (no skin,
+// nothing to reduce) the empty plan whose joint parts are all free joints; null before a reduction.
+const Plan* live_plan(const LivePanelState& s, const Workspace& ws) {
+  if (ws.plan) return &*ws.plan;
+  return ws.has_character() && morph_only(ws.rig()) ? &s.blend_shapes_plan : nullptr;
+}
+
 // A new character resets the tab: connection, takes, journal, export path and messages are that
 // character's. A new plan for the same character rebuilds the session only (the takes stay).
 void rebuild_live(LivePanelState& s, Workspace& ws) {
   std::shared_ptr<const Rig> rig_ptr = ws.has_character() ? ws.rig_ptr() : nullptr;
   const Rig* rig = rig_ptr.get();
-  const Plan* plan = ws.plan ? &*ws.plan : nullptr;
+  const Plan* plan = live_plan(s, ws);
   const size_t parts = plan ? plan->parts.size() : 0;
   std::vector<int> signature;  // what the session depends on: the parts' kinds and joints
   if (plan)
@@ -168,21 +175,22 @@ void draw_connect(LivePanelState& s, Workspace& ws) {
       ImGui::SameLine();
       if (ImGui::Button("Connect")) {
         const std::string path = s.ports[std::clamp(s.port_index, 0, (int)s.ports.size() - 1)];
-        const int baud = serial_link_baud(ws.plan ? &*ws.plan : nullptr);  // the plan's kit's link
+        const int baud = serial_link_baud(live_plan(s, ws));  // the plan's kit's link
         s.reader = std::make_unique<hw::SerialReader>([path, baud] { return hw::open_serial_port(path, baud); });
         s.reader->start();
         s.source = LiveSource::kSerial;
         s.connect_error.clear();
       }
     }
-    const bool can_sim = ws.plan.has_value() && s.session;
+    const Plan* sim_plan = live_plan(s, ws);
+    const bool can_sim = sim_plan && s.session;
     if (!can_sim) ImGui::BeginDisabled();
     if (ImGui::Button("Start the built-in simulator")) {
-      auto device = hw::describe_device(*ws.plan);
+      auto device = hw::describe_device(*sim_plan);
       // With blend shapes to drive, one free joint (F1) beside the plan, cycling through the expressions.
       if (device.ok() && ws.has_character() && ws.rig().mesh.morph_channel_count() > 0)
         if (Status st = hw::add_free_joints(*device, 1); !st) device = Error{st.error()};
-      auto motion = device.ok() ? hw::Motion::from_samples(*ws.plan, *device)
+      auto motion = device.ok() ? hw::Motion::from_samples(*sim_plan, *device)
                                 : Result<hw::Motion>(Error{device.error()});
       if (!motion.ok()) {
         s.connect_error = motion.error();
@@ -216,10 +224,14 @@ void draw_connect(LivePanelState& s, Workspace& ws) {
 
 // "J2 · wing_upper_L" for a bound part id, "" when the id is not bound.
 std::string bound_part_name(const LivePanelState& s, const Workspace& ws, uint32_t id) {
-  if (!s.session || !ws.plan || !ws.has_character()) return std::string();
+  const Plan* plan = live_plan(s, ws);
+  if (!s.session || !plan || !ws.has_character()) return std::string();
   const std::vector<uint32_t>& ids = s.session->binding().part_ids;
   for (size_t i = 0; i < ids.size(); ++i)
-    if (ids[i] == id && id != 0) return part_display_name(*ws.plan, static_cast<int>(i), &ws.rig().skeleton);
+    if (ids[i] == id && id != 0) return part_display_name(*plan, static_cast<int>(i), &ws.rig().skeleton);
+  const std::vector<uint32_t>& free = s.session->binding().free_joints;
+  for (size_t f = 0; f < free.size(); ++f)
+    if (free[f] == id && id != 0) return "free joint " + std::to_string(f + 1) + " (blend shapes)";
   return std::string();
 }
 
@@ -296,15 +308,19 @@ void draw_parts(LivePanelState& s, Workspace& ws) {
     }
     r.publish("live.parts", joined);
   }
-  if (!ws.plan || !s.session) return;
+  const Plan* plan = live_plan(s, ws);
+  if (!plan || !s.session) return;
   const DeviceBinding& b = s.session->binding();
   if (b.bound) {
-    ImGui::TextColored(ImVec4(0.4f, 1, 0.4f, 1), "Bound: the device matches the plan");
+    ImGui::TextColored(ImVec4(0.4f, 1, 0.4f, 1), plan->parts.empty() ? "Bound: every joint part is a free joint"
+                                                                     : "Bound: the device matches the plan");
     if (ImGui::TreeNode("Binding")) {
       for (size_t i = 0; i < b.part_ids.size(); ++i)
         if (b.part_ids[i] != 0)
-          ImGui::BulletText("%s: part %08x", part_display_name(*ws.plan, (int)i, &ws.rig().skeleton).c_str(),
+          ImGui::BulletText("%s: part %08x", part_display_name(*plan, (int)i, &ws.rig().skeleton).c_str(),
                             b.part_ids[i]);
+      for (size_t f = 0; f < b.free_joints.size(); ++f)
+        ImGui::BulletText("free joint %zu (blend shapes): part %08x", f + 1, b.free_joints[f]);
       ImGui::TreePop();
     }
   } else {
@@ -392,12 +408,14 @@ LivePanelState::~LivePanelState() {
 
 std::string record_blocked_reason(const LivePanelState& s, const Workspace& ws) {
   if (!ws.has_character()) return "Open a character first";
-  if (!ws.plan) return "Reduce first";
+  const Plan* plan = live_plan(s, ws);
+  if (!plan) return "Reduce first";
   if (!s.session) return s.live_error.empty() ? "Reduce first" : "The plan does not fit this character";
   if (s.source == LiveSource::kNone) return "Connect or start the simulator";
-  if (std::none_of(ws.plan->parts.begin(), ws.plan->parts.end(),
-                   [](const PlanPart& p) { return p.kind == PartKind::kJoint; }))
-    return "The plan has no joint parts";
+  if (std::none_of(plan->parts.begin(), plan->parts.end(),
+                   [](const PlanPart& p) { return p.kind == PartKind::kJoint; }) &&
+      s.session->binding().free_joints.empty())
+    return plan->parts.empty() ? "Plug in a joint for the blend shapes" : "The plan has no joint parts";
   if (s.source != LiveSource::kVirtual && !s.session->bound()) return "Device not bound yet";
   return std::string();
 }
@@ -417,8 +435,8 @@ void draw_live_panel(LivePanelState& s, Workspace& ws) {
     ImGui::TextDisabled("No recorder for this character.");
   } else {
     if (morph_only(ws.rig()))
-      text_wrapped_disabled("This character has only blend shapes: there is no device plan to bind. Its "
-                            "blend shapes follow the sliders of the Blend shapes tab.");
+      text_wrapped_disabled("This character has only blend shapes: there is no plan, every joint part you "
+                            "plug in (or the simulator's) is a free joint for the Blend shapes tab's mapping.");
     draw_connect(s, ws);
     draw_parts(s, ws);
     draw_virtual_device(s, ws);
@@ -448,7 +466,7 @@ void update_live(LivePanelState& s, Workspace& ws, double dt) {
   rebuild_live(s, ws);
   s.live_drives = false;
   ws.live_drives_pose = false;
-  if (!s.session || !ws.plan) return;
+  if (!s.session || !live_plan(s, ws)) return;
   LiveSession& session = *s.session;
   bool live_input = false;
   if (s.reader) {

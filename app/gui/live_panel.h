@@ -51,6 +51,9 @@ struct LivePanelState {
   std::shared_ptr<const Rig> built_rig;
   const Plan* built_plan = nullptr;
   std::vector<int> built_plan_signature;
+  // A character with only blend shapes has no plan to reduce: its live session runs on this one, with no
+  // parts, so that every joint part plugged in is a free joint for the blend-shape mapping.
+  Plan blend_shapes_plan;
   std::unique_ptr<Recorder> recorder;    // the character's takes (also edited by the puppet panel)
   std::unique_ptr<LiveSession> session;  // device -> pose -> recorder -> journal
   std::unique_ptr<io::TakeJournalWriter> journal;

@@ -77,7 +77,7 @@ void LiveSession::rebind_if_changed(const std::vector<PhysicalPart>& parts) {
   bind.accept_free_joints = mapping_ != nullptr || accept_free_joints_;
   binding_ = bind_device(*plan_, parts, bind);
   ++rebinds_;
-  std::vector<PartTrack> free(binding_.free_joints.size(), PartTrack{});
+  std::vector<PartTrack> free(binding_.free_joints.size());
   for (size_t f = 0; f < free.size(); ++f) {
     free[f].clock = SampleClock(clock_options_);
     for (const PartTrack& old : free_tracks_)
@@ -362,7 +362,8 @@ Result<int> LiveSession::begin_take(const std::string& name, double time, bool v
   if (!virtual_device && !binding_.bound)
     return Error{"the device is not bound to the plan yet: a take cannot start"};
   if (std::none_of(plan_->parts.begin(), plan_->parts.end(),
-                   [](const PlanPart& p) { return p.kind == PartKind::kJoint; }))
+                   [](const PlanPart& p) { return p.kind == PartKind::kJoint; }) &&
+      (virtual_device || binding_.free_joints.empty()))
     return Error{"the plan has no joint parts: there is nothing to record"};
   auto id = recorder_->begin_take(name, TakeMode::kContinuous);
   if (!id.ok()) return id;

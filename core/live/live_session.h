@@ -101,7 +101,8 @@ class LiveSession {
   bool step_virtual(double time, std::span<const JointAngles> part_angles);
 
   // Recording (continuous takes are filled by step; keyframe takes by the caller through recorder()).
-  // begin_take fails when the device is not bound (or, virtual, when nothing drives it).
+  // begin_take fails when the device is not bound (or, virtual, when nothing drives it); a plan without
+  // joint parts (a character with only blend shapes) records when free joints are bound.
   Result<int> begin_take(const std::string& name, double time, bool virtual_device = false);
   // Ends the take: a silence at its end longer than gap_seconds becomes a gap; flushes the journal.
   Status end_take(double time);

@@ -98,3 +98,39 @@ print("BLENDER-OK")
   CHECK(run.status == 0);
   CHECK(run.output.find("BLENDER-OK") != std::string::npos);
 }
+
+TEST_CASE("record --free-joints without a plan: a character with only blend shapes", "[record][morph][corpus]") {
+  TANGIBLE_REQUIRE_CORPUS();
+  const auto cube = test::corpus_dir() / "bad-inputs/AnimatedMorphCube_noskin/AnimatedMorphCube.glb";
+  const auto dir = test::scratch_dir("record_free_cube");
+  // A character with bones still needs its plan.
+  const auto dragon = test::source_dir() / "assets/dragon.glb";
+  auto bones = test::run_tangible("record " + test::quote(dragon) + " --simulate --free-joints 1 --seconds 1 -o " +
+                                  test::quote(dir / "d.glb"));
+  CHECK(bones.status != 0);
+  const auto out = dir / "cube.glb";
+  auto rec = test::run_tangible("record " + test::quote(cube) + " --simulate --free-joints 1 --seconds 10 "
+                                "--reduce 0 --take-name Cube -o " + test::quote(out));
+  INFO(rec.output);
+  REQUIRE(rec.status == 0);
+  std::smatch m;
+  const std::regex line("blend shapes: ([0-9]+) weights keys from ([0-9]+) DATA messages of free joint F1");
+  REQUIRE(std::regex_search(rec.output, m, line));
+  CHECK(std::stoi(m[1]) >= 495);
+  CHECK(std::stoi(m[1]) <= std::stoi(m[2]));
+  if (test::have_gltf_validator()) CHECK(test::validate_gltf_file(out).errors == 0);
+  auto back = io::import_gltf(out.string());
+  REQUIRE(back.ok());
+  CHECK(back->report.morph_only);
+  const Clip* take = nullptr;
+  for (const Clip& c : back->clips)
+    if (c.name == "Cube") take = &c;
+  REQUIRE(take != nullptr);
+  std::vector<float> peak(2, 0.0f), w;
+  for (double t = 0; t <= take->duration; t += 0.01) {
+    sample_clip_weights(back->mesh.morphs, *take, t, w);
+    for (int c = 0; c < 2; ++c) peak[c] = std::max(peak[c], w[c]);
+  }
+  CHECK(peak[0] > 0.95f);  // bend a +45
+  CHECK(peak[1] > 0.95f);  // bend a -45
+}

@@ -404,3 +404,35 @@ screenshot )" + (dir / "frown.png").string() + R"(
   // The face changed between the two (the mouth and around it), in the 3D view right of the side panel.
   CHECK(changed_pixels(*smile, *frown, 380, 0, 1280, 800, 30) > 500);
 }
+
+TEST_CASE("window: a character with only blend shapes is driven by a free joint of the simulator",
+          "[app][window][morph]") {
+  TANGIBLE_REQUIRE_CORPUS();
+  if (!blend_have_xvfb()) {
+    TANGIBLE_SKIP("xvfb-run is not installed");
+  }
+  const fs::path cube = test::corpus_dir() / "bad-inputs/AnimatedMorphCube_noskin/AnimatedMorphCube.glb";
+  const fs::path dir = test::scratch_dir("window_blend_shapes_cube_free");
+  // No plan and nothing to reduce: the Live tab's session runs on an empty plan, the simulator's one joint
+  // (at the host) is a free joint, the paper's layout maps its bend a to the two blend shapes.
+  const std::string script = R"S(timeout 200
+wait 3
+expect blend.morph_only == true
+action blend.propose "free joint" 0
+wait 1
+expect blend.rows == 2
+click Live
+wait 2
+expect live.record_why == "Connect or start the simulator"
+click "Start the built-in simulator"
+wait 10
+expect live.bound == true
+expect live.parts contains "free joint 1 (blend shapes)"
+expect widget "Record take" enabled
+click "Blend shapes"
+wait_until blend.free_joints == 1 seconds=10
+wait_until blend.weights[0] > 0.9 seconds=10
+wait_until blend.weights[1] > 0.9 seconds=10
+)S";
+  CHECK(run_blend_script(dir, "cube_free", cube, script) == 0);
+}

@@ -382,3 +382,47 @@ TEST_CASE("live session: a free joint beside the plan drives blend shapes and th
   }
   CHECK(live.weights()[0] == Approx(0.6));
 }
+
+TEST_CASE("live session: with no plan (blend shapes only), a joint at the host is a free joint and records",
+          "[live_session][morph]") {
+  SessionFixture f;
+  MorphGroup g;
+  g.name = "cube";
+  g.targets.resize(2);
+  g.default_weights = {0.0f, 0.0f};
+  f.ps.rig.mesh.morphs = {g};
+  MorphMapping mapping = default_morph_mapping(2, {MorphSourceKind::kFreeJoint, 0});
+  const Plan none;  // nothing to reduce: no parts
+  Recorder rec = Recorder::for_skeleton(f.ps.rig.skeleton, 2);
+  auto s = LiveSession::create(f.ps.rig, none, rec);
+  REQUIRE(s.ok());
+  LiveSession& live = **s;
+  auto frame = [](double time, uint16_t seq, double bend_a) {
+    DeviceFrame d;
+    d.time = time;
+    d.connected = true;
+    d.parts = {{70, true, PartKind::kJoint, -1, 0, 0}};
+    d.samples = {{70, seq, time, {0, bend_a, 0, 0}}};
+    return d;
+  };
+  const DeviceCalibration cal;
+  live.step(frame(0.0, 1, 0.0), cal);
+  CHECK_FALSE(live.bound());  // without a mapping the joint is a difference (the plan has nothing there)
+  CHECK_FALSE(live.begin_take("t", 0.0).ok());
+  REQUIRE(live.set_morph_mapping(&mapping));
+  live.step(frame(0.02, 2, 0.0), cal);
+  REQUIRE(live.bound());
+  REQUIRE(live.binding().free_joints == std::vector<uint32_t>{70});
+  CHECK_FALSE(live.begin_take("virtual", 0.02, true).ok());  // a virtual device has nothing to move
+  REQUIRE(live.begin_take("face", 0.02).ok());
+  const double quarter = std::acos(-1.0) / 4;  // 45 degrees: full weight
+  for (uint16_t seq = 3; seq <= 8; ++seq) live.step(frame(0.02 * (seq - 1), seq, (seq - 5) * quarter / 2), cal);
+  REQUIRE(live.end_take(0.2));
+  CHECK(live.last_error().empty());
+  const Take& take = rec.takes().at(0);
+  const std::vector<int> keyed = channel_keys(take, kWeightsChannel);
+  REQUIRE(keyed.size() == 6);
+  CHECK(take.keys[keyed.front()].weights[1] == Approx(1.0));  // bend a -45: channel 1 (frown)
+  CHECK(take.keys[keyed.back()].weights[0] == Approx(1.0));   // bend a +67: channel 0, clamped
+  CHECK(take.keys[keyed.back()].weights[1] == Approx(0.0));
+}

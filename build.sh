@@ -96,8 +96,8 @@ fuzz() {  # fuzz <name> <libFuzzer arguments...>: the log goes to build-asan/<na
 fuzz decoder hw/fuzz_decoder -max_total_time=20 -print_final_stats=1 -artifact_prefix=build-asan/ \
   build-asan/corpus-decoder hw/fuzz/corpus
 if [ -d ../shared/corpus ]; then
-  cp -f ../shared/corpus/bad-inputs/assimp_*/*.gltf ../shared/corpus/RiggedSimple/*.glb \
-    ../shared/corpus/RiggedFigure/*.glb build-asan/seeds-gltf/ 2>/dev/null || true
+  cp -f ../shared/corpus/bad-inputs/assimp_*/*.gltf ../shared/corpus/bad-inputs/AnimatedMorphCube_noskin/*.glb \
+    ../shared/corpus/RiggedSimple/*.glb ../shared/corpus/RiggedFigure/*.glb build-asan/seeds-gltf/ 2>/dev/null || true
 fi
 fuzz gltf_import tests/fuzz/fuzz_gltf_import -dict=tests/fuzz/gltf.dict -max_len=60000 -timeout=10 \
   -rss_limit_mb=2048 -max_total_time=20 -print_final_stats=1 -artifact_prefix=build-asan/ \

@@ -462,30 +462,9 @@ Result<SkinnedMeshRenderer> SkinnedMeshRenderer::create(const SkinnedMesh& mesh,
   glBindBuffer(GL_TEXTURE_BUFFER, 0);
 
   if (morphs) {
-    const auto buffer_texture = [](GLuint& buffer, GLuint& texture, GLenum format, GLsizeiptr bytes, const void* data,
-                                   GLenum usage) {
-      glGenBuffers(1, &buffer);
-      glGenTextures(1, &texture);
-      glBindBuffer(GL_TEXTURE_BUFFER, buffer);
-      glBufferData(GL_TEXTURE_BUFFER, bytes, data, usage);
-      glBindTexture(GL_TEXTURE_BUFFER, texture);
-      glTexBuffer(GL_TEXTURE_BUFFER, format, buffer);
-    };
-    // A group without deltas (no vertices) still needs a non-empty buffer to make a complete texture.
-    const std::vector<float> none(4, 0.0f);
-    const std::vector<float>& deltas = morph->deltas.empty() ? none : morph->deltas;
-    buffer_texture(r.morph_delta_buffer_, r.morph_delta_texture_, GL_RGBA32F,
-                   static_cast<GLsizeiptr>(deltas.size() * sizeof(float)), deltas.data(), GL_STATIC_DRAW);
-    // Room for every group's range and every target: the list never outgrows it.
-    const size_t active_texels = static_cast<size_t>(morph->group_count() + morph->channel_count());
-    buffer_texture(r.morph_active_buffer_, r.morph_active_texture_, GL_RGBA32I,
-                   static_cast<GLsizeiptr>(active_texels * 4 * sizeof(int32_t)), nullptr, GL_DYNAMIC_DRAW);
-    glBindTexture(GL_TEXTURE_BUFFER, 0);
-    glBindBuffer(GL_TEXTURE_BUFFER, 0);
-    morph->deltas = {};  // on the GPU now
-    morph->vertex_refs = {};
-    r.morph_ = std::move(*morph);
-    if (Status s = r.set_weights({}); !s) return Error{s.error()};
+    auto buffers = MorphBuffers::upload(std::move(*morph));
+    if (!buffers) return Error{buffers.error()};
+    r.morph_ = std::move(*buffers);
   }
   if (Status s = check_gl("skinned mesh renderer: upload"); !s) return Error{s.error()};
   return r;
@@ -497,20 +476,17 @@ void SkinnedMeshRenderer::release() {
   GLuint arrays[] = {vao_, feedback_vao_};
   for (GLuint a : arrays)
     if (a) glDeleteVertexArrays(1, &a);
-  GLuint buffers[] = {vbo_, ibo_, skin_buffer_, feedback_vbo_, morph_vbo_, feedback_morph_vbo_, morph_delta_buffer_,
-                      morph_active_buffer_};
+  GLuint buffers[] = {vbo_, ibo_, skin_buffer_, feedback_vbo_, morph_vbo_, feedback_morph_vbo_};
   for (GLuint b : buffers)
     if (b) glDeleteBuffers(1, &b);
-  GLuint buffer_textures[] = {skin_texture_, morph_delta_texture_, morph_active_texture_};
-  for (GLuint t : buffer_textures)
-    if (t) glDeleteTextures(1, &t);
+  if (skin_texture_) glDeleteTextures(1, &skin_texture_);
   if (!textures_.empty()) glDeleteTextures(static_cast<GLsizei>(textures_.size()), textures_.data());
   if (!samplers_.empty()) glDeleteSamplers(static_cast<GLsizei>(samplers_.size()), samplers_.data());
   textures_.clear();
   samplers_.clear();
   vao_ = vbo_ = ibo_ = skin_buffer_ = skin_texture_ = feedback_vao_ = feedback_vbo_ = 0;
-  morph_vbo_ = feedback_morph_vbo_ = morph_delta_buffer_ = morph_delta_texture_ = 0;
-  morph_active_buffer_ = morph_active_texture_ = 0;
+  morph_vbo_ = feedback_morph_vbo_ = 0;
+  morph_ = MorphBuffers{};
 }
 
 SkinnedMeshRenderer::SkinnedMeshRenderer(SkinnedMeshRenderer&& o) noexcept { *this = std::move(o); }
@@ -529,13 +505,7 @@ SkinnedMeshRenderer& SkinnedMeshRenderer::operator=(SkinnedMeshRenderer&& o) noe
     feedback_vbo_ = std::exchange(o.feedback_vbo_, 0);
     morph_vbo_ = std::exchange(o.morph_vbo_, 0);
     feedback_morph_vbo_ = std::exchange(o.feedback_morph_vbo_, 0);
-    morph_delta_buffer_ = std::exchange(o.morph_delta_buffer_, 0);
-    morph_delta_texture_ = std::exchange(o.morph_delta_texture_, 0);
-    morph_active_buffer_ = std::exchange(o.morph_active_buffer_, 0);
-    morph_active_texture_ = std::exchange(o.morph_active_texture_, 0);
-    morph_ = std::exchange(o.morph_, {});
-    morph_active_staging_ = std::move(o.morph_active_staging_);
-    active_morphs_ = o.active_morphs_;
+    morph_ = std::move(o.morph_);
     textures_ = std::exchange(o.textures_, {});
     samplers_ = std::exchange(o.samplers_, {});
     vertex_count_ = o.vertex_count_;
@@ -561,39 +531,7 @@ Status SkinnedMeshRenderer::set_skin(const Matrix4dVector& skin) {
   return {};
 }
 
-Status SkinnedMeshRenderer::set_weights(const std::vector<float>& weights) {
-  if (morph_.channel_count() == 0) {
-    if (weights.empty()) return {};
-    return Error{"skinned mesh renderer: " + std::to_string(weights.size()) + " morph weights for a mesh without morph targets"};
-  }
-  if (Status s = active_morph_texels(morph_, weights, morph_active_staging_); !s) return s;
-  active_morphs_ = static_cast<int>(morph_active_staging_.size() / 4) - morph_.group_count();
-  glBindBuffer(GL_TEXTURE_BUFFER, morph_active_buffer_);
-  glBufferSubData(GL_TEXTURE_BUFFER, 0, static_cast<GLsizeiptr>(morph_active_staging_.size() * sizeof(int32_t)),
-                  morph_active_staging_.data());
-  glBindBuffer(GL_TEXTURE_BUFFER, 0);
-  return {};
-}
-
-void SkinnedMeshRenderer::bind_morph_textures(const GlProgram& program) const {
-  if (!morph_delta_texture_) return;
-  glUniform1i(program.uniform("u_morph_deltas"), 2);
-  glUniform1i(program.uniform("u_morph_active"), 3);
-  glActiveTexture(GL_TEXTURE2);
-  glBindTexture(GL_TEXTURE_BUFFER, morph_delta_texture_);
-  glActiveTexture(GL_TEXTURE3);
-  glBindTexture(GL_TEXTURE_BUFFER, morph_active_texture_);
-  glActiveTexture(GL_TEXTURE0);
-}
-
-void SkinnedMeshRenderer::unbind_morph_textures() const {
-  if (!morph_delta_texture_) return;
-  for (GLenum unit : {GL_TEXTURE2, GL_TEXTURE3}) {
-    glActiveTexture(unit);
-    glBindTexture(GL_TEXTURE_BUFFER, 0);
-  }
-  glActiveTexture(GL_TEXTURE0);
-}
+Status SkinnedMeshRenderer::set_weights(const std::vector<float>& weights) { return morph_.set_weights(weights); }
 
 int SkinnedMeshRenderer::culled_triangle_count() const {
   int n = 0;
@@ -619,7 +557,7 @@ void SkinnedMeshRenderer::draw(const glm::mat4& view, const glm::mat4& projectio
   glFrontFace(GL_CCW);
   int current = -1;
   for (const DrawRange& d : draws_) {
-    const GlProgram& program = programs_[active_morphs_ > 0][d.program];
+    const GlProgram& program = programs_[morph_.active_count() > 0][d.program];
     if (d.program != current) {
       current = d.program;
       program.use();
@@ -629,7 +567,7 @@ void SkinnedMeshRenderer::draw(const glm::mat4& view, const glm::mat4& projectio
       glUniform1f(program.uniform("u_opacity"), opacity);
       glUniform1i(program.uniform("u_skin"), 0);
       glUniform1i(program.uniform("u_base_color"), 1);
-      if (active_morphs_ > 0) bind_morph_textures(program);
+      morph_.bind(program);
     }
     glUniform1f(program.uniform("u_use_alpha"), d.blend ? 1.0f : 0.0f);
     if (d.program & kMaskVariant) glUniform1f(program.uniform("u_alpha_cutoff"), d.alpha_cutoff);
@@ -663,7 +601,7 @@ void SkinnedMeshRenderer::draw(const glm::mat4& view, const glm::mat4& projectio
   glActiveTexture(GL_TEXTURE0);
   glBindVertexArray(0);
   glBindTexture(GL_TEXTURE_BUFFER, 0);
-  unbind_morph_textures();
+  morph_.unbind();
 }
 
 Status SkinnedMeshRenderer::skin_on_gpu(Eigen::Matrix<float, Eigen::Dynamic, 3, Eigen::RowMajor>& positions,
@@ -687,12 +625,12 @@ Status SkinnedMeshRenderer::skin_on_gpu(Eigen::Matrix<float, Eigen::Dynamic, 3, 
   glBufferData(GL_TRANSFORM_FEEDBACK_BUFFER, static_cast<GLsizeiptr>(vertex_count_) * 6 * sizeof(float), nullptr,
                GL_STATIC_READ);
   glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, out);
-  const GlProgram& feedback_program = feedback_programs_[active_morphs_ > 0];
+  const GlProgram& feedback_program = feedback_programs_[morph_.active_count() > 0];
   feedback_program.use();
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_BUFFER, skin_texture_);
   glUniform1i(feedback_program.uniform("u_skin"), 0);
-  if (active_morphs_ > 0) bind_morph_textures(feedback_program);
+  morph_.bind(feedback_program);
   glBindVertexArray(feedback_vao_);
   glEnable(GL_RASTERIZER_DISCARD);
   glBeginTransformFeedback(GL_POINTS);
@@ -706,7 +644,7 @@ Status SkinnedMeshRenderer::skin_on_gpu(Eigen::Matrix<float, Eigen::Dynamic, 3, 
   glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, 0);
   glDeleteBuffers(1, &out);
   glBindTexture(GL_TEXTURE_BUFFER, 0);
-  unbind_morph_textures();
+  morph_.unbind();
   if (scratch_fbo) {
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(previous_fbo));
     glDeleteFramebuffers(1, &scratch_fbo);

@@ -43,7 +43,7 @@
 #include "core/rig/forward_kinematics.h"
 #include "core/rig/skinned_mesh.h"
 #include "render/gl_program.h"
-#include "render/morph_texels.h"
+#include "render/morph_buffers.h"
 
 namespace tangible::render {
 
@@ -77,8 +77,8 @@ class SkinnedMeshRenderer {
 
   int vertex_count() const { return vertex_count_; }
   int influences() const { return influences_; }  // most influences any vertex uses (1..8)
-  int morph_channel_count() const { return static_cast<int>(morph_.channel_count()); }  // #M
-  int active_morph_count() const { return active_morphs_; }  // targets with a non-zero weight now
+  int morph_channel_count() const { return morph_.channel_count(); }  // #M
+  int active_morph_count() const { return morph_.active_count(); }    // targets with a non-zero weight now
   // Triangles whose back faces draw() culls when opaque: those of closed pieces (render/closed_surface.h).
   int culled_triangle_count() const;
   int draw_call_count() const { return static_cast<int>(draws_.size()); }  // per frame, opaque opacity
@@ -91,8 +91,6 @@ class SkinnedMeshRenderer {
 
  private:
   void release();
-  void bind_morph_textures(const GlProgram& program) const;  // units 2 and 3, for a program in use
-  void unbind_morph_textures() const;
   // Programs by [morphing][variant], variant bit 0 textured, bit 1 alpha mask (discard: llvmpipe then tests
   // depth late, so only the draws that need it pay). Morphing programs exist for meshes with morphs only and
   // draw while some weight is not 0.
@@ -100,13 +98,10 @@ class SkinnedMeshRenderer {
   std::array<GlProgram, 2> feedback_programs_;
   GLuint vao_ = 0, vbo_ = 0, ibo_ = 0, skin_buffer_ = 0, skin_texture_ = 0;
   GLuint feedback_vao_ = 0, feedback_vbo_ = 0;  // the mesh's own vertex order, for skin_on_gpu
-  // Morph targets (all 0 without): per-vertex (group, index) attributes in draw and in feedback order, the
-  // deltas and the active list as buffer textures.
+  // Morph targets (all 0 / empty without): per-vertex (group, index) attributes in draw and in feedback
+  // order; the deltas and the active list as buffer textures.
   GLuint morph_vbo_ = 0, feedback_morph_vbo_ = 0;
-  GLuint morph_delta_buffer_ = 0, morph_delta_texture_ = 0, morph_active_buffer_ = 0, morph_active_texture_ = 0;
-  MorphTexels morph_;               // the layout (its deltas freed once uploaded)
-  std::vector<int32_t> morph_active_staging_;
-  int active_morphs_ = 0;
+  MorphBuffers morph_;
   std::vector<GLuint> textures_, samplers_;
   int vertex_count_ = 0, joint_count_ = 0, influences_ = 0;
   struct DrawRange {

@@ -98,6 +98,16 @@ void LiveSession::rebind_if_changed(const std::vector<PhysicalPart>& parts) {
   }
 }
 
+namespace {
+// The frame's newest DATA of part `id`, null when it has none.
+const PartSample* sample_of(const DeviceFrame& frame, uint32_t id) {
+  const PartSample* s = nullptr;
+  for (const PartSample& c : frame.samples)
+    if (c.id == id) s = &c;
+  return s;
+}
+}  // namespace
+
 bool LiveSession::step(const DeviceFrame& frame, const DeviceCalibration& calibration) {
   rebind_if_changed(frame.parts);
   if (!binding_.bound) return false;
@@ -108,9 +118,7 @@ bool LiveSession::step(const DeviceFrame& frame, const DeviceCalibration& calibr
   for (size_t i = 0; i < tracks_.size(); ++i) {
     PartTrack& t = tracks_[i];
     if (plan_->parts[i].kind != PartKind::kJoint || t.id == 0) continue;
-    const PartSample* s = nullptr;
-    for (const PartSample& c : frame.samples)
-      if (c.id == t.id) s = &c;
+    const PartSample* s = sample_of(frame, t.id);
     if (!s || s->arrival < 0) continue;
     count_link(t, *s);
     if (t.heard && s->data_seq == t.seq) continue;  // nothing new from this part: never repeat a value
@@ -130,12 +138,9 @@ bool LiveSession::step(const DeviceFrame& frame, const DeviceCalibration& calibr
   }
   // Free joints: their newest genuine samples (they drive no bone, only the mapping's weights).
   bool free_changed = false;
-  double newest = -1.0;
   for (size_t f = 0; f < free_tracks_.size(); ++f) {
     PartTrack& t = free_tracks_[f];
-    const PartSample* s = nullptr;
-    for (const PartSample& c : frame.samples)
-      if (c.id == t.id) s = &c;
+    const PartSample* s = sample_of(frame, t.id);
     if (!s || s->arrival < 0 || (t.heard && s->data_seq == t.seq)) continue;
     t.heard = true;
     t.seq = s->data_seq;
@@ -144,30 +149,24 @@ bool LiveSession::step(const DeviceFrame& frame, const DeviceCalibration& calibr
     free_fresh_[f] = 1;
     free_changed = true;
   }
-  if (mapping_ && mapping_sources_fresh()) {
-    // Keyed at the newest of the sources' new samples.
-    for (const MorphSource& src : mapping_->sources) {
-      const size_t k = static_cast<size_t>(src.index);
-      if (src.kind == MorphSourceKind::kFreeJoint && k < free_fresh_.size() && free_fresh_[k])
-        newest = std::max(newest, free_tracks_[k].sample_time);
-      if (src.kind == MorphSourceKind::kPlanJoint && k < fresh_.size() && fresh_[k])
-        newest = std::max(newest, tracks_[k].sample_time);
-    }
-    update_weights(recording, newest - take_start_);
-  }
+  if (mapping_)
+    if (const double newest = newest_fresh_source_time(); newest >= 0) update_weights(recording, newest - take_start_);
   const bool filled = recording && record_fill_keys();  // poses the live pose at the keys' times
   if (changed || filled) live_->update_from_angles(angles_, root_placement_);
   if (recording) journal_if_due(frame.time - take_start_);
   return changed || free_changed;
 }
 
-bool LiveSession::mapping_sources_fresh() const {
+double LiveSession::newest_fresh_source_time() const {
+  double newest = -1.0;
   for (const MorphSource& src : mapping_->sources) {
     const size_t k = static_cast<size_t>(src.index);
-    if (src.kind == MorphSourceKind::kFreeJoint && k < free_fresh_.size() && free_fresh_[k]) return true;
-    if (src.kind == MorphSourceKind::kPlanJoint && k < fresh_.size() && fresh_[k]) return true;
+    if (src.kind == MorphSourceKind::kFreeJoint && k < free_fresh_.size() && free_fresh_[k])
+      newest = std::max(newest, free_tracks_[k].sample_time);
+    if (src.kind == MorphSourceKind::kPlanJoint && k < fresh_.size() && fresh_[k])
+      newest = std::max(newest, tracks_[k].sample_time);
   }
-  return false;
+  return newest;
 }
 
 Status LiveSession::set_morph_mapping(const MorphMapping* mapping) {

@@ -209,7 +209,8 @@ class LiveSession {
   SampleClockOptions clock_options_;           // of every part's sample clock
   std::vector<JointAngles> free_angles_;       // calibrated, newest, same order
   std::vector<char> fresh_, free_fresh_;       // per plan part / free joint: a new sample in this step
-  bool mapping_sources_fresh() const;          // a source of the mapping had a new sample in this step
+  // Host seconds of the newest new sample (this step) of a mapping source; -1 when none had one.
+  double newest_fresh_source_time() const;
   double weights_keyed_to_ = -1.0;             // take seconds of the newest weights key, -1 none
 
   double take_start_ = 0.0;      // host seconds

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/rig/clip.h"
+#include "core/rig/humanoid_map.h"
 #include "core/rig/pose.h"
 #include "core/rig/skeleton.h"
 #include "core/rig/skinned_mesh.h"
@@ -37,6 +38,7 @@ struct Rig {
   SkinnedMesh mesh;
   std::vector<Clip> clips;
   std::vector<SamplePose> samples;  // keyframes of all clips, near-duplicates removed
+  HumanoidMap humanoid;             // which joint is which human bone (source kNone: not a humanoid)
   ImportReport report;
 };
 

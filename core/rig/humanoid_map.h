@@ -38,8 +38,11 @@ int human_bone_from_name(std::string_view vrm1_name);
 // lower arm, hand.
 bool human_bone_required(HumanBone bone);
 
-enum class HumanoidSource { kNone, kVrm0, kVrm1, kNames };
-std::string_view humanoid_source_name(HumanoidSource source);  // "none", "vrm0", "vrm1", "names"
+// kNames: recognised from bone names, checked by topology; kTopology: a skeleton without usable names
+// (e.g. every joint unnamed) recognised from its tree and bind geometry alone (humanoid_recognition.h).
+enum class HumanoidSource { kNone, kVrm0, kVrm1, kNames, kTopology };
+// "none", "vrm0", "vrm1", "names", "topology"
+std::string_view humanoid_source_name(HumanoidSource source);
 
 struct HumanoidMap {
   HumanoidSource source = HumanoidSource::kNone;

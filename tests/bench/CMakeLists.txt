@@ -35,3 +35,10 @@ add_executable(bench_morph_render bench_morph_render.cpp)
 target_include_directories(bench_morph_render PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(bench_morph_render PRIVATE tangible_render tangible_io benchmark::benchmark)
 target_compile_definitions(bench_morph_render PRIVATE TANGIBLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Humanoid pose library (issue 26): plans designed from the library alone vs from the rigs' own clips, scored on
+# the real clips (an eval program printing a table, not a timing benchmark).
+add_executable(humanoid_library_eval humanoid_library_eval.cpp)
+target_include_directories(humanoid_library_eval PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(humanoid_library_eval PRIVATE tangible_core tangible_io)
+target_compile_definitions(humanoid_library_eval PRIVATE TANGIBLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -4,9 +4,12 @@
 // own pose fit (pose_fit.h, within the kit's end stops), then the checker's position error (RMS joint-position
 // error over deforming joints / bind diagonal, pose_error.h), RMS over samples, as a ratio to all-rigid.
 // Prints one row per rig, then the geometric mean and the worst of (ratio from library / ratio from clips).
-// Bars (issue 26): geometric mean <= 1.5, worst <= 2.5.
+// Bars (issue 26): geometric mean <= 1.5, worst <= 2.5. A rig whose clip plan is exact on its own clips
+// (ratio below 1e-6: the clips move no more joints than the plan drives, e.g. RiggedFigure's one two-key clip
+// moves 4 joints) has no defined quotient; it is printed ("exact") and left out of the mean and the worst.
 //
-// Usage: humanoid_library_eval [RIG.glb ...]   (default: the corpus humanoids and assets/dancer.glb)
+// Usage: humanoid_library_eval [RIG.glb ...]   (default: the corpus humanoids, CesiumMan from
+// corpus/bad-inputs (Draco) and assets/dancer.glb)
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -72,14 +75,15 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) rigs.push_back(argv[i]);
   if (rigs.empty())
     rigs = {src + "/../shared/corpus/RobotExpressive/RobotExpressive.glb",
-            src + "/../shared/corpus/RiggedFigure/RiggedFigure.glb", src + "/assets/dancer.glb"};
+            src + "/../shared/corpus/RiggedFigure/RiggedFigure.glb",
+            src + "/../shared/corpus/bad-inputs/CesiumMan_Draco/CesiumMan.gltf", src + "/assets/dancer.glb"};
   Result<Kit> kit = io::read_kit(src + "/assets/kits/default.json");
   if (!kit) {
     std::fprintf(stderr, "humanoid_library_eval: %s\n", kit.error().c_str());
     return 1;
   }
   ReductionOptions ro;
-  std::printf("%-22s %6s %8s %14s %14s %10s  %s\n", "rig", "map", "samples", "ratio(clips)", "ratio(library)",
+  std::printf("%-22s %8s %8s %14s %14s %10s  %s\n", "rig", "map", "samples", "ratio(clips)", "ratio(library)",
               "lib/clips", "joints (library plan | clips plan)");
   double log_sum = 0.0, worst = 0.0;
   int counted = 0;
@@ -114,12 +118,15 @@ int main(int argc, char** argv) {
     const Score clips = score_on_samples(*rig, *from_clips, ro);
     const Score library = score_on_samples(*rig, *from_library, ro);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const double q = library.ratio() / clips.ratio();
-    log_sum += std::log(q), worst = std::max(worst, q), ++counted;
-    std::printf("%-22s %6s %8zu %14.4f %14.4f %10.3f  %s | %s  (%.1f s)\n", name.c_str(),
+    const bool exact = clips.ratio() < 1e-6;
+    const double q = exact ? 0.0 : library.ratio() / clips.ratio();
+    if (!exact) log_sum += std::log(q), worst = std::max(worst, q), ++counted;
+    char quotient[32];
+    std::snprintf(quotient, sizeof quotient, exact ? "exact" : "%.3f", q);
+    std::printf("%-22s %8s %8zu %14.4f %14.4f %10s  %s | %s  (%.1f s)\n", name.c_str(),
                 std::string(humanoid_source_name(map.source)).c_str(), rig->samples.size(), clips.ratio(),
-                library.ratio(), q, joint_list(*rig, *from_library).c_str(), joint_list(*rig, *from_clips).c_str(),
-                seconds);
+                library.ratio(), quotient, joint_list(*rig, *from_library).c_str(),
+                joint_list(*rig, *from_clips).c_str(), seconds);
     std::fflush(stdout);
   }
   if (counted > 0)

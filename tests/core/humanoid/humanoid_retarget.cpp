@@ -8,7 +8,7 @@
 
 using namespace tangible;
 
-TEST_CASE("humanoid retarget: nothing when either side is not a humanoid; wrong-sized poses skipped",
+TEST_CASE("humanoid retarget: nothing when either side is not a humanoid, wrong-sized poses skipped",
           "[humanoid]") {
   const Skeleton sk = test::make_test_humanoid();
   const HumanoidMap m = recognize_humanoid(sk);

@@ -45,7 +45,7 @@ TEST_CASE("pose library: at least 40 named poses, whole-body turns among them", 
     CHECK(names.count(n) == 1);
 }
 
-TEST_CASE("pose library: full poses; bones the library does not name stay at their rest", "[humanoid]") {
+TEST_CASE("pose library: full poses, bones the library does not name stay at their rest", "[humanoid]") {
   const Skeleton sk = test::make_test_humanoid();
   const HumanoidMap m = recognize_humanoid(sk);
   REQUIRE(m.is_humanoid());
@@ -85,7 +85,7 @@ TEST_CASE("pose library: the same pose on T-pose, A-pose and odd-frame rests", "
   }
 }
 
-TEST_CASE("pose library: standing poses keep the feet on the rest ground; turns and falls turn the body",
+TEST_CASE("pose library: standing poses keep the feet on the rest ground, turns and falls turn the body",
           "[humanoid]") {
   test::TestHumanoidOptions o;
   o.arm_down_degrees = 45.0;

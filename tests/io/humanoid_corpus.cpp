@@ -1,0 +1,146 @@
+// Humanoid recognition, the pose library and humanoid retargeting on the corpus and the demo characters
+// (core/humanoid; these tests live here because they load files through io).
+#include <cmath>
+#include <iostream>
+
+#include "core/humanoid/humanoid_recognition.h"
+#include "core/humanoid/humanoid_retarget.h"
+#include "core/humanoid/pose_library.h"
+#include "core/rig/forward_kinematics.h"
+#include "io/gltf_import.h"
+#include "test_support.h"
+
+using namespace tangible;
+
+namespace {
+
+struct HumanoidCase {
+  const char* path;  // corpus-relative, or "assets/..." (source tree)
+  bool humanoid;
+};
+
+std::string humanoid_case_path(const std::string& p) {
+  return p.rfind("assets/", 0) == 0 ? (test::source_dir() / p).string() : (test::corpus_dir() / p).string();
+}
+
+bool all_finite(const Pose& pose) {
+  for (const Trs& t : pose.local)
+    if (!t.translation.allFinite() || !t.rotation.coeffs().allFinite()) return false;
+  return true;
+}
+
+}  // namespace
+
+TEST_CASE("humanoid recognition: corpus and demo characters", "[corpus][humanoid]") {
+  TANGIBLE_REQUIRE_CORPUS();
+  const HumanoidCase cases[] = {
+      {"RobotExpressive/RobotExpressive.glb", true}, {"RiggedFigure/RiggedFigure.glb", true},
+      {"assets/dancer.glb", true},                   {"KhronosFox/Fox.glb", false},
+      {"QuaterniusWolf/Wolf.glb", false},            {"QuaterniusHorse/Horse.glb", false},
+      {"QuaterniusDragon/Dragon.glb", false},        {"QuaterniusSnake/Snake.glb", false},
+      {"QuaterniusApatosaurus/Apatosaurus.glb", false}, {"RiggedSimple/RiggedSimple.glb", false},
+      {"assets/dragon.glb", false},                  {"assets/horse.glb", false},
+      {"assets/scorpion.glb", false},                {"assets/face.glb", false},
+      {"bad-inputs/CesiumMan_Draco/CesiumMan.gltf", true},
+      {"bad-inputs/QuaterniusDragon_meshopt/Dragon.glb", false},
+      {"bad-inputs/assimp_simple_skin/simple_skin.gltf", false},
+  };
+  for (const HumanoidCase& c : cases) {
+    Result<Rig> rig = io::import_gltf(humanoid_case_path(c.path));
+    REQUIRE(rig.ok());
+    std::string why;
+    const HumanoidMap m = recognize_humanoid(rig->skeleton, &why);
+    std::cout << "recognize_humanoid " << c.path << ": " << humanoid_source_name(m.source) << " (" << why << ")\n";
+    INFO(c.path << ": " << why);
+    CHECK(m.is_humanoid() == c.humanoid);
+    if (m.is_humanoid()) {
+      int mapped = 0;
+      for (int j : m.joints) mapped += j >= 0;
+      CHECK(mapped >= 15);
+      CHECK(missing_required_bones(m).empty());
+      CHECK(check_humanoid(rig->skeleton, m));
+    }
+  }
+}
+
+TEST_CASE("humanoid recognition: RobotExpressive's bones", "[corpus][humanoid]") {
+  TANGIBLE_REQUIRE_CORPUS();
+  Result<Rig> rig = io::import_gltf((test::corpus_dir() / "RobotExpressive/RobotExpressive.glb").string());
+  REQUIRE(rig.ok());
+  const Skeleton& sk = rig->skeleton;
+  const HumanoidMap m = recognize_humanoid(sk);
+  REQUIRE(m.source == HumanoidSource::kNames);
+  auto name = [&](HumanBone b) { return m.joint(b) >= 0 ? sk.names[m.joint(b)] : std::string("-"); };
+  CHECK(name(HumanBone::kHead) == "Head");
+  CHECK(name(HumanBone::kNeck) == "Neck");
+  CHECK(name(HumanBone::kLeftUpperArm) == "UpperArm.L");
+  CHECK(name(HumanBone::kRightLowerArm) == "LowerArm.R");
+  CHECK(name(HumanBone::kLeftUpperLeg) == "UpperLeg.L");
+  CHECK(name(HumanBone::kRightFoot) == "Foot.R");  // hung off the armature, not below the leg
+  CHECK(name(HumanBone::kLeftShoulder) == "Shoulder.L");
+  // Its "Hips" is not above the legs; the legs' and head's common ancestor plays the hips.
+  CHECK(name(HumanBone::kHips) == "Body");
+}
+
+TEST_CASE("pose library: on the corpus and demo humanoids", "[corpus][humanoid]") {
+  TANGIBLE_REQUIRE_CORPUS();
+  for (const char* path : {"RobotExpressive/RobotExpressive.glb", "RiggedFigure/RiggedFigure.glb", "assets/dancer.glb"}) {
+    INFO(path);
+    Result<Rig> rig = io::import_gltf(humanoid_case_path(path));
+    REQUIRE(rig.ok());
+    const Skeleton& sk = rig->skeleton;
+    const HumanoidMap m = recognize_humanoid(sk);
+    REQUIRE(m.is_humanoid());
+    const std::vector<SamplePose> poses = library_sample_poses(sk, m);
+    REQUIRE(static_cast<int>(poses.size()) == library_pose_count());
+    Matrix4dVector rest, world;
+    forward_kinematics(sk, bind_pose(sk), rest);
+    const double diag = bind_diagonal(sk);
+    for (size_t i = 0; i < poses.size(); ++i) {
+      REQUIRE(static_cast<int>(poses[i].pose.local.size()) == sk.joint_count());
+      CHECK(all_finite(poses[i].pose));
+    }
+    forward_kinematics(sk, poses[0].pose, world);  // "stand"
+    for (HumanBone f : {HumanBone::kLeftFoot, HumanBone::kRightFoot})
+      CHECK(std::abs(world[m.joint(f)](1, 3) - rest[m.joint(f)](1, 3)) < 0.02 * diag);
+  }
+}
+
+TEST_CASE("humanoid retarget: the dancer's clips onto RobotExpressive keep a standing pose's feet on the ground",
+          "[corpus][humanoid]") {
+  TANGIBLE_REQUIRE_CORPUS();
+  Result<Rig> dancer = io::import_gltf((test::source_dir() / "assets/dancer.glb").string());
+  Result<Rig> robot = io::import_gltf((test::corpus_dir() / "RobotExpressive/RobotExpressive.glb").string());
+  REQUIRE(dancer.ok());
+  REQUIRE(robot.ok());
+  REQUIRE_FALSE(dancer->samples.empty());
+  const HumanoidMap ms = recognize_humanoid(dancer->skeleton), mt = recognize_humanoid(robot->skeleton);
+  REQUIRE(ms.is_humanoid());
+  REQUIRE(mt.is_humanoid());
+  const std::vector<SamplePose> out = retarget_humanoid_poses(dancer->skeleton, ms, dancer->samples, robot->skeleton, mt);
+  REQUIRE(out.size() == dancer->samples.size());
+  for (const SamplePose& sp : out) CHECK(all_finite(sp.pose));
+  // The dancer's most grounded sample: both feet nearest their bind height.
+  const HumanBone feet[2] = {HumanBone::kLeftFoot, HumanBone::kRightFoot};
+  auto foot_offset = [&](const Skeleton& sk, const HumanoidMap& m, const Pose& pose) {
+    Matrix4dVector rest, world;
+    forward_kinematics(sk, bind_pose(sk), rest);
+    forward_kinematics(sk, pose, world);
+    double worst = 0.0;
+    for (HumanBone f : feet) worst = std::max(worst, std::abs(world[m.joint(f)](1, 3) - rest[m.joint(f)](1, 3)));
+    return worst / bind_diagonal(sk);
+  };
+  size_t stand = 0;
+  double best = 1e9;
+  for (size_t i = 0; i < dancer->samples.size(); ++i) {
+    const double d = foot_offset(dancer->skeleton, ms, dancer->samples[i].pose);
+    if (d < best) best = d, stand = i;
+  }
+  INFO("dancer sample " << stand << " (clip " << dancer->samples[stand].clip << ", t " << dancer->samples[stand].time
+                        << "): feet off their bind height by " << best << " of the diagonal");
+  REQUIRE(best < 0.01);  // a standing pose in the source
+  const double target = foot_offset(robot->skeleton, mt, out[stand].pose);
+  std::cout << "retarget dancer -> RobotExpressive, standing sample " << stand << ": source feet " << best
+            << ", target feet " << target << " of the bind diagonal\n";
+  CHECK(target <= 0.02);
+}

@@ -143,4 +143,18 @@ TEST_CASE("humanoid retarget: the dancer's clips onto RobotExpressive keep a sta
   std::cout << "retarget dancer -> RobotExpressive, standing sample " << stand << ": source feet " << best
             << ", target feet " << target << " of the bind diagonal\n";
   CHECK(target <= 0.02);
+  // Every other sample where the dancer stands on both feet (each within 0.5% of its diagonal of its bind
+  // height) keeps the robot's feet within 2% of its diagonal of theirs.
+  int standing = 0;
+  double worst = 0.0;
+  for (size_t i = 0; i < dancer->samples.size(); ++i) {
+    if (foot_offset(dancer->skeleton, ms, dancer->samples[i].pose) > 0.005) continue;
+    ++standing;
+    const double t = foot_offset(robot->skeleton, mt, out[i].pose);
+    worst = std::max(worst, t);
+    INFO("standing sample " << i);
+    CHECK(t <= 0.02);
+  }
+  std::cout << "retarget dancer -> RobotExpressive: " << standing << " standing samples of " << out.size()
+            << ", worst target feet " << worst << " of the bind diagonal\n";
 }

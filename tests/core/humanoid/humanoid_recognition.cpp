@@ -133,3 +133,79 @@ TEST_CASE("humanoid recognition: a humanoid whose left and right names are swapp
   CHECK_FALSE(recognize_humanoid(sk, &why).is_humanoid());
   CHECK(why.find("opposite sides") != std::string::npos);
 }
+
+namespace {
+
+// Appends a joint named `name` under `parent`, `offset` from it (world = local here: the test rigs' frames
+// are identity without odd_frames).
+int append_joint(Skeleton& sk, const std::string& name, int parent, const Eigen::Vector3d& offset) {
+  sk.names.push_back(name);
+  sk.parents.push_back(parent);
+  sk.gltf_nodes.push_back(static_cast<int>(sk.gltf_nodes.size()));
+  Trs t;
+  t.translation = offset;
+  sk.bind_local.push_back(t);
+  sk.default_local.push_back(t);
+  sk.root_parent_world.push_back(Eigen::Matrix4d::Identity());
+  sk.deforming.push_back(1);
+  return static_cast<int>(sk.names.size()) - 1;
+}
+
+}  // namespace
+
+TEST_CASE("humanoid recognition: the extra bones of real exports (end bones, fingers, twist, IK, hair) change nothing",
+          "[humanoid]") {
+  using V = Eigen::Vector3d;
+  for (HumanoidNaming naming : {HumanoidNaming::kMixamo, HumanoidNaming::kVroid, HumanoidNaming::kUnreal}) {
+    test::TestHumanoidOptions o;
+    o.naming = naming;
+    Skeleton sk = test::make_test_humanoid(o);
+    const HumanoidMap plain = recognize_humanoid(sk);
+    REQUIRE(plain.is_humanoid());
+    for (bool left : {true, false}) {
+      const double x = left ? 1.0 : -1.0;
+      const int hand = test::test_side_joint(left, 3), upper_arm = test::test_side_joint(left, 1);
+      const int toes = test::test_side_joint(left, 8), thigh = test::test_side_joint(left, 5);
+      if (naming == HumanoidNaming::kMixamo) {
+        const std::string side = left ? "Left" : "Right";
+        int j = append_joint(sk, "mixamorig:" + side + "HandThumb1", hand, V(x * 0.02, 0, 0.03));
+        j = append_joint(sk, "mixamorig:" + side + "HandThumb2", j, V(x * 0.02, 0, 0.02));
+        append_joint(sk, "mixamorig:" + side + "HandThumb4", j, V(x * 0.02, 0, 0.01));
+        append_joint(sk, "mixamorig:" + side + "Toe_End", toes, V(0, 0, 0.06));
+      } else if (naming == HumanoidNaming::kVroid) {
+        const std::string side = left ? "L" : "R";
+        append_joint(sk, "J_Sec_" + side + "_Bust1", 2, V(x * 0.08, 0, 0.1));
+        append_joint(sk, "J_Bip_" + side + "_Thumb1", hand, V(x * 0.02, 0, 0.03));
+        append_joint(sk, "J_Adj_" + side + "_FaceEye", test::kTestHead, V(x * 0.03, 0.05, 0.08));
+        int j = append_joint(sk, "J_Sec_" + side + "_SkirtBack0_01", 0, V(x * 0.1, -0.05, -0.1));
+        append_joint(sk, "J_Sec_" + side + "_SkirtBack0_02", j, V(0, -0.2, -0.02));
+      } else {
+        const std::string side = left ? "l" : "r";
+        append_joint(sk, "upperarm_twist_01_" + side, upper_arm, V(x * 0.12, 0, 0));
+        append_joint(sk, "thigh_twist_01_" + side, thigh, V(0, -0.2, 0));
+        append_joint(sk, "thumb_01_" + side, hand, V(x * 0.02, 0, 0.03));
+      }
+    }
+    if (naming == HumanoidNaming::kMixamo) {
+      append_joint(sk, "mixamorig:HeadTop_End", test::kTestHead, V(0, 0.18, 0));
+    } else if (naming == HumanoidNaming::kVroid) {
+      int j = append_joint(sk, "J_Sec_Hair1_01", test::kTestHead, V(0, 0.15, -0.05));
+      append_joint(sk, "J_Sec_Hair1_02", j, V(0, -0.1, -0.05));
+    } else {
+      // Unreal: IK bones hang off a separate root at the origin.
+      const int root = append_joint(sk, "ik_foot_root", -1, V(0, 0, 0));
+      append_joint(sk, "ik_foot_l", root, V(0.1, 0.08, 0));
+      append_joint(sk, "ik_foot_r", root, V(-0.1, 0.08, 0));
+      const int hand_root = append_joint(sk, "ik_hand_root", -1, V(0, 0, 0));
+      append_joint(sk, "ik_hand_gun", hand_root, V(-0.7, 1.45, 0));
+    }
+    std::string why;
+    const HumanoidMap m = recognize_humanoid(sk, &why);
+    INFO(sk.names[6] << ": " << why);
+    REQUIRE(m.is_humanoid());
+    for (int b = 0; b < kHumanBoneCount; ++b) {
+      INFO(human_bone_name(static_cast<HumanBone>(b)));
+      CHECK(m.joints[b] == plain.joints[b]);
+    }
+  }
+}

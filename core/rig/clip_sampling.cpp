@@ -23,6 +23,9 @@ Eigen::Vector4d slerp(const Eigen::Vector4d& a_in, const Eigen::Vector4d& b_in, 
     b = -b;
     d = -d;
   }
+  // At a key (u = 0, each track's own keys are among the clip's key times) the formula below gives a
+  // exactly; skip its acos and sines.
+  if (u == 0.0 && b.allFinite()) return normalised(a);
   if (d > 1.0 - 1e-12) return normalised((1.0 - u) * a + u * b);
   const double theta = std::acos(std::min(d, 1.0));
   const double s = std::sin(theta);
@@ -31,7 +34,9 @@ Eigen::Vector4d slerp(const Eigen::Vector4d& a_in, const Eigen::Vector4d& b_in, 
 
 }  // namespace
 
-Eigen::Vector4d sample_track(const Track& track, double t) {
+Eigen::Vector4d sample_track(const Track& track, double t) { return sample_track(track, t, nullptr); }
+
+Eigen::Vector4d sample_track(const Track& track, double t, size_t* cursor) {
   const auto& times = track.times;
   assert(!times.empty());
   const bool cubic = track.interpolation == Interpolation::kCubicSpline;
@@ -43,8 +48,14 @@ Eigen::Vector4d sample_track(const Track& track, double t) {
   } else if (t >= times.back()) {
     out = key(times.size() - 1);
   } else {
-    // times[i] <= t < times[i + 1]
-    const size_t i = static_cast<size_t>(std::upper_bound(times.begin(), times.end(), t) - times.begin()) - 1;
+    // times[i] <= t < times[i + 1]: the hinted interval or the next one, else a binary search (the same i:
+    // the last key at or before t).
+    auto holds = [&](size_t i) { return i < times.size() - 1 && times[i] <= t && t < times[i + 1]; };
+    size_t i = 0;
+    if (cursor && holds(*cursor)) i = *cursor;
+    else if (cursor && holds(*cursor + 1)) i = *cursor + 1;
+    else i = static_cast<size_t>(std::upper_bound(times.begin(), times.end(), t) - times.begin()) - 1;
+    if (cursor) *cursor = i;
     const double t0 = times[i], dt = times[i + 1] - t0;
     const double u = (t - t0) / dt;
     switch (track.interpolation) {
@@ -73,10 +84,17 @@ Eigen::Vector4d sample_track(const Track& track, double t) {
 }
 
 void sample_clip(const Clip& clip, double t, const Pose& base, Pose& pose) {
+  std::vector<size_t> cursors;
+  sample_clip(clip, t, base, pose, cursors);
+}
+
+void sample_clip(const Clip& clip, double t, const Pose& base, Pose& pose, std::vector<size_t>& cursors) {
+  if (cursors.size() != clip.tracks.size()) cursors.assign(clip.tracks.size(), 0);
   pose.local = base.local;
-  for (const Track& track : clip.tracks) {
+  for (size_t k = 0; k < clip.tracks.size(); ++k) {
+    const Track& track = clip.tracks[k];
     if (track.times.empty() || track.joint < 0 || track.joint >= static_cast<int>(pose.local.size())) continue;
-    const Eigen::Vector4d v = sample_track(track, t);
+    const Eigen::Vector4d v = sample_track(track, t, &cursors[k]);
     Trs& trs = pose.local[track.joint];
     switch (track.path) {
       case TrackPath::kTranslation: trs.translation = v.head<3>(); break;

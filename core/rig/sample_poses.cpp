@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/rig/clip_sampling.h"
+#include "core/rig/distinct_poses.h"
 #include "core/rig/forward_kinematics.h"
 #include "core/rig/morphing.h"
 
@@ -28,28 +29,23 @@ bool near_duplicate(const Pose& a, const Pose& b, const DuplicateThresholds& thr
 std::vector<SamplePose> sample_poses(const Skeleton& skeleton, const std::vector<Clip>& clips,
                                      const DuplicateThresholds& thresholds, int* dropped,
                                      const std::vector<MorphGroup>& morphs) {
-  std::vector<SamplePose> out;
+  DistinctPoses kept(thresholds);  // the pairwise result, through a grid over pose features
   int dropped_count = 0;
   const Pose base = default_pose(skeleton);
+  std::vector<size_t> cursors;  // per track of the clip: key times increase, so each search starts where it was
   for (size_t c = 0; c < clips.size(); ++c) {
+    cursors.clear();
     for (double t : clips[c].key_times) {
       SamplePose s;
       s.clip = static_cast<int>(c);
       s.time = t;
-      sample_clip(clips[c], t, base, s.pose);
+      sample_clip(clips[c], t, base, s.pose, cursors);
       if (!morphs.empty()) sample_clip_weights(morphs, clips[c], t, s.pose.weights);
-      bool duplicate = false;
-      for (const SamplePose& kept : out)
-        if (near_duplicate(kept.pose, s.pose, thresholds)) {
-          duplicate = true;
-          break;
-        }
-      if (duplicate) ++dropped_count;
-      else out.push_back(std::move(s));
+      if (!kept.add(std::move(s))) ++dropped_count;
     }
   }
   if (dropped) *dropped = dropped_count;
-  return out;
+  return kept.take();
 }
 
 }  // namespace tangible

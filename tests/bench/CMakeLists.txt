@@ -35,3 +35,10 @@ add_executable(bench_morph_render bench_morph_render.cpp)
 target_include_directories(bench_morph_render PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(bench_morph_render PRIVATE tangible_render tangible_io benchmark::benchmark)
 target_compile_definitions(bench_morph_render PRIVATE TANGIBLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Opening a character with a 10-minute recorded take (issue 26 item 6): import of the demo dragon with the
+# take written by io's exporter, target < 0.5 s median; and the near-duplicate pass alone.
+add_executable(bench_long_take_import bench_long_take_import.cpp)
+target_include_directories(bench_long_take_import PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(bench_long_take_import PRIVATE tangible_core tangible_io benchmark::benchmark)
+target_compile_definitions(bench_long_take_import PRIVATE TANGIBLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,5 +1,6 @@
 // clip_sampling: each interpolation mode against values worked out by hand, clamping, and the base pose.
 #include <cmath>
+#include <cstdint>
 
 #include <catch2/catch.hpp>
 #include <numbers>
@@ -123,4 +124,54 @@ TEST_CASE("sample_clip: animated paths replace the base, the rest is kept", "[cl
   CHECK(p.local[1].scale == Eigen::Vector3d(2, 2, 2));
   CHECK(quat_angle(p.local[1].rotation, about_z(0.5)) < 1e-9);
   CHECK(p.local[0].rotation.coeffs() == Eigen::Quaterniond::Identity().coeffs());
+}
+
+TEST_CASE("sample_track with a search hint: the same value for any hint, at keys, between them and outside",
+          "[clip_sampling]") {
+  // Repeated key times, a key interval of zero length, and every interpolation; hints out of range, stale, or
+  // carried along increasing and decreasing times.
+  const std::vector<double> times = {0.0, 0.5, 0.5, 1.0, 2.0, 2.0, 3.5};
+  std::vector<Eigen::Vector4d> values, cubic_values;
+  for (size_t i = 0; i < times.size(); ++i) {
+    values.push_back(quat(about_z(0.7 * i)));
+    for (int k = 0; k < 3; ++k) cubic_values.push_back(Eigen::Vector4d(i + k, -1.0 * i, 0.5 * k, 0));
+  }
+  const std::vector<Track> tracks = {
+      make_track(TrackPath::kRotation, Interpolation::kLinear, times, values),
+      make_track(TrackPath::kRotation, Interpolation::kStep, times, values),
+      make_track(TrackPath::kTranslation, Interpolation::kLinear, times, values),
+      make_track(TrackPath::kScale, Interpolation::kCubicSpline, times, cubic_values)};
+  std::vector<double> queries = {-1.0, 4.0};
+  for (double t = -0.25; t <= 3.75; t += 0.125) queries.push_back(t);
+  queries.insert(queries.end(), times.begin(), times.end());
+  for (const Track& track : tracks) {
+    size_t carried = 0;
+    for (double t : queries) {
+      const Eigen::Vector4d expected = sample_track(track, t);
+      for (size_t hint : {size_t{0}, size_t{1}, size_t{2}, size_t{5}, size_t{6}, size_t{100}, SIZE_MAX - 1}) {
+        size_t cursor = hint;
+        CHECK(sample_track(track, t, &cursor) == expected);
+      }
+      CHECK(sample_track(track, t, &carried) == expected);
+    }
+  }
+  // sample_clip with hints, times forwards then backwards, against sample_clip without.
+  Clip clip;
+  clip.tracks = tracks;
+  for (size_t k = 0; k < clip.tracks.size(); ++k) clip.tracks[k].joint = static_cast<int>(k);
+  const Pose base = base_pose(4);
+  std::vector<size_t> cursors;  // sized by the first call
+  std::vector<double> sweep = queries;
+  sweep.insert(sweep.end(), queries.rbegin(), queries.rend());
+  for (double t : sweep) {
+    Pose with, without;
+    sample_clip(clip, t, base, with, cursors);
+    sample_clip(clip, t, base, without);
+    CHECK(cursors.size() == clip.tracks.size());
+    for (int j = 0; j < 4; ++j) {
+      CHECK(with.local[j].rotation.coeffs() == without.local[j].rotation.coeffs());
+      CHECK(with.local[j].translation == without.local[j].translation);
+      CHECK(with.local[j].scale == without.local[j].scale);
+    }
+  }
 }

@@ -10,7 +10,8 @@ mode=${1:-}
 case "$mode" in demo|test) ;; *) echo "usage: $0 demo|test" >&2; exit 2 ;; esac
 
 # Packages: build tools, libraries (glTF decoders: Draco, meshoptimizer), the UI font, offscreen GL, firmware
-# toolchains and emulators (STM32: arm-none-eabi + qemu; DIY AVR part: gcc-avr + simavr), test tools.
+# toolchains and emulators (STM32: arm-none-eabi + qemu; DIY AVR part: gcc-avr + simavr, and arduino-core-avr for
+# the stk500v2 bootloader image of the boot test's negative check), test tools.
 PACKAGES=(
   build-essential cmake ninja-build pkg-config ccache git
   libeigen3-dev libcgal-dev coinor-libcbc-dev
@@ -20,7 +21,7 @@ PACKAGES=(
   libdraco-dev libmeshoptimizer-dev fonts-dejavu-core
   clang libclang-rt-14-dev
   gcc-arm-none-eabi libnewlib-arm-none-eabi binutils-arm-none-eabi qemu-system-arm
-  gcc-avr avr-libc simavr libsimavr-dev
+  gcc-avr avr-libc simavr libsimavr-dev arduino-core-avr
   xvfb xauth python3 python3-numpy chromium
 )
 missing=()

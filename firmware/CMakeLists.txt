@@ -80,7 +80,7 @@ if(TANGIBLE_BUILD_FIRMWARE AND TANGIBLE_AVR_GCC AND TANGIBLE_AVR_SIZE AND TANGIB
   set(fw ${CMAKE_CURRENT_SOURCE_DIR})
   set(avr_flags -mmcu=atmega2560 -DF_CPU=16000000UL -Os -g -std=gnu99 -Wall -Wextra -Werror
                 -ffunction-sections -fdata-sections -Wl,--gc-sections)
-  set(avr_sources ${TANGIBLE_FW_PORTABLE} ${fw}/board/avr_mega2560/board.c)
+  set(avr_sources ${TANGIBLE_FW_PORTABLE} ${fw}/board/avr_mega2560/board.c ${fw}/board/avr_mega2560/fuses.c)
   set(avr_elf ${CMAKE_CURRENT_BINARY_DIR}/tangible_part_mega2560.elf)
   set(avr_hex ${CMAKE_CURRENT_BINARY_DIR}/tangible_part_mega2560.hex)
   set(avr_budget -DSIZE=${TANGIBLE_AVR_SIZE} -DELF=${avr_elf} -DFLASH_MAX=65536 -DRAM_MAX=6144 -DSTACK=1024)
@@ -89,7 +89,7 @@ if(TANGIBLE_BUILD_FIRMWARE AND TANGIBLE_AVR_GCC AND TANGIBLE_AVR_SIZE AND TANGIB
     COMMAND ${TANGIBLE_AVR_GCC} ${avr_flags} -Wl,-Map=${CMAKE_CURRENT_BINARY_DIR}/tangible_part_mega2560.map
             ${avr_sources} -o ${avr_elf}
     COMMAND ${CMAKE_COMMAND} ${avr_budget} -P ${fw}/cmake/check_size_avr.cmake
-    COMMAND ${TANGIBLE_AVR_OBJCOPY} -O ihex -R .eeprom ${avr_elf} ${avr_hex}
+    COMMAND ${TANGIBLE_AVR_OBJCOPY} -O ihex -R .eeprom -R .fuse -R .lock -R .signature ${avr_elf} ${avr_hex}
     DEPENDS ${avr_sources} ${fw}/cmake/check_size_avr.cmake ${fw}/protocol/tg_protocol.h ${fw}/part/tg_part.h
             ${fw}/part/tg_queue.h
     COMMENT "Cross-building the DIY part firmware for the ATmega2560 (size budget: flash 64 KB, RAM 6 KB)"
@@ -110,6 +110,8 @@ if(TANGIBLE_BUILD_FIRMWARE AND TANGIBLE_AVR_GCC AND TANGIBLE_AVR_SIZE AND TANGIB
       add_test(NAME firmware/simavr_diy COMMAND timeout 60 $<TARGET_FILE:tangible_simavr_diy_test> ${avr_elf})
       set_tests_properties(firmware/simavr_diy PROPERTIES LABELS "firmware;nosan" TIMEOUT 90
                            FAIL_REGULAR_EXPRESSION "FAIL")
+      # Boot without a bootloader, and the negative check with Arduino's stk500v2 (issue 31).
+      include(${fw}/test/simavr_boot_test.cmake)
     else()
       add_test(NAME firmware/simavr_diy COMMAND ${CMAKE_COMMAND} -E echo
                "TANGIBLE-TEST-SKIPPED: simavr (libsimavr-dev, libelf) not found; ./build.sh installs it")

@@ -243,7 +243,7 @@ std::vector<HousingPiece> joint_housings(const PartDimensions& dims, double cell
   const double half_sensor = F::kSensorSide / 2, plate = half_sensor + 1.2;  // sensor plates: 1.2 mm rim
   std::vector<HousingPiece> out;
 
-  // Cap: the inlet socket; the twist magnet in its +x face, 0.5 mm from the sensor chip of the inlet half.
+  // Cap: the inlet socket; the twist magnet in its +x face, 1.5 mm from the sensor chip of the inlet half.
   Solid cap;
   cap.adds.push_back(cylinder(0.0, 4.0, 8.5));
   cap.round_pocket("magnet twist1", frame_of(Vector3d(4.0 - F::kMagnetDepth, 0, 0), Y, Z, X), F::kMagnetDiameter,

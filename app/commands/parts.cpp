@@ -1,8 +1,13 @@
-// `tangible parts [--kit KIT] -o DIR [--cell MM]`: writes the printable bodies of the DIY parts as binary STL,
+// `tangible parts [--kit KIT] [-o DIR] [--cell MM] [--bom bom.csv [--bom-items ITEMS]]`: writes the printable
+// bodies of the DIY parts as binary STL,
 // one file per part type: the four pieces of a joint and one body per splitter type of the kit, generated
 // from the kit geometry (render/part_housings.h; docs/hardware-diy.md, "Printing the parts"). Prints one line
 // per file. A splitter type that cannot be built as a DIY part (e.g. the paper's 5-way: no side left for the
 // board) is reported and skipped; the exit status is then 1, after the other files are written.
+// --bom writes the kit's bill of materials as CSV (items: assets/bom/diy.json for kits of printed parts, or
+// --bom-items; io/bom_json.h) and
+// prints its total and the total of every cost group (the figures docs/hardware-diy.md quotes).
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -10,6 +15,7 @@
 #include <system_error>
 
 #include "app/command.h"
+#include "io/bom_json.h"
 #include "io/kit_json.h"
 #include "io/stl_write.h"
 #include "render/part_housings.h"
@@ -18,7 +24,7 @@ namespace tangible::app {
 namespace {
 
 struct PartsOptions {
-  std::string kit, out;
+  std::string kit, out, bom, bom_items;
   double cell = 0.5;  // mm
 };
 
@@ -57,6 +63,39 @@ int run_parts(const PartsOptions& o) {
     std::fprintf(stderr, "tangible parts: --cell %g: expected 0.1 to 2 mm\n", o.cell);
     return 1;
   }
+  if (o.out.empty() && o.bom.empty()) {
+    std::fprintf(stderr, "tangible parts: nothing to write: give -o DIR (STL files) and/or --bom FILE.csv\n");
+    return 1;
+  }
+  if (!o.bom.empty()) {
+    if (o.bom_items.empty() && !kit->printed_housings) {
+      std::fprintf(stderr, "tangible parts: %s: not a kit of printed DIY parts: give --bom-items\n", kit_path.c_str());
+      return 1;
+    }
+    const std::string items_path = o.bom_items.empty() ? assets_dir() + "/bom/diy.json" : o.bom_items;
+    Result<io::BomItems> items = io::read_bom_items(items_path);
+    if (!items) {
+      std::fprintf(stderr, "tangible parts: %s\n", items.error().c_str());
+      return 1;
+    }
+    const BillOfMaterials bom = bill_of_materials(*kit, items->items, items->currency);
+    const Status written = io::write_bom_csv(bom, o.bom);
+    if (!written) {
+      std::fprintf(stderr, "tangible parts: %s\n", written.error().c_str());
+      return 1;
+    }
+    std::printf("%s: bill of materials (%d joints, %d splitter%s, %d outlets; items %s) into %s\n",
+                kit_path.c_str(), bom.joints, bom.splitters, bom.splitters == 1 ? "" : "s", bom.outlets,
+                items_path.c_str(), o.bom.c_str());
+    std::vector<std::string> groups;
+    for (const BomLine& l : bom.lines)
+      if (std::find(groups.begin(), groups.end(), l.group) == groups.end()) groups.push_back(l.group);
+    for (const std::string& g : groups)
+      std::printf("  %-12s %8.2f %s  (%.1f %%)\n", g.c_str(), bom.group_total(g), bom.currency.c_str(),
+                  100.0 * bom.group_total(g) / bom.total);
+    std::printf("  %-12s %8.2f %s\n", "total", bom.total, bom.currency.c_str());
+    if (o.out.empty()) return 0;
+  }
   std::error_code ec;
   std::filesystem::create_directories(o.out, ec);
   if (ec) {
@@ -94,7 +133,12 @@ const RegisterCommand register_parts{
            "with pockets for the board, the AS5600 modules and their magnets. Print settings and assembly:\n"
            "docs/hardware-diy.md, \"Printing the parts\".");
        cmd.add_option("--kit", opts->kit, "Kit file (docs/kit-format.md); default: the bundled DIY kit (kits/diy.json)");
-       cmd.add_option("-o,--out", opts->out, "Folder to write the STL files into (created if missing)")->required();
+       cmd.add_option("-o,--out", opts->out, "Folder to write the STL files into (created if missing)");
+       cmd.add_option("--bom", opts->bom,
+                      "Write the kit's bill of materials as CSV (part, part number or search term, group, quantity, "
+                      "unit, unit price, total)");
+       cmd.add_option("--bom-items", opts->bom_items,
+                      "Bill-of-materials items (io/bom_json.h); default for kits of printed parts: the bundled bom/diy.json");
        cmd.add_option("--cell", opts->cell, "Mesh resolution in mm (0.1 to 2; curved faces are within cell^2/(8 r))")
            ->capture_default_str();
        return [opts] { return run_parts(*opts); };

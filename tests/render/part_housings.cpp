@@ -301,7 +301,7 @@ TEST_CASE("part_housings: pocket sizes in the mesh match the table of docs/hardw
   const std::map<std::string, Expected> table = {
       {"board", {12.4, 38.4, 54.4, 4}},    // one per joint (inlet half) and per splitter (3 types)
       {"sensor", {23.4, 23.4, 2.0, 3}},    // AS5600 module, one per joint angle
-      {"magnet", {6.2, 6.2, 2.6, 3}},      // diametric magnet 6 x 2.5
+      {"magnet", {6.2, 6.2, 3.1, 3}},      // diametric magnet 6 x 2.5, face 0.6 mm below the rim
   };
   const std::filesystem::path dir = test::scratch_dir("part_housings_pockets");
   const std::vector<HousingPiece>& pieces = diy_pieces();
@@ -326,4 +326,77 @@ TEST_CASE("part_housings: pocket sizes in the mesh match the table of docs/hardw
     }
   }
   for (const auto& [kind, e] : table) CHECK(seen[kind] == e.count);
+}
+
+namespace {
+
+// The joint's pieces placed as core/device/device_layout.cpp places them: the cap in the inlet frame, the
+// inlet half turned by Rx(twist1), the cross at the pivot turned by Rz(bend_a), the outlet half by Ry(bend_b).
+std::map<std::string, Eigen::Isometry3d> joint_piece_placements(const JointAngles& a, const PartDimensions& dims) {
+  std::map<std::string, Eigen::Isometry3d> at;
+  at["joint_inlet_cap"] = Eigen::Isometry3d::Identity();
+  at["joint_inlet_half"] = Eigen::Isometry3d(Eigen::AngleAxisd(a.twist1, Eigen::Vector3d::UnitX()));
+  at["joint_cross"] = at["joint_inlet_half"] * Eigen::Translation3d(dims.joint_inlet_to_pivot, 0, 0) *
+                      Eigen::AngleAxisd(a.bend_a, Eigen::Vector3d::UnitZ());
+  at["joint_outlet_half"] = at["joint_cross"] * Eigen::AngleAxisd(a.bend_b, Eigen::Vector3d::UnitY());
+  return at;
+}
+
+}  // namespace
+
+TEST_CASE("part_housings: every magnet sits 1.0 to 2.0 mm from its sensor's chip, on its axis, straight and at "
+          "both stops of each angle",
+          "[part_housings]") {
+  const Kit kit = diy_kit();
+  const PartDimensions dims;
+  // Pocket frames do not depend on the grid: a coarse one is enough here.
+  const std::vector<HousingPiece> pieces = joint_housings(dims, 2.0);
+  struct Found { std::string piece; HousingPocket pocket; };
+  std::map<std::string, Found> pockets;  // by pocket name
+  for (const HousingPiece& p : pieces)
+    for (const HousingPocket& k : p.pockets) pockets[k.name] = {p.name, k};
+  // The poses: straight, then each angle of the kit's joint at its two stops with the others at 0.
+  std::vector<std::pair<std::string, JointAngles>> poses = {{"straight", {}}};
+  const char* names[3] = {"twist1", "bend_a", "bend_b"};
+  for (int i = 0; i < 3; ++i) {
+    REQUIRE(kit.joint.has_angle[i]);
+    REQUIRE(std::isfinite(kit.joint.min_angle[i]));
+    REQUIRE(std::isfinite(kit.joint.max_angle[i]));
+    for (double stop : {kit.joint.min_angle[i], kit.joint.max_angle[i]}) {
+      JointAngles a;
+      (i == 0 ? a.twist1 : i == 1 ? a.bend_a : a.bend_b) = stop;
+      poses.push_back({std::string(names[i]) + " at " + std::to_string(stop * 180 / std::numbers::pi), a});
+    }
+  }
+  int pairs = 0;
+  for (const auto& [pose, angles] : poses) {
+    const std::map<std::string, Eigen::Isometry3d> at = joint_piece_placements(angles, dims);
+    for (const char* angle : names) {
+      const std::string magnet_name = std::string("magnet ") + angle, sensor_name = std::string("sensor ") + angle;
+      INFO("pose " << pose << ", " << angle);
+      REQUIRE(pockets.count(magnet_name) == 1);
+      REQUIRE(pockets.count(sensor_name) == 1);
+      const Found& m = pockets[magnet_name];
+      const Found& s = pockets[sensor_name];
+      CHECK(m.piece != s.piece);  // they move against each other
+      // The magnet lies on its pocket's floor; the PCB on the sensor pocket's floor, chip side out.
+      const Eigen::Isometry3d mf = at.at(m.piece) * m.pocket.frame, sf = at.at(s.piece) * s.pocket.frame;
+      const Eigen::Vector3d magnet_face = mf * Eigen::Vector3d(0, 0, HousingFits::kMagnetThickness);
+      const Eigen::Vector3d chip_face =
+          sf * Eigen::Vector3d(0, 0, HousingFits::kSensorPcb + HousingFits::kSensorChipHeight);
+      const Eigen::Vector3d sensor_out = sf.linear().col(2), magnet_out = mf.linear().col(2);
+      const double gap = (magnet_face - chip_face).dot(sensor_out);
+      const double off_axis = ((magnet_face - chip_face) - gap * sensor_out).norm();
+      INFO("gap " << gap << " mm, off axis " << off_axis << " mm, faces at " << magnet_out.dot(sensor_out));
+      CHECK(gap >= 1.0);
+      CHECK(gap <= 2.0);
+      CHECK(off_axis < 0.25);                       // the AS5600's centring tolerance
+      CHECK(magnet_out.dot(sensor_out) < -0.9999);  // face to face
+      // The pockets themselves: the magnet fits below its rim, the PCB below the sensor pocket's rim.
+      CHECK(m.pocket.size.z() >= HousingFits::kMagnetThickness);
+      CHECK(s.pocket.size.z() >= HousingFits::kSensorPcb);
+      ++pairs;
+    }
+  }
+  CHECK(pairs == 3 * 7);
 }

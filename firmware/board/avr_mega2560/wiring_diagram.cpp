@@ -164,8 +164,8 @@ int main(int argc, char** argv) {
   text(30, 44, "Tangible DIY part: wiring (one ATmega2560 board per part, 250 kbaud single-wire links)", 26,
        kBlack);
   text(30, 74,
-       "Every link: 3 wires (5 V, GND, DATA). DATA goes to RXn directly and to TXn through a 1N5819 Schottky "
-       "diode (bar towards TXn).",
+       "Every link: 5 contacts (5V, 5V, DATA, GND, GND). DATA goes to RXn directly and to TXn through a BAT43 "
+       "Schottky diode (bar towards TXn).",
        16, kGrey);
 
   // Host and the base joint.
@@ -200,6 +200,21 @@ int main(int argc, char** argv) {
   line(185, j_gnd.y, 185, 135, kBlack);
   text(30, 436, "5V in/out", 15, kRed);
   text(30, 476, "GND", 15, kBlack);
+  // Inlet pull-up (a loose inlet reads idle) and the part's bulk capacitor.
+  line(100, 320, 100, 338, kRed);
+  dot(100, 320, 5, kBlue);
+  resistor(100, 338, true, kRed);
+  line(100, 378, 100, 390, kRed);
+  dot(100, 390, 4, kRed);
+  text(112, 362, "10 k", 13, kRed);
+  text(112, 394, "to 5V", 13, kRed);
+  line(232, 430, 232, 444, kRed);
+  fill(218, 444, 247, 448, kRed);
+  fill(218, 455, 247, 459, kBlack);
+  line(232, 459, 232, 470, kBlack);
+  dot(232, 430, 4, kRed);
+  dot(232, 470, 4, kBlack);
+  text(120, 458, "220 uF", 13, kGrey);
   text(820, 650, "each AS5600: VCC to 5V, GND to GND, DIR to GND, OUT to its pin;", 15, kSensor);
   text(820, 672, "factory output mode (analog, 0..5 V over one turn): no programming", 15, kSensor);
 
@@ -210,24 +225,25 @@ int main(int argc, char** argv) {
   resistor(780, 150, true, kRed);
   line(787, 150, 787, 130, kRed);
   line(787, 190, 787, 230, kRed);
-  text(800, 170, "4.7 k pull-up to 5V (parent side)", 15, kRed);
+  text(800, 170, "2.2 k pull-up to 5V (parent side, every outlet)", 15, kRed);
   text(800, 220, "DATA to the child's inlet (RX0, TX0 through a diode)", 16, kBlue);
   line(185, 120, 1480, 120, kRed, 3);
-  text(1200, 112, "5V (from the host's USB, daisy-chained)", 15, kRed);
+  text(1010, 112, "5V from the 5 V 4 A supply at the base part (not USB), daisy-chained", 15, kRed);
   line(185, 135, 1480, 135, kBlack, 3);
   text(1200, 158, "GND", 15, kBlack);
 
   // Splitter block.
   board(30, 600, 700, 840, "Splitter (Y, H, T): Mega 2560 Pro, no sensors", "outlet k = USARTk+1");
-  pin(50, 700, "RX0/TX0: inlet", false);
+  pin(50, 700, "RX0/TX0: inlet (10 k, 220 uF as the joint)", false);
   pin(690, 680, "TX1/RX1 (D18/D19): outlet 0", true);
   pin(690, 720, "TX2/RX2 (D16/D17): outlet 1", true);
   pin(690, 760, "TX3/RX3 (D14/D15): outlet 2", true);
-  text(50, 800, "each outlet wired like the joint's outlet above (diode on TXn, RXn on DATA, 4.7 k pull-up)",
+  text(50, 800, "each outlet wired like the joint's outlet above (BAT43 on TXn, RXn on DATA, 2.2 k pull-up)",
        15, kGrey);
 
-  text(820, 760, "Connectors: JST-XH 3-pin, pin 1 = 5V, 2 = DATA, 3 = GND", 16, kBlack);
-  text(820, 790, "inlet = socket on the part, outlet = plug on a 10 cm lead", 16, kBlack);
+  text(820, 730, "Connection: 5 contacts, 5V, 5V, DATA, GND, GND (supply doubled)", 16, kBlack);
+  text(820, 760, "inlet = pogo pins in the child, outlet = brass pads in the parent", 16, kBlack);
+  text(820, 790, "base part: 5.5 x 2.1 mm supply socket on its 5V and GND", 16, kBlack);
   if (!stbi_write_png(out.c_str(), kW, kH, 3, image.data(), kW * 3)) {
     std::fprintf(stderr, "cannot write %s\n", out.c_str());
     return 1;

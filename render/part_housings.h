@@ -39,12 +39,12 @@ struct HousingFits {
   // Mega 2560 Pro (Embed): 38 x 54 mm board, 12 mm tall with the USB socket; +0.4 mm. Depth is the
   // 54 mm length (the board slides in), the other two its thickness and width.
   static constexpr double kBoardThickness = 12.4, kBoardWidth = 38.4, kBoardLength = 54.4;
-  // AS5600 module: 23 x 23 mm PCB, 1.6 mm thick; +0.4 mm. The chip side faces out of the pocket, to the magnet;
-  // the chip (SOIC-8, 1.35 to 1.75 mm tall) stands kSensorChipHeight proud of the PCB, in its middle.
+  // AS5600 module: 23 x 23 mm PCB, 1.6 mm thick; +0.4 mm. The chip side faces out of the pocket, to the
+  // magnet; the chip (SOIC-8, 1.35 to 1.75 mm tall) stands kSensorChipHeight proud of the PCB, in its middle.
   static constexpr double kSensorSide = 23.4, kSensorDepth = 2.0;
   static constexpr double kSensorPcb = 1.6, kSensorChipHeight = 1.5;
-  // Diametric magnet 6 mm x 2.5 mm; +0.2 mm diameter. The pocket is 0.6 mm deeper than the magnet (glued on its
-  // floor), so that the magnet's face sits 1.5 mm from the chip's: the middle of the 1.0 to 2.0 mm the
+  // Diametric magnet 6 mm x 2.5 mm; +0.2 mm diameter. The pocket is 0.6 mm deeper than the magnet (glued on
+  // its floor), so that the magnet's face sits 1.5 mm from the chip's: the middle of the 1.0 to 2.0 mm the
   // documentation asks for (the AS5600 reads from 0.5 to 3 mm).
   static constexpr double kMagnetDiameter = 6.2, kMagnetThickness = 2.5, kMagnetDepth = 3.1;
 };

@@ -331,8 +331,10 @@ TEST_CASE("part_housings: pocket sizes in the mesh match the table of docs/hardw
 namespace {
 
 // The joint's pieces placed as core/device/device_layout.cpp places them: the cap in the inlet frame, the
-// inlet half turned by Rx(twist1), the cross at the pivot turned by Rz(bend_a), the outlet half by Ry(bend_b).
-std::map<std::string, Eigen::Isometry3d> joint_piece_placements(const JointAngles& a, const PartDimensions& dims) {
+// inlet half turned by Rx(twist1), the cross at the pivot turned by Rz(bend_a), the outlet half by
+// Ry(bend_b).
+std::map<std::string, Eigen::Isometry3d> joint_piece_placements(const JointAngles& a,
+                                                                const PartDimensions& dims) {
   std::map<std::string, Eigen::Isometry3d> at;
   at["joint_inlet_cap"] = Eigen::Isometry3d::Identity();
   at["joint_inlet_half"] = Eigen::Isometry3d(Eigen::AngleAxisd(a.twist1, Eigen::Vector3d::UnitX()));
@@ -344,14 +346,18 @@ std::map<std::string, Eigen::Isometry3d> joint_piece_placements(const JointAngle
 
 }  // namespace
 
-TEST_CASE("part_housings: every magnet sits 1.0 to 2.0 mm from its sensor's chip, on its axis, straight and at "
-          "both stops of each angle",
-          "[part_housings]") {
+TEST_CASE(
+    "part_housings: every magnet sits 1.0 to 2.0 mm from its sensor's chip, on its axis, straight and at "
+    "both stops of each angle",
+    "[part_housings]") {
   const Kit kit = diy_kit();
   const PartDimensions dims;
   // Pocket frames do not depend on the grid: a coarse one is enough here.
   const std::vector<HousingPiece> pieces = joint_housings(dims, 2.0);
-  struct Found { std::string piece; HousingPocket pocket; };
+  struct Found {
+    std::string piece;
+    HousingPocket pocket;
+  };
   std::map<std::string, Found> pockets;  // by pocket name
   for (const HousingPiece& p : pieces)
     for (const HousingPocket& k : p.pockets) pockets[k.name] = {p.name, k};
@@ -372,7 +378,8 @@ TEST_CASE("part_housings: every magnet sits 1.0 to 2.0 mm from its sensor's chip
   for (const auto& [pose, angles] : poses) {
     const std::map<std::string, Eigen::Isometry3d> at = joint_piece_placements(angles, dims);
     for (const char* angle : names) {
-      const std::string magnet_name = std::string("magnet ") + angle, sensor_name = std::string("sensor ") + angle;
+      const std::string magnet_name = std::string("magnet ") + angle,
+                        sensor_name = std::string("sensor ") + angle;
       INFO("pose " << pose << ", " << angle);
       REQUIRE(pockets.count(magnet_name) == 1);
       REQUIRE(pockets.count(sensor_name) == 1);

@@ -7,5 +7,5 @@ add_subdirectory(generator)
 add_custom_target(generate_assets
   COMMAND tangible_generate ${CMAKE_CURRENT_SOURCE_DIR}
   DEPENDS tangible_generate
-  COMMENT "Writing assets/{dragon,scorpion,horse,dancer,face}.glb"
+  COMMENT "Writing assets/{dragon,scorpion,horse,dancer,face}.glb and assets/dancer_vrm{1,0}.vrm"
   VERBATIM)

@@ -9,6 +9,11 @@
 #include "io/gltf_mesh.h"
 #include "io/gltf_skeleton.h"
 #include "io/gltf_validate.h"
+#include "io/vrm_humanoid.h"
+#if __has_include("core/humanoid/humanoid_recognition.h")
+#include "core/humanoid/humanoid_recognition.h"
+#define TANGIBLE_HAS_HUMANOID_RECOGNITION 1
+#endif
 
 namespace tangible::io {
 
@@ -20,6 +25,17 @@ Result<Rig> import_document(const GltfDocument& doc, const std::string& path, co
   rig.source_path = path;
   GltfRigFrames frames;
   if (Status st = import_gltf_skeleton(doc, rig, frames); !st) return Error{st.error()};
+  // The humanoid map: a VRM file's own (a malformed one is a note, the file still opens), else the bone
+  // names checked by topology (core/humanoid/humanoid_recognition, once that module is in the build).
+  if (auto vrm = read_vrm_humanoid(doc.json, rig.skeleton, doc.filename); vrm) {
+    rig.humanoid = vrm->map;
+    rig.report.notes.insert(rig.report.notes.end(), vrm->notes.begin(), vrm->notes.end());
+  } else {
+    rig.report.notes.push_back(vrm.error() + "; the VRM humanoid map is not used");
+  }
+#ifdef TANGIBLE_HAS_HUMANOID_RECOGNITION
+  if (!rig.humanoid.is_humanoid()) rig.humanoid = recognize_humanoid(rig.skeleton);
+#endif
   if (Status st = import_gltf_meshes(doc, frames, options, rig); !st) return Error{st.error()};
   if (Status st = import_gltf_clips(doc, frames, rig); !st) return Error{st.error()};
   if (const GltfCompressionSummary& c = doc.compression; c.any()) {

@@ -1,5 +1,6 @@
 // tangible_generate: writes the bundled demo creatures as .glb files.
-//   tangible_generate OUT_DIR [dragon|scorpion|horse|dancer|face ...]   (all five when none is named)
+//   tangible_generate OUT_DIR [dragon|scorpion|horse|dancer|face|dancer_vrm1|dancer_vrm0 ...]   (all when
+//     none is named); dancer_vrm1 / dancer_vrm0 are the VRM test avatars (vrm_avatar.h), written as .vrm
 //   tangible_generate --preview-morphs OUT_DIR [face ...]: also writes NAME_<k>.glb per blend shape k, its
 //     target baked into the mesh at weight 1 (for looking at a target with any viewer).
 // Deterministic: the same build writes the same bytes. For a creature with blend shapes it also prints how
@@ -14,11 +15,12 @@
 #include "core/rig/morphing.h"
 #include "creature_rig.h"
 #include "io/gltf_export.h"
+#include "vrm_avatar.h"
 
 int main(int argc, char** argv) {
   using namespace tangible;
   if (argc < 2) {
-    std::fprintf(stderr, "usage: %s OUT_DIR [dragon|scorpion|horse|dancer|face ...]\n", argv[0]);
+    std::fprintf(stderr, "usage: %s OUT_DIR [dragon|scorpion|horse|dancer|face|dancer_vrm1|dancer_vrm0 ...]\n", argv[0]);
     return 2;
   }
   const bool preview = std::string(argv[1]) == "--preview-morphs";
@@ -28,7 +30,7 @@ int main(int argc, char** argv) {
   }
   const std::filesystem::path out_dir = argv[preview ? 2 : 1];
   std::vector<std::string> wanted(argv + (preview ? 3 : 2), argv + argc);
-  if (wanted.empty()) wanted = {"dragon", "scorpion", "horse", "dancer", "face"};
+  if (wanted.empty()) wanted = {"dragon", "scorpion", "horse", "dancer", "face", "dancer_vrm1", "dancer_vrm0"};
   std::error_code ec;
   std::filesystem::create_directories(out_dir, ec);
   for (const std::string& name : wanted) {
@@ -38,6 +40,7 @@ int main(int argc, char** argv) {
     else if (name == "horse") c = gen::make_horse();
     else if (name == "dancer") c = gen::make_dancer();
     else if (name == "face") c = gen::make_face();
+    else if (name == "dancer_vrm1" || name == "dancer_vrm0") c = gen::make_vrm_dancer();
     else {
       std::fprintf(stderr, "unknown creature '%s'\n", name.c_str());
       return 2;
@@ -47,8 +50,9 @@ int main(int argc, char** argv) {
     io::ExportOptions options;
     options.generator = "Tangible tangible_generate";
     options.copyright = "Tangible demo creature, generated; CC0";
-    const std::string path = (out_dir / (name + ".glb")).string();
-    if (Status s = io::export_gltf(rig, path, options); !s) {
+    const bool vrm = name == "dancer_vrm1" || name == "dancer_vrm0";
+    const std::string path = (out_dir / (name + (vrm ? ".vrm" : ".glb"))).string();
+    if (Status s = vrm ? gen::write_vrm_avatar(rig, name == "dancer_vrm0", path, options) : io::export_gltf(rig, path, options); !s) {
       std::fprintf(stderr, "%s\n", s.error().c_str());
       return 1;
     }
@@ -56,7 +60,7 @@ int main(int argc, char** argv) {
                 path.c_str(), rig.skeleton.joint_count(), rig.mesh.triangle_count(), stats.body_triangles, stats.meshed_triangles,
                 stats.membrane_triangles, rig.mesh.vertex_count(), rig.mesh.parts.size(), rig.clips.size(),
                 stats.signed_volume);
-    if (rig.mesh.morph_channel_count() > 0) {
+    if (rig.mesh.morph_channel_count() > 0 && !rig.clips.empty()) {
       // The proposal a user gets for the head (or else the root): its RMS weight error over the samples.
       int joint = rig.skeleton.find_name("head");
       if (joint < 0) joint = 0;

@@ -68,6 +68,10 @@ fi
 if [ -f tests/validator/package.json ] && [ ! -d tests/validator/node_modules/gltf-validator ]; then
   (cd tests/validator && npm install --no-audit --no-fund --loglevel=error)
 fi
+# test: three.js with @pixiv/three-vrm and @pixiv/three-vrm-animation for the VRM round trip (tests/vrm).
+if [ -f tests/vrm/package.json ] && [ ! -d tests/vrm/node_modules/@pixiv/three-vrm-animation ]; then
+  (cd tests/vrm && npm install --no-audit --no-fund --loglevel=error)
+fi
 echo "== Release build and tests"
 configure test
 cmake --build build -j "$jobs"

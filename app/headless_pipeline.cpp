@@ -8,6 +8,7 @@
 #include "app/instructions_export.h"
 #include "app/live_session.h"
 #include "app/output_location.h"
+#include "app/rig_with_poses.h"
 #include "core/reduction/reduction.h"
 #include "io/gltf_import.h"
 #include "io/kit_json.h"
@@ -33,7 +34,7 @@ std::string default_pipeline_out_dir(const std::string& rig) {
   return (fs::path(folder) / (fs::path(rig).stem().string() + "-tangible-out")).string();
 }
 
-int run_headless_pipeline(const std::string& rig_path, const std::string& out_dir) {
+int run_headless_pipeline(const std::string& rig_path, const std::string& out_dir, const std::string& poses) {
   namespace fs = std::filesystem;
   std::error_code ec;
   fs::create_directories(out_dir, ec);
@@ -49,7 +50,7 @@ int run_headless_pipeline(const std::string& rig_path, const std::string& out_di
   std::fflush(stdout);
   auto kit = io::read_kit(assets_dir() + "/kits/default.json");
   if (!kit) return fail_pipeline(kit.error());
-  auto rig = io::import_gltf(rig_path);
+  auto rig = load_rig_with_poses(rig_path, poses, "pipeline");
   if (!rig) return fail_pipeline(rig.error());
   auto plan = reduce(*rig, *kit, ReductionOptions{});
   if (!plan) return fail_pipeline(plan.error());

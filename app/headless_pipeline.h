@@ -7,7 +7,8 @@
 
 namespace tangible::app {
 
-int run_headless_pipeline(const std::string& rig, const std::string& out_dir);
+// `poses`: the --poses SOURCE of app/rig_with_poses.h.
+int run_headless_pipeline(const std::string& rig, const std::string& out_dir, const std::string& poses = "");
 
 // Where the outputs go when no folder is given: "<folder of rig>/<stem>-tangible-out" when that folder is
 // the user's and writable, else the per-user folder $XDG_DATA_HOME/tangible/<stem> (app/output_location.h),

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <thread>
 
+#include "app/rig_with_poses.h"
 #include "core/live/live_session.h"
 #include "core/live/recorder.h"
 #include "hw/device_description.h"
@@ -19,6 +20,7 @@
 #include "io/plan_json.h"
 #include "io/take_journal.h"
 #include "io/take_sample_times.h"
+#include "io/vrm_animation_export.h"
 
 namespace tangible::app {
 
@@ -67,6 +69,16 @@ constexpr double kBindTimeout = 10.0;  // simulated seconds
 
 Result<RecordingResult> export_takes(const Rig& rig, const Recorder& recorder, const std::string& out_path,
                                      double tolerance, RecordingResult result) {
+  // A .vrma: the (last) take as VRM Animation, on the character's humanoid map (io/vrm_animation_export.h).
+  if (std::string ext = std::filesystem::path(out_path).extension().string(); ext == ".vrma" || ext == ".VRMA") {
+    if (recorder.takes().empty()) return Error{out_path + ": no take was recorded"};
+    auto rep = io::export_vrm_animation(rig, recorder.takes().back(), out_path);
+    if (!rep.ok()) return Error{rep.error()};
+    result.out_path = out_path;
+    result.keys_written = rep->keys * rep->channels;
+    for (const Take& t : recorder.takes()) result.gaps.insert(result.gaps.end(), t.gaps.begin(), t.gaps.end());
+    return result;
+  }
   io::AnimationExportOptions opt;
   opt.reduction_tolerance_degrees = tolerance;
   auto rep = io::export_gltf_with_takes(rig, recorder.takes(), out_path, opt);
@@ -83,7 +95,7 @@ Result<RecordingResult> export_takes(const Rig& rig, const Recorder& recorder, c
 }  // namespace
 
 Result<RecordingResult> record_simulated_session(const SimulatedRecording& req) {
-  auto rig = io::import_gltf(req.rig_path);
+  auto rig = load_rig_with_poses(req.rig_path, req.poses, "record");
   if (!rig.ok()) return Error{rig.error()};
   // No plan: a character with only blend shapes (nothing to reduce), driven by free joints alone.
   auto plan = req.plan_path.empty() ? Result<Plan>(Plan{}) : io::read_plan(req.plan_path);

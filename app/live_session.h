@@ -31,7 +31,8 @@ int serial_link_baud(const Plan* plan);
 LiveSessionOptions live_session_options(const std::string& method = "");
 
 struct SimulatedRecording {
-  std::string rig_path, plan_path, out_path;  // out: .glb or .gltf
+  std::string rig_path, plan_path, out_path;  // out: .glb, .gltf, .vrm (the character's VRM kept) or .vrma
+  std::string poses;                          // --poses SOURCE (app/rig_with_poses.h)
   std::string motion = "samples";             // samples | random | file
   std::string motion_file;
   std::string faults;               // hw/fault_spec.h, "" = none

@@ -15,6 +15,9 @@ struct RigAndPlan {
   Plan plan;
 };
 
-Result<RigAndPlan> load_rig_and_plan(const std::string& rig_path, const std::string& plan_path);
+// `poses`: the --poses SOURCE of app/rig_with_poses.h ("" = the file's clips, or the library for a clip-less
+// humanoid).
+Result<RigAndPlan> load_rig_and_plan(const std::string& rig_path, const std::string& plan_path,
+                                     const std::string& poses = "", const char* command = "");
 
 }  // namespace tangible::app

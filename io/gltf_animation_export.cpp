@@ -188,7 +188,8 @@ Result<AnimationExportReport> export_gltf_with_takes(const Rig& rig, const std::
                                                      const AnimationExportOptions& options) {
   const std::string out_name = std::filesystem::path(out_path).filename().string();
   const std::string ext = lower_extension(out_path);
-  if (ext != ".glb" && ext != ".gltf") return Error{out_name + ": the output must end in .glb or .gltf"};
+  if (ext != ".glb" && ext != ".gltf" && ext != ".vrm")
+    return Error{out_name + ": the output must end in .glb, .gltf or .vrm"};
   const Skeleton& skel = rig.skeleton;
   const int joints = skel.joint_count();
   const std::vector<int> roots = skel.roots();

@@ -55,7 +55,7 @@ struct AnimationExportReport {
 // Inputs:  rig       the character; its file (rig.source_path, .glb or .gltf) is the content written out,
 //                    or, when source_path is empty, the rig as io/gltf_export writes it
 //          takes     takes recorded against rig.skeleton (#J rotations, #roots translations per key)
-//          out_path  .glb or .gltf
+//          out_path  .glb, .gltf or .vrm (binary; a VRM character's extensions pass through, so it stays a VRM)
 // Errors name the file and element: "out.glb: take 'walk' key 3: 12 rotations, the skeleton has 40 joints".
 Result<AnimationExportReport> export_gltf_with_takes(const Rig& rig, const std::vector<Take>& takes,
                                                      const std::string& out_path,

@@ -3,17 +3,15 @@
 // (gltf_mesh) -> clips and weight tracks (gltf_clips) -> sample poses with their weights (core/sample_poses).
 #include "io/gltf_import.h"
 
+#include "core/humanoid/humanoid_recognition.h"
 #include "core/rig/sample_poses.h"
 #include "io/gltf_clips.h"
 #include "io/gltf_document.h"
 #include "io/gltf_mesh.h"
 #include "io/gltf_skeleton.h"
 #include "io/gltf_validate.h"
+#include "io/vrm_expressions.h"
 #include "io/vrm_humanoid.h"
-#if __has_include("core/humanoid/humanoid_recognition.h")
-#include "core/humanoid/humanoid_recognition.h"
-#define TANGIBLE_HAS_HUMANOID_RECOGNITION 1
-#endif
 
 namespace tangible::io {
 
@@ -26,17 +24,25 @@ Result<Rig> import_document(const GltfDocument& doc, const std::string& path, co
   GltfRigFrames frames;
   if (Status st = import_gltf_skeleton(doc, rig, frames); !st) return Error{st.error()};
   // The humanoid map: a VRM file's own (a malformed one is a note, the file still opens), else the bone
-  // names checked by topology (core/humanoid/humanoid_recognition, once that module is in the build).
+  // names checked by topology (core/humanoid/humanoid_recognition).
   if (auto vrm = read_vrm_humanoid(doc.json, rig.skeleton, doc.filename); vrm) {
     rig.humanoid = vrm->map;
     rig.report.notes.insert(rig.report.notes.end(), vrm->notes.begin(), vrm->notes.end());
   } else {
     rig.report.notes.push_back(vrm.error() + "; the VRM humanoid map is not used");
   }
-#ifdef TANGIBLE_HAS_HUMANOID_RECOGNITION
   if (!rig.humanoid.is_humanoid()) rig.humanoid = recognize_humanoid(rig.skeleton);
-#endif
   if (Status st = import_gltf_meshes(doc, frames, options, rig); !st) return Error{st.error()};
+  // VRM expressions: a blend shape that is the whole of one expression is named after it (for the mapping).
+  if (auto expressions = read_vrm_expressions(doc.json, rig.mesh.morphs, doc.filename); !expressions) {
+    rig.report.notes.push_back(expressions.error() + "; the VRM expressions are not used");
+  } else if (!expressions->empty()) {
+    const int named = name_vrm_expression_targets(*expressions, rig.mesh.morphs);
+    std::string names;
+    for (const VrmExpression& e : *expressions) names += (names.empty() ? "" : ", ") + e.name;
+    rig.report.notes.push_back("VRM expressions: " + std::to_string(expressions->size()) + " (" + names + "); " +
+                               std::to_string(named) + " are a blend shape of their own and name it");
+  }
   if (Status st = import_gltf_clips(doc, frames, rig); !st) return Error{st.error()};
   if (const GltfCompressionSummary& c = doc.compression; c.any()) {
     std::string what;

@@ -98,12 +98,12 @@ Status write_gltf(const GltfBuilder& built, const std::string& path, GltfBufferF
   std::transform(ext.begin(), ext.end(), ext.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   const std::string name = p.filename().string();
-  if (ext == ".glb") {
+  if (ext == ".glb" || ext == ".vrm" || ext == ".vrma") {  // VRM and VRM Animation files are binary glTF
     auto bytes = gltf_glb_bytes(built, name);
     if (!bytes) return Error{bytes.error()};
     return write_bytes_atomically(path, bytes->data(), bytes->size());
   }
-  if (ext != ".gltf") return Error{name + ": unknown extension (want .glb or .gltf)"};
+  if (ext != ".gltf") return Error{name + ": unknown extension (want .glb, .gltf, .vrm or .vrma)"};
   const std::vector<uint8_t> bin = padded_bin(built);
   std::string uri;
   if (!bin.empty() && buffer_file == GltfBufferFile::kEmbedded) {

@@ -21,7 +21,8 @@ enum class GltfBufferFile { kBeside, kEmbedded };
 // The .glb bytes of `built`. `name` is used in messages.
 Result<std::vector<uint8_t>> gltf_glb_bytes(const GltfBuilder& built, const std::string& name);
 
-// Writes `built` to `path`, the format chosen by the extension (.glb or .gltf, case-insensitive).
+// Writes `built` to `path`, the format chosen by the extension (.glb, .vrm or .vrma: binary; .gltf: JSON;
+// case-insensitive).
 Status write_gltf(const GltfBuilder& built, const std::string& path,
                   GltfBufferFile buffer_file = GltfBufferFile::kBeside);
 

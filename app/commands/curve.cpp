@@ -10,6 +10,7 @@
 #include <stb_image_write.h>  // via tangible_render (PkgConfig::STB)
 
 #include "app/command.h"
+#include "app/rig_with_poses.h"
 #include "core/reduction/reduction.h"
 #include "io/gltf_import.h"
 #include "io/kit_json.h"
@@ -18,7 +19,7 @@ namespace tangible::app {
 namespace {
 
 struct CurveOptions {
-  std::string rig, kit, plot;
+  std::string rig, kit, plot, poses;
   int max_joints = 10, threads = 0, max_samples = 64;
   double max_angle = 60.0;
   double marker_weight = ErrorModelOptions{}.marker_weight;  // mu of Eq. 1; 0 = positions only (the paper)
@@ -95,7 +96,7 @@ int run_curve(const CurveOptions& o) {
     std::fprintf(stderr, "tangible curve: %s\n", kit.error().c_str());
     return 1;
   }
-  Result<Rig> rig = io::import_gltf(o.rig);
+  Result<Rig> rig = load_rig_with_poses(o.rig, o.poses, "curve");
   if (!rig) {
     std::fprintf(stderr, "tangible curve: %s\n", rig.error().c_str());
     return 1;
@@ -128,6 +129,7 @@ RegisterCommand register_curve{{"curve", "Print device error versus number of jo
                      [](CLI::App& cmd) -> Runner {
                        auto o = std::make_shared<CurveOptions>();
                        cmd.add_option("rig", o->rig, "Rigged character (.glb/.gltf)")->required();
+                       cmd.add_option("--poses", o->poses, kPosesOptionHelp);
                        cmd.add_option("--kit", o->kit, "Kit file (default: assets/kits/default.json); its joint count is replaced");
                        cmd.add_option("--max-joints", o->max_joints, "Largest number of joints (default 10)");
                        cmd.add_option("--plot", o->plot, "Also draw the curve into this PNG");

@@ -1,17 +1,19 @@
 // `tangible info FILE [--json]`: what the importer made of a rigged glTF character: joints (deforming /
-// control), roots, mesh, blend shapes (morph groups, their targets and default weights), clips with keyframes,
-// durations and whether they animate blend shapes, sample poses and the fixes applied.
-// A file that cannot be loaded gives one line on stderr and exit status 1.
+// control), roots, mesh, blend shapes (morph groups, their targets and default weights), clips with
+// keyframes, durations and whether they animate blend shapes, the humanoid map (its source and the missing
+// human bones;
+// --json: "humanoid": {"source", "bones": {VRM bone name: glTF node}, "missing_required"}), sample poses and
+// the fixes applied. A file that cannot be loaded gives one line on stderr and exit status 1.
 #include <cmath>
 #include <cstdio>
 #include <memory>
-#include <string>
-
 #include <nlohmann/json.hpp>
 #include <numbers>
+#include <string>
 
 #include "app/command.h"
 #include "io/gltf_import.h"
+#include "io/vrm_humanoid.h"
 
 namespace tangible::app {
 
@@ -28,6 +30,67 @@ int count_deforming(const Skeleton& s) {
   int n = 0;
   for (uint8_t d : s.deforming) n += d ? 1 : 0;
   return n;
+}
+
+// The human bones a map lacks: the required ones by name, the optional ones counted (fingers as a group).
+struct MissingBones {
+  std::vector<std::string> required, optional;
+  int fingers = 0;
+  int mapped = 0;
+};
+
+MissingBones missing_bones(const HumanoidMap& map) {
+  MissingBones m;
+  for (int b = 0; b < kHumanBoneCount; ++b) {
+    const auto bone = static_cast<HumanBone>(b);
+    if (map.joint(bone) >= 0) {
+      ++m.mapped;
+      continue;
+    }
+    if (human_bone_required(bone))
+      m.required.emplace_back(io::vrm1_bone_name(bone));
+    else if (bone >= HumanBone::kLeftThumbMetacarpal)
+      ++m.fingers;
+    else
+      m.optional.emplace_back(io::vrm1_bone_name(bone));
+  }
+  return m;
+}
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+nlohmann::json humanoid_json(const Rig& rig) {
+  const HumanoidMap& map = rig.humanoid;
+  nlohmann::json bones = nlohmann::json::object();
+  for (int b = 0; b < kHumanBoneCount && map.is_humanoid(); ++b)
+    if (const int j = map.joints[b]; j >= 0)
+      bones[std::string(io::vrm1_bone_name(static_cast<HumanBone>(b)))] = rig.skeleton.gltf_nodes[j];
+  const MissingBones m = missing_bones(map);
+  return {{"source", std::string(humanoid_source_name(map.source))},
+          {"bones", bones},
+          {"missing_required", map.is_humanoid() ? m.required : std::vector<std::string>{}}};
+}
+
+void print_humanoid(const Rig& rig) {
+  const HumanoidMap& map = rig.humanoid;
+  if (!map.is_humanoid()) {
+    std::printf("  humanoid      none (not recognised as a humanoid)\n");
+    return;
+  }
+  const char* how = map.source == HumanoidSource::kVrm1   ? "VRM 1.0 humanoid (VRMC_vrm)"
+                    : map.source == HumanoidSource::kVrm0 ? "VRM 0.x humanoid (VRM)"
+                    : map.source == HumanoidSource::kNames
+                        ? "recognised from bone names"
+                        : "recognised from the skeleton's tree (no usable names)";
+  const MissingBones m = missing_bones(map);
+  std::printf("  humanoid      %s: %d of %d human bones\n", how, m.mapped, kHumanBoneCount);
+  std::printf("    missing     required: %s; optional: %s%s%d finger bones\n",
+              m.required.empty() ? "none" : joined(m.required).c_str(), joined(m.optional).c_str(),
+              m.optional.empty() ? "" : ", ", m.fingers);
 }
 
 std::string root_names(const Skeleton& s) {
@@ -60,14 +123,19 @@ nlohmann::json to_json(const Rig& rig) {
       targets.push_back({{"name", g.targets[k].name},
                          {"default_weight", k < g.default_weights.size() ? g.default_weights[k] : 0.0f},
                          {"normals", g.targets[k].normal_deltas.rows() > 0}});
-    morphs.push_back({{"name", g.name}, {"node", g.gltf_node}, {"vertices", g.vertex_count}, {"targets", targets}});
+    morphs.push_back(
+        {{"name", g.name}, {"node", g.gltf_node}, {"vertices", g.vertex_count}, {"targets", targets}});
   }
   j["blend_shapes"] = morphs;
   nlohmann::json clips = nlohmann::json::array();
   for (const Clip& c : rig.clips)
-    clips.push_back({{"name", c.name}, {"keyframes", c.key_times.size()}, {"duration", c.duration},
-                     {"tracks", c.tracks.size()}, {"weight_tracks", c.weight_tracks.size()}});
+    clips.push_back({{"name", c.name},
+                     {"keyframes", c.key_times.size()},
+                     {"duration", c.duration},
+                     {"tracks", c.tracks.size()},
+                     {"weight_tracks", c.weight_tracks.size()}});
   j["clips"] = clips;
+  j["humanoid"] = humanoid_json(rig);
   j["sample_poses"] = rig.samples.size();
   const ImportReport& r = rig.report;
   j["fixes"] = {{"renormalised_weights", r.renormalised_weights},
@@ -84,14 +152,16 @@ void print_text(const Rig& rig) {
   const Skeleton& s = rig.skeleton;
   const int deforming = count_deforming(s);
   std::printf("%s\n", rig.source_path.c_str());
-  std::printf("  joints        %d (%d deforming, %d control)\n", s.joint_count(), deforming, s.joint_count() - deforming);
+  std::printf("  joints        %d (%d deforming, %d control)\n", s.joint_count(), deforming,
+              s.joint_count() - deforming);
   std::printf("  roots         %zu: %s\n", s.roots().size(), root_names(s).c_str());
-  std::printf("  mesh          %zu parts, %d vertices, %d triangles\n", rig.mesh.parts.size(), rig.mesh.vertex_count(),
-              rig.mesh.triangle_count());
+  std::printf("  mesh          %zu parts, %d vertices, %d triangles\n", rig.mesh.parts.size(),
+              rig.mesh.vertex_count(), rig.mesh.triangle_count());
   if (!rig.mesh.morphs.empty()) {
-    std::printf("  blend shapes  %d on %zu mesh%s%s\n", rig.mesh.morph_channel_count(), rig.mesh.morphs.size(),
-                rig.mesh.morphs.size() == 1 ? "" : "es",
-                rig.report.morph_only ? " (no skin: blend shapes only, driven by free joints or sliders)" : "");
+    std::printf(
+        "  blend shapes  %d on %zu mesh%s%s\n", rig.mesh.morph_channel_count(), rig.mesh.morphs.size(),
+        rig.mesh.morphs.size() == 1 ? "" : "es",
+        rig.report.morph_only ? " (no skin: blend shapes only, driven by free joints or sliders)" : "");
     for (const MorphGroup& g : rig.mesh.morphs) {
       std::string names;
       for (const MorphTarget& t : g.targets) names += (names.empty() ? "" : ", ") + t.name;
@@ -102,21 +172,25 @@ void print_text(const Rig& rig) {
   for (const Clip& c : rig.clips)
     std::printf("    %-40s %4zu keyframes %8.3f s%s\n", c.name.c_str(), c.key_times.size(), c.duration,
                 c.weight_tracks.empty() ? "" : "  (animates blend shapes)");
+  print_humanoid(rig);
   const ImportReport& r = rig.report;
-  std::printf("  sample poses  %zu (%d near-duplicates dropped)\n", rig.samples.size(), r.dropped_duplicate_poses);
-  std::printf("  fixes         %d vertices with renormalised weights, %d computed normals\n", r.renormalised_weights,
-              r.computed_normals);
-  if (r.rigid_mesh_vertices) std::printf("  rigid         %d vertices of meshes parented to joints\n", r.rigid_mesh_vertices);
+  std::printf("  sample poses  %zu (%d near-duplicates dropped)\n", rig.samples.size(),
+              r.dropped_duplicate_poses);
+  std::printf("  fixes         %d vertices with renormalised weights, %d computed normals\n",
+              r.renormalised_weights, r.computed_normals);
+  if (r.rigid_mesh_vertices)
+    std::printf("  rigid         %d vertices of meshes parented to joints\n", r.rigid_mesh_vertices);
   for (const std::string& note : r.notes) std::printf("  note          %s\n", note.c_str());
 }
 
-const RegisterCommand register_info{{"info", "Summarise a rigged glTF character (joints, mesh, clips, fixes)",
-                           [](CLI::App& cmd) -> Runner {
-                             auto opts = std::make_shared<InfoOptions>();
-                             cmd.add_option("file", opts->file, "Character (.glb or .gltf)")->required();
-                             cmd.add_flag("--json", opts->json, "Print JSON instead of text");
-                             return [opts] { return run_info_command(opts->file, opts->json); };
-                           }}};
+const RegisterCommand register_info{
+    {"info", "Summarise a rigged glTF character (joints, mesh, humanoid map, clips, fixes)",
+     [](CLI::App& cmd) -> Runner {
+       auto opts = std::make_shared<InfoOptions>();
+       cmd.add_option("file", opts->file, "Character (.glb, .gltf or .vrm)")->required();
+       cmd.add_flag("--json", opts->json, "Print JSON instead of text");
+       return [opts] { return run_info_command(opts->file, opts->json); };
+     }}};
 
 }  // namespace
 
@@ -126,8 +200,10 @@ int run_info_command(const std::string& file, bool json) {
     std::fprintf(stderr, "tangible: error: %s\n", rig.error().c_str());
     return 1;
   }
-  if (json) std::printf("%s\n", to_json(rig.value()).dump(1).c_str());
-  else print_text(rig.value());
+  if (json)
+    std::printf("%s\n", to_json(rig.value()).dump(1).c_str());
+  else
+    print_text(rig.value());
   return 0;
 }
 

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "app/command.h"
+#include "app/rig_with_poses.h"
 #include "app/rig_and_plan.h"
 #include "core/pose_space/pose_interpolator_factory.h"
 #include "core/pose_space/pose_space_evaluation.h"
@@ -21,7 +22,7 @@ namespace tangible::app {
 namespace {
 
 struct InterpEvalOptions {
-  std::string rig, plan, poses_out;
+  std::string rig, plan, poses_out, poses;
   std::vector<std::string> methods;
   bool json = false;
   bool attach = false;
@@ -129,7 +130,7 @@ void print_text(const InterpEvalOptions& o, const PoseSpaceEvalReport& r) {
 }
 
 int run(const InterpEvalOptions& o) {
-  Result<RigAndPlan> loaded = load_rig_and_plan(o.rig, o.plan);
+  Result<RigAndPlan> loaded = load_rig_and_plan(o.rig, o.plan, o.poses, "interp-eval");
   if (!loaded) {
     std::fprintf(stderr, "tangible: error: %s\n", loaded.error().c_str());
     return 1;
@@ -173,6 +174,7 @@ const RegisterCommand register_interp_eval{
        auto opts = std::make_shared<InterpEvalOptions>();
        cmd.add_option("rig", opts->rig, "Character (.glb or .gltf) the plan was made for")->required();
        cmd.add_option("plan", opts->plan, "Device plan (.json) from `tangible reduce`")->required();
+       cmd.add_option("--poses", opts->poses, kPosesOptionHelp);
        std::string names;
        for (const std::string& m : pose_interpolator_methods()) names += (names.empty() ? "" : ", ") + m;
        cmd.add_option("--method", opts->methods,

@@ -5,12 +5,13 @@
 
 #include "app/command.h"
 #include "app/headless_pipeline.h"
+#include "app/rig_with_poses.h"
 
 namespace tangible::app {
 namespace {
 
 struct PipelineOptions {
-  std::string rig, out;
+  std::string rig, out, poses;
 };
 
 RegisterCommand register_pipeline{
@@ -18,13 +19,14 @@ RegisterCommand register_pipeline{
      [](CLI::App& cmd) -> Runner {
        auto o = std::make_shared<PipelineOptions>();
        cmd.add_option("rig", o->rig, "Rigged character (default: the demo dragon)");
+       cmd.add_option("--poses", o->poses, kPosesOptionHelp);
        cmd.add_option(
            "--out", o->out,
            "Output folder (default: beside RIG as <name>-tangible-out, or $XDG_DATA_HOME/tangible/<name> "
            "for the bundled characters)");
        return [o] {
          const std::string rig = o->rig.empty() ? demo_character_path() : o->rig;
-         return run_headless_pipeline(rig, o->out.empty() ? default_pipeline_out_dir(rig) : o->out);
+         return run_headless_pipeline(rig, o->out.empty() ? default_pipeline_out_dir(rig) : o->out, o->poses);
        };
      }}};
 

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "app/command.h"
+#include "app/rig_with_poses.h"
 #include "app/rig_and_plan.h"
 #include "core/live/puppet_evaluation.h"
 
@@ -15,7 +16,7 @@ namespace tangible::app {
 namespace {
 
 struct PoseEvalCommandOptions {
-  std::string rig, plan;
+  std::string rig, plan, poses;
   bool json = false;
 };
 
@@ -59,7 +60,7 @@ void print_pose_eval(const PoseEvalCommandOptions& o, const PoseEvalResult& r) {
 }
 
 int run_pose_eval(const PoseEvalCommandOptions& o) {
-  Result<RigAndPlan> loaded = load_rig_and_plan(o.rig, o.plan);
+  Result<RigAndPlan> loaded = load_rig_and_plan(o.rig, o.plan, o.poses, "pose-eval");
   if (!loaded) {
     std::fprintf(stderr, "tangible: error: %s\n", loaded.error().c_str());
     return 1;
@@ -85,6 +86,7 @@ const RegisterCommand register_pose_eval{
        auto opts = std::make_shared<PoseEvalCommandOptions>();
        cmd.add_option("rig", opts->rig, "Character (.glb or .gltf) the plan was made for")->required();
        cmd.add_option("plan", opts->plan, "Device plan (.json) from `tangible reduce`")->required();
+       cmd.add_option("--poses", opts->poses, kPosesOptionHelp);
        cmd.add_flag("--json", opts->json, "Print JSON (samples, total) instead of a table");
        return [opts] { return run_pose_eval(*opts); };
      }}};

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "app/command.h"
+#include "app/rig_with_poses.h"
 #include "app/live_session.h"
 
 namespace tangible::app {
@@ -102,6 +103,7 @@ RegisterCommand register_record{
        auto o = std::make_shared<RecordOptions>();
        cmd.add_option("rig", o->req.rig_path, "Rigged character (.glb/.gltf)")->required();
        cmd.add_option("--plan", o->req.plan_path, "Plan file from `tangible reduce`");
+       cmd.add_option("--poses", o->req.poses, kPosesOptionHelp);
        cmd.add_flag("--simulate", o->simulate, "Use the built-in device simulator");
        cmd.add_option("--motion", o->req.motion, "samples (default), random or file");
        cmd.add_option("--motion-file", o->req.motion_file, "Angles file for --motion file");
@@ -123,7 +125,7 @@ RegisterCommand register_record{
        cmd.add_flag("--propose-mapping", o->req.propose_mapping,
                     "Map the free joint to the blend shapes by a fit to the clips (default: the paper's layout)");
        cmd.add_option("--recover", o->recover, "Export the takes of a crashed session's journal");
-       cmd.add_option("-o,--output", o->req.out_path, "Output .glb or .gltf")->required();
+       cmd.add_option("-o,--output", o->req.out_path, "Output .glb, .gltf, .vrm (a VRM stays a VRM) or .vrma (VRM Animation)")->required();
        return [o] { return run_record(*o); };
      }}};
 

@@ -9,6 +9,7 @@
 #include "core/pose_space/pose_interpolator_factory.h"
 #include "core/pose_space/pose_space_samples.h"
 #include "core/reduction/reduction.h"
+#include "app/rig_with_poses.h"
 #include "io/gltf_import.h"
 #include "io/kit_json.h"
 #include "io/plan_json.h"
@@ -17,7 +18,7 @@ namespace tangible::app {
 namespace {
 
 struct ReduceOptions {
-  std::string rig, kit, out;
+  std::string rig, kit, out, poses;
   int threads = 0, max_samples = 64;
   double max_angle = 60.0;
   bool no_local_search = false, quiet = false;
@@ -31,7 +32,7 @@ int run_reduce(const ReduceOptions& o) {
     return 1;
   }
   io::ImportOptions io_opts;
-  Result<Rig> rig = io::import_gltf(o.rig, io_opts);
+  Result<Rig> rig = load_rig_with_poses(o.rig, o.poses, "reduce", io_opts);
   if (!rig) {
     std::fprintf(stderr, "tangible reduce: %s\n", rig.error().c_str());
     return 1;
@@ -84,6 +85,7 @@ RegisterCommand register_reduce{{"reduce", "Design the device (joints and splitt
                      [](CLI::App& cmd) -> Runner {
                        auto o = std::make_shared<ReduceOptions>();
                        cmd.add_option("rig", o->rig, "Rigged character (.glb/.gltf)")->required();
+                       cmd.add_option("--poses", o->poses, kPosesOptionHelp);
                        cmd.add_option("--kit", o->kit, "Kit file (default: assets/kits/default.json)");
                        cmd.add_option("-o,--output", o->out, "Plan file to write")->required();
                        cmd.add_option("--threads", o->threads, "Worker threads (0 = one per core)");

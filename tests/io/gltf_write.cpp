@@ -38,7 +38,7 @@ TEST_CASE("write_gltf refuses an unknown extension and an unwritable folder", "[
   const auto dir = test::scratch_dir("gltf_write_bad");
   const Status s = io::write_gltf(two_accessor_gltf(), (dir / "x.fbx").string());
   REQUIRE_FALSE(s.ok());
-  CHECK(s.error() == "x.fbx: unknown extension (want .glb or .gltf)");
+  CHECK(s.error() == "x.fbx: unknown extension (want .glb, .gltf, .vrm or .vrma)");
   CHECK_FALSE(io::write_gltf(two_accessor_gltf(), (dir / "no/such/x.glb").string()).ok());
 }
 

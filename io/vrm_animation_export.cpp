@@ -1,0 +1,173 @@
+#include "io/vrm_animation_export.h"
+
+#include <filesystem>
+
+#include "core/rig/forward_kinematics.h"
+#include "io/gltf_builder.h"
+#include "io/gltf_write.h"
+#include "io/vrm_humanoid.h"
+
+namespace tangible::io {
+
+namespace {
+
+using nlohmann::json;
+
+// World rotations (#J) and positions (#J) of a local pose.
+void vrma_world(const Skeleton& s, const Pose& pose, std::vector<Eigen::Quaterniond>& rotation,
+                std::vector<Eigen::Vector3d>& position) {
+  Matrix4dVector world;
+  forward_kinematics(s, pose, world);
+  rotation.resize(world.size());
+  position.resize(world.size());
+  for (size_t j = 0; j < world.size(); ++j) {
+    const Trs t = decompose(world[j]);
+    rotation[j] = t.rotation.normalized();
+    position[j] = world[j].block<3, 1>(0, 3);
+  }
+}
+
+}  // namespace
+
+Result<VrmAnimationExportReport> export_vrm_animation(const Rig& rig, const Take& take,
+                                                      const std::string& out_path,
+                                                      const std::string& generator) {
+  const std::string name = std::filesystem::path(out_path).filename().string();
+  const Skeleton& s = rig.skeleton;
+  const HumanoidMap& map = rig.humanoid;
+  if (!map.is_humanoid()) return Error{name + ": the character is not a humanoid (no humanoid map)"};
+  if (map.joint(HumanBone::kHips) < 0) return Error{name + ": the humanoid map has no hips"};
+  if (take.keys.empty()) return Error{name + ": take '" + take.name + "' has no keys"};
+  const int joints = s.joint_count();
+  for (int b = 0; b < kHumanBoneCount; ++b)
+    if (map.joints[b] >= joints)
+      return Error{name + ": human bone " + std::string(vrm1_bone_name(static_cast<HumanBone>(b))) +
+                   " is joint " + std::to_string(map.joints[b]) + ", the skeleton has " +
+                   std::to_string(joints)};
+  // VRM 0.x avatars face -Z: turned half a turn about +Y into VRM 1.0's frame (x -> -x, z -> -z).
+  const bool turn = map.source == HumanoidSource::kVrm0;
+  auto turn_q = [&](const Eigen::Quaterniond& q) {
+    return turn ? Eigen::Quaterniond(q.w(), -q.x(), q.y(), -q.z()) : q;
+  };
+  auto turn_p = [&](const Eigen::Vector3d& p) { return turn ? Eigen::Vector3d(-p.x(), p.y(), -p.z()) : p; };
+
+  // The bones written (eyes go to lookAt in VRMA; not written) and each one's nearest mapped ancestor.
+  std::vector<int> bone_of_joint(joints, -1);
+  std::vector<int> bones;
+  for (int b = 0; b < kHumanBoneCount; ++b) {
+    const auto bone = static_cast<HumanBone>(b);
+    if (map.joints[b] < 0 || bone == HumanBone::kLeftEye || bone == HumanBone::kRightEye) continue;
+    bone_of_joint[map.joints[b]] = b;
+  }
+  for (int j = 0; j < joints; ++j)
+    if (bone_of_joint[j] >= 0) bones.push_back(j);  // joint order: parents before children
+  std::vector<int> parent_bone_joint(joints, -1);
+  for (int j : bones) {
+    int p = s.parents[j];
+    while (p >= 0 && bone_of_joint[p] < 0) p = s.parents[p];
+    parent_bone_joint[j] = p;
+  }
+
+  const Pose rest = default_pose(s);
+  std::vector<Eigen::Quaterniond> rest_rotation;
+  std::vector<Eigen::Vector3d> rest_position;
+  vrma_world(s, rest, rest_rotation, rest_position);
+
+  GltfBuilder built;
+  json& doc = built.doc;
+  doc["asset"] = {{"version", "2.0"}, {"generator", generator}};
+  json nodes = json::array(), scene_nodes = json::array(), human_bones = json::object();
+  std::vector<int> node_of_joint(joints, -1);
+  for (size_t i = 0; i < bones.size(); ++i) node_of_joint[bones[i]] = static_cast<int>(i);
+  for (int j : bones) {
+    const int p = parent_bone_joint[j];
+    const Eigen::Vector3d offset =
+        turn_p(rest_position[j] - (p >= 0 ? rest_position[p] : Eigen::Vector3d::Zero()));
+    json node = {{"name", s.names[j]}, {"translation", {offset.x(), offset.y(), offset.z()}}};
+    nodes.push_back(node);
+    if (p < 0)
+      scene_nodes.push_back(node_of_joint[j]);
+    else {
+      json& parent = nodes[node_of_joint[p]];
+      if (!parent.contains("children")) parent["children"] = json::array();
+      parent["children"].push_back(node_of_joint[j]);
+    }
+    human_bones[std::string(vrm1_bone_name(static_cast<HumanBone>(bone_of_joint[j])))] = {
+        {"node", node_of_joint[j]}};
+  }
+  doc["nodes"] = nodes;
+  doc["scenes"] = json::array({{{"nodes", scene_nodes}}});
+  doc["scene"] = 0;
+  doc["extensionsUsed"] = json::array({"VRMC_vrm_animation"});
+  doc["extensions"]["VRMC_vrm_animation"] = {{"specVersion", "1.0"},
+                                             {"humanoid", {{"humanBones", human_bones}}}};
+
+  // Key times: the take's, as strictly increasing floats.
+  std::vector<double> times;
+  std::vector<float> times_f;
+  for (const TakeKey& k : take.keys) {
+    const float t = static_cast<float>(k.time);
+    if (!times_f.empty() && !(t > times_f.back())) continue;
+    times.push_back(k.time);
+    times_f.push_back(t);
+  }
+  const size_t nb = bones.size();
+  std::vector<std::vector<float>> rotations(nb);
+  std::vector<float> hips_translation;
+  const int hips = map.joint(HumanBone::kHips);
+  Pose pose = rest;
+  std::vector<Eigen::Quaterniond> local_rotations, world_rotation,
+      previous(nb, Eigen::Quaterniond::Identity());
+  std::vector<Eigen::Vector3d> root_translations, world_position;
+  const std::vector<int> roots = s.roots();
+  for (size_t k = 0; k < times.size(); ++k) {
+    local_rotations.clear();
+    root_translations.clear();
+    for (int j = 0; j < joints; ++j) local_rotations.push_back(s.default_local[j].rotation);
+    for (int r : roots) root_translations.push_back(s.default_local[r].translation);
+    sample_take(take, times[k], local_rotations, root_translations);
+    for (int j = 0; j < joints; ++j) pose.local[j].rotation = local_rotations[j].normalized();
+    for (size_t r = 0; r < roots.size() && r < root_translations.size(); ++r)
+      pose.local[roots[r]].translation = root_translations[r];
+    vrma_world(s, pose, world_rotation, world_position);
+    for (size_t i = 0; i < nb; ++i) {
+      const int j = bones[i], p = parent_bone_joint[j];
+      const Eigen::Quaterniond d = world_rotation[j] * rest_rotation[j].conjugate();
+      const Eigen::Quaterniond dp =
+          p >= 0 ? world_rotation[p] * rest_rotation[p].conjugate() : Eigen::Quaterniond::Identity();
+      Eigen::Quaterniond q = turn_q((dp.conjugate() * d).normalized());
+      if (k > 0 && q.dot(previous[i]) < 0) q.coeffs() *= -1;
+      previous[i] = q;
+      rotations[i].insert(rotations[i].end(), {static_cast<float>(q.x()), static_cast<float>(q.y()),
+                                               static_cast<float>(q.z()), static_cast<float>(q.w())});
+    }
+    const Eigen::Vector3d h = turn_p(world_position[hips]);
+    hips_translation.insert(hips_translation.end(), {static_cast<float>(h.x()), static_cast<float>(h.y()),
+                                                     static_cast<float>(h.z())});
+  }
+
+  const int input = built.add_float_accessor(times_f, 1, 0, true);
+  json samplers = json::array(), channels = json::array();
+  for (size_t i = 0; i < nb; ++i) {
+    samplers.push_back({{"input", input},
+                        {"output", built.add_float_accessor(rotations[i], 4, 0, false)},
+                        {"interpolation", "LINEAR"}});
+    channels.push_back({{"sampler", samplers.size() - 1},
+                        {"target", {{"node", node_of_joint[bones[i]]}, {"path", "rotation"}}}});
+  }
+  samplers.push_back({{"input", input},
+                      {"output", built.add_float_accessor(hips_translation, 3, 0, false)},
+                      {"interpolation", "LINEAR"}});
+  channels.push_back({{"sampler", samplers.size() - 1},
+                      {"target", {{"node", node_of_joint[hips]}, {"path", "translation"}}}});
+  doc["animations"] = json::array(
+      {{{"name", take.name.empty() ? "take" : take.name}, {"samplers", samplers}, {"channels", channels}}});
+  if (Status st = write_gltf(built, out_path); !st) return Error{st.error()};
+  VrmAnimationExportReport report;
+  report.bones = static_cast<int>(nb);
+  report.keys = static_cast<int>(times.size());
+  report.channels = static_cast<int>(channels.size());
+  return report;
+}
+
+}  // namespace tangible::io

@@ -1,7 +1,8 @@
 # app: the tangible executable (command line and the ImGui window). The only place that prints and exits.
 find_package(CLI11 REQUIRED)
 file(GLOB TANGIBLE_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/gui/*.cpp)
+     ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/gui/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/model/*.cpp)
 add_executable(tangible ${TANGIBLE_APP_SOURCES})
 target_include_directories(tangible PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(tangible PRIVATE tangible_core tangible_io tangible_render tangible_hw CLI11::CLI11)

@@ -6,7 +6,7 @@
 
 #include "app/assets_dir.h"
 #include "app/instructions_export.h"
-#include "app/live_session.h"
+#include "app/live_host.h"
 #include "app/output_location.h"
 #include "core/reduction/reduction.h"
 #include "io/gltf_import.h"

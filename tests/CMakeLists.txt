@@ -88,13 +88,15 @@ add_test(NAME build/module_layering COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURREN
                                            ${PROJECT_SOURCE_DIR})
 set_tests_properties(build/module_layering PROPERTIES LABELS "nosan" TIMEOUT 60)
 
-# The window's state logic, tested without a window (tests/app/window_state.cpp).
+# The window's state logic and the application model (app/model/), tested without a window
+# (tests/app/window_state.cpp, tests/app/model_*.cpp).
 if(TARGET test_app)
-  target_sources(test_app PRIVATE
+  file(GLOB TANGIBLE_APP_MODEL_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/app/model/*.cpp)
+  target_sources(test_app PRIVATE ${TANGIBLE_APP_MODEL_SOURCES}
     ${PROJECT_SOURCE_DIR}/app/gui/unsaved_work.cpp ${PROJECT_SOURCE_DIR}/app/gui/reduction_progress_view.cpp
     ${PROJECT_SOURCE_DIR}/app/part_names.cpp ${PROJECT_SOURCE_DIR}/app/output_location.cpp
     ${PROJECT_SOURCE_DIR}/app/assets_dir.cpp ${PROJECT_SOURCE_DIR}/app/ui_font_file.cpp
     ${PROJECT_SOURCE_DIR}/app/caption_text.cpp
-    ${PROJECT_SOURCE_DIR}/app/gui/take_journal_recovery.cpp ${PROJECT_SOURCE_DIR}/app/gui/blend_shape_control.cpp)
+    ${PROJECT_SOURCE_DIR}/app/gui/blend_shape_control.cpp)
   target_compile_definitions(test_app PRIVATE TANGIBLE_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 endif()

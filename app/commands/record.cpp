@@ -9,7 +9,7 @@
 #include <string>
 
 #include "app/command.h"
-#include "app/live_session.h"
+#include "app/live_host.h"
 
 namespace tangible::app {
 

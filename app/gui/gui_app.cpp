@@ -25,6 +25,7 @@
 #include "app/gui/ui_font.h"
 #include "app/gui/ui_script.h"
 #include "app/gui/workspace.h"
+#include "app/model/session_restore.h"
 #include "render/gl.h"
 #include "render/image_io.h"
 #include "render/render_target.h"
@@ -160,14 +161,12 @@ class TestHooks {
   // Before the workspace update: press Reduce at frame 2 (--auto-reduce), pick the --tab once ready.
   void before_update(Workspace& ws, UiState& ui, int frame) {
     if (options_.auto_reduce && !reduction_started_ && frame == 2) {
-      ui.select_tab = 2;
+      ui.select_tab = Tab::kReduce;
       reduction_started_ = ws.start_reduction();
       if (!reduction_started_) std::fprintf(stderr, "tangible: reduce: %s\n", ws.reduction_error.c_str());
     }
     if (frames_since_ready_ == 1 && !options_.tab.empty()) {
-      static const char* const kTabs[] = {"inspect", "kit", "reduce", "instructions", "live", "pose", "blend"};
-      for (int i = 0; i < 7; ++i)
-        if (options_.tab == kTabs[i]) ui.select_tab = i;
+      ui.select_tab = tab_from_option(options_.tab);
     }
   }
 
@@ -316,7 +315,10 @@ int run_gui(const MainJobOptions& options) {
     Workspace ws;
     UiState ui;
     ui.ui_scale = ui_scale;
-    ws.open(options.file.empty() ? demo_character_path() : options.file);
+    // Session restore: without a file, the last project (or character) opened, else the demo.
+    const std::string first = startup_file(options.file, ws.recent.paths(), demo_character_path());
+    if (!ws.open(first) && first != options.file && first != demo_character_path())
+      ws.open(demo_character_path());
     TestHooks hooks(options);
     FrameBench bench(options.bench_frames);
     if (!hooks.load_script()) {

@@ -122,6 +122,81 @@ render::OrbitCamera step_camera(const Plan& plan, const AssemblyInstructions& in
   return cam;
 }
 
+namespace {
+
+// The booklet export, as `tangible instructions` does.
+void draw_instructions_export(InstructionsPanelState& s, Workspace& ws) {
+  if (s.export_dir.empty() || s.export_for != ws.rig().source_path) {
+    // Beside the user's character, or in the per-user folder for the bundled ones (app/output_location.h).
+    const std::filesystem::path src(ws.rig().source_path);
+    s.export_dir =
+        (std::filesystem::path(ws.output_folder()) / (src.stem().string() + "-instructions")).string();
+    s.export_for = ws.rig().source_path;
+    s.status.clear();
+  }
+  char buf[1024];
+  std::snprintf(buf, sizeof buf, "%s", s.export_dir.c_str());
+  if (ImGui::InputText("Folder", buf, sizeof buf)) s.export_dir = buf;
+  if (ImGui::Button("Export booklet")) {
+    auto r = export_instructions(
+        *ws.plan, &ws.rig(), std::filesystem::path(ws.rig().source_path).filename().string(), s.export_dir);
+    s.status = r ? "Wrote " + r->index_path + " (" + std::to_string(r->images) + " pictures)" : r.error();
+    ws.status_line = s.status;
+  }
+  if (!s.status.empty()) ImGui::TextWrapped("%s", s.status.c_str());
+}
+
+// The 3D view for this frame: the step's device beside the character, or alone from the step's camera.
+void update_instructions_view(InstructionsPanelState& s, Workspace& ws, const AssemblyInstructions& ins) {
+  const int count = static_cast<int>(ins.steps.size());
+  InstructionsPass& pass = *s.pass;
+  pass.last_frame = ImGui::GetFrameCount();
+  pass.on_character = s.show_on_character;
+  if (s.show_on_character) {
+    const glm::mat4 model =
+        render::device_beside_character(*s.layout, ws.scene().bounds_min(), ws.scene().bounds_max());
+    pass.view = render::step_view(*ws.plan, ins, s.step, *s.layout, model);
+    // Lines for the parts shown so far (the highlighted one is drawn out of its outlet, its line too).
+    pass.view.links = render::bone_links(*pass.device, *s.layout, model, ws.rig(), &pass.view.states);
+    if (s.frame_on_character) {
+      // The character and the whole device beside it, in the 3D view's shape.
+      render::DeviceView whole = pass.view;
+      whole.states.clear();
+      const auto device = render::view_bounds(whole, *ws.plan);
+      ws.camera.frame(glm::min(device.first, ws.scene().bounds_min()),
+                      glm::max(device.second, ws.scene().bounds_max()), ws.view_aspect);
+      s.frame_on_character = false;
+    }
+    if (ScriptRegistry& r = script_registry(); r.active()) {
+      // Whether every part of the device is inside the 3D view (normalised device coordinates within +-1).
+      render::DeviceView whole = pass.view;
+      whole.states.clear();
+      const auto e = screen_extent(ws.camera, ws.view_aspect, render::view_bounds(whole, *ws.plan));
+      r.publish("instructions.device_in_view",
+                e.first.x >= -1.0f && e.first.y >= -1.0f && e.second.x <= 1.0f && e.second.y <= 1.0f);
+    }
+  } else {
+    const glm::mat4 model = glm::mat4(glm::vec4(0.001f, 0, 0, 0), glm::vec4(0, 0.001f, 0, 0),
+                                      glm::vec4(0, 0, 0.001f, 0), glm::vec4(0, 0, 0, 1));
+    pass.view = render::step_view(*ws.plan, ins, s.step, *s.layout, model);
+    pass.camera = step_camera(*ws.plan, ins, s.step, pass.view, s.yaw, s.pitch, ws.view_aspect);
+    pass.camera.distance /= s.zoom;
+    if (ScriptRegistry& r = script_registry(); r.active() && count > 0) {
+      // How much of the view the step's part and the part it plugs into fill (1 = the whole height or width).
+      render::DeviceView focus = pass.view;
+      const AssemblyStep& st = ins.steps[s.step];
+      for (size_t i = 0; i < focus.states.size(); ++i)
+        if (static_cast<int>(i) != st.part && static_cast<int>(i) != st.parent_part)
+          focus.states[i] = render::PartState::kHidden;
+      const auto e = screen_extent(pass.camera, ws.view_aspect, render::view_bounds(focus, *ws.plan));
+      r.publish("instructions.focus_fill",
+                static_cast<double>(std::max(e.second.x - e.first.x, e.second.y - e.first.y) / 2.0f));
+    }
+  }
+}
+
+}  // namespace
+
 void draw_instructions_panel(InstructionsPanelState& s, Workspace& ws) {
   if (ws.has_character() && morph_only(ws.rig())) {
     ImGui::TextWrapped("No device to assemble: this character has only blend shapes (no skin). Drive them in "
@@ -207,25 +282,7 @@ void draw_instructions_panel(InstructionsPanelState& s, Workspace& ws) {
     ImGui::EndListBox();
   }
 
-  // Export, as `tangible instructions` does.
-  if (s.export_dir.empty() || s.export_for != ws.rig().source_path) {
-    // Beside the user's character, or in the per-user folder for the bundled ones (app/output_location.h).
-    const std::filesystem::path src(ws.rig().source_path);
-    s.export_dir =
-        (std::filesystem::path(ws.output_folder()) / (src.stem().string() + "-instructions")).string();
-    s.export_for = ws.rig().source_path;
-    s.status.clear();
-  }
-  char buf[1024];
-  std::snprintf(buf, sizeof buf, "%s", s.export_dir.c_str());
-  if (ImGui::InputText("Folder", buf, sizeof buf)) s.export_dir = buf;
-  if (ImGui::Button("Export booklet")) {
-    auto r = export_instructions(
-        *ws.plan, &ws.rig(), std::filesystem::path(ws.rig().source_path).filename().string(), s.export_dir);
-    s.status = r ? "Wrote " + r->index_path + " (" + std::to_string(r->images) + " pictures)" : r.error();
-    ws.status_line = s.status;
-  }
-  if (!s.status.empty()) ImGui::TextWrapped("%s", s.status.c_str());
+  draw_instructions_export(s, ws);
   if (ScriptRegistry& r = script_registry(); r.active()) {
     r.publish("instructions.step", static_cast<double>(s.step + 1));
     r.publish(
@@ -235,51 +292,7 @@ void draw_instructions_panel(InstructionsPanelState& s, Workspace& ws) {
     r.publish("instructions.status", s.status);
   }
 
-  // The view for this frame.
-  InstructionsPass& pass = *s.pass;
-  pass.last_frame = ImGui::GetFrameCount();
-  pass.on_character = s.show_on_character;
-  if (s.show_on_character) {
-    const glm::mat4 model =
-        render::device_beside_character(*s.layout, ws.scene().bounds_min(), ws.scene().bounds_max());
-    pass.view = render::step_view(*ws.plan, ins, s.step, *s.layout, model);
-    // Lines for the parts shown so far (the highlighted one is drawn out of its outlet, its line too).
-    pass.view.links = render::bone_links(*pass.device, *s.layout, model, ws.rig(), &pass.view.states);
-    if (s.frame_on_character) {
-      // The character and the whole device beside it, in the 3D view's shape.
-      render::DeviceView whole = pass.view;
-      whole.states.clear();
-      const auto device = render::view_bounds(whole, *ws.plan);
-      ws.camera.frame(glm::min(device.first, ws.scene().bounds_min()),
-                      glm::max(device.second, ws.scene().bounds_max()), ws.view_aspect);
-      s.frame_on_character = false;
-    }
-    if (ScriptRegistry& r = script_registry(); r.active()) {
-      // Whether every part of the device is inside the 3D view (normalised device coordinates within +-1).
-      render::DeviceView whole = pass.view;
-      whole.states.clear();
-      const auto e = screen_extent(ws.camera, ws.view_aspect, render::view_bounds(whole, *ws.plan));
-      r.publish("instructions.device_in_view",
-                e.first.x >= -1.0f && e.first.y >= -1.0f && e.second.x <= 1.0f && e.second.y <= 1.0f);
-    }
-  } else {
-    const glm::mat4 model = glm::mat4(glm::vec4(0.001f, 0, 0, 0), glm::vec4(0, 0.001f, 0, 0),
-                                      glm::vec4(0, 0, 0.001f, 0), glm::vec4(0, 0, 0, 1));
-    pass.view = render::step_view(*ws.plan, ins, s.step, *s.layout, model);
-    pass.camera = step_camera(*ws.plan, ins, s.step, pass.view, s.yaw, s.pitch, ws.view_aspect);
-    pass.camera.distance /= s.zoom;
-    if (ScriptRegistry& r = script_registry(); r.active() && count > 0) {
-      // How much of the view the step's part and the part it plugs into fill (1 = the whole height or width).
-      render::DeviceView focus = pass.view;
-      const AssemblyStep& st = ins.steps[s.step];
-      for (size_t i = 0; i < focus.states.size(); ++i)
-        if (static_cast<int>(i) != st.part && static_cast<int>(i) != st.parent_part)
-          focus.states[i] = render::PartState::kHidden;
-      const auto e = screen_extent(pass.camera, ws.view_aspect, render::view_bounds(focus, *ws.plan));
-      r.publish("instructions.focus_fill",
-                static_cast<double>(std::max(e.second.x - e.first.x, e.second.y - e.first.y) / 2.0f));
-    }
-  }
+  update_instructions_view(s, ws, ins);
 }
 
 }  // namespace tangible::app

@@ -6,13 +6,12 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <numbers>
 
 #include "app/gui/layout_check.h"
 #include "app/gui/live_takes.h"
 #include "app/gui/live_widgets.h"
 #include "app/gui/ui_script.h"
-#include "app/live_session.h"
+#include "app/live_host.h"
 #include "app/part_names.h"
 #include "hw/device_description.h"
 #include "hw/device_simulator.h"
@@ -25,8 +24,6 @@
 namespace tangible::app {
 
 namespace {
-
-constexpr double kRadiansPerDegree = std::numbers::pi / 180.0;
 
 // What the parts table's columns mean (header and cell tooltips say the same).
 constexpr const char* kPartTip =
@@ -107,30 +104,18 @@ void rebuild_live(LivePanelState& s, Workspace& ws) {
     s.connect_error.clear();
   }
   if (new_character) {
-    s.recorder.reset();
-    s.journal.reset();
-    s.recovery_checked = false;
-    s.export_path[0] = 0;
+    s.doc = ws.doc();
     s.message.clear();
     s.selected_take = -1;
     s.playing = false;
     s.play_time = 0;
-    s.exported.clear();
     s.selected_part = -1;
+    s.export_path[0] = 0;
+    if (s.doc) std::snprintf(s.export_path, sizeof s.export_path, "%s", s.doc->export_path.c_str());
     if (!rig) return;
-    // Keys hold the morph weights too (the shown ones: a clip's, the mapping's, the sliders').
-    s.recorder =
-        std::make_unique<Recorder>(Recorder::for_skeleton(rig->skeleton, rig->mesh.morph_channel_count()));
-    const std::filesystem::path folder = ws.output_folder();
-    const std::string stem =
-        std::filesystem::path(rig->source_path.empty() ? "character" : rig->source_path).stem().string();
-    s.journal_path = (folder / (stem + ".takes.journal")).string();
-    std::snprintf(s.export_path, sizeof s.export_path, "%s",
-                  (folder / (stem + "-takes.glb")).string().c_str());
-    recover_takes_once(s);
   }
   if (!rig || !plan) return;
-  auto session = LiveSession::create(*rig, *plan, *s.recorder, live_session_options());
+  auto session = LiveSession::create(*rig, *plan, *s.recorder(), live_session_options());
   if (!session.ok()) {
     s.live_error = session.error();
     return;
@@ -138,9 +123,9 @@ void rebuild_live(LivePanelState& s, Workspace& ws) {
   s.session = std::move(session).value();
   // A character with blend shapes: joints plugged beside the plan are free joints for the mapping.
   s.session->set_accept_free_joints(rig->mesh.morph_channel_count() > 0);
-  s.session->journal_sink = [&s](std::vector<RecorderEvent> events) -> Status {
-    if (Status st = ensure_journal(s); !st) return st;
-    return s.journal ? s.journal->append(events) : Status{};
+  TakeLedger* ledger = &s.doc->takes;
+  s.session->journal_sink = [ledger](std::vector<RecorderEvent> events) -> Status {
+    return ledger->append(events);
   };
   s.virtual_angles.assign(parts, JointAngles{});
   // The virtual device starts in the plan's bind-pose angles.
@@ -341,59 +326,8 @@ void draw_parts(LivePanelState& s, Workspace& ws) {
   }
 }
 
-void draw_virtual_device(LivePanelState& s, Workspace& ws) {
-  if (s.source != LiveSource::kVirtual || !ws.plan || !s.session) return;
-  const Plan& plan = *ws.plan;
-  if (plan.parts.empty()) return;
-  const Skeleton* skeleton = &ws.rig().skeleton;
-  if (std::none_of(plan.parts.begin(), plan.parts.end(),
-                   [](const PlanPart& p) { return p.kind == PartKind::kJoint; })) {
-    ImGui::TextWrapped("Virtual device: the plan has no joint parts, nothing to pose.");
-    return;
-  }
-  ImGui::TextUnformatted("Virtual device: pose a joint part");
-  // The picker lists joint parts only and starts on the first one (never a splitter without sliders).
-  if (s.selected_part < 0 || s.selected_part >= (int)plan.parts.size() ||
-      plan.parts[s.selected_part].kind != PartKind::kJoint)
-    s.selected_part = first_joint_part(plan);
-  const std::string shown = part_display_name(plan, s.selected_part, skeleton);
-  if (ScriptRegistry& r = script_registry(); r.active()) r.publish("live.part_box", shown);
-  if (ImGui::BeginCombo("part", shown.c_str())) {
-    for (int i = 0; i < (int)plan.parts.size(); ++i)
-      if (plan.parts[i].kind == PartKind::kJoint &&
-          ImGui::Selectable(part_display_name(plan, i, skeleton).c_str(), i == s.selected_part))
-        s.selected_part = i;
-    ImGui::EndCombo();
-  }
-  if (plan.parts[s.selected_part].kind == PartKind::kJoint) {
-    JointAngles& a = s.virtual_angles[s.selected_part];
-    float deg[4] = {float(a.twist1 / kRadiansPerDegree), float(a.bend_a / kRadiansPerDegree),
-                    float(a.bend_b / kRadiansPerDegree), float(a.twist2 / kRadiansPerDegree)};
-    const char* names[4] = {"twist 1", "bend a", "bend b", "twist 2"};
-    for (int k = 0; k < 4; ++k)
-      ImGui::SliderFloat(names[k], &deg[k], k == 1 || k == 2 ? -120.f : -180.f,
-                         k == 1 || k == 2 ? 120.f : 180.f, "%.1f deg");
-    a = {deg[0] * kRadiansPerDegree, deg[1] * kRadiansPerDegree, deg[2] * kRadiansPerDegree,
-         deg[3] * kRadiansPerDegree};
-    if (ImGui::Button("Straighten part")) a = {};
-  }
-}
-
-void draw_root_placement(LivePanelState& s) {
-  ImGui::Separator();
-  ImGui::TextWrapped("Root placement (the device senses only local rotations)");
-  ImGui::DragFloat3("position", s.root_position, 0.01f);
-  ImGui::SliderFloat("turn", &s.root_yaw_degrees, -180, 180, "%.0f deg");
-  if (s.session) {
-    Trs placement;
-    placement.translation = Eigen::Vector3d(s.root_position[0], s.root_position[1], s.root_position[2]);
-    placement.rotation = Eigen::AngleAxisd(s.root_yaw_degrees * kRadiansPerDegree, Eigen::Vector3d::UnitY());
-    s.session->set_root_placement(placement);
-  }
-}
-
 void draw_recording(LivePanelState& s, Workspace& ws) {
-  if (!s.recorder) return;
+  if (!s.recorder()) return;
   draw_root_placement(s);
   ImGui::Separator();
   draw_takes(s, ws);
@@ -431,7 +365,7 @@ void draw_live_panel(LivePanelState& s, Workspace& ws) {
   }
   if (!ws.has_character()) {
     ImGui::TextDisabled("Open a character first.");
-  } else if (morph_only(ws.rig()) && !s.recorder) {
+  } else if (morph_only(ws.rig()) && !s.recorder()) {
     ImGui::TextDisabled("No recorder for this character.");
   } else {
     if (morph_only(ws.rig()))
@@ -484,7 +418,7 @@ void update_live(LivePanelState& s, Workspace& ws, double dt) {
   ws.blend_shapes.free_joints = session.free_joint_angles();
 
   // Playback of the selected take wins over live input when playing or scrubbed (not while recording).
-  Recorder& rec = *s.recorder;
+  Recorder& rec = *s.recorder();
   const Take* sel = rec.find_take(s.selected_take);
   if (sel && !rec.recording() && !sel->keys.empty() && (s.playing || !live_input)) {
     if (s.playing) {

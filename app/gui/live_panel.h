@@ -2,12 +2,11 @@
 // link quality, automatic binding against the plan (differences in words), Calibrate, the virtual device
 // (four angle sliders per joint part), root placement, recording (key / continuous takes, journaled), the
 // take list (rename, delete, delete key, scrub with the take's gaps, play) and Export as glTF. The device,
-// binding, live pose, recorder and journal run in core's LiveSession (core/live/live_session.h), the same
-// step `tangible record` drives; this state holds what the panel shows and the connection.
-// Hook-up in the window (after Workspace::update):
-//   static LivePanelState live;                       // one per window
-//   if (ImGui::BeginTabItem("Live")) { draw_live_panel(live, ws); ImGui::EndTabItem(); }
-//   update_live(live, ws, dt);                        // every frame, after ws.update(dt): poses the scene
+// binding and live pose run in core's LiveSession (core/live/live_session.h), the same step `tangible record`
+// drives; the takes, their journal and the export are the document's (app/model/document.h, take_ledger.h,
+// session_export.h). This state holds what the panel shows and the connection, and is rebuilt for every
+// character. The window (gui_app.cpp) owns one in its UiState, draws it in the Live tab (panels.h) and calls
+// update_live every frame after Workspace::update.
 #pragma once
 
 #include <map>
@@ -19,6 +18,7 @@
 #include "core/device/joint_angles.h"
 #include "core/live/live_session.h"
 #include "core/live/recorder.h"
+#include "app/model/document.h"
 
 namespace tangible::hw {
 class SerialReader;
@@ -54,10 +54,9 @@ struct LivePanelState {
   // A character with only blend shapes has no plan to reduce: its live session runs on this one, with no
   // parts, so that every joint part plugged in is a free joint for the blend-shape mapping.
   Plan blend_shapes_plan;
-  std::unique_ptr<Recorder> recorder;    // the character's takes (also edited by the puppet panel)
-  std::unique_ptr<LiveSession> session;  // device -> pose -> recorder -> journal
-  std::unique_ptr<io::TakeJournalWriter> journal;
-  std::string journal_path;
+  Document* doc = nullptr;                // the document of built_rig (its takes: recorder and journal)
+  Recorder* recorder() const { return doc ? &doc->takes.recorder() : nullptr; }
+  std::unique_ptr<LiveSession> session;  // device -> pose -> the document's recorder -> journal
   std::string live_error;
 
   // UI.
@@ -75,11 +74,8 @@ struct LivePanelState {
   bool playing = false;
   double play_time = 0.0;
   char rename_buffer[128] = {};
-  char export_path[512] = {};
-  float reduce_tolerance = static_cast<float>(kDefaultKeyToleranceDegrees);  // degrees, 0 = every key
-  std::string message;                                                       // last action's outcome
-  bool recovery_checked = false;
-  std::map<int, size_t> exported;  // take id -> its key count at the last successful export
+  char export_path[512] = {};  // the field's text: the document's export_path
+  std::string message;         // last action's outcome
 };
 
 void draw_live_panel(LivePanelState& state, Workspace& ws);
@@ -89,12 +85,5 @@ void update_live(LivePanelState& state, Workspace& ws, double dt_seconds);
 
 // Why Record take cannot start now ("" when it can).
 std::string record_blocked_reason(const LivePanelState& state, const Workspace& ws);
-// Takes recorded or changed since the last successful export (0 = nothing to lose).
-int unexported_take_count(const LivePanelState& state);
-// The unsaved-work question's Discard: forgets every take and deletes the character's journal, so that
-// opening the character again recovers nothing (a crash, with no answer, leaves the journal to recover).
-void discard_takes(LivePanelState& state);
-// Exports every take to state.export_path (as the Export button does); false + `message` on failure.
-bool export_all_takes(LivePanelState& state, Workspace& ws, std::string* message);
 
 }  // namespace tangible::app

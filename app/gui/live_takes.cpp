@@ -7,9 +7,9 @@
 #include <filesystem>
 
 #include "app/gui/live_widgets.h"
-#include "app/gui/take_journal_recovery.h"
+#include "app/gui/document_actions.h"
 #include "app/gui/ui_script.h"
-#include "app/live_session.h"
+#include "app/live_host.h"
 #include "hw/serial_reader.h"
 #include "io/gltf_animation_export.h"
 #include "io/take_journal.h"
@@ -18,45 +18,17 @@ namespace tangible::app {
 
 double device_clock(const LivePanelState& s) { return s.reader ? s.reader->clock() : s.clock; }
 
-Status ensure_journal(LivePanelState& s) {
-  if (s.journal || s.journal_path.empty() || !s.recorder) return {};
-  std::error_code ec;
-  std::filesystem::create_directories(std::filesystem::path(s.journal_path).parent_path(), ec);
-  auto w = io::TakeJournalWriter::create(s.journal_path, s.recorder->joint_count(), s.recorder->root_count(),
-                                         s.recorder->snapshot());
-  if (!w.ok()) return Error{w.error()};
-  s.journal = std::make_unique<io::TakeJournalWriter>(std::move(w.value()));
-  s.recorder->drain_events();  // the snapshot holds them
-  return {};
-}
-
-// Hands the recorder's pending events to the journal (edits outside a live take: keys, renames).
+// Hands the recorder's pending events to the document's journal (edits outside a live take: keys, renames).
 void flush_journal(LivePanelState& s) {
-  if (!s.recorder || !s.recorder->has_pending_events()) return;
-  if (Status st = ensure_journal(s); !st) {
-    s.message = st.error();
-    return;
-  }
-  if (s.journal)
-    if (Status st = s.journal->append(s.recorder->drain_events()); !st) s.message = st.error();
-}
-
-// The takes a crashed session left in this character's journal (once per character).
-void recover_takes_once(LivePanelState& s) {
-  if (s.recovery_checked || !s.recorder) return;
-  s.recovery_checked = true;
-  auto n = recover_journal_takes(*s.recorder, s.journal_path);
-  if (!n.ok())
-    s.message = n.error();
-  else if (*n > 0)
-    s.message = "recovered " + std::to_string(*n) + " take(s) from " + s.journal_path;
+  if (!s.doc) return;
+  if (Status st = s.doc->takes.flush(); !st) s.message = st.error();
 }
 
 namespace {
 
 // Record take / Key / Stop.
 void draw_record_buttons(LivePanelState& s, Workspace& ws) {
-  Recorder& rec = *s.recorder;
+  Recorder& rec = *s.recorder();
   const Take* current = rec.recording() ? rec.find_take(rec.current_take()) : nullptr;
   if (rec.recording()) {
     ImGui::TextColored(ImVec4(1, 0.3f, 0.3f, 1), "REC %.1f s, %zu keys", current ? current->duration() : 0.0,
@@ -153,7 +125,7 @@ void draw_take_timeline(LivePanelState& s, const Take& take) {
 }
 
 void draw_take_list(LivePanelState& s) {
-  Recorder& rec = *s.recorder;
+  Recorder& rec = *s.recorder();
   ImGui::TextUnformatted("Takes");
   for (const Take& t : rec.takes()) {
     char label[200];
@@ -188,26 +160,26 @@ void draw_take_list(LivePanelState& s) {
     }
   }
   if (ImGui::Button("Delete take")) {
-    (void)rec.delete_take(sel->id);
+    if (const Status st = rec.delete_take(sel->id); !st) s.message = st.error();
     s.selected_take = -1;
   }
 }
 
 void draw_export(LivePanelState& s, Workspace& ws) {
   ImGui::Separator();
-  ImGui::InputText("export to", s.export_path, sizeof s.export_path);
+  Document& doc = *s.doc;
+  std::snprintf(s.export_path, sizeof s.export_path, "%s", doc.export_path.c_str());
+  if (ImGui::InputText("export to", s.export_path, sizeof s.export_path)) doc.export_path = s.export_path;
   item_tooltip(s.export_path);  // the whole path: the field shows its start only
-  ImGui::SliderFloat("key reduction", &s.reduce_tolerance, 0.0f, 2.0f,
-                     s.reduce_tolerance > 0 ? "%.2f deg" : "off: every key");
+  ImGui::SliderFloat("key reduction", &doc.export_tolerance_degrees, 0.0f, 2.0f,
+                     doc.export_tolerance_degrees > 0 ? "%.2f deg" : "off: every key");
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip(
         "Keys that linear interpolation between the kept keys reproduces within this many degrees are\n"
         "dropped (default %.2f: the driven bones stay within 0.5 degrees of the plan). 0 keeps every key.",
         kDefaultKeyToleranceDegrees);
-  if (ImGui::Button("Export takes as glTF") && ws.has_character()) {
-    std::string message;
-    export_all_takes(s, ws, &message);
-    s.message = message;
+  if (ImGui::Button("Export takes as glTF")) {
+    s.message = export_document(ws);  // File > Export
   }
 }
 
@@ -218,65 +190,6 @@ void draw_takes(LivePanelState& s, Workspace& ws) {
   draw_take_list(s);
   draw_export(s, ws);
   flush_journal(s);
-}
-
-void discard_takes(LivePanelState& s) {
-  if (!s.recorder) return;
-  if (Status st = discard_journal_takes(*s.recorder, s.journal, s.journal_path); !st) s.message = st.error();
-  s.exported.clear();
-  s.selected_take = -1;
-  s.playing = false;
-}
-
-int unexported_take_count(const LivePanelState& s) {
-  if (!s.recorder) return 0;
-  int n = 0;
-  for (const Take& t : s.recorder->takes()) {
-    auto it = s.exported.find(t.id);
-    n += it == s.exported.end() || it->second != t.keys.size();
-  }
-  return n;
-}
-
-bool export_all_takes(LivePanelState& s, Workspace& ws, std::string* message) {
-  if (!ws.has_character() || !s.recorder) {
-    *message = "no character open: nothing to export";
-    return false;
-  }
-  std::vector<Take> takes;
-  std::string skipped;
-  for (const Take& t : s.recorder->takes()) {
-    if (t.keys.empty())
-      skipped += (skipped.empty() ? "" : ", ") + ("'" + t.name + "'");
-    else if (s.recorder->recording() && t.id == s.recorder->current_take())
-      skipped += (skipped.empty() ? "" : ", ") + ("'" + t.name + "' (still recording)");
-    else
-      takes.push_back(t);
-  }
-  if (takes.empty()) {
-    *message = skipped.empty() ? "no takes to export" : "nothing exported: no keys in " + skipped;
-    return false;
-  }
-  io::AnimationExportOptions opt;
-  opt.reduction_tolerance_degrees = s.reduce_tolerance;
-  std::error_code ec;
-  std::filesystem::create_directories(std::filesystem::path(s.export_path).parent_path(), ec);
-  auto r = io::export_gltf_with_takes(ws.rig(), takes, s.export_path, opt);
-  if (!r.ok()) {
-    *message = r.error();
-    return false;
-  }
-  for (const Take& t : takes) s.exported[t.id] = t.keys.size();
-  char text[160];
-  std::snprintf(text, sizeof text, "exported %zu take(s), %lld of %lld keys", takes.size(), r->keys_written,
-                r->keys_recorded);
-  *message = std::string(text) + " to " + s.export_path;
-  if (!r->repairs.empty())
-    *message += "; repaired " + std::to_string(r->repairs.size()) + " thing(s) of the source: " + r->repairs[0] +
-                (r->repairs.size() > 1 ? ", ..." : "");
-  if (!r->decompressed.empty()) *message += "; " + r->decompressed;
-  if (!skipped.empty()) *message += "; not exported (no keys): " + skipped;
-  return true;
 }
 
 }  // namespace tangible::app

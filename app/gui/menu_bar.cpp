@@ -9,6 +9,7 @@
 #include <filesystem>
 
 #include "app/assets_dir.h"
+#include "app/gui/document_actions.h"
 #include "app/gui/panels.h"
 #include "app/gui/ui_script.h"
 #include "app/version.h"
@@ -18,16 +19,6 @@ namespace tangible::app {
 namespace {
 
 constexpr int kKeyF1 = 290;  // GLFW_KEY_F1
-
-// unexported_take_count, export_all_takes and discard_takes: app/gui/live_panel.h.
-
-UnsavedWork unsaved_work(const Workspace& ws, const UiState& ui) {
-  UnsavedWork w;
-  w.plan = ws.plan.has_value() && ws.plan_unsaved;
-  w.mapping = ws.has_character() && ws.blend_shapes.unsaved;
-  w.takes = unexported_take_count(ui.live);
-  return w;
-}
 
 void run_action(Workspace& ws, UiState& ui, GuardedAction action, const std::string& path) {
   switch (action) {
@@ -72,7 +63,8 @@ void unsaved_question(Workspace& ws, UiState& ui) {
   ImGui::PushTextWrapPos(0.0f);
   ImGui::Text("%s: %s would be lost.", action_words(guard.pending()), guard.work().describe().c_str());
   if (guard.work().plan) ImGui::TextDisabled("Save writes the project to %s", ws.project_path().c_str());
-  if (guard.work().takes > 0) ImGui::TextDisabled("Save exports the takes as set in the Live tab.");
+  if (guard.work().takes > 0 && ws.doc())
+    ImGui::TextDisabled("Save exports the takes to %s (File > Export).", ws.doc()->export_path.c_str());
   if (!guard.save_error().empty())
     ImGui::TextColored(ImVec4(1, 0.45f, 0.35f, 1), "Not saved: %s", guard.save_error().c_str());
   ImGui::PopTextWrapPos();
@@ -83,13 +75,16 @@ void unsaved_question(Workspace& ws, UiState& ui) {
     std::string error;
     bool ok = true;
     if (guard.work().project() && !ws.save_project()) ok = false, error = ws.save_feedback;
-    if (ok && guard.work().takes > 0 && !export_all_takes(ui.live, ws, &error)) ok = false;
+    if (ok && guard.work().takes > 0) {
+      error = export_document(ws);
+      ok = last_export_ok(ws);
+    }
     run = guard.saved(ok, error);
     close = ok;
   }
   ImGui::SameLine();
   if (ImGui::Button("Discard")) {
-    if (guard.work().takes > 0) discard_takes(ui.live);  // else the journal brings them back on reopening
+    if (guard.work().takes > 0) discard_document_takes(ws);  // else the journal brings them back on reopening
     run = guard.discard(), close = true;
   }
   ImGui::SameLine();
@@ -117,6 +112,7 @@ void help_windows(UiState& ui) {
           {"Ctrl+N", "New: close the character"},
           {"Ctrl+O", "Open a character or project"},
           {"Ctrl+S", "Save the project"},
+          {"Ctrl+E", "Export the character with every take (File > Export)"},
           {"Ctrl+Q", "Quit"},
           {"F", "Frame the character in the 3D view"},
           {"Arrow keys", "Orbit the 3D view"},
@@ -176,7 +172,7 @@ void help_windows(UiState& ui) {
 }  // namespace
 
 void request_action(Workspace& ws, UiState& ui, GuardedAction action, const std::string& path) {
-  run_action(ws, ui, ui.guard.request(action, path, unsaved_work(ws, ui)), path);
+  run_action(ws, ui, ui.guard.request(action, path, unsaved_work(ws)), path);
 }
 
 void draw_menu_bar(Workspace& ws, UiState& ui) {
@@ -199,6 +195,7 @@ void draw_menu_bar(Workspace& ws, UiState& ui) {
       }
       ImGui::Separator();
       if (ImGui::MenuItem("Save project", "Ctrl+S", false, ws.has_character())) ws.save_project();
+      if (ImGui::MenuItem("Export", "Ctrl+E", false, ws.has_character())) export_document(ws);
       ImGui::Separator();
       if (ImGui::MenuItem("Quit", "Ctrl+Q")) request_action(ws, ui, GuardedAction::kQuit);
       ImGui::EndMenu();
@@ -238,6 +235,7 @@ void draw_menu_bar(Workspace& ws, UiState& ui) {
   const ImGuiIO& io = ImGui::GetIO();
   if (!io.WantTextInput && io.KeyCtrl && ImGui::IsKeyPressed('O')) open_browser = true;
   if (!io.WantTextInput && io.KeyCtrl && ImGui::IsKeyPressed('S') && ws.has_character()) ws.save_project();
+  if (!io.WantTextInput && io.KeyCtrl && ImGui::IsKeyPressed('E') && ws.has_character()) export_document(ws);
   if (!io.WantTextInput && io.KeyCtrl && ImGui::IsKeyPressed('N') && ws.has_character())
     request_action(ws, ui, GuardedAction::kNew);
   if (!io.WantTextInput && io.KeyCtrl && ImGui::IsKeyPressed('Q'))
@@ -267,6 +265,8 @@ void draw_menu_bar(Workspace& ws, UiState& ui) {
     r.publish("window.font_pixels", static_cast<double>(ImGui::GetFontSize()));
     r.publish("window.project_path", ws.project_path());
     r.publish("window.plan_unsaved", ws.plan_unsaved);
+    r.publish("window.unexported_takes", static_cast<double>(unsaved_work(ws).takes));
+    r.publish("window.export_path", ws.doc() ? ws.doc()->export_path : std::string());
   }
 }
 

@@ -2,11 +2,14 @@
 // and changes it only through its fields and actions.
 #pragma once
 
+#include <optional>
+
 #include "app/gui/blend_shapes_panel.h"
 #include "app/gui/file_browser.h"
 #include "app/gui/instructions_panel.h"
 #include "app/gui/live_panel.h"
 #include "app/gui/puppet_panel.h"
+#include "app/gui/tabs.h"
 #include "app/gui/unsaved_work.h"
 #include "app/gui/workspace.h"
 
@@ -24,8 +27,7 @@ struct UiState {
   bool show_shortcuts = false, show_guide = false, show_about = false;  // Help windows
   std::string guide_message;
   float ui_scale = 1.0f;  // content scale (high-DPI) times --ui-scale
-  int select_tab = -1;    // 0 Inspect, 1 Kit, 2 Reduce, 3 Instructions, 4 Live, 5 Pose, 6 Blend shapes:
-                          // selected next frame
+  std::optional<Tab> select_tab;  // selected next frame (tabs.h)
   InstructionsPanelState instructions;  // owns GL resources: destroyed with the UiState, before the context
   LivePanelState live;
   PuppetPanelState puppet;  // Pose tab (puppet_panel.h)

@@ -5,14 +5,15 @@
 // diamond at every effector (the tip of a device chain, core/live/puppet_effectors.h; drag: the chain reaches
 // in the view plane; right-click: pin/unpin, pinned ones are red), and a white ring at the root (drag: move
 // in the view plane; Shift+drag: turn about the vertical). Ctrl+Z / Ctrl+Shift+Z undo and redo every pose and
-// key edit; K sets a key at the current time. Keys go into a keyframe take of the live panel's recorder
-// (LivePanelState::recorder), where the sliders' and the device's keys land too; export is the live panel's
-// (or this tab's Export button, the same io::export_gltf_with_takes).
+// key edit; K sets a key at the current time. Keys go into a keyframe take of the document's recorder
+// (app/model/document.h), where the Live tab's sliders' and device's keys land too; this tab's Export button
+// is File > Export (app/model/session_export.h).
 //
 // Script hooks (app/gui/ui_script.h): points "J3 wing_upper_R" (rotate handles), "tip J5 foot_L" (effectors),
 // "root"; values puppet.*; actions puppet.pin, puppet.unpin, puppet.time, puppet.export (see the .cpp).
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -23,11 +24,9 @@
 
 namespace tangible::app {
 
-struct LivePanelState;
-
 struct PuppetPanelState {
   // What the session was built for (rebuilt when the rig or plan changes).
-  const Rig* built_rig = nullptr;
+  std::shared_ptr<const Rig> built_rig;  // held: a new character never has the old one's address
   const Plan* built_plan = nullptr;
   size_t built_plan_parts = 0;
   std::optional<PuppetSession> session;
@@ -50,28 +49,15 @@ struct PuppetPanelState {
   double last_reach_error = 0.0;             // |effector - target| / D at the end of the last reach
   int hovered_kind = 0, hovered_index = -1;  // 1 rotate, 2 effector, 3 root
 
-  // Keyframes.
-  int take_id = -1;       // keyframe take being edited (in the live panel's recorder)
-  double time = 0.0;      // seconds: the cursor
-  double key_step = 0.5;  // seconds the cursor moves after K
+  // Playback of the document's keyframe take (its cursor, keys and undo history are the document's:
+  // Document::keys, Document::undo, app/model/key_edits.h).
   bool playing = false;
   bool loop = true;
-  int selected_key = -1;
   float move_to = 0.0f;  // "Move key to" field
-  char export_path[512] = {};
-  std::string message;
-
-  // Undo order across pose edits (session) and key edits (take keys before the edit).
-  struct KeyEdit {
-    int take_id = -1;
-    std::vector<TakeKey> keys;
-  };
-  std::vector<char> undo_kinds, redo_kinds;  // 'p' pose (PuppetSession's stack), 'k' keys (below)
-  std::vector<KeyEdit> key_undo, key_redo;
 };
 
 // Draws the tab (and, over the 3D view, the handles) and handles the mouse and keys; poses the scene.
-void draw_puppet_panel(PuppetPanelState& state, LivePanelState& live, Workspace& ws, float side_panel_width,
-                       float timeline_height, float ui_scale, double dt_seconds);
+void draw_puppet_panel(PuppetPanelState& state, Workspace& ws, float side_panel_width, float timeline_height,
+                       float ui_scale, double dt_seconds);
 
 }  // namespace tangible::app

@@ -220,7 +220,7 @@ void draw_reduce_tab(Workspace& ws, UiState& ui) {
     // No skin: no bone to drive, nothing to reduce (issue 18's morph mode).
     ImGui::TextWrapped("Nothing to reduce: this character has only blend shapes (morph targets, no skin). Map "
                        "joints or sliders to them in the Blend shapes tab.");
-    if (ImGui::Button("Open Blend shapes")) ui.select_tab = 6;
+    if (ImGui::Button("Open Blend shapes")) ui.select_tab = Tab::kBlendShapes;
     if (ScriptRegistry& r = script_registry(); r.active()) r.publish("reduce.morph_only", true);
     return;
   }

@@ -6,8 +6,52 @@
 
 #include "app/gui/layout_check.h"
 #include "app/gui/panels.h"
+#include "app/gui/tabs.h"
 
 namespace tangible::app {
+
+namespace {
+
+// One tab: its label, its --tab word, what draws it and when it is offered (null: always).
+struct TabSpec {
+  Tab tab;
+  const char* label;
+  const char* option;
+  void (*draw)(Workspace&, UiState&);
+  bool (*offered)(const Workspace&);
+};
+
+void draw_instructions_tab(Workspace& ws, UiState& ui) { draw_instructions_panel(ui.instructions, ws); }
+void draw_live_tab(Workspace& ws, UiState& ui) { draw_live_panel(ui.live, ws); }
+void draw_pose_tab(Workspace& ws, UiState& ui) {
+  draw_puppet_panel(ui.puppet, ws, ui.side_panel_width, ui.timeline_height, ui.ui_scale,
+                    ImGui::GetIO().DeltaTime);
+}
+void draw_blend_shapes_tab(Workspace& ws, UiState& ui) { draw_blend_shapes_panel(ui.blend_shapes, ws); }
+
+constexpr TabSpec kTabTable[] = {
+    {Tab::kInspect, "Inspect", "inspect", draw_inspect_tab, nullptr},
+    {Tab::kKit, "Kit", "kit", draw_kit_tab, nullptr},
+    {Tab::kReduce, "Reduce", "reduce", draw_reduce_tab, nullptr},
+    {Tab::kInstructions, "Instructions", "instructions", draw_instructions_tab, nullptr},
+    {Tab::kLive, "Live", "live", draw_live_tab, nullptr},
+    {Tab::kPose, "Pose", "pose", draw_pose_tab, nullptr},
+    {Tab::kBlendShapes, "Blend shapes", "blend", draw_blend_shapes_tab, blend_shapes_tab_wanted},
+};
+
+}  // namespace
+
+std::vector<std::string> tab_option_words() {
+  std::vector<std::string> words;
+  for (const TabSpec& t : kTabTable) words.push_back(t.option);
+  return words;
+}
+
+std::optional<Tab> tab_from_option(const std::string& word) {
+  for (const TabSpec& t : kTabTable)
+    if (word == t.option) return t.tab;
+  return std::nullopt;
+}
 
 void draw_side_panel(Workspace& ws, UiState& ui) {
   const ImGuiViewport* vp = ImGui::GetMainViewport();
@@ -36,48 +80,20 @@ void draw_side_panel(Workspace& ws, UiState& ui) {
   } else if (ImGui::BeginTabBar("steps", ImGuiTabBarFlags_FittingPolicyResizeDown)) {
     if (ui.tabs_for != ws.rig_ptr()) {
       ui.tabs_for = ws.rig_ptr();  // held: a new character never has the old one's address
-      if (morph_only(ws.rig())) ui.select_tab = 6;
+      if (morph_only(ws.rig())) ui.select_tab = Tab::kBlendShapes;
     }
     const char* drawn = "";
-    if (ImGui::BeginTabItem("Inspect", nullptr, ui.select_tab == 0 ? ImGuiTabItemFlags_SetSelected : 0)) {
-      draw_inspect_tab(ws, ui);
-      drawn = "Inspect";
-      ImGui::EndTabItem();
-    }
-    if (ImGui::BeginTabItem("Kit", nullptr, ui.select_tab == 1 ? ImGuiTabItemFlags_SetSelected : 0)) {
-      draw_kit_tab(ws, ui);
-      drawn = "Kit";
-      ImGui::EndTabItem();
-    }
-    if (ImGui::BeginTabItem("Reduce", nullptr, ui.select_tab == 2 ? ImGuiTabItemFlags_SetSelected : 0)) {
-      draw_reduce_tab(ws, ui);
-      drawn = "Reduce";
-      ImGui::EndTabItem();
-    }
-    if (ImGui::BeginTabItem("Instructions", nullptr, ui.select_tab == 3 ? ImGuiTabItemFlags_SetSelected : 0)) {
-      draw_instructions_panel(ui.instructions, ws);
-      drawn = "Instructions";
-      ImGui::EndTabItem();
-    }
-    if (ImGui::BeginTabItem("Live", nullptr, ui.select_tab == 4 ? ImGuiTabItemFlags_SetSelected : 0)) {
-      draw_live_panel(ui.live, ws);
-      drawn = "Live";
-      ImGui::EndTabItem();
-    }
-    if (ImGui::BeginTabItem("Pose", nullptr, ui.select_tab == 5 ? ImGuiTabItemFlags_SetSelected : 0)) {
-      draw_puppet_panel(ui.puppet, ui.live, ws, ui.side_panel_width, ui.timeline_height, ui.ui_scale,
-                        ImGui::GetIO().DeltaTime);
-      drawn = "Pose";
-      ImGui::EndTabItem();
-    }
-    if (blend_shapes_tab_wanted(ws) &&
-        ImGui::BeginTabItem("Blend shapes", nullptr, ui.select_tab == 6 ? ImGuiTabItemFlags_SetSelected : 0)) {
-      draw_blend_shapes_panel(ui.blend_shapes, ws);
-      drawn = "Blend shapes";
-      ImGui::EndTabItem();
+    for (const TabSpec& t : kTabTable) {
+      if (t.offered && !t.offered(ws)) continue;
+      const ImGuiTabItemFlags flags = ui.select_tab == t.tab ? ImGuiTabItemFlags_SetSelected : 0;
+      if (ImGui::BeginTabItem(t.label, nullptr, flags)) {
+        t.draw(ws, ui);
+        drawn = t.label;
+        ImGui::EndTabItem();
+      }
     }
     ImGui::EndTabBar();
-    ui.select_tab = -1;
+    ui.select_tab.reset();
     layout_check_window(std::string("side panel/") + drawn);
   }
   ImGui::End();

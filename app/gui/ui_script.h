@@ -1,9 +1,11 @@
 // Scripted input for the window (`tangible FILE --script ACTIONS.txt`): a file of actions, one a line, that
 // click widgets by their ImGui label, drag in the 3D view (from pixels or from a named handle), press keys,
 // wait for frames or the reduction, take screenshots, dump a JSON probe of the state and check it (`expect`).
-// The syntax of every action is in /work/team/harness.md and app/gui/README.md ("Test hooks").
+// The syntax of every action is in app/gui/README.md ("Test hooks"); the verbs are one table
+// (ui_script_verbs.cpp: name, word counts, what one frame of it does).
 //
-// Sections: ScriptValue -> ScriptRegistry (what panels publish) -> UiScript (the runner the loop calls).
+// Sections: ScriptValue -> ScriptRegistry (what panels publish) -> UiScript (the runner the loop calls; its
+// state and verbs in ui_script_state.h).
 //
 // Panels publish what tests may read or do, by name, through script_registry():
 //   script_registry().publish("puppet.reach_error", err);               // a value, refreshed every frame

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "app/gui/ui_script.h"
+#include "app/gui/ui_script_state.h"
 
 namespace tangible::app {
 
@@ -41,21 +42,6 @@ Result<std::vector<std::string>> split_script_line(const std::string& line) {
   return words;
 }
 
-namespace {
-
-// Verb -> (minimum, maximum) number of words after it (-1 = any).
-struct ScriptVerbSpec {
-  const char* verb;
-  int min_words, max_words;
-};
-constexpr ScriptVerbSpec kScriptVerbs[] = {
-    {"click", 1, 2},      {"hover", 1, 1},   {"drag", 2, 5},   {"move", 1, 1},     {"scroll", 2, 2},
-    {"key", 1, -1},       {"type", 1, 1},    {"wait", 1, 1},   {"wait_job", 0, 1}, {"wait_until", 3, 5},
-    {"screenshot", 1, 1}, {"probe", 1, 1},   {"expect", 2, 4}, {"save", 3, 3},     {"action", 1, -1},
-    {"echo", 0, -1},      {"timeout", 1, 1},
-};
-
-}  // namespace
 
 Result<std::vector<ScriptStep>> parse_script(const std::string& text, const std::string& file) {
   std::vector<ScriptStep> steps;
@@ -72,9 +58,9 @@ Result<std::vector<ScriptStep>> parse_script(const std::string& text, const std:
     step.verb = words->front();
     step.words.assign(words->begin() + 1, words->end());
     step.text = line;
-    const auto* spec = std::find_if(std::begin(kScriptVerbs), std::end(kScriptVerbs),
-                                    [&](const ScriptVerbSpec& s) { return step.verb == s.verb; });
-    if (spec == std::end(kScriptVerbs))
+    // The verbs' one table (ui_script_verbs.cpp): name, word counts, what it does.
+    const ui_script_detail::ScriptVerb* spec = ui_script_detail::find_script_verb(step.verb);
+    if (!spec)
       return Error(file + ":" + std::to_string(number) + ": unknown action '" + step.verb + "'");
     const int n = static_cast<int>(step.words.size());
     if (n < spec->min_words || (spec->max_words >= 0 && n > spec->max_words))

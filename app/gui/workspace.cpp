@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "app/assets_dir.h"
+#include "app/model/plan_load.h"
 #include "app/output_location.h"
 #include "core/rig/clip_sampling.h"
 #include "core/rig/forward_kinematics.h"
@@ -105,6 +106,7 @@ void Workspace::close() {
   }
   if (scene_) scene_->remove_from(renderer);
   scene_.reset();
+  doc_.reset();
   rig_.reset();
   clear_plan_state();
   load_error.clear();
@@ -115,7 +117,8 @@ void Workspace::close() {
   status_line = "closed: open a character to start";
 }
 
-bool Workspace::open_character(const std::string& path, const std::vector<std::string>* sample_clips) {
+bool Workspace::open_character(const std::string& path, const std::vector<std::string>* sample_clips,
+                               const std::string& opened_from) {
   if (job.running()) {
     load_error = "a reduction is running: cancel it before opening another character";
     return false;
@@ -151,6 +154,10 @@ bool Workspace::open_character(const std::string& path, const std::vector<std::s
   frame_camera();
   recent.add(path);
   status_line = "opened " + fs::path(path).filename().string();
+  // The character's document: its takes (with what a crashed session left in its journal), keys, undo
+  // history and export path, in the folder of the file opened.
+  doc_ = document_for(rig_, opened_from.empty() ? path : opened_from);
+  if (!doc_->message.empty()) status_line += "; " + doc_->message;
   update(0.0);
   return true;
 }
@@ -162,7 +169,7 @@ bool Workspace::open_project(const std::string& path) {
     return false;
   }
   const std::string character = io::resolve_project_path(path, project->character);
-  if (!open_character(character, &project->sample_clips)) {
+  if (!open_character(character, &project->sample_clips, path)) {
     load_error = path + ": " + load_error;
     return false;
   }
@@ -174,22 +181,17 @@ bool Workspace::open_project(const std::string& path) {
     for (size_t i = 0; i < shipped_kits.size(); ++i)
       if (shipped_kits[i].name == project->kit_source) kit_index = static_cast<int>(i);
   }
+  std::vector<std::string> warnings;
   if (!project->plan.empty()) {
-    const std::string plan_file = io::resolve_project_path(path, project->plan);
-    auto p = io::read_plan(plan_file);
-    if (!p) {
-      load_error = p.error();
+    auto loaded = load_plan_for(*rig_, io::resolve_project_path(path, project->plan));
+    if (!loaded) {
+      load_error = loaded.error();
     } else {
-      bool fits = true;
-      for (const PlanPart& part : p->parts) fits = fits && part.joint < rig_->skeleton.joint_count();
-      if (fits) {
-        plan = std::move(p.value());
-        apply_plan_marks();
-        curve = project->curve;
-        reduction_seconds = project->reduction_seconds > 0 ? project->reduction_seconds : plan->timings.total_seconds;
-      } else {
-        load_error = plan_file + ": the plan names joints this character does not have";
-      }
+      plan = std::move(loaded->plan);
+      warnings = loaded->report.warnings;
+      apply_plan_marks();
+      curve = project->curve;
+      reduction_seconds = project->reduction_seconds > 0 ? project->reduction_seconds : plan->timings.total_seconds;
     }
   }
   if (!project->morph_mapping.sources.empty() || !project->morph_mapping.rows.empty()) {
@@ -204,8 +206,10 @@ bool Workspace::open_project(const std::string& path) {
     else
       load_error = c.error();
   }
-  status_line = "opened project " + fs::path(path).filename().string();
-  if (!load_error.empty()) status_line += ", with a problem (see the red box)";
+  Report opened{"opened project " + fs::path(path).filename().string(), warnings};
+  if (!load_error.empty()) opened.message += ", with a problem (see the red box)";
+  if (doc_ && !doc_->message.empty()) opened.message += "; " + doc_->message;
+  status_line = opened.line();
   return true;
 }
 

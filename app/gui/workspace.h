@@ -12,6 +12,7 @@
 #include "app/gui/blend_shape_control.h"
 #include "app/gui/recent_files.h"
 #include "app/gui/reduction_job.h"
+#include "app/model/document.h"
 #include "core/device/calibration.h"
 #include "core/device/kit.h"
 #include "core/device/plan.h"
@@ -54,13 +55,18 @@ class Workspace {
   const Rig& rig() const { return *rig_; }
   std::shared_ptr<const Rig> rig_ptr() const { return rig_; }
   render::CharacterScene& scene() { return *scene_; }
+  // The open character's document (app/model/document.h): its takes, keys, undo history, export path and
+  // message. A new one on every open, none after close(): nothing of a character survives it.
+  Document* doc() { return doc_.get(); }
+  const Document* doc() const { return doc_.get(); }
   render::SceneRenderer renderer;
   render::OrbitCamera camera;
   void frame_camera();
   float view_aspect = 1.2f;  // width / height of the 3D view, kept up to date by the window
 
   std::string load_error;   // last open() failure, "" when fine
-  std::string status_line;  // last action's outcome ("saved Dragon.tangible.json")
+  std::string status_line;  // last action's outcome ("saved Dragon.tangible.json"), with its warnings
+  bool last_export_ok = false;  // the last File > Export succeeded (app/gui/document_actions.h)
   RecentFiles recent;
 
   // Sample clips: which clips' keyframes count as sample poses (#clips, 1 = used).
@@ -121,7 +127,9 @@ class Workspace {
   std::string output_folder() const;
 
  private:
-  bool open_character(const std::string& path, const std::vector<std::string>* sample_clips);
+  // `opened_from`: the project being opened, "" for a bare character.
+  bool open_character(const std::string& path, const std::vector<std::string>* sample_clips,
+                      const std::string& opened_from = "");
   bool open_project(const std::string& path);
   void apply_plan_marks();
   // Forgets the plan and everything made from it (curve, errors, save state, project path): what opening
@@ -130,6 +138,7 @@ class Workspace {
   std::string opened_project_;  // project file the workspace came from, "" for a bare character
   std::shared_ptr<Rig> rig_;
   std::unique_ptr<render::CharacterScene> scene_;
+  std::unique_ptr<Document> doc_;
 };
 
 }  // namespace tangible::app

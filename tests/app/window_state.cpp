@@ -12,7 +12,7 @@
 
 #include "app/caption_text.h"
 #include "app/gui/reduction_progress_view.h"
-#include "app/gui/take_journal_recovery.h"
+#include "app/model/take_journal_recovery.h"
 #include "app/gui/unsaved_work.h"
 #include "app/output_location.h"
 #include "app/part_names.h"

@@ -1,4 +1,4 @@
-#include "app/live_session.h"
+#include "app/live_host.h"
 
 #include <algorithm>
 #include <chrono>
@@ -80,6 +80,72 @@ Result<RecordingResult> export_takes(const Rig& rig, const Recorder& recorder, c
   return result;
 }
 
+// Free joints plugged beside the plan (req.free_joints > 0), F1 driving the blend shapes through the default
+// mapping or the one fitted to the clips (req.propose_mapping); the mapping goes to `live` (it must outlive
+// the session: the caller holds it).
+Status plug_free_joints(const SimulatedRecording& req, const Rig& rig, const std::string& plan_name,
+                        hw::DeviceDescription& device, MorphMapping& mapping, RecordingResult& result,
+                        LiveSession& live) {
+  const int morph_channels = rig.mesh.morph_channel_count();
+    if (Status s = hw::add_free_joints(device, req.free_joints); !s) return Error{plan_name + ": " + s.error()};
+    const MorphSource f1{MorphSourceKind::kFreeJoint, 0};
+    mapping = default_morph_mapping(morph_channels, f1);
+    result.mapping_note = "the default mapping (bend a +/-, twist, bend b -> the first four blend shapes)";
+    if (req.propose_mapping) {
+      // Fitted to the clips through the joint whose angles explain the weights best (smallest RMS).
+      Result<MorphFit> fit = Error{"no joint"};
+      int joint = -1;
+      for (int j = 0; j < rig.skeleton.joint_count(); ++j) {
+        auto f = propose_morph_mapping(rig, f1, morph_fit_joint_of_skeleton(rig.skeleton, j));
+        if (!f.ok()) return Error{req.rig_path + ": " + f.error()};
+        if (!fit.ok() || f->rms < fit->rms) {
+          fit = std::move(f);
+          joint = j;
+        }
+      }
+      if (!fit.ok()) return Error{req.rig_path + ": " + fit.error()};
+      mapping = fit->mapping;
+      char line[200];
+      std::snprintf(line, sizeof line, "fitted to %d sample poses through joint %s (RMS weight error %.3f)",
+                    fit->sample_count, rig.skeleton.names[joint].c_str(), fit->rms);
+      result.mapping_note = fit->fitted ? line : result.mapping_note + " (no clip animates the blend shapes)";
+    }
+    if (Status s = live.set_morph_mapping(&mapping); !s) return Error{req.rig_path + ": " + s.error()};
+    return {};
+}
+
+// The simulated device's motion: the plan's sample poses, random, or a motion file.
+Result<hw::Motion> simulated_motion(const SimulatedRecording& req, const Plan& plan,
+                                    const hw::DeviceDescription& device) {
+  Result<hw::Motion> motion = Error{"--motion must be samples, random or file"};
+  if (req.motion == "samples") {
+    motion = hw::Motion::from_samples(plan, device, req.seconds_per_sample);
+  } else if (req.motion == "random") {
+    motion = hw::Motion::random(device, 1);
+  } else if (req.motion == "file") {
+    auto keys = io::read_motion_file(req.motion_file, device.joint_count());
+    motion = keys.ok() ? hw::Motion::from_keys(device, std::move(keys).value())
+                       : Result<hw::Motion>(Error{keys.error()});
+  }
+  return motion;
+}
+
+// Where each sample pose is in the take (--motion samples): motion time m * T is sample m mod #samples;
+// written beside the output as <stem>.samples.json (result.samples_path).
+Status write_sample_times(const SimulatedRecording& req, const Plan& plan, const Take& recorded, double t0,
+                          double lead, RecordingResult& result) {
+    std::vector<io::TakeSampleTime> times;
+    const int n = static_cast<int>(plan.samples.size());
+    for (double tt = lead; tt <= result.duration + 1e-9; tt += req.seconds_per_sample) {
+      const long m = std::lround((t0 + tt) / req.seconds_per_sample);
+      const int s = static_cast<int>(m % n);
+      times.push_back({s, tt, plan.samples[s].clip_name, plan.samples[s].time});
+    }
+    std::filesystem::path p(req.out_path);
+    result.samples_path = (p.parent_path() / (p.stem().string() + ".samples.json")).string();
+    return io::write_take_sample_times(result.samples_path, recorded.name, req.seconds_per_sample, times);
+}
+
 }  // namespace
 
 Result<RecordingResult> record_simulated_session(const SimulatedRecording& req) {
@@ -102,44 +168,11 @@ Result<RecordingResult> record_simulated_session(const SimulatedRecording& req) 
   if (!device.ok()) return Error{plan_name + ": " + device.error()};
   MorphMapping mapping;
   RecordingResult result;
-  if (req.free_joints > 0) {
-    if (Status s = hw::add_free_joints(*device, req.free_joints); !s) return Error{plan_name + ": " + s.error()};
-    const MorphSource f1{MorphSourceKind::kFreeJoint, 0};
-    mapping = default_morph_mapping(morph_channels, f1);
-    result.mapping_note = "the default mapping (bend a +/-, twist, bend b -> the first four blend shapes)";
-    if (req.propose_mapping) {
-      // Fitted to the clips through the joint whose angles explain the weights best (smallest RMS).
-      Result<MorphFit> fit = Error{"no joint"};
-      int joint = -1;
-      for (int j = 0; j < rig->skeleton.joint_count(); ++j) {
-        auto f = propose_morph_mapping(*rig, f1, morph_fit_joint_of_skeleton(rig->skeleton, j));
-        if (!f.ok()) return Error{req.rig_path + ": " + f.error()};
-        if (!fit.ok() || f->rms < fit->rms) {
-          fit = std::move(f);
-          joint = j;
-        }
-      }
-      if (!fit.ok()) return Error{req.rig_path + ": " + fit.error()};
-      mapping = fit->mapping;
-      char line[200];
-      std::snprintf(line, sizeof line, "fitted to %d sample poses through joint %s (RMS weight error %.3f)",
-                    fit->sample_count, rig->skeleton.names[joint].c_str(), fit->rms);
-      result.mapping_note = fit->fitted ? line : result.mapping_note + " (no clip animates the blend shapes)";
-    }
-    if (Status s = live.set_morph_mapping(&mapping); !s) return Error{req.rig_path + ": " + s.error()};
-  }
+  if (req.free_joints > 0)
+    if (Status s = plug_free_joints(req, *rig, plan_name, *device, mapping, result, live); !s) return Error{s.error()};
   auto faults = hw::parse_fault_spec(req.faults);
   if (!faults.ok()) return Error{faults.error()};
-  Result<hw::Motion> motion = Error{"--motion must be samples, random or file"};
-  if (req.motion == "samples") {
-    motion = hw::Motion::from_samples(*plan, *device, req.seconds_per_sample);
-  } else if (req.motion == "random") {
-    motion = hw::Motion::random(*device, 1);
-  } else if (req.motion == "file") {
-    auto keys = io::read_motion_file(req.motion_file, device->joint_count());
-    motion = keys.ok() ? hw::Motion::from_keys(*device, std::move(keys).value())
-                       : Result<hw::Motion>(Error{keys.error()});
-  }
+  Result<hw::Motion> motion = simulated_motion(req, *plan, *device);
   if (!motion.ok()) return Error{motion.error()};
   const double loop = motion->duration();
   hw::DeviceSimulator sim(*device, std::move(motion).value(), *faults);
@@ -231,22 +264,8 @@ Result<RecordingResult> record_simulated_session(const SimulatedRecording& req) 
   result.weights_keys = static_cast<int>(channel_keys(recorded, kWeightsChannel).size());
   result.duration = recorded.duration();
 
-  if (req.motion == "samples" && !plan->samples.empty()) {
-    // Where each sample pose is in the take: motion time m * T is sample m mod #samples.
-    std::vector<io::TakeSampleTime> times;
-    const int n = static_cast<int>(plan->samples.size());
-    for (double tt = lead; tt <= result.duration + 1e-9; tt += req.seconds_per_sample) {
-      const long m = std::lround((t0 + tt) / req.seconds_per_sample);
-      const int s = static_cast<int>(m % n);
-      times.push_back({s, tt, plan->samples[s].clip_name, plan->samples[s].time});
-    }
-    std::filesystem::path p(req.out_path);
-    result.samples_path = (p.parent_path() / (p.stem().string() + ".samples.json")).string();
-    if (Status s =
-            io::write_take_sample_times(result.samples_path, recorded.name, req.seconds_per_sample, times);
-        !s)
-      return Error{s.error()};
-  }
+  if (req.motion == "samples" && !plan->samples.empty())
+    if (Status s = write_sample_times(req, *plan, recorded, t0, lead, result); !s) return Error{s.error()};
 
   auto exported = export_takes(*rig, recorder, req.out_path, req.reduction_tolerance_degrees, result);
   if (!exported.ok()) return exported;

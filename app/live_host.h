@@ -1,4 +1,4 @@
-// live_session: the host side of live mode shared by the GUI panel, `tangible record` and the headless
+// live_host: the host side of live mode shared by the GUI panel, `tangible record` and the headless
 // pipeline: hw::DeviceState -> core's DeviceFrame (the input of core/live/live_session.h, the one session
 // step both drive), and a complete simulated recording session (simulator over the real protocol ->
 // decoder -> topology -> LiveSession (binding, genuine samples, live pose, recorder, journal) -> animated

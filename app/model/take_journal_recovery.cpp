@@ -1,4 +1,4 @@
-#include "app/gui/take_journal_recovery.h"
+#include "app/model/take_journal_recovery.h"
 
 #include <filesystem>
 #include <system_error>

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <thread>
 
+#include "app/model/session_export.h"
 #include "core/live/live_session.h"
 #include "core/live/recorder.h"
 #include "hw/device_description.h"
@@ -65,11 +66,11 @@ namespace {
 
 constexpr double kBindTimeout = 10.0;  // simulated seconds
 
+// The window's File > Export and this share the writing step and the choice of takes
+// (app/model/session_export.h).
 Result<RecordingResult> export_takes(const Rig& rig, const Recorder& recorder, const std::string& out_path,
                                      double tolerance, RecordingResult result) {
-  io::AnimationExportOptions opt;
-  opt.reduction_tolerance_degrees = tolerance;
-  auto rep = io::export_gltf_with_takes(rig, recorder.takes(), out_path, opt);
+  auto rep = write_takes_file(rig, exportable_takes(recorder, nullptr), out_path, tolerance);
   if (!rep.ok()) return Error{rep.error()};
   result.out_path = out_path;
   result.keys_written = static_cast<int>(rep->keys_written);
@@ -87,31 +88,31 @@ Status plug_free_joints(const SimulatedRecording& req, const Rig& rig, const std
                         hw::DeviceDescription& device, MorphMapping& mapping, RecordingResult& result,
                         LiveSession& live) {
   const int morph_channels = rig.mesh.morph_channel_count();
-    if (Status s = hw::add_free_joints(device, req.free_joints); !s) return Error{plan_name + ": " + s.error()};
-    const MorphSource f1{MorphSourceKind::kFreeJoint, 0};
-    mapping = default_morph_mapping(morph_channels, f1);
-    result.mapping_note = "the default mapping (bend a +/-, twist, bend b -> the first four blend shapes)";
-    if (req.propose_mapping) {
-      // Fitted to the clips through the joint whose angles explain the weights best (smallest RMS).
-      Result<MorphFit> fit = Error{"no joint"};
-      int joint = -1;
-      for (int j = 0; j < rig.skeleton.joint_count(); ++j) {
-        auto f = propose_morph_mapping(rig, f1, morph_fit_joint_of_skeleton(rig.skeleton, j));
-        if (!f.ok()) return Error{req.rig_path + ": " + f.error()};
-        if (!fit.ok() || f->rms < fit->rms) {
-          fit = std::move(f);
-          joint = j;
-        }
+  if (Status s = hw::add_free_joints(device, req.free_joints); !s) return Error{plan_name + ": " + s.error()};
+  const MorphSource f1{MorphSourceKind::kFreeJoint, 0};
+  mapping = default_morph_mapping(morph_channels, f1);
+  result.mapping_note = "the default mapping (bend a +/-, twist, bend b -> the first four blend shapes)";
+  if (req.propose_mapping) {
+    // Fitted to the clips through the joint whose angles explain the weights best (smallest RMS).
+    Result<MorphFit> fit = Error{"no joint"};
+    int joint = -1;
+    for (int j = 0; j < rig.skeleton.joint_count(); ++j) {
+      auto f = propose_morph_mapping(rig, f1, morph_fit_joint_of_skeleton(rig.skeleton, j));
+      if (!f.ok()) return Error{req.rig_path + ": " + f.error()};
+      if (!fit.ok() || f->rms < fit->rms) {
+        fit = std::move(f);
+        joint = j;
       }
-      if (!fit.ok()) return Error{req.rig_path + ": " + fit.error()};
-      mapping = fit->mapping;
-      char line[200];
-      std::snprintf(line, sizeof line, "fitted to %d sample poses through joint %s (RMS weight error %.3f)",
-                    fit->sample_count, rig.skeleton.names[joint].c_str(), fit->rms);
-      result.mapping_note = fit->fitted ? line : result.mapping_note + " (no clip animates the blend shapes)";
     }
-    if (Status s = live.set_morph_mapping(&mapping); !s) return Error{req.rig_path + ": " + s.error()};
-    return {};
+    if (!fit.ok()) return Error{req.rig_path + ": " + fit.error()};
+    mapping = fit->mapping;
+    char line[200];
+    std::snprintf(line, sizeof line, "fitted to %d sample poses through joint %s (RMS weight error %.3f)",
+                  fit->sample_count, rig.skeleton.names[joint].c_str(), fit->rms);
+    result.mapping_note = fit->fitted ? line : result.mapping_note + " (no clip animates the blend shapes)";
+  }
+  if (Status s = live.set_morph_mapping(&mapping); !s) return Error{req.rig_path + ": " + s.error()};
+  return {};
 }
 
 // The simulated device's motion: the plan's sample poses, random, or a motion file.
@@ -134,16 +135,16 @@ Result<hw::Motion> simulated_motion(const SimulatedRecording& req, const Plan& p
 // written beside the output as <stem>.samples.json (result.samples_path).
 Status write_sample_times(const SimulatedRecording& req, const Plan& plan, const Take& recorded, double t0,
                           double lead, RecordingResult& result) {
-    std::vector<io::TakeSampleTime> times;
-    const int n = static_cast<int>(plan.samples.size());
-    for (double tt = lead; tt <= result.duration + 1e-9; tt += req.seconds_per_sample) {
-      const long m = std::lround((t0 + tt) / req.seconds_per_sample);
-      const int s = static_cast<int>(m % n);
-      times.push_back({s, tt, plan.samples[s].clip_name, plan.samples[s].time});
-    }
-    std::filesystem::path p(req.out_path);
-    result.samples_path = (p.parent_path() / (p.stem().string() + ".samples.json")).string();
-    return io::write_take_sample_times(result.samples_path, recorded.name, req.seconds_per_sample, times);
+  std::vector<io::TakeSampleTime> times;
+  const int n = static_cast<int>(plan.samples.size());
+  for (double tt = lead; tt <= result.duration + 1e-9; tt += req.seconds_per_sample) {
+    const long m = std::lround((t0 + tt) / req.seconds_per_sample);
+    const int s = static_cast<int>(m % n);
+    times.push_back({s, tt, plan.samples[s].clip_name, plan.samples[s].time});
+  }
+  std::filesystem::path p(req.out_path);
+  result.samples_path = (p.parent_path() / (p.stem().string() + ".samples.json")).string();
+  return io::write_take_sample_times(result.samples_path, recorded.name, req.seconds_per_sample, times);
 }
 
 }  // namespace

@@ -24,7 +24,8 @@ int main(int argc, char** argv) {
   using namespace tangible::app;
   CLI::App cli{
       "Tangible: animate a rigged glTF character with a small modular physical controller.\n"
-      "Without a command, opens the window on FILE (default: the bundled demo dragon)."};
+      "Without a command, opens the window on FILE (default: the last project or character opened, "
+      "else the bundled demo dragon)."};
   cli.set_version_flag("--version", std::string("tangible ") + kTangibleVersion);
   MainJobOptions main_opts;
   cli.add_option("file", main_opts.file, "Character (.glb/.gltf) or project (.tangible.json) to open");

@@ -10,13 +10,11 @@
 namespace tangible::app {
 
 int run_main_job(const MainJobOptions& options) {
-  const std::string file = options.file.empty() ? demo_character_path() : options.file;
   const char* display = std::getenv("DISPLAY");
-  if (!options.headless && display && *display) {
-    MainJobOptions window_options = options;
-    window_options.file = file;
-    return run_gui(window_options);
-  }
+  // The window without a file reopens the last project (app/model/session_restore.h); the headless
+  // pipeline runs on the demo.
+  if (!options.headless && display && *display) return run_gui(options);
+  const std::string file = options.file.empty() ? demo_character_path() : options.file;
   std::fprintf(stderr, "tangible: %s; running the headless pipeline on %s\n",
                options.headless ? "--headless given" : "no display found", file.c_str());
   return run_headless_pipeline(file,

@@ -6,7 +6,7 @@
 namespace tangible::app {
 
 struct MainJobOptions {
-  std::string file;        // character or project; empty = demo dragon
+  std::string file;        // character or project; empty: the window reopens the last one, else the demo
   std::string screenshot;  // PNG path: save the window after `frames` frames and exit
   int frames = 30;
   int bench_frames = 0;    // > 0: render this many frames, print the median frame time, exit

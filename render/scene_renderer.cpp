@@ -19,12 +19,6 @@ void SceneRenderer::remove_pass(const std::string& name) {
   std::erase_if(passes_, [&](const auto& p) { return name == p->name(); });
 }
 
-DrawPass* SceneRenderer::find_pass(const std::string& name) const {
-  for (const auto& p : passes_)
-    if (name == p->name()) return p.get();
-  return nullptr;
-}
-
 FrameContext SceneRenderer::make_frame(const OrbitCamera& camera, int width, int height, float pixel_scale,
                                        double time) {
   FrameContext f;

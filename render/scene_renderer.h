@@ -36,7 +36,6 @@ class SceneRenderer {
   // Passes draw in insertion order; `after` (a pass name) inserts right after that pass instead.
   void add_pass(std::shared_ptr<DrawPass> pass, const std::string& after = "");
   void remove_pass(const std::string& name);
-  DrawPass* find_pass(const std::string& name) const;
 
   glm::vec4 clear_color{0.16f, 0.17f, 0.20f, 1.0f};
 

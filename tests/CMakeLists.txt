@@ -88,6 +88,11 @@ add_test(NAME build/module_layering COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURREN
                                            ${PROJECT_SOURCE_DIR})
 set_tests_properties(build/module_layering PROPERTIES LABELS "nosan" TIMEOUT 60)
 
+# Issue 25's bars on app/ (file and function sizes; no ImGui, GLFW or GL under app/model/).
+add_test(NAME build/app_size_bars COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/build/app_size_bars.py
+                                         ${PROJECT_SOURCE_DIR})
+set_tests_properties(build/app_size_bars PROPERTIES LABELS "nosan" TIMEOUT 60)
+
 # The window's state logic and the application model (app/model/), tested without a window
 # (tests/app/window_state.cpp, tests/app/model_*.cpp).
 if(TARGET test_app)

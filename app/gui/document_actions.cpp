@@ -4,13 +4,13 @@
 
 namespace tangible::app {
 
-std::string export_document(Workspace& ws) {
+std::string export_document(Workspace& ws, const std::string& to) {
   if (!ws.doc()) {
     ws.status_line = "no character open: nothing to export";
     ws.last_export_ok = false;
     return ws.status_line;
   }
-  const ActionResult r = export_session(*ws.doc());
+  const ActionResult r = export_session(*ws.doc(), to);
   ws.last_export_ok = r.ok();
   ws.status_line = r.ok() ? r->line() : "not exported: " + r.error();
   ws.doc()->message = ws.status_line;

@@ -11,8 +11,9 @@
 namespace tangible::app {
 
 // File > Export (Ctrl+E): the character with every take of the session into the document's export path
-// (app/model/session_export.h). Returns the status line it set ("exported 2 take(s) ..." or the error).
-std::string export_document(Workspace& ws);
+// (app/model/session_export.h); `to` "" : there, else that file (a script's). Returns the status line it
+// set ("exported 2 take(s) ..." or the error).
+std::string export_document(Workspace& ws, const std::string& to = "");
 // True when the last export_document succeeded (for the unsaved-work question's Save).
 bool last_export_ok(const Workspace& ws);
 // What Quit / Open / New would lose: the plan and mapping not saved, the takes not exported.

@@ -38,8 +38,6 @@ void layout_check_table(const std::string& where) {
   }
 }
 
-const LayoutOverflow& layout_worst_overflow() { return g_layout_worst; }
-
 void layout_check_frame_end() {
   ScriptRegistry& r = script_registry();
   if (r.active()) {

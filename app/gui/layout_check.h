@@ -18,8 +18,7 @@ struct LayoutOverflow {
   float pixels = 0.0f;  // how far the widest item sticks out; <= 0 when everything fits
   std::string where;    // "" when nothing was checked
 };
-// This frame's worst overflow so far; layout_check_frame_end() publishes it and starts the next frame.
-const LayoutOverflow& layout_worst_overflow();
+// Publishes this frame's worst overflow (layout.overflow_px, layout.overflow_where) and starts the next frame.
 void layout_check_frame_end();
 
 }  // namespace tangible::app

@@ -87,14 +87,14 @@ int find_puppet_effector(const PuppetSession& ps, const std::string& name) {
   return -1;
 }
 
-// The Pose tab's export is the document's one export (File > Export); `path` "" keeps the document's.
+// The Pose tab's export is the document's one export (File > Export); `path` "" : to the document's export
+// path, else to that file (the document's path stays).
 std::string puppet_export(Workspace& ws, const std::string& path) {
-  if (!path.empty()) ws.doc()->export_path = path;
-  const std::string line = export_document(ws);
+  const std::string line = export_document(ws, path);
   return last_export_ok(ws) ? std::string() : line;
 }
 
-void register_puppet_actions(PuppetPanelState& s, Document& doc, Workspace& ws) {
+void register_puppet_actions(PuppetPanelState& s, Workspace& ws) {
   ScriptRegistry& r = script_registry();
   const auto pin = [&s](bool on) {
     return [&s, on](const ScriptArgs& a) -> std::string {
@@ -108,16 +108,20 @@ void register_puppet_actions(PuppetPanelState& s, Document& doc, Workspace& ws) 
   };
   r.action("puppet.pin", pin(true));
   r.action("puppet.unpin", pin(false));
-  r.action("puppet.time", [&s, &doc](const ScriptArgs& a) -> std::string {
+  // The document is looked up when the action runs: another character may have been opened since.
+  r.action("puppet.time", [&s, &ws](const ScriptArgs& a) -> std::string {
     if (a.size() != 1) return "want seconds";
-    puppet_scrub_to(s, doc, std::atof(a[0].c_str()));
+    if (!ws.doc() || !s.session) return "no puppet (open a character and reduce first)";
+    puppet_scrub_to(s, *ws.doc(), std::atof(a[0].c_str()));
     return "";
   });
-  r.action("puppet.key", [&s, &doc, &ws](const ScriptArgs&) -> std::string {
-    puppet_set_key_now(s, doc, ws);
-    return doc.message.rfind("key at", 0) == 0 ? "" : doc.message;
+  r.action("puppet.key", [&s, &ws](const ScriptArgs&) -> std::string {
+    if (!ws.doc() || !s.session) return "no puppet (open a character and reduce first)";
+    puppet_set_key_now(s, *ws.doc(), ws);
+    return ws.doc()->message.rfind("key at", 0) == 0 ? "" : ws.doc()->message;
   });
   r.action("puppet.export", [&ws](const ScriptArgs& a) -> std::string {
+    if (!ws.doc()) return "no character open";
     if (a.size() > 1) return "want a path, or none (the document's export path)";
     return puppet_export(ws, a.empty() ? std::string() : a[0]);
   });
@@ -131,6 +135,14 @@ void publish_puppet(const PuppetPanelState& s, const Document& doc, const Puppet
   r.publish("puppet.time", doc.keys.time);
   r.publish("puppet.message", doc.message);
   r.publish("puppet.take_id", static_cast<double>(doc.keys.take_id));
+  r.publish("puppet.can_undo", doc.undo.can_undo());
+  r.publish("puppet.can_redo", doc.undo.can_redo());
+  const Take* t = edited_take(doc);
+  std::vector<double> times;
+  if (t)
+    for (const TakeKey& k : t->keys) times.push_back(k.time);
+  r.publish("puppet.take_keys", static_cast<double>(times.size()));
+  r.publish("puppet.key_times", std::move(times));
   if (!s.session) return;
   const PuppetSession& ps = *s.session;
   std::vector<double> pose;
@@ -146,15 +158,7 @@ void publish_puppet(const PuppetPanelState& s, const Document& doc, const Puppet
   r.publish("puppet.pin_error", ps.pin_error());
   r.publish("puppet.reach_error", s.last_reach_error);
   r.publish("puppet.rotate_degrees", s.last_rotate_degrees);
-  r.publish("puppet.can_undo", doc.undo.can_undo());
-  r.publish("puppet.can_redo", doc.undo.can_redo());
   r.publish("puppet.playing", s.playing);
-  const Take* t = edited_take(doc);
-  std::vector<double> times;
-  if (t)
-    for (const TakeKey& k : t->keys) times.push_back(k.time);
-  r.publish("puppet.take_keys", static_cast<double>(times.size()));
-  r.publish("puppet.key_times", std::move(times));
   for (size_t e = 0; e < ps.effectors().size(); ++e) {
     const Eigen::Vector3d p = ps.effector_position(static_cast<int>(e));
     r.publish("puppet.effector." + ps.effectors()[e].name, std::vector<double>{p.x(), p.y(), p.z()});
@@ -202,7 +206,7 @@ void draw_puppet_panel(PuppetPanelState& s, Workspace& ws, float side_panel_widt
   }
   PuppetSession& ps = *s.session;
   const PuppetView view = puppet_view(ws, side_panel_width, timeline_height, ui_scale);
-  register_puppet_actions(s, doc, ws);
+  register_puppet_actions(s, ws);
 
   ImGuiIO& io = ImGui::GetIO();
   if (!io.WantTextInput) {

@@ -343,13 +343,19 @@ void Workspace::update(double dt) {
 void Workspace::show_pose(Pose pose) {
   if (!rig_ || !scene_) return;
   blend_shapes.apply(*rig_, plan ? &*plan : nullptr, pose);
-  (void)scene_->set_pose(pose);
+  report_pose_problem(scene_->set_pose(pose));
 }
 
 void Workspace::show_skinned_pose(Pose pose, const Matrix4dVector& world, const Matrix4dVector& skin) {
   if (!rig_ || !scene_) return;
   blend_shapes.apply(*rig_, plan ? &*plan : nullptr, pose);
-  (void)scene_->set_skinned_pose(world, skin, pose.weights);
+  report_pose_problem(scene_->set_skinned_pose(world, skin, pose.weights));
+}
+
+void Workspace::report_pose_problem(const Status& shown) {
+  if (shown) return;
+  const std::string line = "cannot show the pose: " + shown.error();
+  if (status_line != line) status_line = line;  // once, not every frame
 }
 
 std::string Workspace::output_folder() const {

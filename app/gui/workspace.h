@@ -132,6 +132,8 @@ class Workspace {
                       const std::string& opened_from = "");
   bool open_project(const std::string& path);
   void apply_plan_marks();
+  // A pose the scene refused (sizes that do not fit) goes to the status line.
+  void report_pose_problem(const Status& shown);
   // Forgets the plan and everything made from it (curve, errors, save state, project path): what opening
   // another character or closing this one must not carry over.
   void clear_plan_state();

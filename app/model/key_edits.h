@@ -13,12 +13,12 @@ const Take* edited_take(const Document& doc);
 
 // Sets `key` at the cursor (key.time is set to it), as one undo step; the cursor then moves on by
 // key_step. Errors: a take is being recorded (Live tab), or the key does not fit the skeleton.
-ActionResult set_key_at_cursor(Document& doc, TakeKey key);
+[[nodiscard]] ActionResult set_key_at_cursor(Document& doc, TakeKey key);
 // Deletes (moves) key `index` of the edited take, as one undo step. Errors: no such key.
-ActionResult delete_key(Document& doc, int index);
-ActionResult move_key(Document& doc, int index, double to_seconds);
+[[nodiscard]] ActionResult delete_key(Document& doc, int index);
+[[nodiscard]] ActionResult move_key(Document& doc, int index, double to_seconds);
 // Copies key `index` to the cursor (the cursor stays), as one undo step.
-ActionResult copy_key_to_cursor(Document& doc, int index);
+[[nodiscard]] ActionResult copy_key_to_cursor(Document& doc, int index);
 
 // Records, as one undo step, the pose edit `puppet` just kept (PuppetSession::end_edit returned true):
 // undone and redone by the puppet's own history. `puppet` must outlive the step: when it is rebuilt (a new

@@ -18,6 +18,6 @@ struct LoadedPlan {
 };
 
 // Reads the plan at `plan_file` for `rig`. Errors: read_plan's, or a plan naming joints `rig` lacks.
-Result<LoadedPlan> load_plan_for(const Rig& rig, const std::string& plan_file);
+[[nodiscard]] Result<LoadedPlan> load_plan_for(const Rig& rig, const std::string& plan_file);
 
 }  // namespace tangible::app

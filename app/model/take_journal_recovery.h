@@ -16,12 +16,13 @@ namespace tangible::app {
 // Replays into `recorder` the takes of the journal at `path`, as a crashed session left it. Returns how
 // many takes `recorder` holds afterwards; 0 when there is no journal, or one of another skeleton (left
 // alone). Errors: the journal's (read_take_journal's message names the file).
-Result<int> recover_journal_takes(Recorder& recorder, const std::string& path);
+[[nodiscard]] Result<int> recover_journal_takes(Recorder& recorder, const std::string& path);
 
 // Discards every take: ends a recording, deletes the takes from `recorder` (their events are dropped, not
 // journaled), closes `journal` (may be null) and deletes the journal file at `path` and its temporary,
 // so that recover_journal_takes finds nothing. Errors: a file that exists but cannot be removed.
-Status discard_journal_takes(Recorder& recorder, std::unique_ptr<io::TakeJournalWriter>& journal,
-                             const std::string& path);
+[[nodiscard]] Status discard_journal_takes(Recorder& recorder,
+                                           std::unique_ptr<io::TakeJournalWriter>& journal,
+                                           const std::string& path);
 
 }  // namespace tangible::app

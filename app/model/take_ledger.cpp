@@ -22,6 +22,12 @@ void fnv_bytes(uint64_t& h, const void* data, size_t n) {
 }
 
 void fnv_double(uint64_t& h, double v) { fnv_bytes(h, &v, sizeof v); }
+// Rotations and translations as the journal (io/take_journal.h) and the glTF export keep them: 32-bit
+// floats, so that a take replayed from the journal has the fingerprint it was exported with.
+void fnv_float(uint64_t& h, double v) {
+  const float f = static_cast<float>(v);
+  fnv_bytes(h, &f, sizeof f);
+}
 
 }  // namespace
 
@@ -31,9 +37,9 @@ uint64_t take_fingerprint(const Take& take) {
   for (const TakeKey& k : take.keys) {
     fnv_double(h, k.time);
     for (const Eigen::Quaterniond& q : k.rotations)
-      for (double c : {q.w(), q.x(), q.y(), q.z()}) fnv_double(h, c);
+      for (double c : {q.w(), q.x(), q.y(), q.z()}) fnv_float(h, c);
     for (const Eigen::Vector3d& t : k.root_translations)
-      for (int c = 0; c < 3; ++c) fnv_double(h, t[c]);
+      for (int c = 0; c < 3; ++c) fnv_float(h, t[c]);
     for (float w : k.weights) fnv_bytes(h, &w, sizeof w);
     for (int j : k.joints) fnv_bytes(h, &j, sizeof j);
     const unsigned char partial = k.partial ? 1 : 0;

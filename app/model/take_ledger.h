@@ -18,16 +18,17 @@
 
 namespace tangible::app {
 
-// A take's content in 64 bits (FNV-1a over its keys' times, rotations, translations and weights, and its
-// name): an exported take whose fingerprint changed has been edited since.
+// A take's content in 64 bits (FNV-1a over its name and its keys' times, rotations, translations and
+// weights, the rotations and translations as the 32-bit floats the journal keeps): an exported take whose
+// fingerprint changed has been edited since; one replayed from the journal keeps it.
 uint64_t take_fingerprint(const Take& take);
 
 // The export marks file of the journal at `journal_path`.
 std::string export_marks_path(const std::string& journal_path);
 // Reads the marks (take id -> fingerprint). A missing file is no marks. Errors name the file and line.
-Result<std::map<int, uint64_t>> read_export_marks(const std::string& path);
+[[nodiscard]] Result<std::map<int, uint64_t>> read_export_marks(const std::string& path);
 // Writes them (replacing the file through path + ".tmp").
-Status write_export_marks(const std::string& path, const std::map<int, uint64_t>& marks);
+[[nodiscard]] Status write_export_marks(const std::string& path, const std::map<int, uint64_t>& marks);
 
 class TakeLedger {
  public:
@@ -39,21 +40,21 @@ class TakeLedger {
   const std::string& journal_path() const { return journal_path_; }
 
   // Opens the journal when there is none yet, starting it with the recorder's snapshot.
-  Status ensure_journal();
+  [[nodiscard]] Status ensure_journal();
   // Appends `events` (a live session's) to the journal.
-  Status append(const std::vector<RecorderEvent>& events);
+  [[nodiscard]] Status append(const std::vector<RecorderEvent>& events);
   // Hands the recorder's pending events (key edits, renames) to the journal.
-  Status flush();
+  [[nodiscard]] Status flush();
   // The takes a crashed (or quit) session left in the journal, with their export marks. Once per ledger;
   // the report says how many came back and how many of them are unsaved.
-  ActionResult recover();
+  [[nodiscard]] ActionResult recover();
   // Forgets every take, deletes the journal and its marks, so that nothing comes back.
-  Status discard();
+  [[nodiscard]] Status discard();
 
   bool exported(const Take& take) const;  // exported as it stands now
   int unexported_count() const;           // takes recorded or changed since their export
   // Marks `takes` exported (as they stand now) and writes the marks beside the journal.
-  Status mark_exported(const std::vector<Take>& takes);
+  [[nodiscard]] Status mark_exported(const std::vector<Take>& takes);
 
  private:
   Recorder recorder_;

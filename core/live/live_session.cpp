@@ -185,11 +185,6 @@ void LiveSession::set_accept_free_joints(bool accept) {
   have_tree_ = false;  // rebind at the next step
 }
 
-void LiveSession::set_slider_angles(std::span<const JointAngles> angles) {
-  slider_angles_.assign(angles.begin(), angles.end());
-  if (mapping_) update_weights(false, 0.0);
-}
-
 void LiveSession::update_weights(bool recording, double key_time) {
   source_angles_.assign(mapping_->sources.size(), JointAngles{});
   for (size_t i = 0; i < mapping_->sources.size(); ++i) {
@@ -202,9 +197,7 @@ void LiveSession::update_weights(bool recording, double key_time) {
       case MorphSourceKind::kPlanJoint:
         if (k < angles_.size()) source_angles_[i] = angles_[k];
         break;
-      case MorphSourceKind::kSlider:
-        if (k < slider_angles_.size()) source_angles_[i] = slider_angles_[k];
-        break;
+      case MorphSourceKind::kSlider:     // the window's Blend shapes sliders (blend_shape_control.h)
       case MorphSourceKind::kPoseJoint:  // the window's puppet or clip pose: not a live-session source
         break;
     }

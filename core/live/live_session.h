@@ -120,8 +120,6 @@ class LiveSession {
   void set_accept_free_joints(bool accept);
   // Calibrated angles of the bound free joints, newest, in DeviceBinding::free_joints order (radians).
   const std::vector<JointAngles>& free_joint_angles() const { return free_angles_; }
-  // Angles of the mapping's kSlider sources, by slider index (radians; missing sliders read 0).
-  void set_slider_angles(std::span<const JointAngles> angles);
   // #M morph weights in channel order: the defaults, the driven channels from the mapping.
   const std::vector<float>& weights() const { return weights_; }
 
@@ -203,7 +201,6 @@ class LiveSession {
   const MorphMapping* mapping_ = nullptr;
   bool accept_free_joints_ = false;
   std::vector<float> weights_;                 // #M
-  std::vector<JointAngles> slider_angles_;     // by slider index
   std::vector<JointAngles> source_angles_;     // #sources scratch
   std::vector<PartTrack> free_tracks_;         // one per binding_.free_joints, same order
   SampleClockOptions clock_options_;           // of every part's sample clock

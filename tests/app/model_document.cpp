@@ -263,7 +263,7 @@ TEST_CASE("model: keys at the cursor, undo and redo across pose and key edits", 
 }
 
 // Defect 3 (first half): after the Pose tab's "Export take", Open still called the take unsaved.
-TEST_CASE("model: the one export writes every take; afterwards nothing is unsaved until a take changes",
+TEST_CASE("model: the one export writes every take, afterwards nothing is unsaved until a take changes",
           "[app][model]") {
   const fs::path dir = test::scratch_dir("model_export");
   auto rig = model_dragon(dir / "dragon.glb");
@@ -359,6 +359,9 @@ TEST_CASE("model: journal recovery: an exported take comes back exported, an une
   TakeKey k;
   k.rotations.assign(rig->skeleton.joint_count(), Eigen::Quaterniond::Identity());
   for (int r : rig->skeleton.roots()) k.root_translations.push_back(rig->skeleton.bind_local[r].translation);
+  // Values a 32-bit float does not hold exactly (the journal keeps floats): a puppet's pose is such.
+  k.rotations[1] = Eigen::Quaterniond(Eigen::AngleAxisd(0.1, Eigen::Vector3d(1, 2, 3).normalized()));
+  k.root_translations[0] += Eigen::Vector3d(0.1, 0.2, 0.3);
   {
     auto doc = document_for(rig, (dir / "dragon.glb").string());
     REQUIRE(set_key_at_cursor(*doc, k).ok());  // take 1: exported below
@@ -442,7 +445,7 @@ TEST_CASE("model: a plan whose rig checksum is not the character's opens with it
   }
 }
 
-TEST_CASE("model: a report's line is its message and its warnings; a failure its error", "[app][model]") {
+TEST_CASE("model: a report's line is its message and its warnings, a failure its error", "[app][model]") {
   CHECK(Report{"opened x", {}}.line() == "opened x");
   CHECK(Report{"opened x", {"a: w1", "b: w2"}}.line() == "opened x; warning: a: w1; warning: b: w2");
   CHECK(Report{"", {"a: w1"}}.line() == "warning: a: w1");

@@ -4,13 +4,16 @@
 //   5. File > Export (Ctrl+E) exists and the status line says what it did;
 //   3. after it nothing is unsaved: opening another file asks nothing, and the take that comes back from
 //      the journal when the project is opened again is called exported, not lost;
-//   2. the bundled dragon's export path is in the per-user data folder, never in assets/;
+//   2. the bundled dragon's export path is in the per-user data folder, never in assets/, and the Pose
+//      tab's Export button, for a project on the bundled dragon, writes beside the project, not in assets/;
 //   1. the next character keeps nothing of the Pose tab: time cursor, message, export path;
 //   4. `tangible` started again without a file reopens the last project, plan included.
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "io/project_json.h"
 #include "record_support.h"
@@ -67,6 +70,23 @@ TEST_CASE("window: one document at a time: plan warning, File > Export, nothing 
   const std::string project_path = (proj / "dragon.tangible.json").string();
   REQUIRE(io::write_project(project, project_path).ok());
   const std::string demo = (test::source_dir() / "assets/dragon.glb").string();
+  // A project of the user's on the bundled dragon itself (its glTF in the program's assets/ folder).
+  const fs::path bundled = dir / "bundled";
+  fs::create_directories(bundled / "plans");
+  fs::copy_file(test::source_dir() / "assets/plans/dragon-diy.plan.json", bundled / "plans/dragon.plan.json");
+  io::Project on_bundled;
+  on_bundled.character = demo;
+  on_bundled.plan = "plans/dragon.plan.json";
+  const std::string bundled_path = (bundled / "dragon.tangible.json").string();
+  REQUIRE(io::write_project(on_bundled, bundled_path).ok());
+  const auto assets_glbs = [] {
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(test::source_dir() / "assets"))
+      if (e.path().extension() == ".glb") names.push_back(e.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+  };
+  const std::vector<std::string> glbs_before = assets_glbs();
   const std::string open = "key ctrl+o\nwait 3\nclick \"##path\"\nkey ctrl+a\ntype \"";
   const std::string opened = "\"\nkey enter\nwait 5\n";
 
@@ -93,6 +113,11 @@ TEST_CASE("window: one document at a time: plan warning, File > Export, nothing 
   // 1. Nothing of the previous character: the time cursor, the message, the keys.
   a += "click Tangible/steps/Pose\nwait 3\n";
   a += "expect puppet.time == 0\nexpect puppet.message == \"\"\nexpect puppet.take_keys == 0\n";
+  // 2. The Pose tab's Export button on the bundled dragon's project: beside the project.
+  a += open + bundled_path + opened + "expect window.asking == false\nexpect plan.ready == true\n";
+  a += "click Tangible/steps/Pose\nwait 3\nexpect puppet.ready == true\nexpect puppet.time == 0\n";
+  a += "key k\nwait 2\nexpect puppet.take_keys == 1\nclick \"Export (Ctrl+E)\"\nwait 3\n";
+  a += "expect window.status_line contains \"" + (bundled / "dragon-takes.glb").string() + "\"\n";
   // 3. The project again: its exported take comes back from the journal as exported.
   a += open + project_path + opened;
   a += "expect window.asking == false\n";
@@ -101,8 +126,8 @@ TEST_CASE("window: one document at a time: plan warning, File > Export, nothing 
   a += "expect window.unexported_takes == 0\n";
   REQUIRE(run_document_script(dir, "first", project_path, a) == 0);
   CHECK(fs::exists(proj / "dragon-takes.glb"));
-  CHECK_FALSE(fs::exists(test::source_dir() / "assets/dragon-posed.glb"));
-  CHECK_FALSE(fs::exists(test::source_dir() / "assets/dragon-takes.glb"));
+  CHECK(fs::exists(bundled / "dragon-takes.glb"));
+  CHECK(assets_glbs() == glbs_before);  // nothing written into the program's assets/
 
   // 4. Started again without a file: the last project, with its plan.
   std::string b = "timeout 100\nwait 3\n";

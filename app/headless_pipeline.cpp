@@ -6,7 +6,7 @@
 
 #include "app/assets_dir.h"
 #include "app/instructions_export.h"
-#include "app/live_session.h"
+#include "app/live_host.h"
 #include "app/output_location.h"
 #include "app/rig_with_poses.h"
 #include "core/reduction/reduction.h"

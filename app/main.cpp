@@ -7,6 +7,7 @@
 
 #include "app/assets_dir.h"
 #include "app/command.h"
+#include "app/gui/tabs.h"
 #include "app/main_job.h"
 #include "app/version.h"
 
@@ -23,7 +24,8 @@ int main(int argc, char** argv) {
   using namespace tangible::app;
   CLI::App cli{
       "Tangible: animate a rigged glTF character with a small modular physical controller.\n"
-      "Without a command, opens the window on FILE (default: the bundled demo dragon)."};
+      "Without a command, opens the window on FILE (default: the last project or character opened, "
+      "else the bundled demo dragon)."};
   cli.set_version_flag("--version", std::string("tangible ") + kTangibleVersion);
   MainJobOptions main_opts;
   cli.add_option("file", main_opts.file, "Character (.glb/.gltf) or project (.tangible.json) to open");
@@ -37,7 +39,7 @@ int main(int argc, char** argv) {
                  "Window: run the actions of this file (click, drag, key, wait, screenshot, probe, expect), "
                  "then exit (non-zero when one fails; syntax in app/gui/README.md)");
   cli.add_option("--tab", main_opts.tab, "Window: tab to show once ready")
-      ->check(CLI::IsMember({"inspect", "kit", "reduce", "instructions", "live", "pose"}));
+      ->check(CLI::IsMember(tab_option_words()));
   cli.add_option("--ui-scale", main_opts.ui_scale,
                  "Window: size of text and widgets (1 = 96 dpi; default: the monitor's content scale)")
       ->check(CLI::Range(0.5f, 4.0f));

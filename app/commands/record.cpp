@@ -9,8 +9,8 @@
 #include <string>
 
 #include "app/command.h"
+#include "app/live_host.h"
 #include "app/rig_with_poses.h"
-#include "app/live_session.h"
 
 namespace tangible::app {
 

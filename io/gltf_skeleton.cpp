@@ -147,8 +147,8 @@ Status import_gltf_skeleton(const GltfDocument& doc, Rig& rig, GltfRigFrames& fr
         return Error{file + ": " + user + ": " + std::to_string(ibm.count) + " matrices for " +
                      std::to_string(skin.joints.size()) + " joints"};
     }
+    Matrix4dList inv_binds(skin.joints.size(), Eigen::Matrix4d::Identity());
     for (size_t k = 0; k < skin.joints.size(); ++k) {
-      Eigen::Matrix4d inv_bind = Eigen::Matrix4d::Identity();
       if (ibm.count) {
         Eigen::Matrix4d b;
         for (int c = 0; c < 4; ++c)
@@ -158,8 +158,33 @@ Status import_gltf_skeleton(const GltfDocument& doc, Rig& rig, GltfRigFrames& fr
         if (!(sv(3) > 0.0) || sv(0) / sv(3) > 1e12)
           return Error{file + ": " + user + ": the matrix of joint node " + std::to_string(skin.joints[k]) +
                        " is singular"};
-        inv_bind = b.inverse();
+        inv_binds[k] = b.inverse();
       }
+    }
+    // The space the inverse bind matrices are in: C (the mesh node's world; e.g. the Quaternius and
+    // FBX2glTF exports, whose vertices are in the mesh node's frame) or the scene itself (exports whose
+    // vertices and inverse bind matrices are already in the scene frame while the mesh node sits under a
+    // turned and scaled "Armature" node, e.g. Mixamo characters; glTF ignores a skinned mesh node's
+    // transform). The one that puts more joints at their default world matrix wins; C on a tie.
+    if (!frames.skin_space[s].isIdentity(0.0) && ibm.count) {
+      int at_default_in_c = 0, at_default_in_scene = 0;
+      for (size_t k = 0; k < skin.joints.size(); ++k) {
+        const Eigen::Matrix4d& d = frames.default_world[skin.joints[k]];
+        const double tol = 1e-4 * std::max(1.0, d.cwiseAbs().maxCoeff());
+        at_default_in_c += (frames.skin_space[s] * inv_binds[k] - d).cwiseAbs().maxCoeff() < tol;
+        at_default_in_scene += (inv_binds[k] - d).cwiseAbs().maxCoeff() < tol;
+      }
+      if (at_default_in_scene > at_default_in_c) {
+        frames.skin_space[s] = Eigen::Matrix4d::Identity();
+        rig.report.notes.push_back("skins/" + std::to_string(s) +
+                                   ": the inverse bind matrices are in the scene frame (they put " +
+                                   std::to_string(at_default_in_scene) + " of " + std::to_string(skin.joints.size()) +
+                                   " joints at their default pose there); the skinned mesh node's transform is "
+                                   "ignored, as glTF specifies");
+      }
+    }
+    for (size_t k = 0; k < skin.joints.size(); ++k) {
+      const Eigen::Matrix4d& inv_bind = inv_binds[k];
       const int j = frames.node_joint[skin.joints[k]];
       const Eigen::Matrix4d w = frames.skin_space[s] * inv_bind;
       if (have_bind[j]) {

@@ -22,7 +22,9 @@ struct GltfRigFrames {
   Matrix4dList default_local;  // #nodes node default transform (matrix or T*R*S)
   Matrix4dList default_world;  // #nodes FK of default_local from the parentless nodes
   Matrix4dList bind_world;     // #nodes joints: C * inverse(IBM); others: bind_world(parent) * default_local
-  Matrix4dList skin_space;     // #skins C = default world of the skin's lowest-numbered mesh node (or identity)
+  Matrix4dList skin_space;     // #skins C = default world of the skin's lowest-numbered mesh node (identity
+                               // when none, or when the IBMs are in the scene frame: they put more joints
+                               // at their default world matrix without C than with it)
   std::vector<int> node_joint; // #nodes joint index in the Skeleton, or -1
   // #joints: the fixed transform of the non-joint nodes between a joint and its parent joint (identity when
   // the parent node is the parent joint or the joint is a root). Clips are resolved through it.

@@ -326,9 +326,14 @@ TEST_CASE("import_gltf handles valid but odd files", "[gltf_import]") {
     g.doc["nodes"][0]["translation"] = {10.0, 0.0, 0.0};
     auto rig = load(g);
     REQUIRE(rig.ok());
-    // Bind pose = C * inverse(IBM), C = the mesh node's world: the rest pose sits where the node puts the mesh,
-    // and the default (node) pose differs from it, which is reported.
-    CHECK(rig->report.bind_vs_default_joints >= 1);
+    // The IBMs put every joint at its default pose without the node's transform (in the scene frame), so the
+    // bind pose is C * inverse(IBM) with C = identity: the rest pose is the default pose (nothing to report)
+    // and the rest mesh is the file's vertices, where the spec draws it. (With IBMs made for the node's frame
+    // C is the node's world: gltf_skeleton.cpp.)
+    CHECK(rig->report.bind_vs_default_joints == 0);
+    bool noted = false;
+    for (const auto& n : rig->report.notes) noted = noted || n.find("inverse bind matrices are in the scene frame") != std::string::npos;
+    CHECK(noted);
     Matrix4dVector bind_world, world, skin;
     forward_kinematics(rig->skeleton, bind_pose(rig->skeleton), bind_world);
     forward_kinematics(rig->skeleton, default_pose(rig->skeleton), world);
@@ -337,7 +342,7 @@ TEST_CASE("import_gltf handles valid but odd files", "[gltf_import]") {
     linear_blend_skinning(rig->mesh, skin, p, nullptr);
     // In the default pose the spec's joint matrices world(j) * IBM(j) are the identity: the file's vertices.
     CHECK((p.row(2) - Eigen::RowVector3f(1, 2, 0)).norm() < 1e-5f);
-    CHECK((rig->mesh.positions.row(2) - Eigen::RowVector3f(11, 2, 0)).norm() < 1e-5f);
+    CHECK((rig->mesh.positions.row(2) - Eigen::RowVector3f(1, 2, 0)).norm() < 1e-5f);
   }
   SECTION("a rigid mesh below a joint is skinned to it with weight 1 and makes it deforming") {
     TestGltf g = test::make_test_gltf();

@@ -1,8 +1,8 @@
 // `tangible info FILE [--json]`: what the importer made of a rigged glTF character: joints (deforming /
 // control), roots, mesh, blend shapes (morph groups, their targets and default weights), clips with
 // keyframes, durations and whether they animate blend shapes, the humanoid map (its source and the missing
-// human bones;
-// --json: "humanoid": {"source", "bones": {VRM bone name: glTF node}, "missing_required"}), sample poses and
+// human bones; --json: "humanoid": {"source", "bones": {VRM bone name: glTF node}, "missing_required"}),
+// sample poses (and where they come from without --poses: "default_poses" "clips" | "library" | "none") and
 // the fixes applied. A file that cannot be loaded gives one line on stderr and exit status 1.
 #include <cmath>
 #include <cstdio>
@@ -137,6 +137,8 @@ nlohmann::json to_json(const Rig& rig) {
   j["clips"] = clips;
   j["humanoid"] = humanoid_json(rig);
   j["sample_poses"] = rig.samples.size();
+  // Where reduce and the other commands take the sample poses from without --poses (io/sample_pose_source.h).
+  j["default_poses"] = !rig.samples.empty() ? "clips" : rig.humanoid.is_humanoid() ? "library" : "none";
   const ImportReport& r = rig.report;
   j["fixes"] = {{"renormalised_weights", r.renormalised_weights},
                 {"dropped_duplicate_poses", r.dropped_duplicate_poses},
@@ -176,6 +178,12 @@ void print_text(const Rig& rig) {
   const ImportReport& r = rig.report;
   std::printf("  sample poses  %zu (%d near-duplicates dropped)\n", rig.samples.size(),
               r.dropped_duplicate_poses);
+  if (rig.samples.empty())
+    std::printf("                %s\n",
+                rig.humanoid.is_humanoid()
+                    ? "none in the file: the built-in humanoid library is used (--poses FILE "
+                      "for another file's clips)"
+                    : "none in the file: give it some with --poses FILE or in the Pose tab");
   std::printf("  fixes         %d vertices with renormalised weights, %d computed normals\n",
               r.renormalised_weights, r.computed_normals);
   if (r.rigid_mesh_vertices)

@@ -10,7 +10,8 @@ mode=${1:-}
 case "$mode" in demo|test) ;; *) echo "usage: $0 demo|test" >&2; exit 2 ;; esac
 
 # Packages: build tools, libraries (glTF decoders: Draco, meshoptimizer), the UI font, offscreen GL, firmware
-# toolchains and emulators (STM32: arm-none-eabi + qemu; DIY AVR part: gcc-avr + simavr), test tools.
+# toolchains and emulators (STM32: arm-none-eabi + qemu; DIY AVR part: gcc-avr + simavr), test tools (the
+# desktop-file and AppStream validators and update-mime-database check the installed desktop files).
 PACKAGES=(
   build-essential cmake ninja-build pkg-config ccache git
   libeigen3-dev libcgal-dev coinor-libcbc-dev
@@ -22,6 +23,7 @@ PACKAGES=(
   gcc-arm-none-eabi libnewlib-arm-none-eabi binutils-arm-none-eabi qemu-system-arm
   gcc-avr avr-libc simavr libsimavr-dev
   xvfb xauth python3 python3-numpy chromium
+  desktop-file-utils appstream shared-mime-info
 )
 missing=()
 for p in "${PACKAGES[@]}"; do

@@ -10,3 +10,6 @@ find_package(glfw3 3.3 REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 target_link_libraries(tangible PRIVATE glfw PkgConfig::IMGUI)
 target_compile_definitions(tangible PRIVATE TANGIBLE_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+# cmake --install: PREFIX/bin/tangible (it finds PREFIX/share/tangible relative to itself, app/assets_dir.cpp).
+include(GNUInstallDirs)
+install(TARGETS tangible RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

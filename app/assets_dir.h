@@ -1,6 +1,7 @@
-// Paths of the bundled data: assets/ in the source tree, or beside the installed executable, or
-// $TANGIBLE_ASSETS when set. For the code that only wants these (the window, the main job); the command
-// registry is in app/command.h.
+// Paths of the bundled data (demo characters, kits, plans), the first that applies: $TANGIBLE_ASSETS when
+// set; ../share/tangible from the executable (an installed copy: cmake --install, the .deb; it may be moved);
+// assets/ beside the executable; assets/ of the source tree it was built from. For the code that only wants
+// these (the window, the main job); the command registry is in app/command.h.
 #pragma once
 
 #include <string>

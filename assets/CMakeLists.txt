@@ -9,3 +9,10 @@ add_custom_target(generate_assets
   DEPENDS tangible_generate
   COMMENT "Writing assets/{dragon,scorpion,horse,dancer,face}.glb"
   VERBATIM)
+
+# cmake --install: the demo characters, kits and plans in PREFIX/share/tangible (app/assets_dir.cpp finds
+# them from PREFIX/bin/tangible); the desktop integration and the package in desktop/.
+include(GNUInstallDirs)
+install(FILES dragon.glb scorpion.glb horse.glb dancer.glb face.glb DESTINATION ${CMAKE_INSTALL_DATADIR}/tangible)
+install(DIRECTORY kits plans DESTINATION ${CMAKE_INSTALL_DATADIR}/tangible)
+add_subdirectory(desktop)

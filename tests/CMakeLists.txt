@@ -98,3 +98,18 @@ if(TARGET test_app)
     ${PROJECT_SOURCE_DIR}/app/gui/take_journal_recovery.cpp ${PROJECT_SOURCE_DIR}/app/gui/blend_shape_control.cpp)
   target_compile_definitions(test_app PRIVATE TANGIBLE_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 endif()
+
+# An installed copy (issue 30): cmake --install into a scratch prefix, moved, run with the trees hidden; and
+# its desktop files validated (tests/build/installed_copy.sh). The man page is part of the install.
+if(TARGET tangible)
+  foreach(mode run validate)
+    add_test(NAME build/installed_copy_${mode}
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/build/installed_copy.sh ${mode} ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+    # RESOURCE_LOCK: both write the build folder's install_manifest.txt.
+    set_tests_properties(build/installed_copy_${mode} PROPERTIES LABELS "nosan" TIMEOUT 600 RESOURCE_LOCK tangible_install
+                         SKIP_REGULAR_EXPRESSION "TANGIBLE-TEST-SKIPPED")
+  endforeach()
+  if(TARGET test_app AND TARGET tangible_man)
+    add_dependencies(test_app tangible_man)  # so that building the app's tests makes everything installed
+  endif()
+endif()

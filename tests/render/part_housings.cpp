@@ -11,6 +11,7 @@
 #include <map>
 #include <numbers>
 #include <tuple>
+#include <unordered_map>
 
 #include "io/kit_json.h"
 #include "io/stl_write.h"
@@ -406,4 +407,173 @@ TEST_CASE(
     }
   }
   CHECK(pairs == 3 * 7);
+}
+
+namespace {
+
+// Signed clearance between two closed meshes, sampled at the vertices of each against the other: > 0 the
+// distance between them (capped at kClearanceReach), < 0 how deep the deepest vertex of one lies inside
+// the other. Vertices only: on the 1 mm grid used here an edge can cross a face between vertices by at
+// most about a cell's sag, far below the overlaps this finds.
+constexpr double kClearanceReach = 1.0;  // mm
+
+struct ClearanceBody {
+  std::vector<Eigen::Vector3d> verts;  // piece frame, mm
+  std::vector<std::array<Eigen::Vector3d, 3>> tris;
+  static constexpr double kCell = 2.0;                   // mm, both grids
+  std::unordered_map<int64_t, std::vector<int>> near;    // 3D cells -> triangles within reach
+  std::unordered_map<int64_t, std::vector<int>> column;  // (y, z) cells -> triangles over them
+  static int64_t cell_id(int i, int j, int k) {
+    return ((static_cast<int64_t>(i) + 4096) << 26) | ((static_cast<int64_t>(j) + 4096) << 13) | (k + 4096);
+  }
+
+  explicit ClearanceBody(const PartMesh& m) {
+    for (const Eigen::Vector3f& p : m.positions) verts.push_back(p.cast<double>());
+    for (size_t i = 0; i < m.indices.size(); i += 3)
+      tris.push_back({verts[m.indices[i]], verts[m.indices[i + 1]], verts[m.indices[i + 2]]});
+    for (int t = 0; t < static_cast<int>(tris.size()); ++t) {
+      Eigen::AlignedBox3d b;
+      for (const Eigen::Vector3d& p : tris[t]) b.extend(p);
+      const Eigen::Vector3i lo = key(b.min() - Eigen::Vector3d::Constant(kClearanceReach));
+      const Eigen::Vector3i hi = key(b.max() + Eigen::Vector3d::Constant(kClearanceReach));
+      for (int i = lo.x(); i <= hi.x(); ++i)
+        for (int j = lo.y(); j <= hi.y(); ++j)
+          for (int k = lo.z(); k <= hi.z(); ++k) near[cell_id(i, j, k)].push_back(t);
+      const Eigen::Vector3i clo = key(b.min()), chi = key(b.max());
+      for (int j = clo.y(); j <= chi.y(); ++j)
+        for (int k = clo.z(); k <= chi.z(); ++k) column[cell_id(0, j, k)].push_back(t);
+    }
+  }
+  static Eigen::Vector3i key(const Eigen::Vector3d& p) { return (p / kCell).array().floor().cast<int>(); }
+
+  // Ray parity along +x (the ray's y and z nudged off the grid so that it meets no edge exactly).
+  bool inside(Eigen::Vector3d p) const {
+    p.y() += 1.234567e-4;
+    p.z() += 2.345678e-4;
+    const Eigen::Vector3i c = key(p);
+    auto it = column.find(cell_id(0, c.y(), c.z()));
+    if (it == column.end()) return false;
+    int crossings = 0;
+    for (int t : it->second) {
+      const auto& [a, b, q] = tris[t];
+      const double d = (b.y() - a.y()) * (q.z() - a.z()) - (q.y() - a.y()) * (b.z() - a.z());
+      if (std::abs(d) < 1e-12) continue;
+      const double u = ((p.y() - a.y()) * (q.z() - a.z()) - (q.y() - a.y()) * (p.z() - a.z())) / d;
+      const double v = ((b.y() - a.y()) * (p.z() - a.z()) - (p.y() - a.y()) * (b.z() - a.z())) / d;
+      if (u < 0 || v < 0 || u + v > 1) continue;
+      if (a.x() + u * (b.x() - a.x()) + v * (q.x() - a.x()) > p.x()) ++crossings;
+    }
+    return crossings % 2 == 1;
+  }
+
+  // Distance to the surface, capped at kClearanceReach.
+  double distance(const Eigen::Vector3d& p) const {
+    const Eigen::Vector3i c = key(p);
+    auto it = near.find(cell_id(c.x(), c.y(), c.z()));
+    double best = kClearanceReach;
+    if (it == near.end()) return best;
+    for (int t : it->second) best = std::min(best, (p - closest_on_triangle(p, tris[t])).norm());
+    return best;
+  }
+
+  // Ericson, Real-Time Collision Detection, 5.1.5.
+  static Eigen::Vector3d closest_on_triangle(const Eigen::Vector3d& p,
+                                             const std::array<Eigen::Vector3d, 3>& t) {
+    const Eigen::Vector3d &a = t[0], &b = t[1], &c = t[2];
+    const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
+    const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+    if (d1 <= 0 && d2 <= 0) return a;
+    const Eigen::Vector3d bp = p - b;
+    const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+    if (d3 >= 0 && d4 <= d3) return b;
+    const double vc = d1 * d4 - d3 * d2;
+    if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + d1 / (d1 - d3) * ab;
+    const Eigen::Vector3d cp = p - c;
+    const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+    if (d6 >= 0 && d5 <= d6) return c;
+    const double vb = d5 * d2 - d1 * d6;
+    if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + d2 / (d2 - d6) * ac;
+    const double va = d3 * d6 - d5 * d4;
+    if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) return b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b);
+    const double denom = 1 / (va + vb + vc);
+    return a + ab * (vb * denom) + ac * (vc * denom);
+  }
+};
+
+// Signed clearance between bodies a (placed by `at_a`) and b (by `at_b`), both directions.
+double signed_clearance(const ClearanceBody& a, const Eigen::Isometry3d& at_a, const ClearanceBody& b,
+                        const Eigen::Isometry3d& at_b) {
+  double out = kClearanceReach;
+  auto one_way = [&](const ClearanceBody& from, const Eigen::Isometry3d& from_at, const ClearanceBody& to,
+                     const Eigen::Isometry3d& to_at) {
+    const Eigen::Isometry3d into = to_at.inverse() * from_at;
+    for (const Eigen::Vector3d& v : from.verts) {
+      const Eigen::Vector3d p = into * v;
+      const double d = to.distance(p);
+      out = std::min(out, to.inside(p) ? -d : d);
+    }
+  };
+  one_way(a, at_a, b, at_b);
+  one_way(b, at_b, a, at_a);
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("part_housings: the clearance measure finds a known gap and a known overlap between two caps",
+          "[part_housings]") {
+  // The cap is the cylinder x in [0, 4], radius 8.5: a copy moved along x by 4.5 leaves a 0.5 mm gap between
+  // flat faces, one moved by 3.5 sinks 0.5 mm into it, one moved by 6 is out of reach (2 mm > 1 mm).
+  const std::vector<HousingPiece> pieces = joint_housings({}, 1.0);
+  const ClearanceBody cap(pieces.at(0).mesh);
+  REQUIRE(pieces.at(0).name == "joint_inlet_cap");
+  const Eigen::Isometry3d here = Eigen::Isometry3d::Identity();
+  CHECK(signed_clearance(cap, here, cap, Eigen::Isometry3d(Eigen::Translation3d(4.5, 0, 0))) ==
+        Approx(0.5).margin(0.01));
+  CHECK(signed_clearance(cap, here, cap, Eigen::Isometry3d(Eigen::Translation3d(3.5, 0, 0))) ==
+        Approx(-0.5).margin(0.01));
+  CHECK(signed_clearance(cap, here, cap, Eigen::Isometry3d(Eigen::Translation3d(6.0, 0, 0))) ==
+        kClearanceReach);
+  // Sideways, across the curved face: centres 17.6 mm apart leave 0.6 mm between the two cylinders, within
+  // the polygon's sag on a 1 mm grid (1^2 / (8 x 8.5) = 0.015 mm, both sides).
+  CHECK(signed_clearance(cap, here, cap, Eigen::Isometry3d(Eigen::Translation3d(0, 17.6, 0))) ==
+        Approx(0.6).margin(0.05));
+}
+
+// The test issue 31 asks for. It FAILS on today's pieces (docs/hardware-diy.md, "Why the joint's pieces do
+// not clear each other yet": the outlet half enters the inlet half's board bay, 0.9 mm already when
+// straight), so it is tagged [!shouldfail]: Catch2 counts it passed while it fails. When the pieces are
+// redesigned and it passes, Catch2 reports it failed: remove the tag then.
+TEST_CASE(
+    "part_housings: the joint's pieces that move against each other keep 0.2 mm, straight and at the "
+    "stops (fails today)",
+    "[part_housings][!shouldfail]") {
+  const Kit kit = diy_kit();
+  const PartDimensions dims;
+  const std::vector<HousingPiece> pieces = joint_housings(dims, 1.0);
+  std::map<std::string, ClearanceBody> body;
+  for (const HousingPiece& p : pieces) body.emplace(p.name, ClearanceBody(p.mesh));
+  std::vector<std::pair<std::string, JointAngles>> poses = {{"straight", {}}};
+  const double a_lo = kit.joint.min_angle[1], a_hi = kit.joint.max_angle[1];
+  const double b_lo = kit.joint.min_angle[2], b_hi = kit.joint.max_angle[2];
+  for (double t : {kit.joint.min_angle[0], kit.joint.max_angle[0]})
+    poses.push_back({"twist1 stop", {t, 0, 0, 0}});
+  for (double a : {a_lo, a_hi}) poses.push_back({"bend_a stop", {0, a, 0, 0}});
+  for (double b : {b_lo, b_hi}) poses.push_back({"bend_b stop", {0, 0, b, 0}});
+  for (double a : {a_lo, a_hi})
+    for (double b : {b_lo, b_hi}) poses.push_back({"both bends at stops", {0, a, b, 0}});
+  const std::pair<const char*, const char*> moving[] = {{"joint_inlet_cap", "joint_inlet_half"},
+                                                        {"joint_inlet_half", "joint_cross"},
+                                                        {"joint_cross", "joint_outlet_half"},
+                                                        {"joint_inlet_half", "joint_outlet_half"}};
+  for (const auto& [pose, angles] : poses) {
+    const std::map<std::string, Eigen::Isometry3d> at = joint_piece_placements(angles, dims);
+    for (const auto& [a, b] : moving) {
+      const double c = signed_clearance(body.at(a), at.at(a), body.at(b), at.at(b));
+      INFO(pose << " (" << angles.twist1 * 180 / std::numbers::pi << ", "
+                << angles.bend_a * 180 / std::numbers::pi << ", " << angles.bend_b * 180 / std::numbers::pi
+                << " degrees): " << a << " / " << b << ": " << c << " mm");
+      CHECK(c >= 0.2);
+    }
+  }
 }

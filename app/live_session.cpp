@@ -70,13 +70,18 @@ constexpr double kBindTimeout = 10.0;  // simulated seconds
 Result<RecordingResult> export_takes(const Rig& rig, const Recorder& recorder, const std::string& out_path,
                                      double tolerance, RecordingResult result) {
   // A .vrma: the (last) take as VRM Animation, on the character's humanoid map (io/vrm_animation_export.h).
-  if (std::string ext = std::filesystem::path(out_path).extension().string(); ext == ".vrma" || ext == ".VRMA") {
+  if (std::string ext = std::filesystem::path(out_path).extension().string();
+      ext == ".vrma" || ext == ".VRMA") {
     if (recorder.takes().empty()) return Error{out_path + ": no take was recorded"};
-    auto rep = io::export_vrm_animation(rig, recorder.takes().back(), out_path);
+    io::VrmAnimationExportOptions opt;
+    opt.reduction_tolerance_degrees = tolerance;
+    auto rep = io::export_vrm_animation(rig, recorder.takes().back(), out_path, opt);
     if (!rep.ok()) return Error{rep.error()};
     result.out_path = out_path;
-    result.keys_written = rep->keys * rep->channels;
-    for (const Take& t : recorder.takes()) result.gaps.insert(result.gaps.end(), t.gaps.begin(), t.gaps.end());
+    result.keys_written = static_cast<int>(rep->keys_written);
+    result.reduction_error_degrees = rep->max_rotation_error_degrees;
+    for (const Take& t : recorder.takes())
+      result.gaps.insert(result.gaps.end(), t.gaps.begin(), t.gaps.end());
     return result;
   }
   io::AnimationExportOptions opt;
@@ -115,7 +120,8 @@ Result<RecordingResult> record_simulated_session(const SimulatedRecording& req) 
   MorphMapping mapping;
   RecordingResult result;
   if (req.free_joints > 0) {
-    if (Status s = hw::add_free_joints(*device, req.free_joints); !s) return Error{plan_name + ": " + s.error()};
+    if (Status s = hw::add_free_joints(*device, req.free_joints); !s)
+      return Error{plan_name + ": " + s.error()};
     const MorphSource f1{MorphSourceKind::kFreeJoint, 0};
     mapping = default_morph_mapping(morph_channels, f1);
     result.mapping_note = "the default mapping (bend a +/-, twist, bend b -> the first four blend shapes)";
@@ -162,7 +168,7 @@ Result<RecordingResult> record_simulated_session(const SimulatedRecording& req) 
   auto journal =
       io::TakeJournalWriter::create(result.journal_path, recorder.joint_count(), recorder.root_count());
   if (!journal.ok()) return Error{journal.error()};
-  double t = 0, t0 = 0;  // simulated host seconds: now, and the take's start
+  double t = 0, t0 = 0;     // simulated host seconds: now, and the take's start
   double journaled_to = 0;  // take time of the latest key on disk (keys carry device sample times)
   live.journal_sink = [&](std::vector<RecorderEvent> events) -> Status {
     if (Status s = journal->append(events); !s) return s;

@@ -14,6 +14,7 @@
 #include "io/gltf_export.h"
 #include "io/gltf_repair.h"
 #include "io/gltf_write.h"
+#include "io/keyframe_reduction.h"
 
 namespace tangible::io {
 
@@ -36,28 +37,6 @@ std::vector<int> json_node_parents(const json& doc) {
       for (const json& c : doc["nodes"][i]["children"])
         if (c.get<size_t>() < n) parent[c.get<size_t>()] = static_cast<int>(i);
   return parent;
-}
-
-// Greedy linear-segment fit: indices of the keys to keep so that interpolating between kept keys stays
-// within `within(i0, i1, k)` for every dropped key k in (i0, i1). Keeps the first and last key.
-template <class Within>
-std::vector<int> reduce_keys(int n, Within within) {
-  std::vector<int> kept;
-  if (n == 0) return kept;
-  kept.push_back(0);
-  int start = 0;
-  while (start < n - 1) {
-    int end = start + 1;
-    while (end + 1 < n) {
-      bool ok = true;
-      for (int k = start + 1; k <= end && ok; ++k) ok = within(start, end + 1, k);
-      if (!ok) break;
-      ++end;
-    }
-    kept.push_back(end);
-    start = end;
-  }
-  return kept;
 }
 
 Eigen::Matrix4d json_node_matrix(const json& node) {

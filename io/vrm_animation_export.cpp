@@ -1,10 +1,14 @@
 #include "io/vrm_animation_export.h"
 
+#include <algorithm>
 #include <filesystem>
+#include <map>
+#include <numbers>
 
 #include "core/rig/forward_kinematics.h"
 #include "io/gltf_builder.h"
 #include "io/gltf_write.h"
+#include "io/keyframe_reduction.h"
 #include "io/vrm_humanoid.h"
 
 namespace tangible::io {
@@ -12,6 +16,8 @@ namespace tangible::io {
 namespace {
 
 using nlohmann::json;
+
+constexpr int kMaxSpan = 256;  // keys, see reduce_keys
 
 // World rotations (#J) and positions (#J) of a local pose.
 void vrma_world(const Skeleton& s, const Pose& pose, std::vector<Eigen::Quaterniond>& rotation,
@@ -31,7 +37,7 @@ void vrma_world(const Skeleton& s, const Pose& pose, std::vector<Eigen::Quaterni
 
 Result<VrmAnimationExportReport> export_vrm_animation(const Rig& rig, const Take& take,
                                                       const std::string& out_path,
-                                                      const std::string& generator) {
+                                                      const VrmAnimationExportOptions& options) {
   const std::string name = std::filesystem::path(out_path).filename().string();
   const Skeleton& s = rig.skeleton;
   const HumanoidMap& map = rig.humanoid;
@@ -75,7 +81,7 @@ Result<VrmAnimationExportReport> export_vrm_animation(const Rig& rig, const Take
 
   GltfBuilder built;
   json& doc = built.doc;
-  doc["asset"] = {{"version", "2.0"}, {"generator", generator}};
+  doc["asset"] = {{"version", "2.0"}, {"generator", options.generator}};
   json nodes = json::array(), scene_nodes = json::array(), human_bones = json::object();
   std::vector<int> node_of_joint(joints, -1);
   for (size_t i = 0; i < bones.size(); ++i) node_of_joint[bones[i]] = static_cast<int>(i);
@@ -112,15 +118,15 @@ Result<VrmAnimationExportReport> export_vrm_animation(const Rig& rig, const Take
     times_f.push_back(t);
   }
   const size_t nb = bones.size();
-  std::vector<std::vector<float>> rotations(nb);
-  std::vector<float> hips_translation;
+  const size_t nk = times.size();
+  std::vector<std::vector<Eigen::Quaterniond>> rotations(nb, std::vector<Eigen::Quaterniond>(nk));
+  std::vector<Eigen::Vector3d> hips_translation(nk);
   const int hips = map.joint(HumanBone::kHips);
   Pose pose = rest;
-  std::vector<Eigen::Quaterniond> local_rotations, world_rotation,
-      previous(nb, Eigen::Quaterniond::Identity());
+  std::vector<Eigen::Quaterniond> local_rotations, world_rotation;
   std::vector<Eigen::Vector3d> root_translations, world_position;
   const std::vector<int> roots = s.roots();
-  for (size_t k = 0; k < times.size(); ++k) {
+  for (size_t k = 0; k < nk; ++k) {
     local_rotations.clear();
     root_translations.clear();
     for (int j = 0; j < joints; ++j) local_rotations.push_back(s.default_local[j].rotation);
@@ -136,36 +142,88 @@ Result<VrmAnimationExportReport> export_vrm_animation(const Rig& rig, const Take
       const Eigen::Quaterniond dp =
           p >= 0 ? world_rotation[p] * rest_rotation[p].conjugate() : Eigen::Quaterniond::Identity();
       Eigen::Quaterniond q = turn_q((dp.conjugate() * d).normalized());
-      if (k > 0 && q.dot(previous[i]) < 0) q.coeffs() *= -1;
-      previous[i] = q;
-      rotations[i].insert(rotations[i].end(), {static_cast<float>(q.x()), static_cast<float>(q.y()),
-                                               static_cast<float>(q.z()), static_cast<float>(q.w())});
+      if (k > 0 && q.dot(rotations[i][k - 1]) < 0) q.coeffs() *= -1;
+      rotations[i][k] = q;
     }
-    const Eigen::Vector3d h = turn_p(world_position[hips]);
-    hips_translation.insert(hips_translation.end(), {static_cast<float>(h.x()), static_cast<float>(h.y()),
-                                                     static_cast<float>(h.z())});
+    hips_translation[k] = turn_p(world_position[hips]);
   }
 
-  const int input = built.add_float_accessor(times_f, 1, 0, true);
+  VrmAnimationExportReport report;
+  const bool reduce = options.reduction_tolerance_degrees > 0;
+  const double tol_rad = options.reduction_tolerance_degrees * std::numbers::pi / 180.0;
+  const double tol_pos = options.reduction_translation_fraction * bind_diagonal(s);
+  auto u_of = [&](int a, int b, int k) {
+    return (times_f[k] - times_f[a]) / static_cast<double>(times_f[b] - times_f[a]);
+  };
+  std::vector<int> all(nk);
+  for (size_t k = 0; k < nk; ++k) all[k] = static_cast<int>(k);
+  // One input accessor per distinct set of kept keys (all keys: shared by every unreduced channel).
+  std::map<std::vector<int>, int> inputs;
+  auto input_of = [&](const std::vector<int>& kept) {
+    auto it = inputs.find(kept);
+    if (it != inputs.end()) return it->second;
+    std::vector<float> t;
+    t.reserve(kept.size());
+    for (int k : kept) t.push_back(times_f[k]);
+    return inputs[kept] = built.add_float_accessor(t, 1, 0, true);
+  };
   json samplers = json::array(), channels = json::array();
-  for (size_t i = 0; i < nb; ++i) {
-    samplers.push_back({{"input", input},
-                        {"output", built.add_float_accessor(rotations[i], 4, 0, false)},
+  auto add_channel = [&](const std::vector<int>& kept, std::vector<float> values, int width, int node,
+                         const char* path) {
+    samplers.push_back({{"input", input_of(kept)},
+                        {"output", built.add_float_accessor(values, width, 0, false)},
                         {"interpolation", "LINEAR"}});
-    channels.push_back({{"sampler", samplers.size() - 1},
-                        {"target", {{"node", node_of_joint[bones[i]]}, {"path", "rotation"}}}});
+    channels.push_back({{"sampler", samplers.size() - 1}, {"target", {{"node", node}, {"path", path}}}});
+    report.keys_written += static_cast<long long>(kept.size());
+  };
+  for (size_t i = 0; i < nb; ++i) {
+    const std::vector<Eigen::Quaterniond>& q = rotations[i];
+    std::vector<int> kept = all;
+    if (reduce) {
+      // A bone the take does not move: its two end keys. Otherwise segments of at most kMaxSpan keys (a
+      // 2-minute take has ~20,000 keys per channel).
+      bool still = true;
+      for (size_t k = 1; k < nk && still; ++k) still = quat_angle(q[0], q[k]) <= 0.5 * tol_rad;
+      kept = still && nk > 1 ? std::vector<int>{0, static_cast<int>(nk) - 1}
+                             : reduce_keys(
+                                   static_cast<int>(nk),
+                                   [&](int a, int b, int k) {
+                                     return quat_angle(q[a].slerp(u_of(a, b, k), q[b]), q[k]) <= tol_rad;
+                                   },
+                                   kMaxSpan);
+      for (size_t m = 0; m + 1 < kept.size(); ++m)
+        for (int k = kept[m] + 1; k < kept[m + 1]; ++k)
+          report.max_rotation_error_degrees =
+              std::max(report.max_rotation_error_degrees,
+                       quat_angle(q[kept[m]].slerp(u_of(kept[m], kept[m + 1], k), q[kept[m + 1]]), q[k]) *
+                           180.0 / std::numbers::pi);
+    }
+    std::vector<float> values;
+    values.reserve(kept.size() * 4);
+    for (int k : kept)
+      for (double c : {q[k].x(), q[k].y(), q[k].z(), q[k].w()}) values.push_back(static_cast<float>(c));
+    add_channel(kept, std::move(values), 4, node_of_joint[bones[i]], "rotation");
   }
-  samplers.push_back({{"input", input},
-                      {"output", built.add_float_accessor(hips_translation, 3, 0, false)},
-                      {"interpolation", "LINEAR"}});
-  channels.push_back({{"sampler", samplers.size() - 1},
-                      {"target", {{"node", node_of_joint[hips]}, {"path", "translation"}}}});
+  std::vector<int> kept = all;
+  if (reduce)
+    kept = reduce_keys(
+        static_cast<int>(nk),
+        [&](int a, int b, int k) {
+          const double u = u_of(a, b, k);
+          return ((1 - u) * hips_translation[a] + u * hips_translation[b] - hips_translation[k]).norm() <=
+                 tol_pos;
+        },
+        kMaxSpan);
+  std::vector<float> values;
+  for (int k : kept)
+    for (double c : {hips_translation[k].x(), hips_translation[k].y(), hips_translation[k].z()})
+      values.push_back(static_cast<float>(c));
+  add_channel(kept, std::move(values), 3, node_of_joint[hips], "translation");
   doc["animations"] = json::array(
       {{{"name", take.name.empty() ? "take" : take.name}, {"samplers", samplers}, {"channels", channels}}});
   if (Status st = write_gltf(built, out_path); !st) return Error{st.error()};
-  VrmAnimationExportReport report;
   report.bones = static_cast<int>(nb);
-  report.keys = static_cast<int>(times.size());
+  report.keys = static_cast<int>(nk);
   report.channels = static_cast<int>(channels.size());
   return report;
 }

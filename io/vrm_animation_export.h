@@ -11,7 +11,9 @@
 // to its parent bone's: with D(b) = W(b) * W_rest(b)^-1 (world rotations), local(b) = D(parent)^-1 * D(b).
 // A runtime that retargets the normalized pose (three-vrm) thus gives every mapped bone its recorded world
 // rotation again. The hips' translation is its world position (same frame), so the rest hips height is
-// the character's own. Keys are the take's key times; rotations sign-aligned key to key; LINEAR.
+// the character's own. Keys are the take's key times; rotations sign-aligned key to key; LINEAR. With a
+// reduction tolerance each channel keeps only the keys that linear interpolation cannot reproduce
+// (io/keyframe_reduction.h; the same rule as io/gltf_animation_export.h), with its own key times.
 #pragma once
 
 #include <string>
@@ -22,10 +24,18 @@
 
 namespace tangible::io {
 
+struct VrmAnimationExportOptions {
+  double reduction_tolerance_degrees = 0.0;      // 0: every key written; > 0: slerp error allowed per key
+  double reduction_translation_fraction = 1e-4;  // the hips' translation: error allowed / bind diagonal
+  std::string generator = "Tangible";            // asset.generator
+};
+
 struct VrmAnimationExportReport {
-  int bones = 0;  // human bones written (nodes of the humanoid map)
-  int keys = 0;   // key times of the animation
-  int channels = 0;
+  int bones = 0;                            // human bones written (nodes of the humanoid map)
+  int keys = 0;                             // key times of the take (before reduction)
+  int channels = 0;                         // a rotation channel per bone and the hips' translation
+  long long keys_written = 0;               // channel keys written, all channels
+  double max_rotation_error_degrees = 0.0;  // largest error reduction introduced (0 without reduction)
 };
 
 // Inputs:  rig       a humanoid (rig.humanoid.is_humanoid(), from its VRM file or recognised by names)
@@ -34,6 +44,6 @@ struct VrmAnimationExportReport {
 // Errors name the file: "take.vrma: the character is not a humanoid (no VRM humanoid map)".
 Result<VrmAnimationExportReport> export_vrm_animation(const Rig& rig, const Take& take,
                                                       const std::string& out_path,
-                                                      const std::string& generator = "Tangible");
+                                                      const VrmAnimationExportOptions& options = {});
 
 }  // namespace tangible::io

@@ -161,43 +161,62 @@ TEST_CASE("three-vrm plays our .vrma and our .vrm take with the bone rotations w
     const auto dir = test::scratch_dir(std::string("vrm_three_") + name);
     REQUIRE(io::export_gltf_with_takes(*rig, {take}, (dir / "take.vrm").string()));
     REQUIRE(io::export_vrm_animation(*rig, take, (dir / "take.vrma").string()));
+    // Keyframe-reduced at 0.1 degrees: three-vrm's bones stay within the tolerance.
+    io::VrmAnimationExportOptions reduced;
+    reduced.reduction_tolerance_degrees = 0.1;
+    auto rep = io::export_vrm_animation(*rig, take, (dir / "reduced.vrma").string(), reduced);
+    REQUIRE(rep);
+    CHECK(rep->keys_written < static_cast<long long>(rep->keys) * rep->channels);
+    CHECK(rep->max_rotation_error_degrees <= 0.1);
     const std::array<double, 3> times = {0.35, 1.0, 1.725};  // on a key, and between keys
-    int status = -1;
-    const std::string output = run_capture(
-        "node '" + (test::source_dir() / "tests/vrm/vrm_pose.mjs").string() + "' '" +
-            (dir / "take.vrm").string() + "' '" + (dir / "take.vrma").string() + "' 0.35 1.0 1.725",
-        &status);
-    INFO(output);
-    REQUIRE(status == 0);
-    const json result = json::parse(output);
-    CHECK(result["meta_version"] == (std::string(name) == "dancer_vrm0" ? "0" : "1"));
-    REQUIRE(result["bones"].size() == 22);
-    double worst_vrma = 0, worst_clip = 0;
-    for (size_t k = 0; k < times.size(); ++k) {
-      std::vector<Eigen::Quaterniond> ours;
-      std::vector<Eigen::Vector3d> roots;
-      sample_take(take, times[k], ours, roots);
-      for (const auto& bone_name : result["bones"]) {
-        const int bone = io::vrm_bone_from_name(bone_name.get<std::string>(), false);
-        REQUIRE(bone >= 0);
-        const int joint = rig->humanoid.joints[bone];
-        REQUIRE(joint >= 0);
-        auto q_of = [](const json& a) { return Eigen::Quaterniond(a[3], a[0], a[1], a[2]); };
-        const double vrma_deg =
-            quat_angle(q_of(result["vrma"][k][bone_name.get<std::string>()]), ours[joint].normalized()) *
-            180 / std::numbers::pi;
-        const double clip_deg =
-            quat_angle(q_of(result["clip"][k][bone_name.get<std::string>()]), ours[joint].normalized()) *
-            180 / std::numbers::pi;
-        worst_vrma = std::max(worst_vrma, vrma_deg);
-        worst_clip = std::max(worst_clip, clip_deg);
+    // Worst bone rotation error (degrees) of three-vrm playing `vrma` on the avatar, and of the .vrm's clip.
+    auto three_vrm_worst = [&](const std::filesystem::path& vrma, double* worst_clip) {
+      int status = -1;
+      const std::string output =
+          run_capture("node '" + (test::source_dir() / "tests/vrm/vrm_pose.mjs").string() + "' '" +
+                          (dir / "take.vrm").string() + "' '" + vrma.string() + "' 0.35 1.0 1.725",
+                      &status);
+      INFO(output);
+      REQUIRE(status == 0);
+      const json result = json::parse(output);
+      CHECK(result["meta_version"] == (std::string(name) == "dancer_vrm0" ? "0" : "1"));
+      REQUIRE(result["bones"].size() == 22);
+      double worst_vrma = 0;
+      *worst_clip = 0;
+      for (size_t k = 0; k < times.size(); ++k) {
+        std::vector<Eigen::Quaterniond> ours;
+        std::vector<Eigen::Vector3d> roots;
+        sample_take(take, times[k], ours, roots);
+        for (const auto& bone_name : result["bones"]) {
+          const int bone = io::vrm_bone_from_name(bone_name.get<std::string>(), false);
+          REQUIRE(bone >= 0);
+          const int joint = rig->humanoid.joints[bone];
+          REQUIRE(joint >= 0);
+          auto q_of = [](const json& a) { return Eigen::Quaterniond(a[3], a[0], a[1], a[2]); };
+          const double vrma_deg =
+              quat_angle(q_of(result["vrma"][k][bone_name.get<std::string>()]), ours[joint].normalized()) *
+              180 / std::numbers::pi;
+          const double clip_deg =
+              quat_angle(q_of(result["clip"][k][bone_name.get<std::string>()]), ours[joint].normalized()) *
+              180 / std::numbers::pi;
+          worst_vrma = std::max(worst_vrma, vrma_deg);
+          *worst_clip = std::max(*worst_clip, clip_deg);
+        }
       }
-    }
-    INFO("worst .vrma " << worst_vrma << " deg, worst .vrm clip " << worst_clip << " deg");
+      return worst_vrma;
+    };
+    double worst_clip = 0, unused = 0;
+    const double worst_vrma = three_vrm_worst(dir / "take.vrma", &worst_clip);
+    const double worst_reduced = three_vrm_worst(dir / "reduced.vrma", &unused);
+    INFO("worst .vrma " << worst_vrma << " deg, reduced " << worst_reduced << " deg, .vrm clip " << worst_clip
+                        << " deg");
     CHECK(worst_vrma < 0.05);
+    CHECK(worst_reduced < 0.1 + 0.01);
     CHECK(worst_clip < 0.05);
     std::printf(
-        "%s: three-vrm vs ours over 22 bones x 3 times: .vrma worst %.4f deg, .vrm clip worst %.4f deg\n",
-        name, worst_vrma, worst_clip);
+        "%s: three-vrm vs ours over 22 bones x 3 times: .vrma worst %.4f deg, reduced .vrma (%lld of %d "
+        "keys, "
+        "0.1 deg) %.4f deg, .vrm clip worst %.4f deg\n",
+        name, worst_vrma, rep->keys_written, rep->keys * rep->channels, worst_reduced, worst_clip);
   }
 }

@@ -28,6 +28,12 @@ nlohmann::ordered_json pose_eval_json(const PoseEvalCommandOptions& o, const Pos
   j["effectors"] = r.effectors;
   j["device_joints"] = r.device_joints;
   j["free_bones"] = r.free_bones;
+  j["choice"] = {{"displacement_weight", r.choice.options.displacement_weight},
+                 {"limit_weight", r.choice.options.limit_weight},
+                 {"example_starts", r.choice.options.example_starts},
+                 {"loo_error", r.choice.loo_error},
+                 {"measured", r.choice.measured},
+                 {"cpu_seconds", r.choice_seconds}};
   nlohmann::ordered_json samples = nlohmann::ordered_json::array();
   for (const PoseEvalSample& s : r.samples)
     samples.push_back({{"clip", s.clip_name},
@@ -35,13 +41,23 @@ nlohmann::ordered_json pose_eval_json(const PoseEvalCommandOptions& o, const Pos
                        {"start", s.start},
                        {"ik", s.ik},
                        {"ik_fill", s.ik_fill},
-                       {"full_ik", s.full_ik}});
+                       {"full_ik", s.full_ik},
+                       {"targets", s.targets},
+                       {"one_effector", s.one_effector},
+                       {"ik_fill_one", s.ik_fill_one},
+                       {"full_ik_one", s.full_ik_one},
+                       {"full_ik_kept", s.full_ik_kept},
+                       {"displacement_weight", s.displacement_weight},
+                       {"limit_weight", s.limit_weight}});
   j["samples"] = samples;
   j["total"] = {{"start", r.total.start},
                 {"ik", r.total.ik},
                 {"ik_fill", r.total.ik_fill},
                 {"full_ik", r.total.full_ik},
-                {"remaining", r.total.remaining}};
+                {"remaining", r.total.remaining},
+                {"ik_fill_one", r.total.ik_fill_one},
+                {"full_ik_one", r.total.full_ik_one},
+                {"remaining_one", r.total.remaining_one}};
   return j;
 }
 
@@ -49,13 +65,22 @@ void print_pose_eval(const PoseEvalCommandOptions& o, const PoseEvalResult& r) {
   std::printf("%s with %s: %d effectors; device IK over %d joints, full IK over %d bones; fill: %s\n",
               o.rig.c_str(), o.plan.c_str(), r.effectors, r.device_joints, r.free_bones, r.method.c_str());
   std::printf("leave-one-out position error (RMS joint distance / bind diagonal, %%)\n");
-  std::printf("%-28s %8s %9s %9s %9s %9s\n", "sample", "time s", "start", "ik", "ik_fill", "full_ik");
+  std::printf("%-28s %8s %7s %9s %9s %9s %9s %9s %9s\n", "sample", "time s", "targets", "start", "ik",
+              "ik_fill", "full_ik", "fill_one", "full_one");
   for (const PoseEvalSample& s : r.samples)
-    std::printf("%-28.28s %8.3f %9.4f %9.4f %9.4f %9.4f\n", s.clip_name.c_str(), s.time, 100 * s.start,
-                100 * s.ik, 100 * s.ik_fill, 100 * s.full_ik);
-  std::printf("%-28s %8s %9.4f %9.4f %9.4f %9.4f\n", "total (RMS)", "", 100 * r.total.start, 100 * r.total.ik,
-              100 * r.total.ik_fill, 100 * r.total.full_ik);
-  std::printf("remaining (ik_fill / start): %.1f%%\n", 100 * r.total.remaining);
+    std::printf("%-28.28s %8.3f %7d %9.4f %9.4f %9.4f %9.4f %9.4f %9.4f\n", s.clip_name.c_str(), s.time,
+                s.targets, 100 * s.start, 100 * s.ik, 100 * s.ik_fill, 100 * s.full_ik, 100 * s.ik_fill_one,
+                100 * s.full_ik_one);
+  std::printf("%-28s %8s %7s %9.4f %9.4f %9.4f %9.4f %9.4f %9.4f\n", "total (RMS)", "", "",
+              100 * r.total.start, 100 * r.total.ik, 100 * r.total.ik_fill, 100 * r.total.full_ik,
+              100 * r.total.ik_fill_one, 100 * r.total.full_ik_one);
+  std::printf("remaining (ik_fill / start): %.1f%%; one effector per sample: %.1f%%\n",
+              100 * r.total.remaining, 100 * r.total.remaining_one);
+  std::printf(
+      "solver chosen from all samples: displacement weight %g, limit weight %g, %d example starts "
+      "(leave-one-out %.4f%%, %.2f CPU s)\n",
+      r.choice.options.displacement_weight, r.choice.options.limit_weight, r.choice.options.example_starts,
+      100 * r.choice.loo_error, r.choice_seconds);
 }
 
 int run_pose_eval(const PoseEvalCommandOptions& o) {

@@ -97,6 +97,8 @@ Status PuppetIk::set_free(std::span<const int> free_joints) {
   }
   free_ = std::move(free);
   const int n = 3 * static_cast<int>(free_.size());
+  free_index_.assign(J, -1);
+  for (size_t f = 0; f < free_.size(); ++f) free_index_[free_[f]] = static_cast<int>(f);
   // Where each free joint sits among the interpolator's controlled joints (its input to perturb).
   std::fill(free_slot_.begin(), free_slot_.end(), -1);
   for (size_t f = 0; f < free_.size(); ++f) {
@@ -105,11 +107,59 @@ Status PuppetIk::set_free(std::span<const int> free_joints) {
         it == fill_.controlled.end() ? -1 : static_cast<int>(it - fill_.controlled.begin());
   }
   metric_.resize(free_.size());
-  joint_rates_.resize(3 * J, n);
+  if (fill_.interpolator) joint_rates_.resize(3 * J, n);  // without a fill the rates are identities
   normal_.resize(n, n);
   gradient_.resize(n);
   step_.resize(n);
+  if (!residual_set_.empty()) return set_residual(std::vector<int>(residual_set_));
   return {};
+}
+
+Status PuppetIk::set_residual(std::span<const int> residual_joints) {
+  const int J = skeleton_->joint_count();
+  std::vector<int> residual;
+  for (int r : residual_joints) {
+    if (r < 0 || r >= J) return Error("puppet ik: residual joint " + std::to_string(r) + " out of range");
+    if (skeleton_->parents[r] < 0)
+      return Error("puppet ik: residual joint " + skeleton_->names[r] + " is a root (roots are placed)");
+    if (std::find(residual.begin(), residual.end(), r) == residual.end()) residual.push_back(r);
+  }
+  residual_set_ = std::move(residual);
+  if (residual_set_.empty()) {
+    residual_ik_.reset();
+    return {};
+  }
+  if (!residual_ik_) {
+    auto made = PuppetIk::create(*skeleton_, diagonal_, IkFill{});
+    if (!made) return Error(made.error());
+    residual_ik_ = std::make_shared<PuppetIk>(std::move(*made));
+    residual_ik_->limits_ = limits_;
+  }
+  stage_free_ = free_;
+  for (int r : residual_set_)
+    if (std::find(stage_free_.begin(), stage_free_.end(), r) == stage_free_.end()) stage_free_.push_back(r);
+  if (stage_free_ != residual_ik_->free_joints()) return residual_ik_->set_free(stage_free_);
+  return {};
+}
+
+Status PuppetIk::set_limits(PuppetJointLimits limits) {
+  const size_t J = static_cast<size_t>(skeleton_->joint_count());
+  if (!limits.empty() && (limits.limited.size() != J || limits.low.size() != J || limits.high.size() != J ||
+                          limits.bind.size() != J))
+    return Error("puppet ik: joint limits for " + std::to_string(limits.limited.size()) +
+                 " joints, the skeleton has " + std::to_string(J));
+  limits_ = std::move(limits);
+  if (residual_ik_) residual_ik_->limits_ = limits_;
+  return {};
+}
+
+double PuppetIk::limit_term(const Pose& pose, double weight) const {
+  if (!(weight > 0) || limits_.empty()) return 0.0;
+  double r = 0.0;
+  for (int f : free_)
+    r += puppet_limit_excess(limits_, f, pose.local[f].rotation).squaredNorm() +
+         puppet_stop_excess(limits_, f, pose.local[f].rotation).squaredNorm();
+  return weight * r;
 }
 
 void PuppetIk::fill(Pose& pose) {
@@ -183,6 +233,56 @@ double PuppetIk::regularisation(const Pose& p, std::span<const Eigen::Quaternion
 
 IkResult PuppetIk::solve(Pose& pose, std::span<const Eigen::Quaterniond> reference,
                          std::span<const IkTarget> targets, const IkOptions& options) {
+  IkResult result;
+  if (!residual_ik_ || targets.empty()) {
+    result = solve_filled(pose, reference, targets, options);
+  } else {
+    // Stage 1: in the pose space (free joints, the fill inside). Stage 2 (when stage 1 leaves a target
+    // farther than residual_threshold): free and residual joints, the fill held, regularised toward
+    // stage 1's pose. Guard: a full IK of the same joints from the start.
+    start_pose_ = pose;
+    result = solve_filled(pose, reference, targets, options);
+    if (result.max_error > options.residual_threshold) {
+      const IkResult filled = result;
+      stage_reference_.resize(pose.local.size());
+      for (size_t j = 0; j < pose.local.size(); ++j) stage_reference_[j] = pose.local[j].rotation;
+      IkOptions stage = options;
+      stage.example_starts = 0;
+      result = residual_ik_->solve(pose, stage_reference_, targets, stage);
+      result.objective_start = filled.objective_start;
+      result.iterations += filled.iterations;
+      if (options.guard_threshold >= 0 && result.max_error > options.guard_threshold) {
+        guard_pose_ = start_pose_;
+        IkResult full = residual_ik_->solve(guard_pose_, reference, targets, stage);
+        if (full.reach < result.reach) {
+          full.objective_start = result.objective_start;
+          full.iterations += result.iterations;
+          full.full_ik_kept = true;
+          result = full;
+          std::swap(pose.local, guard_pose_.local);
+        } else {
+          result.iterations += full.iterations;
+        }
+      }
+    }
+    forward_kinematics(*skeleton_, pose, world_);
+  }
+  result.reach = target_objective(targets, &result.max_error);
+  result.reached = result.max_error <= options.reach_tolerance;
+  result.unreachable = !result.reached && result.converged;
+  result.limited = false;
+  if (!limits_.empty()) {
+    const auto over = [&](int j) {
+      return puppet_limit_violation(limits_, j, pose.local[j].rotation) > 1e-3;
+    };
+    for (int f : free_) result.limited = result.limited || over(f);
+    for (int r : residual_set_) result.limited = result.limited || over(r);
+  }
+  return result;
+}
+
+IkResult PuppetIk::solve_filled(Pose& pose, std::span<const Eigen::Quaterniond> reference,
+                                std::span<const IkTarget> targets, const IkOptions& options) {
   for (size_t f = 0; f < free_.size(); ++f)
     metric_[f] = Eigen::Matrix3d::Identity() + options.displacement_weight * joint_metric_[free_[f]];
   IkResult result = descend(pose, reference, targets, options);
@@ -205,7 +305,8 @@ IkResult PuppetIk::solve(Pose& pose, std::span<const Eigen::Quaterniond> referen
       if (free_controlled_[f] >= 0)
         example_pose_.local[free_[f]].rotation = fill_.examples[k][free_controlled_[f]];
     fill(example_pose_);
-    const double e = target_objective(targets, nullptr) + regularisation(example_pose_, reference, lambda);
+    const double e = target_objective(targets, nullptr) + regularisation(example_pose_, reference, lambda) +
+                     limit_term(example_pose_, options.limit_weight);
     example_order_.emplace_back(e, static_cast<int>(k));
   }
   const int n = std::min<int>(starts, static_cast<int>(example_order_.size()));
@@ -243,16 +344,27 @@ IkResult PuppetIk::descend(Pose& pose, std::span<const Eigen::Quaterniond> refer
   const double lambda = options.regularization;
   fill(pose);
   double max_error = 0.0;
-  double e = target_objective(targets, &max_error) + regularisation(pose, reference, lambda);
+  const double wl = limits_.empty() ? 0.0 : options.limit_weight;
+  double e =
+      target_objective(targets, &max_error) + regularisation(pose, reference, lambda) + limit_term(pose, wl);
   result.objective_start = e;
   result.objective = e;
   result.max_error = max_error;
   if (F == 0 || T == 0 || max_error <= options.stop_error) {
     result.converged = true;
+    result.reach = target_objective(targets, nullptr);
     return result;
   }
   jacobian_.resize(3 * T, n);
   residual_.resize(3 * T);
+  const bool direct = !fill_.interpolator;
+  const bool woodbury = 3 * T < n;
+  if (woodbury) {
+    blocks_.resize(F);
+    jd_.resize(3 * T, n);
+    small_.resize(3 * T, 3 * T);
+    small_rhs_.resize(3 * T);
+  }
   double mu = 1e-3;
   for (int it = 0; it < options.max_iterations; ++it) {
     ++result.iterations;
@@ -260,7 +372,7 @@ IkResult PuppetIk::descend(Pose& pose, std::span<const Eigen::Quaterniond> refer
     // targets move with those rotations.
     // The step's acceptance is always judged on the filled pose, so slightly old fill rates only slow the
     // convergence a little; recomputing them costs 3 #F interpolator queries.
-    if (it % std::max(1, options.fill_rate_refresh) == 0) joint_rates(pose);
+    if (!direct && it % std::max(1, options.fill_rate_refresh) == 0) joint_rates(pose);
     jacobian_.setZero();
     for (int t = 0; t < T; ++t) {
       const IkTarget& tg = targets[t];
@@ -270,31 +382,70 @@ IkResult PuppetIk::descend(Pose& pose, std::span<const Eigen::Quaterniond> refer
       // Every joint strictly above the target turns it about that joint's origin (a joint's own rotation
       // does not move its origin).
       for (int j = skeleton_->parents[tg.joint]; j >= 0; j = skeleton_->parents[j]) {
-        const auto rates = joint_rates_.middleRows(3 * static_cast<Eigen::Index>(j), 3);
-        if (rates.isZero(0.0)) continue;
+        const int fj = free_index_[j];
+        if (direct && fj < 0) continue;
+        if (!direct && joint_rates_.middleRows(3 * static_cast<Eigen::Index>(j), 3).isZero(0.0)) continue;
         const Eigen::Matrix4d& w = world_[j];
         const Eigen::Vector3d& scale = pose.local[j].scale;
         Eigen::Matrix3d a = w.block<3, 3>(0, 0);
         for (int k = 0; k < 3; ++k) a.col(k) /= (scale[k] != 0 ? scale[k] : 1.0);
         const Eigen::Vector3d y = a.inverse() * (p - w.block<3, 1>(0, 3));
         const Eigen::Matrix3d turn = -s * a * skew(y);
-        jacobian_.middleRows(3 * t, 3).noalias() += turn.lazyProduct(rates);
+        if (direct)  // no fill: only the joint's own unknowns turn it (identity rates)
+          jacobian_.block<3, 3>(3 * t, 3 * fj) += turn;
+        else
+          jacobian_.middleRows(3 * t, 3).noalias() +=
+              turn.lazyProduct(joint_rates_.middleRows(3 * static_cast<Eigen::Index>(j), 3));
       }
     }
-    normal_.noalias() = jacobian_.transpose() * jacobian_;
     gradient_.noalias() = jacobian_.transpose() * residual_;
+    if (!woodbury) normal_.noalias() = jacobian_.transpose() * jacobian_;
     for (int f = 0; f < F; ++f) {
       const Eigen::Vector3d g =
           puppet_rotation_log(reference[free_[f]].conjugate() * pose.local[free_[f]].rotation);
       gradient_.segment<3>(3 * f) += lambda * (metric_[f] * g);
-      normal_.block<3, 3>(3 * f, 3 * f) += lambda * metric_[f];
+      Eigen::Matrix3d block = lambda * metric_[f];
+      if (wl > 0) {
+        const Eigen::Quaterniond& q = pose.local[free_[f]].rotation;
+        const Eigen::Vector3d x = puppet_limit_excess(limits_, free_[f], q);
+        for (int a = 0; a < 3; ++a)
+          if (x[a] != 0) {
+            gradient_[3 * f + a] += wl * x[a];
+            block(a, a) += wl;
+          }
+        // The kit's stops: d(stop excess)/dw taken as the identity (exact for a turn away from the
+        // reachable set along a clamped angle at the stop).
+        const Eigen::Vector3d xs = puppet_stop_excess(limits_, free_[f], q);
+        if (!xs.isZero(0.0)) {
+          gradient_.segment<3>(3 * f) += wl * xs;
+          block += wl * Eigen::Matrix3d::Identity();
+        }
+      }
+      if (woodbury)
+        blocks_[f] = block;
+      else
+        normal_.block<3, 3>(3 * f, 3 * f) += block;
     }
     // Damped steps until one descends on the filled pose.
     bool accepted = false;
     while (mu < 1e10) {
-      for (int i = 0; i < n; ++i) normal_(i, i) += mu;
-      step_ = normal_.ldlt().solve(-gradient_);
-      for (int i = 0; i < n; ++i) normal_(i, i) -= mu;
+      if (woodbury) {
+        // (D + J^T J)^-1 = D^-1 - D^-1 J^T (I + J D^-1 J^T)^-1 J D^-1, D block-diagonal (3x3 per joint):
+        // O(T^2 F) instead of O(F^3) when the targets are fewer than the unknowns (a full IK).
+        for (int f = 0; f < F; ++f) {
+          const Eigen::Matrix3d inv = (blocks_[f] + mu * Eigen::Matrix3d::Identity()).inverse();
+          step_.segment<3>(3 * f) = -(inv * gradient_.segment<3>(3 * f));
+          jd_.middleCols<3>(3 * f).noalias() = jacobian_.middleCols<3>(3 * f) * inv;
+        }
+        small_.noalias() = jd_ * jacobian_.transpose();
+        small_.diagonal().array() += 1.0;
+        small_rhs_.noalias() = jacobian_ * step_;
+        step_.noalias() -= jd_.transpose() * small_.ldlt().solve(small_rhs_);
+      } else {
+        for (int i = 0; i < n; ++i) normal_(i, i) += mu;
+        step_ = normal_.ldlt().solve(-gradient_);
+        for (int i = 0; i < n; ++i) normal_(i, i) -= mu;
+      }
       trial_ = pose;
       for (int f = 0; f < F; ++f) {
         Eigen::Quaterniond& q = trial_.local[free_[f]].rotation;
@@ -302,8 +453,8 @@ IkResult PuppetIk::descend(Pose& pose, std::span<const Eigen::Quaterniond> refer
       }
       fill(trial_);
       double trial_max = 0.0;
-      const double e_trial =
-          target_objective(targets, &trial_max) + regularisation(trial_, reference, lambda);
+      const double e_trial = target_objective(targets, &trial_max) +
+                             regularisation(trial_, reference, lambda) + limit_term(trial_, wl);
       if (e_trial < e) {
         const double decrease = e - e_trial;
         std::swap(pose.local, trial_.local);
@@ -326,6 +477,7 @@ IkResult PuppetIk::descend(Pose& pose, std::span<const Eigen::Quaterniond> refer
   fill(pose);  // world_ of the returned pose
   result.objective = e;
   result.max_error = max_error;
+  result.reach = target_objective(targets, nullptr);
   return result;
 }
 

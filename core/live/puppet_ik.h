@@ -31,6 +31,24 @@
 // are refreshed: every IkOptions::fill_rate_refresh iterations, as they change slowly with the pose). A
 // target below a filled joint (an effector past a filled wrist) so moves as the solve expects, and the
 // solve converges on the filled pose instead of stalling where the fill undoes the step.
+//
+// Residual stage (issue 27, set_residual): the pose-space solve above moves the body the way the
+// character's own animations do, but its reach is limited to what the device joints and the fill can
+// make. With residual joints set, the solve continues from that filled pose with the free joints AND the
+// residual joints free and the fill held (no interpolator: every residual joint's rotation is its own
+// unknown), regularised toward the filled pose (same lambda, same metric): the residual freedom corrects
+// what the pose space cannot reach, and stays small where it can. Full-IK guard: when the result still
+// leaves a target farther than IkOptions::guard_threshold (fraction of D), the same joints (free and
+// residual) are also solved from the start pose without any fill (a full IK of those bones, regularised
+// toward `reference`), and the result with the smaller reach term (sum_t weight_t |p_t - target_t|^2 / D^2)
+// is kept (IkResult::full_ik_kept): the fill never makes a reach worse than a full IK of the same bones.
+// Give as residual joints every bone above the targets (bones not above a target cannot move one).
+//
+// Soft joint limits (set_limits, puppet_limits.h; IkOptions::limit_weight): E gains
+// limit_weight * sum_f |excess_f|^2 over the free joints (residual stage: free and residual joints),
+// excess = how far the joint's rotation lies outside its box (radians), with the Gauss-Newton term of
+// the box's side (d excess / d w taken as the identity, exact at the bind rotation).
+//
 // Built once (allocates); solve() allocates nothing once the free set is set, except when it tries the
 // example starts (a copy of the pose per start).
 #pragma once
@@ -42,6 +60,7 @@
 #include <vector>
 
 #include "core/common/result.h"
+#include "core/live/puppet_limits.h"
 #include "core/pose_space/pose_interpolator.h"
 #include "core/rig/forward_kinematics.h"
 #include "core/rig/pose.h"
@@ -73,6 +92,16 @@ struct IkOptions {
   // its per-frame drags (PuppetOptions).
   int example_starts = 4;
   double example_threshold = 0.01;
+  // Soft joint limits' weight (per rad^2 outside the box, in units of D^2; 0 = off; needs set_limits).
+  double limit_weight = 0.0;
+  // The residual stage runs when the pose-space stage leaves a target farther than this (fraction of D;
+  // with residual joints set): what the pose space reached is not corrected.
+  double residual_threshold = 0.0;
+  // The full-IK guard (residual stage only): run when the result leaves a target farther than this
+  // (fraction of D); negative = never.
+  double guard_threshold = 0.0;
+  // IkResult::reached: every target within this fraction of D.
+  double reach_tolerance = 0.01;
 };
 
 struct IkResult {
@@ -81,6 +110,14 @@ struct IkResult {
   double max_error = 0.0;        // largest |p_t - target_t| / D at the end
   int iterations = 0;
   bool converged = false;  // stopped by stop_error or the tolerance, not the cap
+  double reach = 0.0;      // sum_t weight_t |p_t - target_t|^2 / D^2 at the end (E without regularisation)
+  bool reached = false;    // max_error <= IkOptions::reach_tolerance
+  // Not reached, and the last descent stopped at a minimum (no descent left, or the tolerance): the
+  // targets are out of reach and the pose is the nearest reachable one the solve found (for one target:
+  // the nearest reachable point, up to the small regularisation).
+  bool unreachable = false;
+  bool full_ik_kept = false;  // the full-IK guard's result was kept (residual stage)
+  bool limited = false;  // a free or residual joint ended outside its box by > 1e-3 rad (with limits set)
 };
 
 // How the joints that are not free get their rotations.
@@ -107,6 +144,13 @@ class PuppetIk {
   // Chooses the unknowns (#F distinct skeleton joints). Same errors as create. Allocates.
   Status set_free(std::span<const int> free_joints);
   const std::vector<int>& free_joints() const { return free_; }
+  // The residual joints (see above; #R distinct joints, may overlap the free ones; empty = no residual
+  // stage). Errors: a joint out of range or a root. Allocates.
+  Status set_residual(std::span<const int> residual_joints);
+  const std::vector<int>& residual_joints() const { return residual_set_; }
+  // Soft joint limits (IkOptions::limit_weight); empty = none. Errors: sizes that are not #J.
+  Status set_limits(PuppetJointLimits limits);
+  const PuppetJointLimits& limits() const { return limits_; }
   // Sets every root's prefix rotation (IkFill::root_prefix; used when keep_roots is false).
   void set_root_prefix(const Eigen::Quaterniond& q) { fill_.root_prefix.assign(roots_.size(), q); }
 
@@ -135,11 +179,20 @@ class PuppetIk {
   double regularisation(const Pose& pose, std::span<const Eigen::Quaterniond> reference, double lambda) const;
   // sum_t weight_t |p_t - target_t|^2 / D^2 on world(); *max_error = max |p_t - target_t| / D.
   double target_objective(std::span<const IkTarget> targets, double* max_error) const;
+  // E's limit term of the free joints of `pose`.
+  double limit_term(const Pose& pose, double weight) const;
+  // The fill-stage solve (descend and the example starts).
+  IkResult solve_filled(Pose& pose, std::span<const Eigen::Quaterniond> reference,
+                        std::span<const IkTarget> targets, const IkOptions& options);
   const Skeleton* skeleton_ = nullptr;  // outlives the solver
   double diagonal_ = 1.0;
   IkFill fill_;
   std::vector<int> roots_;
   std::vector<int> free_;
+  std::vector<int> residual_set_;
+  PuppetJointLimits limits_;
+  // The residual stage's solver (no fill; free = free_ and residual_), made by set_residual.
+  std::shared_ptr<PuppetIk> residual_ik_;
   // scratch
   Matrix4dVector world_;
   std::vector<Eigen::Quaterniond> controlled_, filled_;
@@ -149,9 +202,15 @@ class PuppetIk {
   std::vector<Eigen::Matrix3d> joint_metric_;  // #J: G_j above (bind pose)
   std::vector<Eigen::Matrix3d> metric_;        // #F: I + kappa G_f of the free joints (set by solve)
   Eigen::MatrixXd joint_rates_;  // 3#J x 3#F: rotation-vector rate of every joint's local rotation
-  Pose trial_, example_pose_, best_pose_;
+  Pose trial_, example_pose_, best_pose_, start_pose_, guard_pose_;
+  std::vector<Eigen::Quaterniond> stage_reference_;
+  std::vector<int> stage_free_;
   std::vector<std::pair<double, int>> example_order_;
-  std::vector<int> free_controlled_;  // #F: index among fill_.controlled of each free joint (-1 if none)
+  std::vector<int> free_controlled_;     // #F: index among fill_.controlled of each free joint (-1 if none)
+  std::vector<int> free_index_;          // #J: index among free_ of a free joint, else -1
+  std::vector<Eigen::Matrix3d> blocks_;  // #F: the regularisation's and limits' 3x3 blocks (Woodbury solve)
+  Eigen::MatrixXd jd_, small_;
+  Eigen::VectorXd small_rhs_;
   Eigen::MatrixXd jacobian_, normal_;
   Eigen::VectorXd residual_, gradient_, step_;
 };

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/pose_space/pose_interpolator_factory.h"
+#include "core/pose_space/pose_space_choice.h"
 #include "core/pose_space/pose_space_samples.h"
 #include "core/rig/transform.h"
 
@@ -38,14 +39,15 @@ bool same_snapshot(const PuppetSnapshot& a, const PuppetSnapshot& b) {
 }  // namespace
 
 Result<PuppetSession> PuppetSession::create(const Rig& rig, const Plan& plan, std::string_view method,
-                                            std::shared_ptr<PoseInterpolator> interpolator) {
+                                            std::shared_ptr<PoseInterpolator> interpolator, bool choose) {
   PuppetSession s;
   s.rig_ = &rig;
   auto rt = make_retarget(plan, rig.skeleton);
   if (!rt) return Error("puppet: " + rt.error());
   s.retarget_ = std::move(*rt);
   if (s.retarget_.bones.empty()) return Error("puppet: the plan has no joint parts");
-  auto samples = pose_space_samples(plan, s.retarget_, rig.skeleton, rig.samples);
+  std::vector<int> rig_sample;
+  auto samples = pose_space_samples(plan, s.retarget_, rig.skeleton, rig.samples, &rig_sample);
   if (!interpolator) {
     if (!samples) return Error("puppet: " + samples.error());
     const std::string_view name = method.empty() ? default_pose_interpolator() : method;
@@ -71,6 +73,53 @@ Result<PuppetSession> PuppetSession::create(const Rig& rig, const Plan& plan, st
   auto ik = PuppetIk::create(rig.skeleton, s.diagonal_, std::move(fill));
   if (!ik) return Error(ik.error());
   s.ik_.emplace(std::move(*ik));
+  {
+    // The samples' ranges and the kit's end stops of the device joints (puppet_limits.h).
+    PuppetJointLimits limits;
+    if (samples) limits = puppet_sample_limits(rig.skeleton, *samples);
+    puppet_add_device_stops(limits, rig.skeleton, s.retarget_, plan.kit.joint);
+    if (Status st = s.ik_->set_limits(std::move(limits)); !st) return Error("puppet: " + st.error());
+  }
+  if (samples && choose) {
+    // The per-character choice (puppet_choice.h) over the sample poses, as the puppet solves: every
+    // effector a target, the driven bones free, every bone above the effectors residual.
+    std::vector<Pose> poses;
+    for (int i : rig_sample) poses.push_back(rig.samples[i].pose);
+    std::vector<int> device_free, effector_joints;
+    for (int b : s.retarget_.bones)
+      if (rig.skeleton.parents[b] >= 0) device_free.push_back(b);
+    for (const PuppetEffector& e : s.effectors_) effector_joints.push_back(e.joint);
+    PuppetChoiceInputs in;
+    in.skeleton = &rig.skeleton;
+    in.diagonal = s.diagonal_;
+    in.samples = &*samples;
+    in.poses = poses;
+    in.free_joints = device_free;
+    in.residual_joints = puppet_bones_above(rig.skeleton, effector_joints);
+    in.effectors = effector_joints;
+    in.retarget = &s.retarget_;
+    in.device_joint = plan.kit.joint;
+    const std::string fill_method(s.interpolator_->name());
+    const PoseSpaceChoice* chosen = pose_space_choice_of(*s.interpolator_);
+    const PoseSpaceSamples data = chosen ? chosen->data : *samples;
+    const std::string inner = chosen ? chosen->method : fill_method;
+    in.fill = [data, inner](int i) -> Result<std::unique_ptr<PoseInterpolator>> {
+      std::unique_ptr<PoseInterpolator> made = make_pose_interpolator(inner);
+      if (!made) return Error("unknown interpolator " + inner);
+      if (Status st = made->build(without_sample(data, i)); !st) return Error(st.error());
+      return made;
+    };
+    IkOptions base{
+        .max_iterations = 50, .regularization = 1e-4, .stop_error = 1e-6, .relative_tolerance = 1e-10};
+    auto c = choose_puppet_solver(in, base);
+    if (!c) return Error("puppet: " + c.error());
+    s.choice_ = std::move(*c);
+    if (s.choice_.measured) {
+      s.options.ik.displacement_weight = s.choice_.options.displacement_weight;
+      s.options.ik.limit_weight = s.choice_.options.limit_weight;
+      s.options.ik.example_starts = s.choice_.options.example_starts;
+    }
+  }
   s.pose_ = s.bind_;
   s.reference_.resize(rig.skeleton.joint_count());
   s.refill();
@@ -105,6 +154,26 @@ void PuppetSession::set_free_for(int reach_effector, int keep_driven) {
     free_scratch_.erase(std::remove(free_scratch_.begin(), free_scratch_.end(), bone), free_scratch_.end());
   }
   if (free_scratch_ != ik_->free_joints()) (void)ik_->set_free(free_scratch_);
+  // Residual freedom: every bone above the edit's targets (the fill held; PuppetIk's residual stage).
+  target_joints_.clear();
+  if (reach_effector >= 0) target_joints_.push_back(effectors_[reach_effector].joint);
+  for (const PuppetPin& p : pins_) target_joints_.push_back(effectors_[p.effector].joint);
+  residual_scratch_ = puppet_bones_above(rig_->skeleton, target_joints_);
+  if (keep_driven >= 0) {
+    const int bone = retarget_.bones[keep_driven];
+    residual_scratch_.erase(std::remove(residual_scratch_.begin(), residual_scratch_.end(), bone),
+                            residual_scratch_.end());
+  }
+  if (residual_scratch_ != ik_->residual_joints()) (void)ik_->set_residual(residual_scratch_);
+}
+
+bool PuppetSession::limit_reached(int e) const {
+  if (e < 0 || e >= static_cast<int>(effectors_.size()) || ik_->limits().empty()) return false;
+  const Skeleton& sk = rig_->skeleton;
+  for (int j = sk.parents[effectors_[e].joint]; j >= 0; j = sk.parents[j])
+    if (puppet_limit_excess(ik_->limits(), j, pose_.local[j].rotation).lpNorm<Eigen::Infinity>() > 1e-3)
+      return true;
+  return false;
 }
 
 IkResult PuppetSession::reach(int e, const Eigen::Vector3d& target) {

@@ -7,6 +7,10 @@
 // root placement: root local = placement * filled root rotation, translation placement * bind translation
 // (the frame above the roots, Skeleton::root_parent_world). Pins hold their world position through every
 // edit: after an edit the chains of the pinned effectors are re-solved on the filled pose (PuppetIk).
+// Issue 27: a reach (and the pins' re-solve) is the puppet solver's two stages (PuppetIk): in the pose
+// space (driven bones, the fill inside), then every bone above the edit's targets as residual freedom
+// with the fill held, with the full-IK guard; soft joint limits from the samples (puppet_limits.h); the
+// settings chosen for this character at create() by leave-one-out on its samples (puppet_choice.h).
 #pragma once
 
 #include <memory>
@@ -18,6 +22,7 @@
 #include "core/common/result.h"
 #include "core/device/plan.h"
 #include "core/device/retarget.h"
+#include "core/live/puppet_choice.h"
 #include "core/live/puppet_effectors.h"
 #include "core/live/puppet_ik.h"
 #include "core/live/recorder.h"
@@ -44,7 +49,12 @@ struct PuppetOptions {
   // are tried only when a reach ends more than 5% of the bind diagonal off its target: a drag that fails
   // visibly, not one a frame or two behind the mouse (whose next frames keep descending, and which must
   // stay well under a millisecond: bench_puppet).
-  IkOptions ik{.example_threshold = 0.05};
+  // The residual stage runs when the pose space leaves a target more than 0.1% of the bind diagonal off
+  // (what the pose space reaches, e.g. a pin it holds, is not bent further).
+  // The guard's full IK runs when a reach ends more than 1% of the bind diagonal off (an unreachable
+  // target, or a frame the solve has not caught up in). create() sets displacement_weight, limit_weight
+  // and example_starts to the character's choice (solver_choice()).
+  IkOptions ik{.example_threshold = 0.05, .residual_threshold = 1e-3, .guard_threshold = 0.01};
   double pin_weight = 100.0;   // pins' weight relative to the dragged effector
   size_t history_limit = 200;  // undo steps kept
 };
@@ -53,11 +63,13 @@ class PuppetSession {
  public:
   // Inputs:  rig (outlives the session), plan made for it, method: pose interpolator name ("" = default);
   //          interpolator: optional ready-built interpolator over pose_space_samples(plan) (then `method`
-  //          is ignored).
+  //          is ignored); choose: make the per-character choice of the solver's settings (puppet_choice.h,
+  //          < 2 s on the corpus rigs); false keeps PuppetOptions' (tests, tools that set their own).
   // Errors:  make_retarget's, pose_space_samples', an unknown method, the interpolator's build errors,
   //          a plan without joint parts.
   static Result<PuppetSession> create(const Rig& rig, const Plan& plan, std::string_view method = "",
-                                      std::shared_ptr<PoseInterpolator> interpolator = nullptr);
+                                      std::shared_ptr<PoseInterpolator> interpolator = nullptr,
+                                      bool choose = true);
 
   const Pose& pose() const { return pose_; }              // #J local transforms, filled
   const Matrix4dVector& world() const { return world_; }  // #J world matrices of pose()
@@ -86,6 +98,13 @@ class PuppetSession {
   bool pinned(int e) const;
   // Re-solves the pinned chains so every pin holds (after outside changes); returns the solve's result.
   IkResult hold_pins(int keep_driven = -1);
+  // The joint limits (from the samples; empty when they could not be made) and, per effector, whether a
+  // bone that moves it (any bone above it) stands at or beyond its limit now (by more than 1e-3 rad):
+  // what a handle shows.
+  const PuppetJointLimits& joint_limits() const { return ik_->limits(); }
+  bool limit_reached(int e) const;
+  // The settings chosen at create() (measured false: not chosen, PuppetOptions' kept).
+  const PuppetSolverChoice& solver_choice() const { return choice_; }
   // Largest pin error now, as a fraction of the bind diagonal (0 without pins).
   double pin_error() const;
 
@@ -126,7 +145,8 @@ class PuppetSession {
   std::vector<PuppetPin> pins_;
   std::optional<PuppetSnapshot> edit_start_;
   std::vector<PuppetSnapshot> undo_, redo_;
-  std::vector<int> free_scratch_;
+  PuppetSolverChoice choice_;
+  std::vector<int> free_scratch_, residual_scratch_, target_joints_;
   std::vector<IkTarget> targets_;
   std::vector<Eigen::Quaterniond> reference_;
 };

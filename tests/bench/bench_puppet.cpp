@@ -10,6 +10,7 @@
 #include <memory>
 
 #include "core/device/retarget.h"
+#include "core/live/puppet_choice.h"
 #include "core/live/puppet_effectors.h"
 #include "core/live/puppet_ik.h"
 #include "core/live/puppet_session.h"
@@ -51,11 +52,16 @@ const PuppetBenchSetup& puppet_setup() {
 
 // Every effector reaches for its own point on a small circle (1% of the bind diagonal) that advances one
 // step per frame: one solve (every chain's joints free, all targets, warm start) with the fill inside.
-// Arg 1: the puppet's solver as PuppetSession runs it (displacement-weighted regularisation, the pose
-// space's keys as example starts past PuppetOptions' example_threshold); arg 0: every radian costs the same
-// and no example starts (the solver before them), for comparison.
+// Arg 2: the puppet's solver as PuppetSession runs it since issue 27: arg 1's, then the residual stage
+// (every bone above an effector free, the fill held) past 0.1% of the diagonal, the soft joint limits from
+// the samples and the kit, and the full-IK guard past 1% of the diagonal (PuppetOptions), with the
+// settings the session chooses for the dragon (PuppetSession::create: displacement weight, limit weight,
+// example starts). Arg 1: the solver of issue 14
+// (displacement-weighted regularisation, the pose space's keys as example starts past PuppetOptions'
+// example_threshold, no residual stage); arg 0: every radian costs the same and no example starts.
 void puppet_drag_frame(benchmark::State& state) {
   const bool current = state.range(0) != 0;
+  const bool residual = state.range(0) == 2;
 
   const PuppetBenchSetup& s = puppet_setup();
   const Skeleton& sk = s.rig.skeleton;
@@ -91,6 +97,14 @@ void puppet_drag_frame(benchmark::State& state) {
     state.SkipWithError("set_free");
     return;
   }
+  std::vector<int> tips;
+  for (const PuppetEffector& e : effectors) tips.push_back(e.joint);
+  const std::vector<int> above = puppet_bones_above(sk, tips);
+  if (residual && (!ik.set_residual(above) ||
+                   !ik.set_limits(puppet_sample_limits(sk, *samples, &*rt, s.plan.kit.joint)))) {
+    state.SkipWithError("set_residual");
+    return;
+  }
   Pose pose = bind_pose(sk);
   ik.fill(pose);
   std::vector<Eigen::Vector3d> centre;
@@ -103,6 +117,18 @@ void puppet_drag_frame(benchmark::State& state) {
   if (!current) {
     options.displacement_weight = 0.0;
     options.example_starts = 0;
+  }
+  if (!residual) options.guard_threshold = -1.0;  // the guard needs the residual stage anyway
+  if (residual) {
+    auto session = PuppetSession::create(s.rig, s.plan);  // the per-character choice
+    if (!session.ok()) {
+      state.SkipWithError(session.error().c_str());
+      return;
+    }
+    const IkOptions& chosen = session->solver_choice().options;
+    options.displacement_weight = chosen.displacement_weight;
+    options.limit_weight = chosen.limit_weight;
+    options.example_starts = chosen.example_starts;
   }
   double iterations = 0.0;
   int frame = 0;
@@ -122,16 +148,39 @@ void puppet_drag_frame(benchmark::State& state) {
   state.counters["iterations_per_frame"] = iterations / std::max<double>(1, frame);
   state.counters["effectors"] = static_cast<double>(effectors.size());
   state.counters["free_joints"] = static_cast<double>(free.size());
+  state.counters["residual_joints"] = residual ? static_cast<double>(above.size()) : 0.0;
   state.counters["worst_error_pct_of_diag"] = 100.0 * worst;
   state.SetLabel(std::string("fill ") + std::string(interp->name()));
 }
 BENCHMARK(puppet_drag_frame)
     ->ArgName("solver")
+    ->Arg(2)
     ->Arg(1)
     ->Arg(0)
     ->Unit(benchmark::kMicrosecond)
     ->Repetitions(5)
     ->ReportAggregatesOnly(true);
+
+// The puppet's creation on the dragon with the per-character choice of its solver settings (arg 1:
+// PuppetSession::create's leave-one-out over the samples, puppet_choice.h) and without (arg 0); the
+// difference is the choice's cost (goal: < 2 s on every rig; pose-eval prints it per rig).
+void puppet_session_create(benchmark::State& state) {
+  const PuppetBenchSetup& s = puppet_setup();
+  for (auto _ : state) {
+    auto session = PuppetSession::create(s.rig, s.plan, "", nullptr, state.range(0) != 0);
+    if (!session.ok()) {
+      state.SkipWithError(session.error().c_str());
+      return;
+    }
+    benchmark::DoNotOptimize(session->solver_choice().loo_error);
+  }
+}
+BENCHMARK(puppet_session_create)
+    ->ArgName("choose")
+    ->Arg(1)
+    ->Arg(0)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
 
 }  // namespace
 

@@ -1,7 +1,7 @@
 // `tangible pose-eval RIG PLAN [--json]`: the paper's posing task, automated (issue 14). For every plan
 // sample, leave-one-out: the puppet's effectors are given the held-out pose's world positions, the device
 // IK (with and without the pose-space fill) and a generic IK over every deforming bone solve for them from
-// the bind pose, and the plan's position error of each result is reported (core/live/puppet_evaluation.h).
+// the bind pose, and the plan's position error of each result is reported (core/puppet/puppet_evaluation.h).
 #include <cstdio>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -9,7 +9,7 @@
 
 #include "app/command.h"
 #include "app/rig_and_plan.h"
-#include "core/live/puppet_evaluation.h"
+#include "core/puppet/puppet_evaluation.h"
 
 namespace tangible::app {
 namespace {

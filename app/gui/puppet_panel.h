@@ -18,7 +18,7 @@
 #include <vector>
 
 #include "app/gui/workspace.h"
-#include "core/live/puppet_session.h"
+#include "core/puppet/puppet_session.h"
 #include "core/live/recorder.h"
 
 namespace tangible::app {

@@ -10,12 +10,12 @@
 #include <memory>
 
 #include "core/device/retarget.h"
-#include "core/live/puppet_choice.h"
-#include "core/live/puppet_effectors.h"
-#include "core/live/puppet_ik.h"
-#include "core/live/puppet_session.h"
 #include "core/pose_space/pose_interpolator_factory.h"
 #include "core/pose_space/pose_space_samples.h"
+#include "core/puppet/puppet_choice.h"
+#include "core/puppet/puppet_effectors.h"
+#include "core/puppet/puppet_ik.h"
+#include "core/puppet/puppet_session.h"
 #include "core/reduction/reduction.h"
 #include "io/gltf_import.h"
 #include "io/kit_json.h"

@@ -30,9 +30,9 @@
 
 #include "core/common/result.h"
 #include "core/device/plan.h"
-#include "core/live/puppet_choice.h"
-#include "core/live/puppet_ik.h"
 #include "core/pose_space/pose_interpolator.h"
+#include "core/puppet/puppet_choice.h"
+#include "core/puppet/puppet_ik.h"
 #include "core/rig/rig.h"
 
 namespace tangible {

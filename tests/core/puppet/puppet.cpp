@@ -3,10 +3,10 @@
 #include <cmath>
 #include <string>
 
-#include "core/live/puppet_effectors.h"
-#include "core/live/puppet_evaluation.h"
-#include "core/live/puppet_ik.h"
-#include "core/live/puppet_session.h"
+#include "core/puppet/puppet_effectors.h"
+#include "core/puppet/puppet_evaluation.h"
+#include "core/puppet/puppet_ik.h"
+#include "core/puppet/puppet_session.h"
 #include "core/rig/transform.h"
 #include "puppet_fixture.h"
 #include "test_support.h"

@@ -1,4 +1,4 @@
-#include "core/live/puppet_limits.h"
+#include "core/puppet/puppet_limits.h"
 
 #include <algorithm>
 #include <cmath>

@@ -5,14 +5,14 @@
 #include <cmath>
 #include <string>
 
-#include "core/live/puppet_choice.h"
-#include "core/live/puppet_drag.h"
-#include "core/live/puppet_evaluation.h"
-#include "core/live/puppet_ik.h"
-#include "core/live/puppet_limits.h"
-#include "core/live/puppet_session.h"
 #include "core/pose_space/pose_interpolator_factory.h"
 #include "core/pose_space/pose_space_samples.h"
+#include "core/puppet/puppet_choice.h"
+#include "core/puppet/puppet_drag.h"
+#include "core/puppet/puppet_evaluation.h"
+#include "core/puppet/puppet_ik.h"
+#include "core/puppet/puppet_limits.h"
+#include "core/puppet/puppet_session.h"
 #include "core/rig/transform.h"
 #include "puppet_fixture.h"
 #include "test_support.h"

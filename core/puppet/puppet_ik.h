@@ -60,8 +60,8 @@
 #include <vector>
 
 #include "core/common/result.h"
-#include "core/live/puppet_limits.h"
 #include "core/pose_space/pose_interpolator.h"
+#include "core/puppet/puppet_limits.h"
 #include "core/rig/forward_kinematics.h"
 #include "core/rig/pose.h"
 #include "core/rig/skeleton.h"

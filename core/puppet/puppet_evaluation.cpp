@@ -1,13 +1,13 @@
-#include "core/live/puppet_evaluation.h"
+#include "core/puppet/puppet_evaluation.h"
 
 #include <cmath>
 #include <ctime>
 
 #include "core/device/retarget.h"
-#include "core/live/puppet_effectors.h"
 #include "core/pose_space/pose_interpolator_factory.h"
 #include "core/pose_space/pose_space_choice.h"
 #include "core/pose_space/pose_space_samples.h"
+#include "core/puppet/puppet_effectors.h"
 #include "core/rig/forward_kinematics.h"
 
 namespace tangible {

@@ -1,4 +1,4 @@
-#include "core/live/puppet_ik.h"
+#include "core/puppet/puppet_ik.h"
 
 #include <Eigen/Cholesky>
 #include <algorithm>

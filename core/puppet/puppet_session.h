@@ -22,12 +22,12 @@
 #include "core/common/result.h"
 #include "core/device/plan.h"
 #include "core/device/retarget.h"
-#include "core/live/puppet_choice.h"
-#include "core/live/puppet_effectors.h"
-#include "core/live/puppet_ik.h"
 #include "core/live/recorder.h"
 #include "core/pose_space/pose_interpolator.h"
 #include "core/pose_space/pose_interpolator_factory.h"
+#include "core/puppet/puppet_choice.h"
+#include "core/puppet/puppet_effectors.h"
+#include "core/puppet/puppet_ik.h"
 #include "core/rig/rig.h"
 
 namespace tangible {

@@ -24,9 +24,9 @@
 #include <vector>
 
 #include "core/common/result.h"
-#include "core/live/puppet_ik.h"
 #include "core/pose_space/pose_interpolator.h"
 #include "core/pose_space/pose_space_samples.h"
+#include "core/puppet/puppet_ik.h"
 #include "core/rig/pose.h"
 #include "core/rig/skeleton.h"
 

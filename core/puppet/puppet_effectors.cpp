@@ -1,4 +1,4 @@
-#include "core/live/puppet_effectors.h"
+#include "core/puppet/puppet_effectors.h"
 
 #include "core/rig/forward_kinematics.h"
 

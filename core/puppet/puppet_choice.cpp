@@ -1,4 +1,4 @@
-#include "core/live/puppet_choice.h"
+#include "core/puppet/puppet_choice.h"
 
 #include <algorithm>
 #include <cmath>

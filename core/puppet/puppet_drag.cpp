@@ -1,4 +1,4 @@
-#include "core/live/puppet_drag.h"
+#include "core/puppet/puppet_drag.h"
 
 #include <Eigen/LU>
 #include <cmath>

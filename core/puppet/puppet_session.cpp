@@ -1,4 +1,4 @@
-#include "core/live/puppet_session.h"
+#include "core/puppet/puppet_session.h"
 
 #include <algorithm>
 #include <cmath>

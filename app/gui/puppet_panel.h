@@ -2,7 +2,7 @@
 //
 // In the 3D view, while the tab is shown: an orange handle at the middle of every driven bone (drag: the bone
 // turns about its joint so that the handle follows the mouse; Shift+drag: twist about the bone), a cyan
-// diamond at every effector (the tip of a device chain, core/live/puppet_effectors.h; drag: the chain reaches
+// diamond at every effector (the tip of a device chain, core/puppet/puppet_effectors.h; drag: the chain reaches
 // in the view plane; right-click: pin/unpin, pinned ones are red), and a white ring at the root (drag: move
 // in the view plane; Shift+drag: turn about the vertical). Ctrl+Z / Ctrl+Shift+Z undo and redo every pose and
 // key edit; K sets a key at the current time. Keys go into a keyframe take of the document's recorder

@@ -4,7 +4,7 @@
 
 #include "app/model/document.h"
 #include "app/model/report.h"
-#include "core/live/puppet_session.h"
+#include "core/puppet/puppet_session.h"
 
 namespace tangible::app {
 

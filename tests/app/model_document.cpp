@@ -15,7 +15,7 @@
 #include "app/model/session_restore.h"
 #include "app/model/take_ledger.h"
 #include "app/model/undo_stack.h"
-#include "core/live/puppet_session.h"
+#include "core/puppet/puppet_session.h"
 #include "io/gltf_import.h"
 #include "test_support.h"
 

@@ -18,17 +18,29 @@ namespace tangible {
 // Value of one track at time t (seconds): xyz for translation/scale (w = 0), a unit quaternion stored
 // (x, y, z, w) for rotation. The track must have at least one key.
 Eigen::Vector4d sample_track(const Track& track, double t);
-// The same value, with a search hint for a track sampled at increasing times: *cursor (in/out, any value
-// to start; 0 is a good one) is the key interval the last call used. The result does not depend on it.
-Eigen::Vector4d sample_track(const Track& track, double t, size_t* cursor);
+// For a track sampled at increasing times: where the last call was, so that the next one neither searches
+// the keys again nor recomputes a rotation interval's slerp terms. One cursor per track, for as long as
+// the track's keys do not change; any `interval` is allowed (a hint); the results do not depend on it.
+struct TrackCursor {
+  size_t interval = 0;  // the key interval [times[i], times[i + 1]) the last call used
+  // The slerp terms (normalised keys, b on a's side, their dot, angle and its sine) of the LINEAR rotation
+  // interval whose first key value is *slerp_key (null: none yet).
+  const Eigen::Vector4d* slerp_key = nullptr;
+  Eigen::Vector4d a, b;
+  double d = 0, theta = 0, s = 0;
+};
+
+// The same value as sample_track(track, t), through the cursor (in/out; null: none).
+Eigen::Vector4d sample_track(const Track& track, double t, TrackCursor* cursor);
 
 // Inputs:  base  #J local transforms the clip plays over (joints without a track keep theirs)
 //          clip  tracks with joint indices < #J
 //          t     seconds (clamped to each track's key range)
 // Output:  pose  #J local transforms (resized)
 void sample_clip(const Clip& clip, double t, const Pose& base, Pose& pose);
-// The same pose, with one search hint per track (sample_track above; resized to #tracks when it is not).
-void sample_clip(const Clip& clip, double t, const Pose& base, Pose& pose, std::vector<size_t>& cursors);
+// The same pose, through one cursor per track of this clip (TrackCursor above; set to #tracks fresh ones
+// when its size is not #tracks; clear it before sampling another clip).
+void sample_clip(const Clip& clip, double t, const Pose& base, Pose& pose, std::vector<TrackCursor>& cursors);
 
 // The clip at time t over the skeleton's default pose.
 Pose sample_clip(const Skeleton& skeleton, const Clip& clip, double t);

@@ -32,7 +32,7 @@ std::vector<SamplePose> sample_poses(const Skeleton& skeleton, const std::vector
   DistinctPoses kept(thresholds);  // the pairwise result, through a grid over pose features
   int dropped_count = 0;
   const Pose base = default_pose(skeleton);
-  std::vector<size_t> cursors;  // per track of the clip: key times increase, so each search starts where it was
+  std::vector<TrackCursor> cursors;  // per track of the clip: key times increase, each sample starts where it was
   for (size_t c = 0; c < clips.size(); ++c) {
     cursors.clear();
     for (double t : clips[c].key_times) {

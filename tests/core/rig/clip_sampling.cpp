@@ -126,7 +126,7 @@ TEST_CASE("sample_clip: animated paths replace the base, the rest is kept", "[cl
   CHECK(p.local[0].rotation.coeffs() == Eigen::Quaterniond::Identity().coeffs());
 }
 
-TEST_CASE("sample_track with a search hint: the same value for any hint, at keys, between them and outside",
+TEST_CASE("sample_track with a cursor: the same value for any hint, at keys, between them and outside",
           "[clip_sampling]") {
   // Repeated key times, a key interval of zero length, and every interpolation; hints out of range, stale, or
   // carried along increasing and decreasing times.
@@ -144,15 +144,20 @@ TEST_CASE("sample_track with a search hint: the same value for any hint, at keys
   std::vector<double> queries = {-1.0, 4.0};
   for (double t = -0.25; t <= 3.75; t += 0.125) queries.push_back(t);
   queries.insert(queries.end(), times.begin(), times.end());
+  TrackCursor shared;  // one cursor passed between tracks: the terms it holds are another track's
   for (const Track& track : tracks) {
-    size_t carried = 0;
+    TrackCursor carried;
     for (double t : queries) {
       const Eigen::Vector4d expected = sample_track(track, t);
       for (size_t hint : {size_t{0}, size_t{1}, size_t{2}, size_t{5}, size_t{6}, size_t{100}, SIZE_MAX - 1}) {
-        size_t cursor = hint;
+        TrackCursor cursor;
+        cursor.interval = hint;
         CHECK(sample_track(track, t, &cursor) == expected);
       }
       CHECK(sample_track(track, t, &carried) == expected);
+      CHECK(sample_track(track, t, &carried) == expected);  // the same interval again: its cached terms
+      for (const Track& other : tracks) sample_track(other, 3.5 - t, &shared);
+      CHECK(sample_track(track, t, &shared) == expected);
     }
   }
   // sample_clip with hints, times forwards then backwards, against sample_clip without.
@@ -160,7 +165,7 @@ TEST_CASE("sample_track with a search hint: the same value for any hint, at keys
   clip.tracks = tracks;
   for (size_t k = 0; k < clip.tracks.size(); ++k) clip.tracks[k].joint = static_cast<int>(k);
   const Pose base = base_pose(4);
-  std::vector<size_t> cursors;  // sized by the first call
+  std::vector<TrackCursor> cursors;  // sized by the first call
   std::vector<double> sweep = queries;
   sweep.insert(sweep.end(), queries.rbegin(), queries.rend());
   for (double t : sweep) {

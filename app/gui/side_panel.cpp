@@ -73,7 +73,7 @@ void draw_side_panel(Workspace& ws, UiState& ui) {
     ImGui::PopStyleColor();
   }
   if (!ws.has_character()) {
-    ImGui::TextWrapped("No character loaded. Use File > Open, drop a .glb/.gltf file onto the window, or pick a "
+    ImGui::TextWrapped("No character loaded. Use File > Open, drop a .glb/.gltf/.vrm file onto the window, or pick a "
                        "recent file.");
     for (const auto& p : ws.recent.paths())
       if (ImGui::Selectable(p.c_str())) request_action(ws, ui, GuardedAction::kOpen, p);

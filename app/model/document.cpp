@@ -1,5 +1,6 @@
 #include "app/model/document.h"
 
+#include <cctype>
 #include <filesystem>
 
 #include "app/output_location.h"
@@ -28,7 +29,11 @@ Document::Document(std::shared_ptr<const Rig> rig, std::string opened_from, std:
       rig_(std::move(rig)),
       opened_from_(std::move(opened_from)),
       output_folder_(std::move(output_folder)) {
-  if (!output_folder_.empty()) export_path = (fs::path(output_folder_) / (stem() + "-takes.glb")).string();
+  // A VRM avatar's takes go into a .vrm (the export keeps its VRM extensions), every other character's into a .glb.
+  std::string ext = fs::path(rig_->source_path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (!output_folder_.empty())
+    export_path = (fs::path(output_folder_) / (stem() + (ext == ".vrm" ? "-takes.vrm" : "-takes.glb"))).string();
 }
 
 std::string Document::stem() const { return document_stem(*rig_); }

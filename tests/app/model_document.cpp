@@ -181,6 +181,17 @@ TEST_CASE("model: a bundled character's document exports to the per-user folder,
   CHECK(mine->export_path == (fs::weakly_canonical(dir) / "dragon-takes.glb").string());
 }
 
+// A VRM avatar's takes export into a .vrm (our export keeps its VRM extensions), not a .glb that hides them.
+TEST_CASE("model: a VRM avatar's document exports its takes into a .vrm", "[app][model]") {
+  const fs::path dir = test::scratch_dir("model_vrm_output");
+  ModelDataHome home(dir / "data");
+  const std::string vrm = (fs::path(assets_dir()) / "dancer_vrm1.vrm").string();
+  auto rig = io::import_gltf(vrm);
+  REQUIRE(rig.ok());
+  auto doc = document_for(std::make_shared<const Rig>(std::move(rig.value())), vrm);
+  CHECK(doc->export_path == (dir / "data/tangible/dancer_vrm1/dancer_vrm1-takes.vrm").string());
+}
+
 TEST_CASE("model: keys at the cursor, undo and redo across pose and key edits", "[app][model]") {
   const fs::path dir = test::scratch_dir("model_keys");
   auto rig = model_dragon(dir / "dragon.glb");

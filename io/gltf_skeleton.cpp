@@ -176,11 +176,11 @@ Status import_gltf_skeleton(const GltfDocument& doc, Rig& rig, GltfRigFrames& fr
       }
       if (at_default_in_scene > at_default_in_c) {
         frames.skin_space[s] = Eigen::Matrix4d::Identity();
-        rig.report.notes.push_back("skins/" + std::to_string(s) +
-                                   ": the inverse bind matrices are in the scene frame (they put " +
-                                   std::to_string(at_default_in_scene) + " of " + std::to_string(skin.joints.size()) +
-                                   " joints at their default pose there); the skinned mesh node's transform is "
-                                   "ignored, as glTF specifies");
+        rig.report.notes.push_back(
+            "skins/" + std::to_string(s) + ": the inverse bind matrices are in the scene frame (they put " +
+            std::to_string(at_default_in_scene) + " of " + std::to_string(skin.joints.size()) +
+            " joints at their default pose there); the skinned mesh node's transform is "
+            "ignored, as glTF specifies");
       }
     }
     for (size_t k = 0; k < skin.joints.size(); ++k) {

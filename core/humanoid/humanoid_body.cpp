@@ -33,21 +33,36 @@ struct BoneAim {
 BoneAim bone_aim(const HumanoidMap& m, HB b) {
   const Eigen::Vector3d up = Eigen::Vector3d::UnitY(), left = Eigen::Vector3d::UnitX();
   switch (b) {
-    case HB::kSpine: return {first_mapped(m, {HB::kChest, HB::kUpperChest, HB::kNeck, HB::kHead}), up};
-    case HB::kChest: return {first_mapped(m, {HB::kUpperChest, HB::kNeck, HB::kHead}), up};
-    case HB::kUpperChest: return {first_mapped(m, {HB::kNeck, HB::kHead}), up};
-    case HB::kNeck: return {m.joint(HB::kHead), up};
-    case HB::kLeftShoulder: return {m.joint(HB::kLeftUpperArm), left};
-    case HB::kLeftUpperArm: return {m.joint(HB::kLeftLowerArm), left};
-    case HB::kLeftLowerArm: return {m.joint(HB::kLeftHand), left};
-    case HB::kRightShoulder: return {m.joint(HB::kRightUpperArm), -left};
-    case HB::kRightUpperArm: return {m.joint(HB::kRightLowerArm), -left};
-    case HB::kRightLowerArm: return {m.joint(HB::kRightHand), -left};
-    case HB::kLeftUpperLeg: return {m.joint(HB::kLeftLowerLeg), -up};
-    case HB::kLeftLowerLeg: return {m.joint(HB::kLeftFoot), -up};
-    case HB::kRightUpperLeg: return {m.joint(HB::kRightLowerLeg), -up};
-    case HB::kRightLowerLeg: return {m.joint(HB::kRightFoot), -up};
-    default: return {};
+    case HB::kSpine:
+      return {first_mapped(m, {HB::kChest, HB::kUpperChest, HB::kNeck, HB::kHead}), up};
+    case HB::kChest:
+      return {first_mapped(m, {HB::kUpperChest, HB::kNeck, HB::kHead}), up};
+    case HB::kUpperChest:
+      return {first_mapped(m, {HB::kNeck, HB::kHead}), up};
+    case HB::kNeck:
+      return {m.joint(HB::kHead), up};
+    case HB::kLeftShoulder:
+      return {m.joint(HB::kLeftUpperArm), left};
+    case HB::kLeftUpperArm:
+      return {m.joint(HB::kLeftLowerArm), left};
+    case HB::kLeftLowerArm:
+      return {m.joint(HB::kLeftHand), left};
+    case HB::kRightShoulder:
+      return {m.joint(HB::kRightUpperArm), -left};
+    case HB::kRightUpperArm:
+      return {m.joint(HB::kRightLowerArm), -left};
+    case HB::kRightLowerArm:
+      return {m.joint(HB::kRightHand), -left};
+    case HB::kLeftUpperLeg:
+      return {m.joint(HB::kLeftLowerLeg), -up};
+    case HB::kLeftLowerLeg:
+      return {m.joint(HB::kLeftFoot), -up};
+    case HB::kRightUpperLeg:
+      return {m.joint(HB::kRightLowerLeg), -up};
+    case HB::kRightLowerLeg:
+      return {m.joint(HB::kRightFoot), -up};
+    default:
+      return {};
   }
 }
 
@@ -62,28 +77,48 @@ int hung_foot_leg(const Skeleton& sk, const HumanoidMap& m, HB b) {
 
 int human_parent(HumanBone bone) {
   switch (bone) {
-    case HB::kSpine: return static_cast<int>(HB::kHips);
-    case HB::kChest: return static_cast<int>(HB::kSpine);
-    case HB::kUpperChest: return static_cast<int>(HB::kChest);
-    case HB::kNeck: return static_cast<int>(HB::kUpperChest);
-    case HB::kHead: return static_cast<int>(HB::kNeck);
+    case HB::kSpine:
+      return static_cast<int>(HB::kHips);
+    case HB::kChest:
+      return static_cast<int>(HB::kSpine);
+    case HB::kUpperChest:
+      return static_cast<int>(HB::kChest);
+    case HB::kNeck:
+      return static_cast<int>(HB::kUpperChest);
+    case HB::kHead:
+      return static_cast<int>(HB::kNeck);
     case HB::kLeftShoulder:
-    case HB::kRightShoulder: return static_cast<int>(HB::kUpperChest);
-    case HB::kLeftUpperArm: return static_cast<int>(HB::kLeftShoulder);
-    case HB::kRightUpperArm: return static_cast<int>(HB::kRightShoulder);
-    case HB::kLeftLowerArm: return static_cast<int>(HB::kLeftUpperArm);
-    case HB::kRightLowerArm: return static_cast<int>(HB::kRightUpperArm);
-    case HB::kLeftHand: return static_cast<int>(HB::kLeftLowerArm);
-    case HB::kRightHand: return static_cast<int>(HB::kRightLowerArm);
+    case HB::kRightShoulder:
+      return static_cast<int>(HB::kUpperChest);
+    case HB::kLeftUpperArm:
+      return static_cast<int>(HB::kLeftShoulder);
+    case HB::kRightUpperArm:
+      return static_cast<int>(HB::kRightShoulder);
+    case HB::kLeftLowerArm:
+      return static_cast<int>(HB::kLeftUpperArm);
+    case HB::kRightLowerArm:
+      return static_cast<int>(HB::kRightUpperArm);
+    case HB::kLeftHand:
+      return static_cast<int>(HB::kLeftLowerArm);
+    case HB::kRightHand:
+      return static_cast<int>(HB::kRightLowerArm);
     case HB::kLeftUpperLeg:
-    case HB::kRightUpperLeg: return static_cast<int>(HB::kHips);
-    case HB::kLeftLowerLeg: return static_cast<int>(HB::kLeftUpperLeg);
-    case HB::kRightLowerLeg: return static_cast<int>(HB::kRightUpperLeg);
-    case HB::kLeftFoot: return static_cast<int>(HB::kLeftLowerLeg);
-    case HB::kRightFoot: return static_cast<int>(HB::kRightLowerLeg);
-    case HB::kLeftToes: return static_cast<int>(HB::kLeftFoot);
-    case HB::kRightToes: return static_cast<int>(HB::kRightFoot);
-    default: return -1;
+    case HB::kRightUpperLeg:
+      return static_cast<int>(HB::kHips);
+    case HB::kLeftLowerLeg:
+      return static_cast<int>(HB::kLeftUpperLeg);
+    case HB::kRightLowerLeg:
+      return static_cast<int>(HB::kRightUpperLeg);
+    case HB::kLeftFoot:
+      return static_cast<int>(HB::kLeftLowerLeg);
+    case HB::kRightFoot:
+      return static_cast<int>(HB::kRightLowerLeg);
+    case HB::kLeftToes:
+      return static_cast<int>(HB::kLeftFoot);
+    case HB::kRightToes:
+      return static_cast<int>(HB::kRightFoot);
+    default:
+      return -1;
   }
 }
 
@@ -107,7 +142,8 @@ HumanoidRest humanoid_rest(const Skeleton& sk, const HumanoidMap& m) {
     if (aim.to >= 0 && (P(aim.to) - P(j)).norm() > 0.0) {
       r.to_canonical[i] = from_two_vectors((P(aim.to) - P(j)).normalized(), r.body * aim.canonical);
     } else {
-      // No direction of its own: the nearest mapped human ancestor's turn (parents precede in HumanBone order).
+      // No direction of its own: the nearest mapped human ancestor's turn (parents precede in HumanBone
+      // order).
       for (int p = human_parent(b); p >= 0; p = human_parent(static_cast<HB>(p)))
         if (m.joints[p] >= 0) {
           r.to_canonical[i] = r.to_canonical[p];
@@ -120,14 +156,13 @@ HumanoidRest humanoid_rest(const Skeleton& sk, const HumanoidMap& m) {
   const int hips = m.joint(HB::kHips);
   for (int j = 0; j < n; ++j) {
     bool body = descends(sk, hips, j);
-    for (HB f : {HB::kLeftFoot, HB::kRightFoot})
-      body = body || descends(sk, m.joint(f), j);
+    for (HB f : {HB::kLeftFoot, HB::kRightFoot}) body = body || descends(sk, m.joint(f), j);
     r.body_joint[j] = body && sk.deforming[j];
   }
   double legs = 0.0;
   for (bool left : {true, false}) {
-    const HB ul = left ? HB::kLeftUpperLeg : HB::kRightUpperLeg, ll = left ? HB::kLeftLowerLeg : HB::kRightLowerLeg,
-             ft = left ? HB::kLeftFoot : HB::kRightFoot;
+    const HB ul = left ? HB::kLeftUpperLeg : HB::kRightUpperLeg,
+             ll = left ? HB::kLeftLowerLeg : HB::kRightLowerLeg, ft = left ? HB::kLeftFoot : HB::kRightFoot;
     legs += (PB(ll) - PB(ul)).norm() + (PB(ft) - PB(ll)).norm();
   }
   r.leg_length = legs / 2.0;
@@ -186,10 +221,12 @@ Pose apply_body_pose(const Skeleton& sk, const HumanoidMap& m, const HumanoidRes
         q = bp.rotation[p];
         break;
       }
-    target[i] = (body * q * body.conjugate() * rest.to_canonical[i] * world_rotation(rest.world[j])).normalized();
+    target[i] =
+        (body * q * body.conjugate() * rest.to_canonical[i] * world_rotation(rest.world[j])).normalized();
   }
   const int hips = m.joint(HumanBone::kHips);
-  Eigen::Vector3d hips_world = rest.world[hips].block<3, 1>(0, 3) + rest.body * bp.hips_offset * rest.leg_length;
+  Eigen::Vector3d hips_world =
+      rest.world[hips].block<3, 1>(0, 3) + rest.body * bp.hips_offset * rest.leg_length;
   Pose pose;
   Matrix4dVector world;
   posed_world(sk, m, rest, bone_of, target, hips_world, pose, world);
@@ -220,8 +257,8 @@ BodyPose body_pose_of(const Skeleton& sk, const HumanoidMap& m, const HumanoidRe
   }
   const int hips = m.joint(HumanBone::kHips);
   if (rest.leg_length > 0)
-    bp.hips_offset = rest.body.transpose() * (world[hips].block<3, 1>(0, 3) - rest.world[hips].block<3, 1>(0, 3)) /
-                     rest.leg_length;
+    bp.hips_offset = rest.body.transpose() *
+                     (world[hips].block<3, 1>(0, 3) - rest.world[hips].block<3, 1>(0, 3)) / rest.leg_length;
   return bp;
 }
 

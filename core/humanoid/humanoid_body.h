@@ -7,14 +7,14 @@
 // Canonical T-pose: spine, chest, upper chest and neck along +y; left shoulder, upper arm and lower arm along
 // +x, the right ones along -x; upper and lower legs along -y. A bone's canonical rest orientation is its bind
 // world rotation turned by the shortest rotation from its bind direction (joint -> next human bone) to the
-// canonical one; bones without such a direction (hips, head, hands, feet, toes) take their parent bone's turn.
+// canonical one; bones without such a direction (hips, head, hands, feet, toes) take their parent bone's
+// turn.
 #pragma once
-
-#include <array>
-#include <cstdint>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <array>
+#include <cstdint>
 
 #include "core/rig/forward_kinematics.h"
 #include "core/rig/humanoid_map.h"
@@ -25,7 +25,7 @@ namespace tangible {
 
 struct HumanoidRest {
   Eigen::Matrix3d body = Eigen::Matrix3d::Identity();  // world rotation; columns = body x, y, z (above)
-  Matrix4dVector world;                                 // #J bind world matrices
+  Matrix4dVector world;                                // #J bind world matrices
   // Per human bone (unmapped: identity): world rotation from the bone's bind orientation to its canonical
   // rest orientation.
   std::array<Eigen::Quaterniond, kHumanBoneCount> to_canonical;
@@ -45,7 +45,8 @@ struct BodyPose {
   // a mapped bone without one keeps the rotation of its nearest given human ancestor (rigid to it).
   std::array<Eigen::Quaterniond, kHumanBoneCount> rotation;
   std::array<uint8_t, kHumanBoneCount> set{};
-  Eigen::Vector3d hips_offset = Eigen::Vector3d::Zero();  // hips displacement from bind, body frame, in leg lengths
+  Eigen::Vector3d hips_offset =
+      Eigen::Vector3d::Zero();  // hips displacement from bind, body frame, in leg lengths
   bool grounded = false;  // true: shift vertically so the lowest body joint is `lift` leg lengths above the
                           // bind ground (hips_offset's vertical part is then ignored)
   double lift = 0.0;
@@ -61,7 +62,8 @@ Pose apply_body_pose(const Skeleton& skeleton, const HumanoidMap& map, const Hum
 
 // The body pose of a pose of `skeleton` (every mapped bone set; hips_offset from the hips' displacement;
 // grounded = false). apply_body_pose(body_pose_of(p)) reproduces p's mapped bones' world rotations.
-BodyPose body_pose_of(const Skeleton& skeleton, const HumanoidMap& map, const HumanoidRest& rest, const Pose& pose);
+BodyPose body_pose_of(const Skeleton& skeleton, const HumanoidMap& map, const HumanoidRest& rest,
+                      const Pose& pose);
 
 // The human bone whose rotation a bone inherits when it is not given (hips: -1; fingers, eyes, jaw: -1).
 int human_parent(HumanBone bone);

@@ -12,8 +12,22 @@
 namespace tangible {
 namespace {
 
-enum class BoneRole { kNone, kHips, kSpine, kNeck, kHead, kShoulder, kUpperArm, kLowerArm, kHand,
-                      kUpperLeg, kLowerLeg, kFoot, kToes, kWing };
+enum class BoneRole {
+  kNone,
+  kHips,
+  kSpine,
+  kNeck,
+  kHead,
+  kShoulder,
+  kUpperArm,
+  kLowerArm,
+  kHand,
+  kUpperLeg,
+  kLowerLeg,
+  kFoot,
+  kToes,
+  kWing
+};
 enum class BoneSide { kCenter, kLeft, kRight };
 
 struct NamedRole {
@@ -28,32 +42,32 @@ struct RoleWord {
 
 // Bone words after side markers, prefixes and trailing digits are removed.
 constexpr RoleWord kRoleWords[] = {
-    {"hips", BoneRole::kHips},         {"hip", BoneRole::kHips},           {"pelvis", BoneRole::kHips},
-    {"spine", BoneRole::kSpine},       {"abdomen", BoneRole::kSpine},      {"chest", BoneRole::kSpine},
-    {"upperchest", BoneRole::kSpine},  {"torso", BoneRole::kSpine},        {"waist", BoneRole::kSpine},
-    {"neck", BoneRole::kNeck},         {"head", BoneRole::kHead},
-    {"shoulder", BoneRole::kShoulder}, {"clavicle", BoneRole::kShoulder},  {"collar", BoneRole::kShoulder},
-    {"collarbone", BoneRole::kShoulder},
-    {"upperarm", BoneRole::kUpperArm}, {"arm", BoneRole::kUpperArm},       {"uparm", BoneRole::kUpperArm},
-    {"lowerarm", BoneRole::kLowerArm}, {"forearm", BoneRole::kLowerArm},   {"lowarm", BoneRole::kLowerArm},
-    {"elbow", BoneRole::kLowerArm},
-    {"hand", BoneRole::kHand},         {"wrist", BoneRole::kHand},
-    {"upperleg", BoneRole::kUpperLeg}, {"upleg", BoneRole::kUpperLeg},     {"thigh", BoneRole::kUpperLeg},
-    {"lowerleg", BoneRole::kLowerLeg}, {"leg", BoneRole::kLowerLeg},       {"shin", BoneRole::kLowerLeg},
-    {"calf", BoneRole::kLowerLeg},     {"lowleg", BoneRole::kLowerLeg},    {"knee", BoneRole::kLowerLeg},
-    {"foot", BoneRole::kFoot},         {"feet", BoneRole::kFoot},          {"ankle", BoneRole::kFoot},
-    {"toes", BoneRole::kToes},         {"toe", BoneRole::kToes},           {"toebase", BoneRole::kToes},
+    {"hips", BoneRole::kHips},         {"hip", BoneRole::kHips},         {"pelvis", BoneRole::kHips},
+    {"spine", BoneRole::kSpine},       {"abdomen", BoneRole::kSpine},    {"chest", BoneRole::kSpine},
+    {"upperchest", BoneRole::kSpine},  {"torso", BoneRole::kSpine},      {"waist", BoneRole::kSpine},
+    {"neck", BoneRole::kNeck},         {"head", BoneRole::kHead},        {"shoulder", BoneRole::kShoulder},
+    {"clavicle", BoneRole::kShoulder}, {"collar", BoneRole::kShoulder},  {"collarbone", BoneRole::kShoulder},
+    {"upperarm", BoneRole::kUpperArm}, {"arm", BoneRole::kUpperArm},     {"uparm", BoneRole::kUpperArm},
+    {"lowerarm", BoneRole::kLowerArm}, {"forearm", BoneRole::kLowerArm}, {"lowarm", BoneRole::kLowerArm},
+    {"elbow", BoneRole::kLowerArm},    {"hand", BoneRole::kHand},        {"wrist", BoneRole::kHand},
+    {"upperleg", BoneRole::kUpperLeg}, {"upleg", BoneRole::kUpperLeg},   {"thigh", BoneRole::kUpperLeg},
+    {"lowerleg", BoneRole::kLowerLeg}, {"leg", BoneRole::kLowerLeg},     {"shin", BoneRole::kLowerLeg},
+    {"calf", BoneRole::kLowerLeg},     {"lowleg", BoneRole::kLowerLeg},  {"knee", BoneRole::kLowerLeg},
+    {"foot", BoneRole::kFoot},         {"feet", BoneRole::kFoot},        {"ankle", BoneRole::kFoot},
+    {"toes", BoneRole::kToes},         {"toe", BoneRole::kToes},         {"toebase", BoneRole::kToes},
     {"ball", BoneRole::kToes},
 };
 
 // Tokens that carry no meaning for the role (rig prefixes).
-constexpr std::string_view kIgnoredTokens[] = {"j", "bip", "bip01", "bip001", "def", "b", "c", "mixamorig",
-                                               "sk", "bn", "jnt", "joint", "cc", "base", "bone", "deform"};
+constexpr std::string_view kIgnoredTokens[] = {"j",  "bip",       "bip01", "bip001", "def", "b",
+                                               "c",  "mixamorig", "sk",    "bn",     "jnt", "joint",
+                                               "cc", "base",      "bone",  "deform"};
 // Tokens that make a bone something else than the human bone its word says: control and helper bones, and
 // animal parts ("FrontUpperLeg.L", "BackUpLeg.R", "wing_upper_L").
 constexpr std::string_view kDisqualifyingTokens[] = {
-    "ik", "fk", "mch", "org", "ctrl", "ctr", "pole", "target", "helper", "twist", "roll", "end", "nub",
-    "tip", "top", "socket", "front", "back", "hind", "tail", "ear", "fin", "tentacle", "horn", "tgt", "null"};
+    "ik",    "fk",   "mch", "org", "ctrl",     "ctr",  "pole",   "target", "helper",
+    "twist", "roll", "end", "nub", "tip",      "top",  "socket", "front",  "back",
+    "hind",  "tail", "ear", "fin", "tentacle", "horn", "tgt",    "null"};
 
 bool in(std::string_view s, const std::string_view* begin, const std::string_view* end) {
   return std::find(begin, end, s) != end;
@@ -82,8 +96,10 @@ NamedRole classify_name(const std::string& raw) {
       out.side = BoneSide::kRight;
       continue;
     }
-    if (t.size() > 4 && t.rfind("left", 0) == 0) out.side = BoneSide::kLeft, t = t.substr(4);
-    else if (t.size() > 5 && t.rfind("right", 0) == 0) out.side = BoneSide::kRight, t = t.substr(5);
+    if (t.size() > 4 && t.rfind("left", 0) == 0)
+      out.side = BoneSide::kLeft, t = t.substr(4);
+    else if (t.size() > 5 && t.rfind("right", 0) == 0)
+      out.side = BoneSide::kRight, t = t.substr(5);
     if (std::all_of(t.begin(), t.end(), [](char ch) { return std::isdigit(static_cast<unsigned char>(ch)); }))
       continue;
     if (in(t, std::begin(kIgnoredTokens), std::end(kIgnoredTokens))) continue;
@@ -128,14 +144,22 @@ struct Tree {
 
 constexpr HumanBone side_bone(BoneRole role, bool left) {
   switch (role) {
-    case BoneRole::kShoulder: return left ? HumanBone::kLeftShoulder : HumanBone::kRightShoulder;
-    case BoneRole::kUpperArm: return left ? HumanBone::kLeftUpperArm : HumanBone::kRightUpperArm;
-    case BoneRole::kLowerArm: return left ? HumanBone::kLeftLowerArm : HumanBone::kRightLowerArm;
-    case BoneRole::kHand: return left ? HumanBone::kLeftHand : HumanBone::kRightHand;
-    case BoneRole::kUpperLeg: return left ? HumanBone::kLeftUpperLeg : HumanBone::kRightUpperLeg;
-    case BoneRole::kLowerLeg: return left ? HumanBone::kLeftLowerLeg : HumanBone::kRightLowerLeg;
-    case BoneRole::kFoot: return left ? HumanBone::kLeftFoot : HumanBone::kRightFoot;
-    default: return left ? HumanBone::kLeftToes : HumanBone::kRightToes;
+    case BoneRole::kShoulder:
+      return left ? HumanBone::kLeftShoulder : HumanBone::kRightShoulder;
+    case BoneRole::kUpperArm:
+      return left ? HumanBone::kLeftUpperArm : HumanBone::kRightUpperArm;
+    case BoneRole::kLowerArm:
+      return left ? HumanBone::kLeftLowerArm : HumanBone::kRightLowerArm;
+    case BoneRole::kHand:
+      return left ? HumanBone::kLeftHand : HumanBone::kRightHand;
+    case BoneRole::kUpperLeg:
+      return left ? HumanBone::kLeftUpperLeg : HumanBone::kRightUpperLeg;
+    case BoneRole::kLowerLeg:
+      return left ? HumanBone::kLeftLowerLeg : HumanBone::kRightLowerLeg;
+    case BoneRole::kFoot:
+      return left ? HumanBone::kLeftFoot : HumanBone::kRightFoot;
+    default:
+      return left ? HumanBone::kLeftToes : HumanBone::kRightToes;
   }
 }
 
@@ -316,7 +340,9 @@ HumanoidMap from_tree(const Tree& t) {
     forward.y() = 0.0;
     if (forward.norm() < 1e-9) forward = Eigen::Vector3d::UnitZ();
     const Eigen::Vector3d left_dir = Eigen::Vector3d::UnitY().cross(forward.normalized());
-    auto is_left = [&](const std::vector<int>& chain) { return (t.pos[chain[1]] - t.pos[h]).dot(left_dir) > 0; };
+    auto is_left = [&](const std::vector<int>& chain) {
+      return (t.pos[chain[1]] - t.pos[h]).dot(left_dir) > 0;
+    };
     if (is_left(legs[0]) == is_left(legs[1]) || is_left(arms[0]) == is_left(arms[1])) continue;
     for (const auto& leg : legs) {
       const bool left = is_left(leg);
@@ -328,7 +354,8 @@ HumanoidMap from_tree(const Tree& t) {
     for (const auto& arm : arms) {
       const bool left = is_left(arm);
       size_t k = 0;
-      if (arm.size() >= 4 && (t.pos[arm[1]] - t.pos[arm[0]]).norm() < 0.6 * (t.pos[arm[2]] - t.pos[arm[1]]).norm())
+      if (arm.size() >= 4 &&
+          (t.pos[arm[1]] - t.pos[arm[0]]).norm() < 0.6 * (t.pos[arm[2]] - t.pos[arm[1]]).norm())
         m.joint(side_bone(BoneRole::kShoulder, left)) = arm[k++];
       m.joint(side_bone(BoneRole::kUpperArm, left)) = arm[k];
       m.joint(side_bone(BoneRole::kLowerArm, left)) = arm[k + 1];
@@ -351,10 +378,10 @@ bool check_tree(const Tree& t, const HumanoidMap& m, std::string* why) {
   if (!missing.empty()) return fail("missing required bones: " + missing);
   for (int i = 0; i < kHumanBoneCount; ++i) {
     const int j = m.joints[i];
-    if (j < -1 || j >= sk.joint_count()) return fail("bone " + std::string(human_bone_name(HumanBone(i))) + ": no such joint");
+    if (j < -1 || j >= sk.joint_count())
+      return fail("bone " + std::string(human_bone_name(HumanBone(i))) + ": no such joint");
     for (int k = 0; k < i; ++k)
-      if (j >= 0 && m.joints[k] == j)
-        return fail("joint " + sk.names[j] + " plays two human bones");
+      if (j >= 0 && m.joints[k] == j) return fail("joint " + sk.names[j] + " plays two human bones");
   }
   auto J = [&](HumanBone b) { return m.joint(b); };
   auto P = [&](HumanBone b) { return t.pos[J(b)]; };
@@ -367,7 +394,8 @@ bool check_tree(const Tree& t, const HumanoidMap& m, std::string* why) {
                     la = side_bone(BoneRole::kLowerArm, left), hd = side_bone(BoneRole::kHand, left);
     if (!t.ancestor(hips, J(ul)) || !t.ancestor(J(ul), J(ll)))
       return fail(std::string("the ") + side_word(left) + " leg is not a chain from the hips");
-    if (t.ancestor(J(ft), J(ll))) return fail(std::string("the ") + side_word(left) + " foot is above its leg");
+    if (t.ancestor(J(ft), J(ll)))
+      return fail(std::string("the ") + side_word(left) + " foot is above its leg");
     if (!t.ancestor(hips, J(ua)) || !t.ancestor(J(ua), J(la)) || !t.ancestor(J(la), J(hd)))
       return fail(std::string("the ") + side_word(left) + " arm is not a chain from the upper body");
     for (HumanBone leg : {HumanBone::kLeftUpperLeg, HumanBone::kRightUpperLeg})
@@ -385,9 +413,12 @@ bool check_tree(const Tree& t, const HumanoidMap& m, std::string* why) {
   double leg_len[2], arm_len[2];
   for (int s = 0; s < 2; ++s) {
     const bool left = s == 0;
-    const Eigen::Vector3d ul = P(side_bone(BoneRole::kUpperLeg, left)), ll = P(side_bone(BoneRole::kLowerLeg, left)),
-                          ft = P(side_bone(BoneRole::kFoot, left)), ua = P(side_bone(BoneRole::kUpperArm, left)),
-                          la = P(side_bone(BoneRole::kLowerArm, left)), hd = P(side_bone(BoneRole::kHand, left));
+    const Eigen::Vector3d ul = P(side_bone(BoneRole::kUpperLeg, left)),
+                          ll = P(side_bone(BoneRole::kLowerLeg, left)),
+                          ft = P(side_bone(BoneRole::kFoot, left)),
+                          ua = P(side_bone(BoneRole::kUpperArm, left)),
+                          la = P(side_bone(BoneRole::kLowerArm, left)),
+                          hd = P(side_bone(BoneRole::kHand, left));
     const double thigh = (ll - ul).norm(), shin = (ft - ll).norm(), upper = (la - ua).norm(),
                  lower = (hd - la).norm();
     if (std::min({thigh, shin, upper, lower}) < 0.05 * torso)
@@ -481,8 +512,10 @@ HumanoidMap recognize_humanoid(const Skeleton& skeleton, std::string* why) {
       if (why) *why = "no usable bone names; recognised from the tree and the bind pose";
       return m;
     }
-    if (why) *why = m.is_humanoid() ? "unnamed, humanoid-shaped tree, but " + check_why
-                                    : "no humanoid bone names, and no humanoid tree (hips with two legs, a spine with two arms and a head)";
+    if (why)
+      *why = m.is_humanoid() ? "unnamed, humanoid-shaped tree, but " + check_why
+                             : "no humanoid bone names, and no humanoid tree (hips with two legs, a spine "
+                               "with two arms and a head)";
     return {};
   }
   if (why) *why = names_why;

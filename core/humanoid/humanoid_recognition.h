@@ -5,10 +5,10 @@
 //
 // The check (check_humanoid) is what keeps quadrupeds, fish, spiders and dragons out: hips that are the
 // ancestor of two legs and of the head; two arms on the upper body, not on a leg; a head above the hips
-// (hips -> head within ~45 degrees of +Y, glTF's up) and upper arms above the upper legs; feet below the hips;
-// hands well above the feet (front legs of a quadruped reach the ground); plausible chain lengths (legs and
-// arms 0.2x..4x the hips -> head distance, non-degenerate segments); left and right limbs on the same side;
-// no wings and no extra limb longer than a leg on the torso (a tail, a third pair of limbs).
+// (hips -> head within ~45 degrees of +Y, glTF's up) and upper arms above the upper legs; feet below the
+// hips; hands well above the feet (front legs of a quadruped reach the ground); plausible chain lengths (legs
+// and arms 0.2x..4x the hips -> head distance, non-degenerate segments); left and right limbs on the same
+// side; no wings and no extra limb longer than a leg on the torso (a tail, a third pair of limbs).
 #pragma once
 
 #include <string>

@@ -24,9 +24,9 @@ struct Limb {
 // Arms are given in the chest frame (the torso after bend/side bend/twist), legs in the hips frame.
 struct LibraryPose {
   const char* name;
-  double yaw = 0, pitch = 0, roll = 0;           // whole body: turn left, tip forward, lean left
-  double bend = 0, side_bend = 0, twist = 0;     // torso on the hips: forward, to the left, turn left
-  double head_yaw = 0, head_pitch = 0;           // head on the chest: turn left, nod down
+  double yaw = 0, pitch = 0, roll = 0;        // whole body: turn left, tip forward, lean left
+  double bend = 0, side_bend = 0, twist = 0;  // torso on the hips: forward, to the left, turn left
+  double head_yaw = 0, head_pitch = 0;        // head on the chest: turn left, nod down
   Limb arm[2] = {{{0.15, -1, 0}, {0.12, -1, 0.15}}, {{0.15, -1, 0}, {0.12, -1, 0.15}}};  // left, right
   Limb leg[2] = {{{0.05, -1, 0}, {0.05, -1, 0}}, {{0.05, -1, 0}, {0.05, -1, 0}}};
   double shrug[2] = {0, 0};  // shoulder raise, degrees
@@ -60,7 +60,8 @@ std::vector<LibraryPose> make_library() {
   p.name = "stand";
   v.push_back(p);
   v.push_back(limbs("t-pose", {kArmOut, kArmOut}, {kArmOut, kArmOut}, leg_straight, leg_straight));
-  v.push_back(limbs("a-pose", {{1, -1, 0}, {1, -1, 0}}, {{1, -1, 0}, {1, -1, 0}}, leg_straight, leg_straight));
+  v.push_back(
+      limbs("a-pose", {{1, -1, 0}, {1, -1, 0}}, {{1, -1, 0}, {1, -1, 0}}, leg_straight, leg_straight));
   // Walk: contact (heel strike of the left foot) and passing (left foot under the body, right knee up).
   p = limbs("walk-contact-left", {{0.1, -1, -0.3}, {0.1, -1, -0.1}}, {{0.1, -1, 0.35}, {0.05, -0.8, 0.6}},
             {{0.05, -0.94, 0.34}, {0.05, -0.97, 0.25}}, {{0.05, -0.96, -0.28}, {0.05, -0.85, -0.5}});
@@ -85,8 +86,9 @@ std::vector<LibraryPose> make_library() {
   p = limbs("sit-chair", {{0.1, -0.9, 0.4}, {0.05, -0.4, 0.9}}, {{0.1, -0.9, 0.4}, {0.05, -0.4, 0.9}},
             {{0.12, -0.05, 1}, {0.05, -1, 0}}, {{0.12, -0.05, 1}, {0.05, -1, 0}});
   v.push_back(p);
-  p = limbs("sit-floor-crossed", {{0.3, -0.9, 0.3}, {-0.1, -0.5, 0.85}}, {{0.3, -0.9, 0.3}, {-0.1, -0.5, 0.85}},
-            {{0.75, -0.1, 0.65}, {-0.75, -0.15, 0.6}}, {{0.75, -0.1, 0.65}, {-0.75, -0.15, 0.6}});
+  p = limbs("sit-floor-crossed", {{0.3, -0.9, 0.3}, {-0.1, -0.5, 0.85}},
+            {{0.3, -0.9, 0.3}, {-0.1, -0.5, 0.85}}, {{0.75, -0.1, 0.65}, {-0.75, -0.15, 0.6}},
+            {{0.75, -0.1, 0.65}, {-0.75, -0.15, 0.6}});
   p.feet_flat = false, p.bend = 15;
   v.push_back(p);
   p = limbs("crouch", {{0.1, -0.4, 0.9}, {0.05, -0.2, 1}}, {{0.1, -0.4, 0.9}, {0.05, -0.2, 1}},
@@ -123,7 +125,8 @@ std::vector<LibraryPose> make_library() {
   p.shrug[0] = 20, p.side_bend = -8;
   v.push_back(p);
   v.push_back(mirrored(p, "reach-up-right"));
-  p = limbs("reach-forward", {kArmFwd, kArmFwd}, {kArmFwd, kArmFwd}, leg_straight, {{0.05, -0.95, -0.3}, {0.05, -0.9, -0.4}});
+  p = limbs("reach-forward", {kArmFwd, kArmFwd}, {kArmFwd, kArmFwd}, leg_straight,
+            {{0.05, -0.95, -0.3}, {0.05, -0.9, -0.4}});
   p.bend = 15;
   v.push_back(p);
   p = limbs("reach-side-left", {{1, 0.1, 0}, {1, 0.1, 0.05}}, arm_down, {{0.3, -0.95, 0}, {0.3, -0.95, 0}},
@@ -168,19 +171,20 @@ std::vector<LibraryPose> make_library() {
   p = limbs("hands-on-hips", {{0.7, -0.7, -0.15}, {-0.6, -0.6, 0.3}}, {{0.7, -0.7, -0.15}, {-0.6, -0.6, 0.3}},
             {{0.2, -1, 0}, {0.2, -1, 0}}, {{0.2, -1, 0}, {0.2, -1, 0}});
   v.push_back(p);
-  p = limbs("shrug", {{0.4, -1, 0.2}, {0.3, -0.2, 0.9}}, {{0.4, -1, 0.2}, {0.3, -0.2, 0.9}}, leg_straight, leg_straight);
+  p = limbs("shrug", {{0.4, -1, 0.2}, {0.3, -0.2, 0.9}}, {{0.4, -1, 0.2}, {0.3, -0.2, 0.9}}, leg_straight,
+            leg_straight);
   p.shrug[0] = p.shrug[1] = 25;
   v.push_back(p);
-  p = limbs("carry", {{0.1, -0.6, 0.8}, {-0.3, 0.1, 0.95}}, {{0.1, -0.6, 0.8}, {-0.3, 0.1, 0.95}}, leg_straight,
-            leg_straight);
+  p = limbs("carry", {{0.1, -0.6, 0.8}, {-0.3, 0.1, 0.95}}, {{0.1, -0.6, 0.8}, {-0.3, 0.1, 0.95}},
+            leg_straight, leg_straight);
   p.pitch = -5;
   v.push_back(p);
   p = limbs("throw-windup-right", {{0.7, 0.3, 0.6}, {0.6, 0.3, 0.7}}, {{0.6, 0.5, -0.6}, {0.1, 1, -0.2}},
             {{0.2, -0.95, 0.3}, {0.1, -0.95, 0.2}}, {{0.2, -0.95, -0.2}, {0.05, -0.9, -0.3}});
   p.twist = -35, p.side_bend = 10;
   v.push_back(p);
-  p = limbs("climb-left", {kArmUp, kArmUp}, {{0.2, 0.3, 0.4}, {0.1, 1, 0.2}}, {{0.1, -0.3, 0.95}, {0.05, -1, 0.1}},
-            leg_straight);
+  p = limbs("climb-left", {kArmUp, kArmUp}, {{0.2, 0.3, 0.4}, {0.1, 1, 0.2}},
+            {{0.1, -0.3, 0.95}, {0.05, -1, 0.1}}, leg_straight);
   p.feet_flat = false;
   v.push_back(p);
   // Looking and leaning.
@@ -233,7 +237,8 @@ std::vector<LibraryPose> make_library() {
   p = LibraryPose{};
   p.name = "lie-back", p.pitch = -90, p.feet_flat = false;
   v.push_back(p);
-  p = limbs("lie-front", {{0.4, 1, 0}, {0.3, 0.3, 0.9}}, {{0.4, 1, 0}, {0.3, 0.3, 0.9}}, leg_straight, leg_straight);
+  p = limbs("lie-front", {{0.4, 1, 0}, {0.3, 0.3, 0.9}}, {{0.4, 1, 0}, {0.3, 0.3, 0.9}}, leg_straight,
+            leg_straight);
   p.pitch = 90, p.head_pitch = -30, p.feet_flat = false;
   v.push_back(p);
   p = limbs("lie-side-left", {{0.3, 0.2, 0.9}, {0.2, 0.5, 0.8}}, {{0.2, -1, 0.2}, {0.1, -0.8, 0.5}},
@@ -309,7 +314,8 @@ BodyPose body_pose_of_library(const LibraryPose& lp) {
     const bool left = s == 0;
     const Eigen::Vector3d out = left ? x : -x;
     const Limb& a = lp.arm[s];
-    set(left ? HB::kLeftShoulder : HB::kRightShoulder, chest * limb_rotation({1, std::tan(lp.shrug[s] * kDeg), 0}, out, left, 0));
+    set(left ? HB::kLeftShoulder : HB::kRightShoulder,
+        chest * limb_rotation({1, std::tan(lp.shrug[s] * kDeg), 0}, out, left, 0));
     set(left ? HB::kLeftUpperArm : HB::kRightUpperArm, chest * limb_rotation(a.upper, out, left, a.twist));
     const Eigen::Quaterniond lower = chest * limb_rotation(a.lower, out, left, a.twist);
     set(left ? HB::kLeftLowerArm : HB::kRightLowerArm, lower);

@@ -1,12 +1,13 @@
 // Issue 26 measurement: on humanoids that have clips, the plan designed from the built-in pose library alone
 // (clips stripped) against the plan designed from the file's own clips, both scored on the file's real clip
 // sample poses. Score of a plan: fit the plan's driven bones to every real sample pose with the reduction's
-// own pose fit (pose_fit.h, within the kit's end stops), then the checker's position error (RMS joint-position
-// error over deforming joints / bind diagonal, pose_error.h), RMS over samples, as a ratio to all-rigid.
-// Prints one row per rig, then the geometric mean and the worst of (ratio from library / ratio from clips).
-// Bars (issue 26): geometric mean <= 1.5, worst <= 2.5. A rig whose clip plan is exact on its own clips
-// (ratio below 1e-6: the clips move no more joints than the plan drives, e.g. RiggedFigure's one two-key clip
-// moves 4 joints) has no defined quotient; it is printed ("exact") and left out of the mean and the worst.
+// own pose fit (pose_fit.h, within the kit's end stops), then the checker's position error (RMS
+// joint-position error over deforming joints / bind diagonal, pose_error.h), RMS over samples, as a ratio to
+// all-rigid. Prints one row per rig, then the geometric mean and the worst of (ratio from library / ratio
+// from clips). Bars (issue 26): geometric mean <= 1.5, worst <= 2.5. A rig whose clip plan is exact on its
+// own clips (ratio below 1e-6: the clips move no more joints than the plan drives, e.g. RiggedFigure's one
+// two-key clip moves 4 joints) has no defined quotient; it is printed ("exact") and left out of the mean and
+// the worst.
 //
 // Usage: humanoid_library_eval [RIG.glb ...]   (default: the corpus humanoids, CesiumMan from
 // corpus/bad-inputs (Draco) and assets/dancer.glb)
@@ -95,7 +96,8 @@ int main(int argc, char** argv) {
     }
     const std::string name = path.substr(path.find_last_of('/') + 1);
     std::string why;
-    const HumanoidMap map = rig->humanoid.is_humanoid() ? rig->humanoid : recognize_humanoid(rig->skeleton, &why);
+    const HumanoidMap map =
+        rig->humanoid.is_humanoid() ? rig->humanoid : recognize_humanoid(rig->skeleton, &why);
     if (!map.is_humanoid()) {
       std::printf("%-22s not a humanoid: %s\n", name.c_str(), why.c_str());
       continue;
@@ -130,7 +132,7 @@ int main(int argc, char** argv) {
     std::fflush(stdout);
   }
   if (counted > 0)
-    std::printf("geometric mean of lib/clips over %d humanoids: %.3f (bar 1.5); worst %.3f (bar 2.5)\n", counted,
-                std::exp(log_sum / counted), worst);
+    std::printf("geometric mean of lib/clips over %d humanoids: %.3f (bar 1.5); worst %.3f (bar 2.5)\n",
+                counted, std::exp(log_sum / counted), worst);
   return 0;
 }

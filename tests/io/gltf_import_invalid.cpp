@@ -332,7 +332,8 @@ TEST_CASE("import_gltf handles valid but odd files", "[gltf_import]") {
     // C is the node's world: gltf_skeleton.cpp.)
     CHECK(rig->report.bind_vs_default_joints == 0);
     bool noted = false;
-    for (const auto& n : rig->report.notes) noted = noted || n.find("inverse bind matrices are in the scene frame") != std::string::npos;
+    for (const auto& n : rig->report.notes)
+      noted = noted || n.find("inverse bind matrices are in the scene frame") != std::string::npos;
     CHECK(noted);
     Matrix4dVector bind_world, world, skin;
     forward_kinematics(rig->skeleton, bind_pose(rig->skeleton), bind_world);

@@ -36,8 +36,9 @@ TEST_CASE("import_gltf_skeleton builds joints parents-first and the frames", "[g
   CHECK(s.deforming == std::vector<uint8_t>{0, 0, 0});             // the mesh stage marks them
 }
 
-TEST_CASE("import_gltf_skeleton: inverse bind matrices in the scene frame under a turned and scaled armature node",
-          "[gltf_skeleton]") {
+TEST_CASE(
+    "import_gltf_skeleton: inverse bind matrices in the scene frame under a turned and scaled armature node",
+    "[gltf_skeleton]") {
   // As Mixamo characters exported through Blender: the skinned mesh node and the root joint under an
   // "Armature" node turned 90 degrees about x and scaled by 0.01, the root joint undoing it, the vertices and
   // the inverse bind matrices in the scene frame. glTF ignores the skinned mesh node's transform, so the
@@ -46,7 +47,9 @@ TEST_CASE("import_gltf_skeleton: inverse bind matrices in the scene frame under 
   for (bool scene_frame : {false, true}) {
     INFO((scene_frame ? "IBMs in the scene frame" : "IBMs in the mesh node's frame"));
     test::TestGltf g = test::make_test_gltf();
-    g.doc["nodes"].push_back({{"name", "Armature"}, {"rotation", {s, 0.0, 0.0, s}}, {"scale", {0.01, 0.01, 0.01}},
+    g.doc["nodes"].push_back({{"name", "Armature"},
+                              {"rotation", {s, 0.0, 0.0, s}},
+                              {"scale", {0.01, 0.01, 0.01}},
                               {"children", {0, 1}}});
     g.doc["scenes"][0]["nodes"] = {4};
     if (scene_frame) {
@@ -60,7 +63,8 @@ TEST_CASE("import_gltf_skeleton: inverse bind matrices in the scene frame under 
     // The knee's default world position: (0, 1, 0) in the scene frame, or the armature's image of it.
     const Eigen::Vector3d knee_default = frames.default_world[2].block<3, 1>(0, 3);
     CHECK((frames.bind_world[2].block<3, 1>(0, 3) - knee_default).norm() < 1e-9);
-    CHECK((knee_default - (scene_frame ? Eigen::Vector3d(0, 1, 0) : Eigen::Vector3d(0, 0, 0.01))).norm() < 1e-9);
+    CHECK((knee_default - (scene_frame ? Eigen::Vector3d(0, 1, 0) : Eigen::Vector3d(0, 0, 0.01))).norm() <
+          1e-9);
     CHECK(frames.skin_space[0].isIdentity(1e-12) == scene_frame);
     CHECK(rig.report.bind_vs_default_joints == 0);
   }

@@ -34,13 +34,20 @@ bool all_finite(const Pose& pose) {
 TEST_CASE("humanoid recognition: corpus and demo characters", "[corpus][humanoid]") {
   TANGIBLE_REQUIRE_CORPUS();
   const HumanoidCase cases[] = {
-      {"RobotExpressive/RobotExpressive.glb", true}, {"RiggedFigure/RiggedFigure.glb", true},
-      {"assets/dancer.glb", true},                   {"KhronosFox/Fox.glb", false},
-      {"QuaterniusWolf/Wolf.glb", false},            {"QuaterniusHorse/Horse.glb", false},
-      {"QuaterniusDragon/Dragon.glb", false},        {"QuaterniusSnake/Snake.glb", false},
-      {"QuaterniusApatosaurus/Apatosaurus.glb", false}, {"RiggedSimple/RiggedSimple.glb", false},
-      {"assets/dragon.glb", false},                  {"assets/horse.glb", false},
-      {"assets/scorpion.glb", false},                {"assets/face.glb", false},
+      {"RobotExpressive/RobotExpressive.glb", true},
+      {"RiggedFigure/RiggedFigure.glb", true},
+      {"assets/dancer.glb", true},
+      {"KhronosFox/Fox.glb", false},
+      {"QuaterniusWolf/Wolf.glb", false},
+      {"QuaterniusHorse/Horse.glb", false},
+      {"QuaterniusDragon/Dragon.glb", false},
+      {"QuaterniusSnake/Snake.glb", false},
+      {"QuaterniusApatosaurus/Apatosaurus.glb", false},
+      {"RiggedSimple/RiggedSimple.glb", false},
+      {"assets/dragon.glb", false},
+      {"assets/horse.glb", false},
+      {"assets/scorpion.glb", false},
+      {"assets/face.glb", false},
       {"bad-inputs/CesiumMan_Draco/CesiumMan.gltf", true},
       {"bad-inputs/QuaterniusDragon_meshopt/Dragon.glb", false},
       {"bad-inputs/assimp_simple_skin/simple_skin.gltf", false},
@@ -50,7 +57,8 @@ TEST_CASE("humanoid recognition: corpus and demo characters", "[corpus][humanoid
     REQUIRE(rig.ok());
     std::string why;
     const HumanoidMap m = recognize_humanoid(rig->skeleton, &why);
-    std::cout << "recognize_humanoid " << c.path << ": " << humanoid_source_name(m.source) << " (" << why << ")\n";
+    std::cout << "recognize_humanoid " << c.path << ": " << humanoid_source_name(m.source) << " (" << why
+              << ")\n";
     INFO(c.path << ": " << why);
     CHECK(m.is_humanoid() == c.humanoid);
     if (m.is_humanoid()) {
@@ -84,7 +92,8 @@ TEST_CASE("humanoid recognition: RobotExpressive's bones", "[corpus][humanoid]")
 
 TEST_CASE("pose library: on the corpus and demo humanoids", "[corpus][humanoid]") {
   TANGIBLE_REQUIRE_CORPUS();
-  for (const char* path : {"RobotExpressive/RobotExpressive.glb", "RiggedFigure/RiggedFigure.glb", "assets/dancer.glb"}) {
+  for (const char* path :
+       {"RobotExpressive/RobotExpressive.glb", "RiggedFigure/RiggedFigure.glb", "assets/dancer.glb"}) {
     INFO(path);
     Result<Rig> rig = io::import_gltf(humanoid_case_path(path));
     REQUIRE(rig.ok());
@@ -106,8 +115,9 @@ TEST_CASE("pose library: on the corpus and demo humanoids", "[corpus][humanoid]"
   }
 }
 
-TEST_CASE("humanoid retarget: the dancer's clips onto RobotExpressive keep a standing pose's feet on the ground",
-          "[corpus][humanoid]") {
+TEST_CASE(
+    "humanoid retarget: the dancer's clips onto RobotExpressive keep a standing pose's feet on the ground",
+    "[corpus][humanoid]") {
   TANGIBLE_REQUIRE_CORPUS();
   Result<Rig> dancer = io::import_gltf((test::source_dir() / "assets/dancer.glb").string());
   Result<Rig> robot = io::import_gltf((test::corpus_dir() / "RobotExpressive/RobotExpressive.glb").string());
@@ -117,7 +127,8 @@ TEST_CASE("humanoid retarget: the dancer's clips onto RobotExpressive keep a sta
   const HumanoidMap ms = recognize_humanoid(dancer->skeleton), mt = recognize_humanoid(robot->skeleton);
   REQUIRE(ms.is_humanoid());
   REQUIRE(mt.is_humanoid());
-  const std::vector<SamplePose> out = retarget_humanoid_poses(dancer->skeleton, ms, dancer->samples, robot->skeleton, mt);
+  const std::vector<SamplePose> out =
+      retarget_humanoid_poses(dancer->skeleton, ms, dancer->samples, robot->skeleton, mt);
   REQUIRE(out.size() == dancer->samples.size());
   for (const SamplePose& sp : out) CHECK(all_finite(sp.pose));
   // The dancer's most grounded sample: both feet nearest their bind height.
@@ -127,7 +138,8 @@ TEST_CASE("humanoid retarget: the dancer's clips onto RobotExpressive keep a sta
     forward_kinematics(sk, bind_pose(sk), rest);
     forward_kinematics(sk, pose, world);
     double worst = 0.0;
-    for (HumanBone f : feet) worst = std::max(worst, std::abs(world[m.joint(f)](1, 3) - rest[m.joint(f)](1, 3)));
+    for (HumanBone f : feet)
+      worst = std::max(worst, std::abs(world[m.joint(f)](1, 3) - rest[m.joint(f)](1, 3)));
     return worst / bind_diagonal(sk);
   };
   size_t stand = 0;
@@ -136,8 +148,9 @@ TEST_CASE("humanoid retarget: the dancer's clips onto RobotExpressive keep a sta
     const double d = foot_offset(dancer->skeleton, ms, dancer->samples[i].pose);
     if (d < best) best = d, stand = i;
   }
-  INFO("dancer sample " << stand << " (clip " << dancer->samples[stand].clip << ", t " << dancer->samples[stand].time
-                        << "): feet off their bind height by " << best << " of the diagonal");
+  INFO("dancer sample " << stand << " (clip " << dancer->samples[stand].clip << ", t "
+                        << dancer->samples[stand].time << "): feet off their bind height by " << best
+                        << " of the diagonal");
   REQUIRE(best < 0.01);  // a standing pose in the source
   const double target = foot_offset(robot->skeleton, mt, out[stand].pose);
   std::cout << "retarget dancer -> RobotExpressive, standing sample " << stand << ": source feet " << best

@@ -32,9 +32,10 @@ TEST_CASE("humanoid recognition: a map missing required bones fails the check an
 }
 
 TEST_CASE("humanoid recognition: every naming convention maps the same joints", "[humanoid]") {
-  for (HumanoidNaming naming : {HumanoidNaming::kMixamo, HumanoidNaming::kVroid, HumanoidNaming::kUnreal,
-                                HumanoidNaming::kBlender, HumanoidNaming::kBlenderDef,
-                                HumanoidNaming::kUpperCamelDot, HumanoidNaming::kBiped, HumanoidNaming::kUnnamed}) {
+  for (HumanoidNaming naming :
+       {HumanoidNaming::kMixamo, HumanoidNaming::kVroid, HumanoidNaming::kUnreal, HumanoidNaming::kBlender,
+        HumanoidNaming::kBlenderDef, HumanoidNaming::kUpperCamelDot, HumanoidNaming::kBiped,
+        HumanoidNaming::kUnnamed}) {
     for (double arms : {0.0, 45.0}) {
       test::TestHumanoidOptions o;
       o.naming = naming, o.arm_down_degrees = arms;
@@ -43,7 +44,8 @@ TEST_CASE("humanoid recognition: every naming convention maps the same joints", 
       const HumanoidMap m = recognize_humanoid(sk, &why);
       INFO(sk.names[6] << " arms down " << arms << ": " << why);
       REQUIRE(m.is_humanoid());
-      CHECK(m.source == (naming == HumanoidNaming::kUnnamed ? HumanoidSource::kTopology : HumanoidSource::kNames));
+      CHECK(m.source ==
+            (naming == HumanoidNaming::kUnnamed ? HumanoidSource::kTopology : HumanoidSource::kNames));
       CHECK(missing_required_bones(m).empty());
       CHECK(m.joint(HumanBone::kHips) == test::kTestHips);
       CHECK(m.joint(HumanBone::kHead) == test::kTestHead);
@@ -65,7 +67,8 @@ TEST_CASE("humanoid recognition: every naming convention maps the same joints", 
         CHECK(m.joint(toes) == test::test_side_joint(left, 8));
       }
       // Fingers are not mapped (they stay at rest).
-      for (int b = static_cast<int>(HumanBone::kLeftThumbMetacarpal); b < kHumanBoneCount; ++b) CHECK(m.joints[b] == -1);
+      for (int b = static_cast<int>(HumanBone::kLeftThumbMetacarpal); b < kHumanBoneCount; ++b)
+        CHECK(m.joints[b] == -1);
     }
   }
 }
@@ -124,11 +127,13 @@ TEST_CASE("humanoid recognition: wings, a long tail, front legs named as legs ar
   }
 }
 
-TEST_CASE("humanoid recognition: a humanoid whose left and right names are swapped is refused", "[humanoid]") {
+TEST_CASE("humanoid recognition: a humanoid whose left and right names are swapped is refused",
+          "[humanoid]") {
   test::TestHumanoidOptions o;
   o.naming = HumanoidNaming::kVroid;
   Skeleton sk = test::make_test_humanoid(o);
-  for (int k = 0; k < 5; ++k) std::swap(sk.names[test::test_side_joint(true, k)], sk.names[test::test_side_joint(false, k)]);
+  for (int k = 0; k < 5; ++k)
+    std::swap(sk.names[test::test_side_joint(true, k)], sk.names[test::test_side_joint(false, k)]);
   std::string why;
   CHECK_FALSE(recognize_humanoid(sk, &why).is_humanoid());
   CHECK(why.find("opposite sides") != std::string::npos);
@@ -153,8 +158,10 @@ int append_joint(Skeleton& sk, const std::string& name, int parent, const Eigen:
 
 }  // namespace
 
-TEST_CASE("humanoid recognition: the extra bones of real exports (end bones, fingers, twist, IK, hair) change nothing",
-          "[humanoid]") {
+TEST_CASE(
+    "humanoid recognition: the extra bones of real exports (end bones, fingers, twist, IK, hair) change "
+    "nothing",
+    "[humanoid]") {
   using V = Eigen::Vector3d;
   for (HumanoidNaming naming : {HumanoidNaming::kMixamo, HumanoidNaming::kVroid, HumanoidNaming::kUnreal}) {
     test::TestHumanoidOptions o;

@@ -24,7 +24,8 @@ TEST_CASE("humanoid retarget: T-pose source onto an A-pose target with longer le
           "[humanoid]") {
   test::TestHumanoidOptions so, to;
   so.naming = test::HumanoidNaming::kMixamo;
-  to.naming = test::HumanoidNaming::kUnreal, to.arm_down_degrees = 40.0, to.leg_scale = 1.3, to.odd_frames = true;
+  to.naming = test::HumanoidNaming::kUnreal, to.arm_down_degrees = 40.0, to.leg_scale = 1.3,
+  to.odd_frames = true;
   const Skeleton src = test::make_test_humanoid(so), tgt = test::make_test_humanoid(to);
   const HumanoidMap ms = recognize_humanoid(src), mt = recognize_humanoid(tgt);
   REQUIRE(ms.is_humanoid());
@@ -46,8 +47,10 @@ TEST_CASE("humanoid retarget: T-pose source onto an A-pose target with longer le
     forward_kinematics(src, src_poses[i].pose, ws);
     forward_kinematics(tgt, out[i].pose, wt);
     for (const auto& p : pairs) {
-      const Eigen::Vector3d ds = (ws[ms.joint(p[1])].col(3) - ws[ms.joint(p[0])].col(3)).head<3>().normalized();
-      const Eigen::Vector3d dt = (wt[mt.joint(p[1])].col(3) - wt[mt.joint(p[0])].col(3)).head<3>().normalized();
+      const Eigen::Vector3d ds =
+          (ws[ms.joint(p[1])].col(3) - ws[ms.joint(p[0])].col(3)).head<3>().normalized();
+      const Eigen::Vector3d dt =
+          (wt[mt.joint(p[1])].col(3) - wt[mt.joint(p[0])].col(3)).head<3>().normalized();
       CHECK(ds.dot(dt) > 1.0 - 1e-9);
     }
     CHECK(out[i].time == src_poses[i].time);

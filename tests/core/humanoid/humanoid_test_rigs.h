@@ -2,16 +2,24 @@
 // naming conventions, with a T-pose or A-pose rest and optionally odd bone frames.
 #pragma once
 
+#include <Eigen/Geometry>
 #include <string>
 #include <vector>
-
-#include <Eigen/Geometry>
 
 #include "core/rig/skeleton.h"
 
 namespace tangible::test {
 
-enum class HumanoidNaming { kMixamo, kVroid, kUnreal, kBlender, kBlenderDef, kUpperCamelDot, kBiped, kUnnamed };
+enum class HumanoidNaming {
+  kMixamo,
+  kVroid,
+  kUnreal,
+  kBlender,
+  kBlenderDef,
+  kUpperCamelDot,
+  kBiped,
+  kUnnamed
+};
 
 // Roles in joint order (parents first): 0 hips, 1 spine, 2 chest, 3 neck, 4 head, then per side (left at 5,
 // right at 14): shoulder, upper arm, lower arm, hand, index finger, upper leg, lower leg, foot, toes.
@@ -31,15 +39,19 @@ inline std::string test_joint_name(HumanoidNaming naming, int j) {
   };
   // '#' is replaced by the side marker.
   static const char* sided[][9] = {
-      {"mixamorig:#Shoulder", "mixamorig:#Arm", "mixamorig:#ForeArm", "mixamorig:#Hand", "mixamorig:#HandIndex1",
-       "mixamorig:#UpLeg", "mixamorig:#Leg", "mixamorig:#Foot", "mixamorig:#ToeBase"},
+      {"mixamorig:#Shoulder", "mixamorig:#Arm", "mixamorig:#ForeArm", "mixamorig:#Hand",
+       "mixamorig:#HandIndex1", "mixamorig:#UpLeg", "mixamorig:#Leg", "mixamorig:#Foot",
+       "mixamorig:#ToeBase"},
       {"J_Bip_#_Shoulder", "J_Bip_#_UpperArm", "J_Bip_#_LowerArm", "J_Bip_#_Hand", "J_Bip_#_Index1",
        "J_Bip_#_UpperLeg", "J_Bip_#_LowerLeg", "J_Bip_#_Foot", "J_Bip_#_ToeBase"},
-      {"clavicle_#", "upperarm_#", "lowerarm_#", "hand_#", "index_01_#", "thigh_#", "calf_#", "foot_#", "ball_#"},
-      {"shoulder.#", "upper_arm.#", "forearm.#", "hand.#", "f_index.01.#", "thigh.#", "shin.#", "foot.#", "toe.#"},
+      {"clavicle_#", "upperarm_#", "lowerarm_#", "hand_#", "index_01_#", "thigh_#", "calf_#", "foot_#",
+       "ball_#"},
+      {"shoulder.#", "upper_arm.#", "forearm.#", "hand.#", "f_index.01.#", "thigh.#", "shin.#", "foot.#",
+       "toe.#"},
       {"DEF-shoulder.#", "DEF-upper_arm.#", "DEF-forearm.#", "DEF-hand.#", "DEF-f_index.01.#", "DEF-thigh.#",
        "DEF-shin.#", "DEF-foot.#", "DEF-toe.#"},
-      {"Shoulder.#", "UpperArm.#", "LowerArm.#", "Hand.#", "Index1.#", "UpperLeg.#", "LowerLeg.#", "Foot.#", "Toes.#"},
+      {"Shoulder.#", "UpperArm.#", "LowerArm.#", "Hand.#", "Index1.#", "UpperLeg.#", "LowerLeg.#", "Foot.#",
+       "Toes.#"},
       {"Bip01 # Clavicle", "Bip01 # UpperArm", "Bip01 # Forearm", "Bip01 # Hand", "Bip01 # Finger0",
        "Bip01 # Thigh", "Bip01 # Calf", "Bip01 # Foot", "Bip01 # Toe0"},
   };
@@ -92,7 +104,8 @@ inline Skeleton make_test_humanoid(const TestHumanoidOptions& o = {}) {
   std::vector<Eigen::Quaterniond> rot(kTestJointCount, Eigen::Quaterniond::Identity());
   if (o.odd_frames)
     for (int j = 0; j < kTestJointCount; ++j)
-      rot[j] = Eigen::Quaterniond(Eigen::AngleAxisd(0.4 + 0.37 * j, V(std::sin(j * 1.3), std::cos(j * 0.7), 0.5).normalized()));
+      rot[j] = Eigen::Quaterniond(
+          Eigen::AngleAxisd(0.4 + 0.37 * j, V(std::sin(j * 1.3), std::cos(j * 0.7), 0.5).normalized()));
   Skeleton sk;
   for (int j = 0; j < kTestJointCount; ++j) {
     sk.names.push_back(test_joint_name(o.naming, j));

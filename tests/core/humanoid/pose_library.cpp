@@ -38,10 +38,28 @@ TEST_CASE("pose library: at least 40 named poses, whole-body turns among them", 
   std::set<std::string_view> names;
   for (int i = 0; i < library_pose_count(); ++i) names.insert(library_pose_name(i));
   CHECK(static_cast<int>(names.size()) == library_pose_count());
-  for (const char* n : {"walk-contact-left", "run-push-left", "sit-chair", "crouch", "kneel-left", "jump-air",
-                        "reach-up", "reach-forward", "reach-side-left", "wave-right", "point-forward-right",
-                        "punch-right", "kick-front-right", "look-left", "lean-left", "turn-left", "arms-crossed",
-                        "hands-on-hips", "bow", "fall-forward", "lie-back", "roll-tucked"})
+  for (const char* n : {"walk-contact-left",
+                        "run-push-left",
+                        "sit-chair",
+                        "crouch",
+                        "kneel-left",
+                        "jump-air",
+                        "reach-up",
+                        "reach-forward",
+                        "reach-side-left",
+                        "wave-right",
+                        "point-forward-right",
+                        "punch-right",
+                        "kick-front-right",
+                        "look-left",
+                        "lean-left",
+                        "turn-left",
+                        "arms-crossed",
+                        "hands-on-hips",
+                        "bow",
+                        "fall-forward",
+                        "lie-back",
+                        "roll-tucked"})
     CHECK(names.count(n) == 1);
 }
 
@@ -69,7 +87,8 @@ TEST_CASE("pose library: the same pose on T-pose, A-pose and odd-frame rests", "
   test::TestHumanoidOptions t, a, odd;
   a.arm_down_degrees = 45.0;
   odd.odd_frames = true, odd.arm_down_degrees = 20.0;
-  const Skeleton st = test::make_test_humanoid(t), sa = test::make_test_humanoid(a), so = test::make_test_humanoid(odd);
+  const Skeleton st = test::make_test_humanoid(t), sa = test::make_test_humanoid(a),
+                 so = test::make_test_humanoid(odd);
   const std::vector<SamplePose> pt = library_sample_poses(st, recognize_humanoid(st));
   const std::vector<SamplePose> pa = library_sample_poses(sa, recognize_humanoid(sa));
   const std::vector<SamplePose> po = library_sample_poses(so, recognize_humanoid(so));
@@ -114,7 +133,7 @@ TEST_CASE("pose library: standing poses keep the feet on the rest ground, turns 
   {
     const Eigen::MatrixX3d x = library_positions(sk, poses[library_pose_index("lie-back")].pose);
     CHECK(std::abs(x(head, 1) - x(hips, 1)) < 0.1);  // the body is horizontal
-    CHECK(x(head, 2) < x(hips, 2));                   // lying on the back: head behind
+    CHECK(x(head, 2) < x(hips, 2));                  // lying on the back: head behind
   }
   {
     const Eigen::MatrixX3d x = library_positions(sk, poses[library_pose_index("bow")].pose);

@@ -79,6 +79,8 @@ int run_headless_pipeline(const std::string& rig_path, const std::string& out_di
   std::fflush(stdout);
   SimulatedRecording req;
   req.rig_path = rig_path;
+  req.poses = poses;  // the plan's sample poses (said once, at [1/3])
+  req.announce_poses = false;
   req.plan_path = plan_path;
   req.out_path = take_path;
   req.take_name = "live take";

@@ -100,7 +100,7 @@ Result<RecordingResult> export_takes(const Rig& rig, const Recorder& recorder, c
 }  // namespace
 
 Result<RecordingResult> record_simulated_session(const SimulatedRecording& req) {
-  auto rig = load_rig_with_poses(req.rig_path, req.poses, "record");
+  auto rig = load_rig_with_poses(req.rig_path, req.poses, req.announce_poses ? "record" : nullptr);
   if (!rig.ok()) return Error{rig.error()};
   // No plan: a character with only blend shapes (nothing to reduce), driven by free joints alone.
   auto plan = req.plan_path.empty() ? Result<Plan>(Plan{}) : io::read_plan(req.plan_path);

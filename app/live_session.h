@@ -33,6 +33,7 @@ LiveSessionOptions live_session_options(const std::string& method = "");
 struct SimulatedRecording {
   std::string rig_path, plan_path, out_path;  // out: .glb, .gltf, .vrm (the character's VRM kept) or .vrma
   std::string poses;                          // --poses SOURCE (app/rig_with_poses.h)
+  bool announce_poses = true;                 // print where the poses come from (false: the caller did)
   std::string motion = "samples";             // samples | random | file
   std::string motion_file;
   std::string faults;               // hw/fault_spec.h, "" = none

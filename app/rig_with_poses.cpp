@@ -12,7 +12,8 @@ Result<Rig> load_rig_with_poses(const std::string& rig_path, const std::string& 
   if (!rig) return rig;
   auto applied = io::apply_sample_pose_source(*rig, poses);
   if (!applied) return Error{applied.error()};
-  if (!applied->line.empty()) std::fprintf(stderr, "tangible %s: %s\n", command, applied->line.c_str());
+  if (command && !applied->line.empty())
+    std::fprintf(stderr, "tangible %s: %s\n", command, applied->line.c_str());
   return rig;
 }
 

@@ -1,7 +1,7 @@
 // load_rig_with_poses: a character imported and given its sample poses from `--poses SOURCE`
 // (io/sample_pose_source.h: "" = the file's clips, or the humanoid library for a clip-less humanoid;
 // "library"; or another glTF file). When the poses do not come from the file's own clips it prints the one
-// line saying where they come from on stderr, prefixed "tangible <command>: ".
+// line saying where they come from on stderr, prefixed "tangible <command>: " (command = nullptr: silent).
 #pragma once
 
 #include <string>

@@ -203,3 +203,18 @@ TEST_CASE(
   CHECK(bad.status != 0);
   CHECK(count_lines_with(bad.output, "horse.glb is not a humanoid, so its poses cannot be mapped") == 1);
 }
+
+TEST_CASE("tangible pipeline on a VRM avatar without clips: one line about the library, a clean take",
+          "[app][humanoid][vrm][validator]") {
+  const auto dir = test::scratch_dir("no_clips_pipeline");
+  const auto rig = test::source_dir() / "assets/dancer_vrm1.vrm";
+  const test::Run r =
+      test::run_tangible("pipeline " + test::quote(rig) + " --out " + test::quote(dir / "out"));
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  CHECK(count_lines_with(r.output, "has no clips: ") == 1);
+  CHECK(count_lines_with(r.output, "tangible pipeline: dancer_vrm1.vrm has no clips: ") == 1);
+  const auto take = dir / "out/dancer_vrm1-take.glb";
+  REQUIRE(std::filesystem::exists(take));
+  test::check_gltf_validator_clean(take);
+}

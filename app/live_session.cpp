@@ -45,8 +45,16 @@ DeviceFrame device_frame(const hw::DeviceState& state) {
   f.parts = physical_parts(state);
   for (const hw::PartState& p : state.parts) {
     if (!p.attached || !p.has_angles) continue;
-    f.samples.push_back({p.id, p.data_seq, p.data_time, p.angles, p.counters.received - p.counters.duplicates,
-                         p.counters.lost});
+    PartSample s{p.id, p.data_seq, p.data_time, p.angles, {}, p.counters.received - p.counters.duplicates,
+                 p.counters.lost};
+    for (const hw::SampleRecord& r : p.recent_samples)  // the newest is the one above
+      if (r.time < p.data_time) s.earlier.push_back({r.time, r.angles, r.recovered});
+    s.samples = p.counters.samples;
+    s.samples_recovered = p.counters.samples_recovered;
+    s.samples_lost = p.counters.samples_lost;
+    s.longest_gap = p.counters.longest_data_gap;
+    s.gaps = p.counters.data_gaps;
+    f.samples.push_back(std::move(s));
   }
   return f;
 }
@@ -208,6 +216,16 @@ Result<RecordingResult> record_simulated_session(const SimulatedRecording& req) 
     }
     return out;
   };
+  auto sent_counts = [&] {  // samples the bound joint parts sent (arrived, recovered, lost), per part
+    std::vector<uint64_t> out;
+    for (size_t i = 0; i < plan->parts.size(); ++i) {
+      if (plan->parts[i].kind != PartKind::kJoint) continue;
+      auto it = link.decoder().parts().find(live.binding().part_ids[i]);
+      out.push_back(it == link.decoder().parts().end() ? 0 : it->second.samples_sent());
+    }
+    return out;
+  };
+  const std::vector<uint64_t> sent_before = sent_counts();
   data_before = data_counts();
   auto take = live.begin_take(req.take_name, t);
   if (!take.ok()) return Error{take.error()};
@@ -219,6 +237,8 @@ Result<RecordingResult> record_simulated_session(const SimulatedRecording& req) 
   result.data_messages = data_counts();
   result.free_data_messages = free_data() - free_before;
   for (size_t k = 0; k < result.data_messages.size(); ++k) result.data_messages[k] -= data_before[k];
+  result.samples_sent = sent_counts();
+  for (size_t k = 0; k < result.samples_sent.size(); ++k) result.samples_sent[k] -= sent_before[k];
   for (size_t i = 0; i < plan->parts.size(); ++i) {
     if (plan->parts[i].kind != PartKind::kJoint) continue;
     result.part_labels.push_back(plan->parts[i].label);

@@ -71,6 +71,8 @@ struct RecordingResult {
   std::vector<std::string> part_labels;
   std::vector<uint64_t> data_messages;
   std::vector<uint64_t> part_keys;
+  std::vector<uint64_t> samples_sent;  // per part: samples it sent during the take (decoder: arrived,
+                                       // recovered from the next message, lost)
   int weights_keys = 0;       // keys of the take that hold the blend-shape weights (free joints)
   uint64_t free_data_messages = 0;  // DATA messages of free joint F1 the decoder accepted during the take
   std::string mapping_note;   // how the free joint maps to the blend shapes, one line

@@ -3,6 +3,7 @@
 set(TANGIBLE_FW_PORTABLE
     ${CMAKE_CURRENT_SOURCE_DIR}/protocol/tg_crc.c
     ${CMAKE_CURRENT_SOURCE_DIR}/protocol/tg_cobs.c
+    ${CMAKE_CURRENT_SOURCE_DIR}/protocol/tg_fec.c
     ${CMAKE_CURRENT_SOURCE_DIR}/protocol/tg_protocol.c
     ${CMAKE_CURRENT_SOURCE_DIR}/part/tg_queue.c
     ${CMAKE_CURRENT_SOURCE_DIR}/part/tg_part.c)
@@ -32,7 +33,7 @@ if(TANGIBLE_BUILD_FIRMWARE AND TANGIBLE_ARM_GCC AND TANGIBLE_ARM_SIZE)
             -P ${fw}/cmake/check_size.cmake
     COMMAND ${CMAKE_COMMAND} -E touch ${CMAKE_CURRENT_BINARY_DIR}/stm32f051_size.ok
     DEPENDS ${stm32_sources} ${fw}/board/stm32f051/stm32f051.ld ${fw}/board/stm32f051/stm32f051.h
-            ${fw}/cmake/check_size.cmake ${fw}/protocol/tg_protocol.h ${fw}/part/tg_part.h ${fw}/part/tg_queue.h
+            ${fw}/cmake/check_size.cmake ${fw}/protocol/tg_protocol.h ${fw}/protocol/tg_fec.h ${fw}/part/tg_part.h ${fw}/part/tg_queue.h
     COMMENT "Cross-building the STM32F051 part firmware (size budget: flash 32 KB, RAM 6 KB)"
     VERBATIM)
   add_custom_target(tangible_firmware_stm32f051 ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/stm32f051_size.ok)
@@ -43,7 +44,7 @@ if(TANGIBLE_BUILD_FIRMWARE AND TANGIBLE_ARM_GCC AND TANGIBLE_ARM_SIZE)
     OUTPUT ${qemu_elf}
     COMMAND ${TANGIBLE_ARM_GCC} ${arm_flags} -DTG_HOST_OUT_CAP=384u -T ${fw}/test/microbit.ld ${qemu_sources}
             -o ${qemu_elf}
-    DEPENDS ${qemu_sources} ${fw}/test/microbit.ld ${fw}/board/host/tg_host_board.h ${fw}/protocol/tg_protocol.h
+    DEPENDS ${qemu_sources} ${fw}/test/microbit.ld ${fw}/board/host/tg_host_board.h ${fw}/protocol/tg_protocol.h ${fw}/protocol/tg_fec.h
             ${fw}/part/tg_part.h ${fw}/part/tg_queue.h
     COMMENT "Cross-building the emulated Cortex-M0 firmware test"
     VERBATIM)
@@ -90,7 +91,7 @@ if(TANGIBLE_BUILD_FIRMWARE AND TANGIBLE_AVR_GCC AND TANGIBLE_AVR_SIZE AND TANGIB
             ${avr_sources} -o ${avr_elf}
     COMMAND ${CMAKE_COMMAND} ${avr_budget} -P ${fw}/cmake/check_size_avr.cmake
     COMMAND ${TANGIBLE_AVR_OBJCOPY} -O ihex -R .eeprom ${avr_elf} ${avr_hex}
-    DEPENDS ${avr_sources} ${fw}/cmake/check_size_avr.cmake ${fw}/protocol/tg_protocol.h ${fw}/part/tg_part.h
+    DEPENDS ${avr_sources} ${fw}/cmake/check_size_avr.cmake ${fw}/protocol/tg_protocol.h ${fw}/protocol/tg_fec.h ${fw}/part/tg_part.h
             ${fw}/part/tg_queue.h
     COMMENT "Cross-building the DIY part firmware for the ATmega2560 (size budget: flash 64 KB, RAM 6 KB)"
     VERBATIM)

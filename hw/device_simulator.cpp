@@ -71,9 +71,10 @@ void DeviceSimulator::on_read(void* user, const tg_host_board* b) {
   t.time = self->now();
   t.sensor = uncalibrate(self->angles_[s->index], self->calibration_[s->index]);
   for (int a = 0; a < 4; ++a) t.raw[a] = b->raw_angles[a];
-  const uint64_t key =
-      (static_cast<uint64_t>(s->config.id) << 16) | s->part.seq;  // seq of the DATA being built
+  t.sample = s->part.sample;  // sample number and seq of the DATA being built
+  const uint64_t key = (static_cast<uint64_t>(s->config.id) << 16) | s->part.seq;
   self->data_truth_.emplace(key, t);
+  self->sample_truth_.emplace((static_cast<uint64_t>(s->config.id) << 16) | s->part.sample, t);
 }
 
 bool DeviceSimulator::powered(int part) const {
@@ -162,6 +163,13 @@ bool DeviceSimulator::created(const uint8_t* body, size_t n) const {
 std::vector<DataTruth> DeviceSimulator::data_truth(uint32_t id, uint16_t seq) const {
   std::vector<DataTruth> out;
   auto [a, b] = data_truth_.equal_range((static_cast<uint64_t>(id) << 16) | seq);
+  for (auto it = a; it != b; ++it) out.push_back(it->second);
+  return out;
+}
+
+std::vector<DataTruth> DeviceSimulator::sample_truth(uint32_t id, uint16_t sample) const {
+  std::vector<DataTruth> out;
+  auto [a, b] = sample_truth_.equal_range((static_cast<uint64_t>(id) << 16) | sample);
   for (auto it = a; it != b; ++it) out.push_back(it->second);
   return out;
 }

@@ -43,6 +43,7 @@ struct DataTruth {
   double time = 0.0;               // simulated seconds the sensors were read
   std::array<double, 4> sensor{};  // sensor angles, radians (after uncalibrate)
   std::array<uint16_t, 4> raw{};   // what went on the wire
+  uint16_t sample = 0;             // the part's sample number (version-2 DATA)
 };
 
 class DeviceSimulator {
@@ -77,6 +78,8 @@ class DeviceSimulator {
   bool created(const uint8_t* body, size_t n) const;
   // DATA messages of part `id` with sequence number `seq` (one per boot that reached it).
   std::vector<DataTruth> data_truth(uint32_t id, uint16_t seq) const;
+  // The same by sample number (what a recovered sample is known by: Message::sample).
+  std::vector<DataTruth> sample_truth(uint32_t id, uint16_t sample) const;
   // Firmware statistics of a part (relay rejects, poll timeouts, ...).
   const tg_part_stats& part_stats(int part) const;
 
@@ -103,7 +106,7 @@ class DeviceSimulator {
   int64_t next_unplug_ms_ = -1, next_power_ms_ = -1;
   LinkStats stats_;
   std::unordered_set<std::string> created_;
-  std::unordered_multimap<uint64_t, DataTruth> data_truth_;
+  std::unordered_multimap<uint64_t, DataTruth> data_truth_, sample_truth_;
 };
 
 }  // namespace tangible::hw

@@ -12,6 +12,18 @@
 
 namespace tangible::hw {
 
+// One DATA sample of a part as the host got it (directly or recovered from the next message).
+struct SampleRecord {
+  double time = -1.0;  // host seconds: arrival, or for a recovered sample its own time (Message::time)
+  uint16_t seq = 0;    // sequence number of the message that brought it
+  uint16_t sample = 0;  // the part's sample number (version 2; 0 for version-1 parts)
+  bool recovered = false;
+  std::array<double, 4> angles{};  // radians in [-pi, pi), before calibration
+};
+
+// How many of a part's newest samples a snapshot keeps (a consumer stepping once per poll sees all).
+constexpr size_t kRecentSamples = 8;
+
 struct PartState {
   uint32_t id = 0;
   bool attached = false;
@@ -28,6 +40,9 @@ struct PartState {
   std::array<double, 4> angles{};
   uint16_t data_seq = 0;
   double data_time = -1.0;  // host seconds when that DATA message arrived
+  // The part's newest samples, oldest first (at most kRecentSamples; the newest is the one above): a
+  // consumer keys every one newer than what it took before, recovered ones at their own time.
+  std::vector<SampleRecord> recent_samples;
   // Splitters: outlet rotations (w, x, y, z) from CHILD messages, by outlet; all zero until heard.
   std::vector<std::array<double, 4>> outlet_rotations;
   PartCounters counters;

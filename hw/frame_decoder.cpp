@@ -1,6 +1,9 @@
 #include "hw/frame_decoder.h"
 
+#include <algorithm>
 #include <cstring>
+
+#include "hw/fec_repair.h"
 
 namespace tangible::hw {
 
@@ -10,6 +13,7 @@ constexpr double kResyncSeconds = 2.0;
 Message parse_message(const uint8_t* m, size_t n, double now) {
   Message msg;
   msg.kind = static_cast<MessageKind>(tg_kind_of(m));
+  msg.version = tg_version_of(m);
   msg.creator = tg_creator_of(m);
   msg.seq = tg_seq_of(m);
   msg.parent = tg_parent_of(m, n);
@@ -18,7 +22,18 @@ Message parse_message(const uint8_t* m, size_t n, double now) {
   const uint8_t* p = tg_payload_of(m);
   switch (msg.kind) {
     case MessageKind::kData:
-      for (int i = 0; i < 4; ++i) msg.raw_angles[i] = tg_get_u16(p + 2 * i);
+      if (msg.version == TG_PROTOCOL_VERSION) {
+        tg_data_info d;
+        tg_data_of(m, &d);
+        msg.sample = d.sample;
+        msg.prev_age_ms = d.prev_age_ms;
+        for (int i = 0; i < 4; ++i) {
+          msg.raw_angles[i] = d.raw[i];
+          msg.prev_raw[i] = d.prev_raw[i];
+        }
+      } else {
+        for (int i = 0; i < 4; ++i) msg.raw_angles[i] = tg_get_u16(p + 2 * i);
+      }
       break;
     case MessageKind::kType:
       msg.type = {p[0], p[1], {p[2], p[3], p[4]}, p[5], p[6], p[7]};
@@ -34,53 +49,77 @@ Message parse_message(const uint8_t* m, size_t n, double now) {
 }
 
 void FrameDecoder::reset() {
-  tg_framer_reset(&framer_);
+  wire_n_ = 0;
+  wire_overflow_ = false;
   parts_.clear();
   totals_ = {};
 }
 
 void FrameDecoder::feed(const uint8_t* bytes, size_t n, double now, std::vector<Message>& out) {
-  uint8_t m[TG_MSG_MAX];
   totals_.bytes += n;
   for (size_t i = 0; i < n; ++i) {
-    const int len = tg_framer_push(&framer_, bytes[i], m);
-    if (len != 0) on_frame(m, len, now, out);
+    if (bytes[i] != 0) {
+      if (wire_n_ < TG_FRAME_MAX)
+        wire_[wire_n_++] = bytes[i];
+      else
+        wire_overflow_ = true;
+      continue;
+    }
+    if (wire_n_ > 0 || wire_overflow_) on_wire(now, out);
+    wire_n_ = 0;
+    wire_overflow_ = false;
   }
 }
 
-void FrameDecoder::on_frame(const uint8_t* m, int len, double now, std::vector<Message>& out) {
+void FrameDecoder::on_wire(double now, std::vector<Message>& out) {
+  uint8_t m[TG_MSG_MAX];
   totals_.frames++;
-  if (len < 0) {
-    (len == TG_ERR_OVERSIZE ? totals_.oversize : totals_.cobs_errors)++;
+  if (wire_overflow_) {
+    totals_.oversize++;
     return;
   }
+  const uint8_t* w = wire_.data();
+  // As sent: one COBS encoding (POLL/END, version-1 messages), or COBS bytes and the parity.
+  int status = TG_ERR_COBS;
+  int len = tg_cobs_decode(w, wire_n_, m, TG_MSG_MAX);
+  if (len > 0 && (status = tg_check(m, static_cast<size_t>(len))) == TG_OK) return on_frame(m, len, false, now, out);
+  const bool tagged = tg_fec_tagged(w, wire_n_);
+  if (tagged) {
+    len = tg_cobs_decode(w, wire_n_ - TG_FEC_WIRE, m, TG_MSG_MAX);
+    status = len > 0 ? tg_check(m, static_cast<size_t>(len)) : TG_ERR_COBS;
+    if (status == TG_OK) return on_frame(m, len, false, now, out);
+  }
+  // Damaged: the parity may repair it (substituted and lost bytes).
+  if (const FecRepairResult r = fec_repair(w, wire_n_, m); r.length > 0) return on_frame(m, r.length, true, now, out);
+  switch (status) {
+    case TG_ERR_COBS:
+      totals_.cobs_errors++;
+      break;
+    case TG_ERR_VERSION:
+      totals_.version_errors++;
+      break;
+    case TG_ERR_KIND:
+      totals_.kind_errors++;
+      break;
+    case TG_ERR_LENGTH:
+      totals_.length_errors++;
+      break;
+    case TG_ERR_LINK_CRC:
+      totals_.link_crc_errors++;
+      break;
+    default:
+      totals_.crc_errors++;
+      break;
+  }
+  // Best effort attribution: the creator field of a frame of the right length, if it names a known part.
+  if ((status == TG_ERR_CRC || status == TG_ERR_LINK_CRC) && len > static_cast<int>(TG_HEADER_SIZE)) {
+    auto it = parts_.find(tg_creator_of(m));
+    if (it != parts_.end()) it->second.crc_errors++;
+  }
+}
+
+void FrameDecoder::on_frame(const uint8_t* m, int len, bool repaired, double now, std::vector<Message>& out) {
   const size_t n = static_cast<size_t>(len);
-  const int status = tg_check(m, n);
-  if (status != TG_OK) {
-    switch (status) {
-      case TG_ERR_VERSION:
-        totals_.version_errors++;
-        break;
-      case TG_ERR_KIND:
-        totals_.kind_errors++;
-        break;
-      case TG_ERR_LENGTH:
-        totals_.length_errors++;
-        break;
-      case TG_ERR_LINK_CRC:
-        totals_.link_crc_errors++;
-        break;
-      default:
-        totals_.crc_errors++;
-        break;
-    }
-    // Best effort attribution: the creator field of a frame of the right length, if it names a known part.
-    if ((status == TG_ERR_CRC || status == TG_ERR_LINK_CRC) && n > TG_HEADER_SIZE) {
-      auto it = parts_.find(tg_creator_of(m));
-      if (it != parts_.end()) it->second.crc_errors++;
-    }
-    return;
-  }
   const uint8_t kind = tg_kind_of(m);
   if (kind == TG_KIND_END) {
     totals_.end_frames++;
@@ -88,25 +127,32 @@ void FrameDecoder::on_frame(const uint8_t* m, int len, double now, std::vector<M
   }
   if (kind == TG_KIND_POLL) return;  // our own polls echoed back would land here; not a message
   totals_.accepted++;
+  totals_.repaired += repaired;
   Message msg = parse_message(m, n, now);
+  totals_.version1 += msg.version == TG_PROTOCOL_VERSION_V1;
   PartCounters& c = parts_[msg.creator];
+  bool continuous = false;  // the part's stream goes on from its previous message
   if (c.received > 0) {
     const uint16_t delta = static_cast<uint16_t>(msg.seq - c.last_seq);
     if (now - c.last_seen > kResyncSeconds) {
       c.restarts += msg.seq < c.last_seq;  // back after a detach: no gap is counted across it
     } else if (delta == 0) {
       c.duplicates++;
+      continuous = true;
     } else if (delta < 0x8000u) {
       c.lost += delta - 1u;
+      continuous = true;
     } else {
       c.restarts++;  // went backwards: a reboot starts again at 0
     }
   }
   c.last_seq = msg.seq;
   c.received++;
+  c.version = msg.version;
   switch (msg.kind) {
     case MessageKind::kData:
       c.data++;
+      count_sample(c, msg, continuous, out);
       break;
     case MessageKind::kType:
       c.type++;
@@ -117,6 +163,46 @@ void FrameDecoder::on_frame(const uint8_t* m, int len, double now, std::vector<M
   }
   c.last_seen = now;
   out.push_back(msg);
+}
+
+void FrameDecoder::count_sample(PartCounters& c, const Message& msg, bool continuous, std::vector<Message>& out) {
+  auto interval_to = [&c](double t) {
+    const double gap = t - c.last_sample_time;
+    c.longest_data_gap = std::max(c.longest_data_gap, gap);
+    c.data_gaps += gap > kDataGapSeconds;
+    c.last_sample_time = t;
+  };
+  const bool numbered = msg.version == TG_PROTOCOL_VERSION;
+  if (!c.has_sample || !continuous) {  // a new stretch: nothing to compare with
+    c.has_sample = true;
+    c.samples++;
+    c.last_sample = msg.sample;
+    c.last_sample_time = msg.time;
+    return;
+  }
+  const uint16_t delta = numbered ? static_cast<uint16_t>(msg.sample - c.last_sample) : 1u;
+  if (delta == 0 || delta >= 0x8000u) return;  // the same sample again, or an older one: nothing new
+  if (delta >= 2) {
+    if (msg.prev_age_ms > 0) {  // the previous sample, lost on its own, comes with this one
+      Message r = msg;
+      r.recovered = true;
+      r.sample = static_cast<uint16_t>(msg.sample - 1u);
+      r.raw_angles = msg.prev_raw;
+      r.prev_age_ms = 0;
+      r.prev_raw = {};
+      r.time = std::max(msg.time - msg.prev_age_ms / 1000.0, c.last_sample_time + 1e-6);
+      interval_to(r.time);
+      out.push_back(r);
+      c.samples_recovered++;
+      totals_.recovered++;
+      c.samples_lost += delta - 2u;
+    } else {
+      c.samples_lost += delta - 1u;
+    }
+  }
+  interval_to(msg.time);
+  c.samples++;
+  c.last_sample = msg.sample;
 }
 
 }  // namespace tangible::hw

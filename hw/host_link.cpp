@@ -17,9 +17,20 @@ const std::vector<Message>& HostLink::feed(const uint8_t* bytes, size_t n, doubl
   for (const Message& m : batch_) {
     topology_.observe(m, now, events_);
     Live& l = live_[m.creator];
+    if (m.recovered) {  // a sample only: its carrier follows (and is counted, and is the newest)
+      SampleRecord r{m.time, m.seq, m.sample, true, {}};
+      for (int i = 0; i < 4; ++i) r.angles[i] = raw_to_radians(m.raw_angles[i]);
+      l.samples.push_back(r);
+      if (l.samples.size() > kRecentSamples) l.samples.pop_front();
+      continue;
+    }
     const int k = static_cast<int>(m.kind) - 1;
     l.recent[k].push_back(now);
     if (m.kind == MessageKind::kData) {
+      SampleRecord r{now, m.seq, m.sample, false, {}};
+      for (int i = 0; i < 4; ++i) r.angles[i] = raw_to_radians(m.raw_angles[i]);
+      l.samples.push_back(r);
+      if (l.samples.size() > kRecentSamples) l.samples.pop_front();
       l.has_angles = true;
       l.raw = m.raw_angles;
       l.data_seq = m.seq;
@@ -75,6 +86,7 @@ DeviceState HostLink::snapshot(double now) const {
       p.data_seq = l.data_seq;
       p.data_time = l.data_time;
       p.outlet_rotations = l.outlets;
+      p.recent_samples.assign(l.samples.begin(), l.samples.end());
       double* rates[3] = {&p.data_rate, &p.type_rate, &p.child_rate};
       for (int k = 0; k < 3; ++k)
         *rates[k] = static_cast<double>(

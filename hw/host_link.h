@@ -45,6 +45,7 @@ class HostLink {
     uint16_t data_seq = 0;
     double data_time = -1.0;
     std::vector<std::array<double, 4>> outlets;
+    std::deque<SampleRecord> samples;  // newest kRecentSamples, oldest first
     std::array<std::deque<double>, 3> recent;  // arrival times of data/type/child within the last second
   };
 

@@ -22,11 +22,21 @@ struct TypeInfo {
 
 struct Message {
   MessageKind kind = MessageKind::kData;
+  uint8_t version = TG_PROTOCOL_VERSION;  // protocol version of the frame (TG_PROTOCOL_VERSION_V1: older part)
   uint32_t creator = 0;
-  uint16_t seq = 0;
+  uint16_t seq = 0;  // a recovered sample has its carrier's sequence number (its own is not on the wire)
   uint32_t parent = 0;                      // 0: the creator is plugged into the host
   uint8_t port = TG_PORT_EMPTY;             // outlet of the parent
   std::array<uint16_t, 4> raw_angles{};     // kData: twist1, bend a, bend b, twist2; 14-bit steps
+  // kData of version 2: the part's sample number (DATA only, 0 at boot), and the previous sample it
+  // carries again (prev_age_ms: ms between the two sensor reads, 0 = none).
+  uint16_t sample = 0;
+  uint8_t prev_age_ms = 0;
+  std::array<uint16_t, 4> prev_raw{};
+  // A sample whose own DATA message was lost, recovered from the next one (its carrier): raw_angles and
+  // sample are the recovered sample's, time is the carrier's time minus the age (its own time on the
+  // host clock, as if it had arrived with the carrier's latency), bytes are the carrier's.
+  bool recovered = false;
   TypeInfo type;                            // kType
   uint8_t outlet = 0;                       // kChild
   std::array<int16_t, 4> outlet_q14{};      // kChild: w, x, y, z in Q14

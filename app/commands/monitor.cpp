@@ -80,7 +80,13 @@ std::string format_device_state(const hw::DeviceState& s, const std::vector<hw::
       q["counters"] = {{"received", p.counters.received},
                        {"crc_errors", p.counters.crc_errors},
                        {"lost", p.counters.lost},
-                       {"restarts", p.counters.restarts}};
+                       {"restarts", p.counters.restarts},
+                       {"protocol_version", p.counters.version},
+                       {"samples", p.counters.samples},
+                       {"samples_recovered", p.counters.samples_recovered},
+                       {"samples_lost", p.counters.samples_lost},
+                       {"longest_gap_ms", 1000.0 * p.counters.longest_data_gap},
+                       {"gaps_over_100ms", p.counters.data_gaps}};
       q["last_seen_age"] = p.last_heard < 0 ? -1.0 : s.time - p.last_heard;
       q["attach_count"] = p.attach_count;
       parts.push_back(q);
@@ -94,7 +100,10 @@ std::string format_device_state(const hw::DeviceState& s, const std::vector<hw::
                    {"crc_errors", t.crc_errors},
                    {"link_crc_errors", t.link_crc_errors},
                    {"cobs_errors", t.cobs_errors},
-                   {"length_errors", t.length_errors}};
+                   {"length_errors", t.length_errors},
+                   {"repaired", t.repaired},
+                   {"version1", t.version1},
+                   {"samples_recovered", t.recovered}};
     nlohmann::json ev = nlohmann::json::array();
     for (const hw::TopologyEvent& e : events)
       ev.push_back(
@@ -127,16 +136,28 @@ std::string format_device_state(const hw::DeviceState& s, const std::vector<hw::
                   static_cast<unsigned long long>(p.counters.restarts),
                   p.last_heard < 0 ? -1.0 : s.time - p.last_heard, angles.c_str());
     o += line;
+    if (p.counters.data > 0) {  // the decoder's sample figures (recovered from the next message, lost)
+      std::snprintf(line, sizeof line,
+                    "            protocol v%u: %llu samples, %llu recovered, %llu lost; longest gap %.0f ms, %llu "
+                    "over 100 ms\n",
+                    static_cast<unsigned>(p.counters.version), static_cast<unsigned long long>(p.counters.samples),
+                    static_cast<unsigned long long>(p.counters.samples_recovered),
+                    static_cast<unsigned long long>(p.counters.samples_lost), 1000.0 * p.counters.longest_data_gap,
+                    static_cast<unsigned long long>(p.counters.data_gaps));
+      o += line;
+    }
   }
   const hw::DecoderTotals& t = s.totals;
   std::snprintf(
       line, sizeof line,
       "  link: %llu bytes, %llu frames, %llu accepted, %llu rejected (crc %llu, link crc %llu, cobs %llu, "
-      "length %llu)\n",
+      "length %llu); %llu repaired by the parity, %llu samples recovered, %llu version-1 messages\n",
       static_cast<unsigned long long>(t.bytes), static_cast<unsigned long long>(t.frames),
       static_cast<unsigned long long>(t.accepted), static_cast<unsigned long long>(t.rejected()),
       static_cast<unsigned long long>(t.crc_errors), static_cast<unsigned long long>(t.link_crc_errors),
-      static_cast<unsigned long long>(t.cobs_errors), static_cast<unsigned long long>(t.length_errors));
+      static_cast<unsigned long long>(t.cobs_errors), static_cast<unsigned long long>(t.length_errors),
+      static_cast<unsigned long long>(t.repaired), static_cast<unsigned long long>(t.recovered),
+      static_cast<unsigned long long>(t.version1));
   o += line;
   return o;
 }

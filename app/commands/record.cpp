@@ -72,9 +72,21 @@ int run_record(RecordOptions& o) {
   if (o.req.free_joints > 0)
     std::printf("blend shapes: %d weights keys from %llu DATA messages of free joint F1, %s\n", r->weights_keys,
                 static_cast<unsigned long long>(r->free_data_messages), r->mapping_note.c_str());
-  std::printf("link: %.1f%% of the messages received (%llu lost), longest silence %.0f ms\n",
-              100.0 * r->link.received_fraction(), static_cast<unsigned long long>(r->link.lost),
-              1000.0 * r->link.worst_silence);
+  uint64_t keyed = 0, sent = 0;  // the take's keys of the driven bones vs the samples their parts sent
+  for (size_t i = 0; i < r->part_keys.size() && i < r->samples_sent.size(); ++i) {
+    keyed += r->part_keys[i];
+    sent += r->samples_sent[i];
+  }
+  std::printf("link: %llu messages lost (%.1f%% received), %llu samples recovered from the next message, "
+              "%llu samples lost; longest gap between a part's samples %.0f ms (decoder), %llu longer than "
+              "100 ms\n",
+              static_cast<unsigned long long>(r->link.lost), 100.0 * r->link.received_fraction(),
+              static_cast<unsigned long long>(r->link.samples_recovered),
+              static_cast<unsigned long long>(r->link.samples_lost), 1000.0 * r->link.longest_device_gap,
+              static_cast<unsigned long long>(r->link.device_gaps));
+  std::printf("samples: %.2f%% of the %llu samples the parts sent during the take reached it (%llu keys)\n",
+              sent == 0 ? 100.0 : 100.0 * static_cast<double>(keyed) / static_cast<double>(sent),
+              static_cast<unsigned long long>(sent), static_cast<unsigned long long>(keyed));
   if (!r->gaps.empty()) {  // silences of a part longer than 0.1 s; each is listed in the export's extras
     const auto longest = std::max_element(r->gaps.begin(), r->gaps.end(), [](const TakeGap& a, const TakeGap& b) {
       return a.end - a.start < b.end - b.start;

@@ -121,20 +121,15 @@ bool LiveSession::step(const DeviceFrame& frame, const DeviceCalibration& calibr
     const PartSample* s = sample_of(frame, t.id);
     if (!s || s->arrival < 0) continue;
     count_link(t, *s);
+    for (const EarlierSample& e : s->earlier)  // recovered (or not yet taken) samples, at their own times
+      if (t.heard && e.arrival > t.arrival + 1e-9 && e.arrival < s->arrival - 1e-9) {
+        take_sample(i, e.arrival, e.sensor_angles, calibration, recording);
+        changed = true;
+      }
     if (t.heard && s->data_seq == t.seq) continue;  // nothing new from this part: never repeat a value
-    const double previous = t.heard ? t.sample_time : -1.0;
-    const double sample_time = t.clock.on_sample(s->arrival);
-    if (previous >= 0) quality_.worst_silence = std::max(quality_.worst_silence, sample_time - previous);
-    quality_.samples++;
-    t.heard = true;
     t.seq = s->data_seq;
-    t.sample_time = sample_time;
-    fresh_[i] = 1;
-    angles_[i] = calibrated_angles(calibration, t.id, s->sensor_angles);
-    if (t.history.size() == kHistory) t.history.erase(t.history.begin());
-    t.history.push_back({sample_time, angles_[i]});
+    take_sample(i, s->arrival, s->sensor_angles, calibration, recording);
     changed = true;
-    if (recording) record_sample(i);
   }
   // Free joints: their newest genuine samples (they drive no bone, only the mapping's weights).
   bool free_changed = false;
@@ -155,6 +150,23 @@ bool LiveSession::step(const DeviceFrame& frame, const DeviceCalibration& calibr
   if (changed || filled) live_->update_from_angles(angles_, root_placement_);
   if (recording) journal_if_due(frame.time - take_start_);
   return changed || free_changed;
+}
+
+void LiveSession::take_sample(size_t i, double arrival, const std::array<double, 4>& sensor_angles,
+                              const DeviceCalibration& calibration, bool recording) {
+  PartTrack& t = tracks_[i];
+  const double previous = t.heard ? t.sample_time : -1.0;
+  const double sample_time = t.clock.on_sample(arrival);
+  if (previous >= 0) quality_.worst_silence = std::max(quality_.worst_silence, sample_time - previous);
+  quality_.samples++;
+  t.heard = true;
+  t.arrival = arrival;
+  t.sample_time = sample_time;
+  fresh_[i] = 1;
+  angles_[i] = calibrated_angles(calibration, t.id, sensor_angles);
+  if (t.history.size() == kHistory) t.history.erase(t.history.begin());
+  t.history.push_back({sample_time, angles_[i]});
+  if (recording) record_sample(i);
 }
 
 double LiveSession::newest_fresh_source_time() const {
@@ -227,13 +239,24 @@ void LiveSession::update_weights(bool recording, double key_time) {
 
 void LiveSession::count_link(PartTrack& t, const PartSample& s) {
   // Counts that went backwards: the decoder was reset (a new connection); start again from them.
-  if (t.counted && s.messages >= t.messages_seen && s.lost >= t.lost_seen) {
+  const uint64_t sent = s.samples + s.samples_recovered + s.samples_lost;
+  if (t.counted && s.messages >= t.messages_seen && s.lost >= t.lost_seen && sent >= t.sent_seen &&
+      s.samples_recovered >= t.recovered_seen && s.samples_lost >= t.samples_lost_seen && s.gaps >= t.gaps_seen) {
     quality_.received += s.messages - t.messages_seen;
     quality_.lost += s.lost - t.lost_seen;
+    quality_.samples_sent += sent - t.sent_seen;
+    quality_.samples_recovered += s.samples_recovered - t.recovered_seen;
+    quality_.samples_lost += s.samples_lost - t.samples_lost_seen;
+    quality_.device_gaps += s.gaps - t.gaps_seen;
   }
+  quality_.longest_device_gap = std::max(quality_.longest_device_gap, s.longest_gap);
   t.counted = true;
   t.messages_seen = s.messages;
   t.lost_seen = s.lost;
+  t.sent_seen = sent;
+  t.recovered_seen = s.samples_recovered;
+  t.samples_lost_seen = s.samples_lost;
+  t.gaps_seen = s.gaps;
 }
 
 bool LiveSession::step_virtual(double time, std::span<const JointAngles> part_angles) {

@@ -42,17 +42,35 @@
 
 namespace tangible {
 
+// A sample of a part older than its newest one, that the host also got (recovered from the next DATA
+// message when its own was lost, or simply not yet taken by a caller that steps less often).
+struct EarlierSample {
+  double arrival = -1.0;  // host seconds: its arrival, or for a recovered sample its own time (the
+                          // carrier's arrival minus the age the part measured between the two reads)
+  std::array<double, 4> sensor_angles{};  // radians in [-pi, pi), before calibration
+  bool recovered = false;
+};
+
 // The newest DATA message of one physical joint part, as the host last saw it.
 struct PartSample {
   uint32_t id = 0;
   uint16_t data_seq = 0;                  // sequence number of that DATA message
   double arrival = -1.0;                  // host seconds it arrived
   std::array<double, 4> sensor_angles{};  // radians in [-pi, pi), before calibration
+  // The part's samples just before the newest, oldest first (a few): step takes those newer than the
+  // newest sample it took before, in order, each at its own time.
+  std::vector<EarlierSample> earlier;
   // The decoder's counts for this part since the link came up (all message kinds): messages that arrived
   // (duplicates excluded) and messages it sent that never arrived (gaps in its sequence numbers). They let
   // a consumer that looks at only some of the samples still count what the link really lost.
   uint64_t messages = 0;
   uint64_t lost = 0;
+  // The decoder's sample counts for this part (hw FrameDecoder): samples whose message arrived, samples
+  // recovered from the next message, samples lost for good; and its longest interval between two
+  // successive samples (seconds, measured on the decoder's clock: UI stalls do not count).
+  uint64_t samples = 0, samples_recovered = 0, samples_lost = 0;
+  double longest_gap = 0.0;
+  uint64_t gaps = 0;  // intervals longer than 0.1 s between successive samples (device silences)
 };
 
 // What the host knows about the device at one moment (the app fills it from hw::DeviceState).
@@ -75,13 +93,23 @@ struct LiveSessionOptions {
 // counts (PartSample::messages, ::lost), so it does not depend on how often the caller steps the session
 // (the window steps once per display frame and skips the samples in between; those are not losses).
 struct LinkQuality {
-  uint64_t samples = 0;        // genuine new samples of bound joint parts the session took
+  uint64_t samples = 0;        // genuine new samples of bound joint parts the session took (recovered too)
   uint64_t received = 0;       // messages of bound joint parts that arrived since the session first saw them
   uint64_t lost = 0;           // messages they sent in that time that never arrived
   double worst_silence = 0.0;  // seconds: the longest time between two samples the session took (a caller
                                // stepping less often, the window once per display frame, makes it longer)
   double received_fraction() const {
     return received + lost == 0 ? 1.0 : static_cast<double>(received) / static_cast<double>(received + lost);
+  }
+  // Samples of bound joint parts by the decoder's counts since the session first saw them: sent (arrived
+  // + recovered + lost), recovered from the next message, lost for good; the longest interval between two
+  // successive samples of one part and the count of those longer than 0.1 s, from the decoder (device
+  // gaps only: what the window shows instead of worst_silence).
+  uint64_t samples_sent = 0, samples_recovered = 0, samples_lost = 0;
+  double longest_device_gap = 0.0;
+  uint64_t device_gaps = 0;
+  double sample_fraction() const {
+    return samples_sent == 0 ? 1.0 : 1.0 - static_cast<double>(samples_lost) / static_cast<double>(samples_sent);
   }
 };
 
@@ -181,6 +209,8 @@ class LiveSession {
     double keyed_to = 0.0;             // take seconds of the newest key of its bone (0 at the take's start)
     bool counted = false;              // messages_seen/lost_seen hold the decoder's counts last seen
     uint64_t messages_seen = 0, lost_seen = 0;
+    uint64_t sent_seen = 0, recovered_seen = 0, samples_lost_seen = 0, gaps_seen = 0;
+    double arrival = -1.0;  // host seconds of the newest sample taken (arrival or a recovered one's own time)
     SampleClock clock;
   };
   // The angles of a part at host time `time`, between its two genuine samples around it (false when its
@@ -188,6 +218,9 @@ class LiveSession {
   bool angles_at(const PartTrack& track, double time, JointAngles& out) const;
   // Adds to quality_ the messages of a bound joint part that arrived or were lost since its last frame.
   void count_link(PartTrack& track, const PartSample& sample);
+  // Takes one new sample of plan part `i` (arrival: host seconds, or a recovered sample's own time).
+  void take_sample(size_t i, double arrival, const std::array<double, 4>& sensor_angles,
+                   const DeviceCalibration& calibration, bool recording);
 
   std::vector<int> driven_;        // #parts: index into Retarget::bones of the part's bone, -1 none
   std::vector<bool> is_root_;      // #J

@@ -6,9 +6,8 @@
 static int reached(uint32_t now, uint32_t when) { return (int32_t)(now - when) >= 0; }
 
 static void send_frame(tg_part* p, uint8_t port, const uint8_t* m, size_t n) {
-  uint8_t enc[TG_FRAME_MAX];
-  const size_t e = tg_cobs_encode(m, n, enc);
-  p->ops->send(p->ctx, port, enc, e);
+  uint8_t wire[TG_FRAME_MAX];
+  p->ops->send(p->ctx, port, wire, tg_wire_frame(m, n, wire));
 }
 
 void tg_part_init(tg_part* p, const tg_part_config* cfg, const tg_board_ops* ops, void* ctx,
@@ -31,9 +30,19 @@ void tg_part_init(tg_part* p, const tg_part_config* cfg, const tg_board_ops* ops
 static void emit_own(tg_part* p, uint32_t now) {
   uint8_t m[TG_MSG_MAX];
   if (p->cfg.type.part_kind == TG_PART_JOINT && reached(now, p->next_data_ms)) {
-    uint16_t raw[4] = {0, 0, 0, 0};
-    if (p->ops->read_angles) p->ops->read_angles(p->ctx, raw);
-    tg_queue_push(&p->queue, m, tg_build_data(m, p->cfg.id, p->seq++, raw));
+    tg_data_info d;
+    memset(&d, 0, sizeof d);
+    if (p->ops->read_angles) p->ops->read_angles(p->ctx, d.raw);
+    d.sample = p->sample++;
+    const uint32_t age = now - p->prev_read_ms;
+    if (p->has_prev && age > 0 && age <= 255u) {
+      d.prev_age_ms = (uint8_t)age;
+      memcpy(d.prev_raw, p->prev_raw, sizeof d.prev_raw);
+    }
+    tg_queue_push(&p->queue, m, tg_build_data(m, p->cfg.id, p->seq++, &d));
+    p->has_prev = 1;
+    p->prev_read_ms = now;
+    memcpy(p->prev_raw, d.raw, sizeof p->prev_raw);
     p->next_data_ms += TG_DATA_PERIOD_MS;
     if (reached(now, p->next_data_ms)) p->next_data_ms = now + TG_DATA_PERIOD_MS; /* fell behind */
   }

@@ -9,6 +9,7 @@
  *   - every TG_POLL_PERIOD_MS a poll cycle: the outlets are polled one after the other (half-duplex
  *     links may share a UART); an outlet's turn ends with its END frame or after TG_POLL_TIMEOUT_MS
  *     without a byte from that outlet.
+ * DATA (protocol version 2) carries the previous sample too, with its age (ms between the two reads).
  * Relaying: a frame from an outlet is checked (COBS, length, both CRCs); bad frames are dropped and
  * counted; a message with an empty parent gets this part's id and the outlet; it is queued (tg_queue).
  * A POLL from the inlet is answered with up to `budget` queued messages and an END frame. */
@@ -27,7 +28,7 @@ extern "C" {
 
 #define TG_MAX_OUTLETS 5u
 #define TG_PORT_UP 0xFEu /* board port number of the inlet (towards the host) */
-#define TG_FW_MAJOR 1u
+#define TG_FW_MAJOR 2u /* speaks protocol version 2 */
 #define TG_FW_MINOR 0u
 
 #define TG_POLL_PERIOD_MS 5u
@@ -65,6 +66,11 @@ typedef struct tg_part {
   uint32_t boot_ms, next_data_ms, next_info_ms, next_cycle_ms, turn_deadline_ms;
   int8_t polling; /* outlet whose turn it is, -1 between cycles */
   uint16_t seq;
+  /* DATA: sample number of the next sample and the previous sample (sent again with the next one). */
+  uint16_t sample;
+  uint8_t has_prev;
+  uint32_t prev_read_ms;
+  uint16_t prev_raw[4];
   tg_queue queue;
   tg_framer up_rx;
   tg_framer down_rx[TG_MAX_OUTLETS];

@@ -13,10 +13,11 @@ static void put_u32(uint8_t* p, uint32_t v) {
   p[3] = (uint8_t)(v >> 24);
 }
 
-int tg_payload_size(uint8_t kind) {
+int tg_payload_size_v(uint8_t version, uint8_t kind) {
+  if (version != TG_PROTOCOL_VERSION && version != TG_PROTOCOL_VERSION_V1) return -1;
   switch (kind) {
     case TG_KIND_DATA:
-      return (int)TG_DATA_PAYLOAD;
+      return (int)(version == TG_PROTOCOL_VERSION ? TG_DATA_PAYLOAD : TG_DATA_PAYLOAD_V1);
     case TG_KIND_TYPE:
       return (int)TG_TYPE_PAYLOAD;
     case TG_KIND_CHILD:
@@ -26,10 +27,12 @@ int tg_payload_size(uint8_t kind) {
   }
 }
 
-size_t tg_frame_size(uint8_t kind) {
-  if (kind == TG_KIND_POLL) return TG_POLL_SIZE;
-  if (kind == TG_KIND_END) return TG_END_SIZE;
-  const int p = tg_payload_size(kind);
+size_t tg_frame_size_v(uint8_t version, uint8_t kind) {
+  if (kind == TG_KIND_POLL || kind == TG_KIND_END) {
+    if (version != TG_LINK_VERSION) return 0;
+    return kind == TG_KIND_POLL ? TG_POLL_SIZE : TG_END_SIZE;
+  }
+  const int p = tg_payload_size_v(version, kind);
   return p < 0 ? 0 : TG_HEADER_SIZE + (size_t)p + TG_TRAILER_SIZE;
 }
 
@@ -46,9 +49,33 @@ static size_t finish_message(uint8_t* m, uint8_t kind, uint32_t creator, uint16_
   return n;
 }
 
-size_t tg_build_data(uint8_t* m, uint32_t creator, uint16_t seq, const uint16_t raw[4]) {
-  for (int i = 0; i < 4; ++i) put_u16(m + TG_HEADER_SIZE + 2 * i, (uint16_t)(raw[i] % TG_ANGLE_STEPS));
+size_t tg_build_data(uint8_t* m, uint32_t creator, uint16_t seq, const tg_data_info* data) {
+  uint8_t* p = m + TG_HEADER_SIZE;
+  put_u16(p, data->sample);
+  p[10] = data->prev_age_ms;
+  for (int i = 0; i < 4; ++i) {
+    put_u16(p + 2 + 2 * i, (uint16_t)(data->raw[i] % TG_ANGLE_STEPS));
+    put_u16(p + 11 + 2 * i, data->prev_age_ms ? (uint16_t)(data->prev_raw[i] % TG_ANGLE_STEPS) : 0u);
+  }
   return finish_message(m, TG_KIND_DATA, creator, seq);
+}
+
+void tg_data_of(const uint8_t* m, tg_data_info* out) {
+  const uint8_t* p = m + TG_HEADER_SIZE;
+  out->sample = tg_get_u16(p);
+  out->prev_age_ms = p[10];
+  for (int i = 0; i < 4; ++i) {
+    out->raw[i] = tg_get_u16(p + 2 + 2 * i);
+    out->prev_raw[i] = tg_get_u16(p + 11 + 2 * i);
+  }
+}
+
+size_t tg_wire_frame(const uint8_t* m, size_t n, uint8_t* out) {
+  size_t e = tg_cobs_encode(m, n, out) - 1u; /* without the delimiter */
+  const uint8_t kind = tg_kind_of(m);
+  if (kind == TG_KIND_DATA || kind == TG_KIND_TYPE || kind == TG_KIND_CHILD) e = tg_fec_append(out, e);
+  out[e] = 0;
+  return e + 1u;
 }
 
 size_t tg_build_type(uint8_t* m, uint32_t creator, uint16_t seq, const tg_type_info* info) {
@@ -72,14 +99,14 @@ size_t tg_build_child(uint8_t* m, uint32_t creator, uint16_t seq, uint8_t outlet
 }
 
 size_t tg_build_poll(uint8_t* f, uint8_t budget) {
-  f[0] = (uint8_t)((TG_PROTOCOL_VERSION << 4) | TG_KIND_POLL);
+  f[0] = (uint8_t)((TG_LINK_VERSION << 4) | TG_KIND_POLL);
   f[1] = budget;
   put_u16(f + 2, tg_crc16(f, 2));
   return TG_POLL_SIZE;
 }
 
 size_t tg_build_end(uint8_t* f, uint32_t responder, uint8_t remaining) {
-  f[0] = (uint8_t)((TG_PROTOCOL_VERSION << 4) | TG_KIND_END);
+  f[0] = (uint8_t)((TG_LINK_VERSION << 4) | TG_KIND_END);
   put_u32(f + 1, responder);
   f[5] = remaining;
   put_u16(f + 6, tg_crc16(f, 6));
@@ -88,10 +115,11 @@ size_t tg_build_end(uint8_t* f, uint32_t responder, uint8_t remaining) {
 
 int tg_check(const uint8_t* m, size_t n) {
   if (n == 0) return TG_ERR_EMPTY;
-  if ((m[0] >> 4) != TG_PROTOCOL_VERSION) return TG_ERR_VERSION;
-  const uint8_t kind = tg_kind_of(m);
-  const size_t want = tg_frame_size(kind);
-  if (want == 0) return TG_ERR_KIND;
+  const uint8_t version = tg_version_of(m), kind = tg_kind_of(m);
+  if (version != TG_PROTOCOL_VERSION && version != TG_PROTOCOL_VERSION_V1) return TG_ERR_VERSION;
+  if (kind < TG_KIND_DATA || kind > TG_KIND_END) return TG_ERR_KIND;
+  const size_t want = tg_frame_size_v(version, kind);
+  if (want == 0) return TG_ERR_VERSION; /* POLL/END of version 2: not defined */
   if (n != want) return TG_ERR_LENGTH;
   if (kind == TG_KIND_POLL || kind == TG_KIND_END)
     return tg_crc16(m, n - 2) == tg_get_u16(m + n - 2) ? TG_OK : TG_ERR_CRC;
@@ -126,7 +154,8 @@ int tg_framer_push(tg_framer* f, uint8_t byte, uint8_t* msg) {
   tg_framer_reset(f);
   if (overflow) return TG_ERR_OVERSIZE;
   if (n == 0) return 0;
-  const int len = tg_cobs_decode(f->buf, n, msg, TG_MSG_MAX);
+  int len = tg_cobs_decode(f->buf, n, msg, TG_MSG_MAX);
+  if (len < 0 && tg_fec_tagged(f->buf, n)) len = tg_cobs_decode(f->buf, n - TG_FEC_WIRE, msg, TG_MSG_MAX);
   if (len < 0) return TG_ERR_COBS;
   return len == 0 ? TG_ERR_EMPTY : len;
 }

@@ -1,4 +1,4 @@
-/* Tangible wire protocol, version 1: the single source of truth for the parts' firmware and the host
+/* Tangible wire protocol, version 2: the single source of truth for the parts' firmware and the host
  * (hw/ includes this file). docs/protocol.md is the prose spec; the layout below is normative.
  *
  * Every frame on a link is COBS-encoded and ends with 0x00. Decoded, a MESSAGE (DATA, TYPE, CHILD) is
@@ -18,6 +18,17 @@
  *
  * POLL (parent -> child):  header, budget (max messages wanted), CRC-16 over the first 2 bytes.
  * END  (child -> parent, closes an answer): header, responder id (4), messages still queued (1), CRC-16.
+ * POLL and END keep version 1 in their header (TG_LINK_VERSION): unchanged, so that a version-1 part
+ * still answers a version-2 parent.
+ *
+ * Version 2 (this one) changes two things against version 1:
+ *   - DATA carries the part's previous sample too (payload 19 bytes instead of 8): a DATA-only sample
+ *     number, the four angles, the age of the previous sample (ms between its sensor read and this one's;
+ *     0 = none, e.g. the first sample after boot) and the previous sample's four angles. The host recovers
+ *     a lost sample from the next DATA message and keys it at its own time.
+ *   - every message frame sent upward carries Reed-Solomon parity after its COBS bytes (tg_fec.h).
+ * A version-1 message (TG_PROTOCOL_VERSION_V1, DATA payload 8 bytes, no parity) is still accepted by
+ * tg_check and tg_framer_push, by relays and by the host.
  */
 #ifndef TG_PROTOCOL_H
 #define TG_PROTOCOL_H
@@ -27,12 +38,15 @@
 
 #include "tg_cobs.h"
 #include "tg_crc.h"
+#include "tg_fec.h"
 
 #ifdef __cplusplus
 extern "C" {
 #endif
 
-#define TG_PROTOCOL_VERSION 1u
+#define TG_PROTOCOL_VERSION 2u    /* messages this firmware builds */
+#define TG_PROTOCOL_VERSION_V1 1u /* the previous version, still accepted */
+#define TG_LINK_VERSION 1u        /* header version of POLL and END (unchanged since version 1) */
 
 enum tg_kind {
   TG_KIND_DATA = 1,  /* four joint angles, 50 Hz */
@@ -58,15 +72,18 @@ enum tg_status {
 };
 
 #define TG_HEADER_SIZE 7u
-#define TG_DATA_PAYLOAD 8u  /* 4 x u16 raw 14-bit angles: twist1, bend a, bend b, twist2 */
+/* DATA (version 2): sample number u16 (0 at boot, DATA only), 4 x u16 raw 14-bit angles (twist1, bend a,
+ * bend b, twist2), age of the previous sample u8 (ms; 0 = none), the previous sample's 4 x u16. */
+#define TG_DATA_PAYLOAD 19u
+#define TG_DATA_PAYLOAD_V1 8u /* version 1: the 4 x u16 angles only */
 #define TG_TYPE_PAYLOAD 8u  /* part kind, subtype, r, g, b, fw major, fw minor, outlet count */
 #define TG_CHILD_PAYLOAD 9u /* outlet, quaternion w, x, y, z as int16 Q14 */
 #define TG_TRAILER_SIZE 11u /* e2e CRC (4) + parent (4) + port (1) + link CRC (2) */
-#define TG_MSG_MAX (TG_HEADER_SIZE + TG_CHILD_PAYLOAD + TG_TRAILER_SIZE) /* 27 */
+#define TG_MSG_MAX (TG_HEADER_SIZE + TG_DATA_PAYLOAD + TG_TRAILER_SIZE) /* 37 */
 #define TG_POLL_SIZE 4u
 #define TG_END_SIZE 8u
-/* Largest encoded frame on the wire, delimiter included. */
-#define TG_FRAME_MAX (TG_COBS_MAX_ENCODED(TG_MSG_MAX) + 1u)
+/* Largest encoded frame on the wire: COBS bytes, parity, delimiter (48). */
+#define TG_FRAME_MAX (TG_COBS_MAX_ENCODED(TG_MSG_MAX) + TG_FEC_WIRE + 1u)
 #define TG_PORT_EMPTY 0xFFu
 #define TG_SUBTYPE_NONE 0xFFu
 #define TG_ANGLE_STEPS 16384u /* 14-bit sensors: one turn */
@@ -80,21 +97,35 @@ typedef struct tg_type_info {
   uint8_t outlets; /* 1 for a joint */
 } tg_type_info;
 
-/* Payload size of a message kind, or -1 for POLL/END/unknown kinds. */
-int tg_payload_size(uint8_t kind);
-/* Total decoded length of a frame of this kind, or 0 for an unknown kind. */
-size_t tg_frame_size(uint8_t kind);
+/* Payload size of a message kind of this version (TG_PROTOCOL_VERSION or TG_PROTOCOL_VERSION_V1), or -1
+ * for POLL/END/unknown kinds or versions. */
+int tg_payload_size_v(uint8_t version, uint8_t kind);
+static inline int tg_payload_size(uint8_t kind) { return tg_payload_size_v(TG_PROTOCOL_VERSION, kind); }
+/* Total decoded length of a frame of this kind and version (POLL/END: TG_LINK_VERSION), or 0. */
+size_t tg_frame_size_v(uint8_t version, uint8_t kind);
+static inline size_t tg_frame_size(uint8_t kind) {
+  return tg_frame_size_v(kind == TG_KIND_POLL || kind == TG_KIND_END ? TG_LINK_VERSION : TG_PROTOCOL_VERSION,
+                         kind);
+}
+
+/* What a version-2 DATA message says. */
+typedef struct tg_data_info {
+  uint16_t sample;      /* sample number of the creator (DATA only; 0 at boot) */
+  uint16_t raw[4];      /* this sample */
+  uint8_t prev_age_ms;  /* ms between the previous sample's read and this one's; 0 = no previous sample */
+  uint16_t prev_raw[4]; /* the previous sample (sample - 1) */
+} tg_data_info;
 
 /* Builders: write a complete decoded message into m (TG_MSG_MAX bytes) with an empty link section and
  * return its length. */
-size_t tg_build_data(uint8_t* m, uint32_t creator, uint16_t seq, const uint16_t raw[4]);
+size_t tg_build_data(uint8_t* m, uint32_t creator, uint16_t seq, const tg_data_info* data);
 size_t tg_build_type(uint8_t* m, uint32_t creator, uint16_t seq, const tg_type_info* info);
 size_t tg_build_child(uint8_t* m, uint32_t creator, uint16_t seq, uint8_t outlet, const int16_t q14[4]);
 size_t tg_build_poll(uint8_t* f, uint8_t budget);
 size_t tg_build_end(uint8_t* f, uint32_t responder, uint8_t remaining);
 
-/* Validates a decoded frame of any kind: version, kind, exact length, CRCs, non-zero creator.
- * Returns TG_OK or a negative tg_status. */
+/* Validates a decoded frame of any kind: version (messages: 2 or 1; POLL/END: TG_LINK_VERSION), kind,
+ * exact length for that version, CRCs, non-zero creator. Returns TG_OK or a negative tg_status. */
 int tg_check(const uint8_t* m, size_t n);
 
 /* Fills the link section of a checked message (parent id, port) and rewrites the link CRC. */
@@ -102,6 +133,7 @@ void tg_fill_link(uint8_t* m, size_t n, uint32_t parent, uint8_t port);
 
 /* Field accessors of a checked frame. */
 static inline uint8_t tg_kind_of(const uint8_t* m) { return (uint8_t)(m[0] & 0x0Fu); }
+static inline uint8_t tg_version_of(const uint8_t* m) { return (uint8_t)(m[0] >> 4); }
 static inline uint32_t tg_get_u32(const uint8_t* p) {
   return (uint32_t)p[0] | ((uint32_t)p[1] << 8) | ((uint32_t)p[2] << 16) | ((uint32_t)p[3] << 24);
 }
@@ -111,6 +143,12 @@ static inline uint16_t tg_seq_of(const uint8_t* m) { return tg_get_u16(m + 5); }
 static inline const uint8_t* tg_payload_of(const uint8_t* m) { return m + TG_HEADER_SIZE; }
 static inline uint32_t tg_parent_of(const uint8_t* m, size_t n) { return tg_get_u32(m + n - 7); }
 static inline uint8_t tg_port_of(const uint8_t* m, size_t n) { return m[n - 3]; }
+/* The fields of a checked version-2 DATA message. */
+void tg_data_of(const uint8_t* m, tg_data_info* out);
+
+/* The wire bytes of a decoded frame m (n bytes) into out (TG_FRAME_MAX): COBS, then for a message
+ * (DATA, TYPE, CHILD) the parity (tg_fec.h), then the delimiter. Returns the count. */
+size_t tg_wire_frame(const uint8_t* m, size_t n, uint8_t* out);
 
 /* Streaming receiver: collects the encoded bytes of one frame until the 0x00 delimiter. */
 typedef struct tg_framer {
@@ -122,7 +160,9 @@ typedef struct tg_framer {
 void tg_framer_reset(tg_framer* f);
 /* Feeds one byte. Returns 0 while a frame is incomplete (or on an empty frame), the decoded length (> 0)
  * when a frame ended and decoded into msg (TG_MSG_MAX bytes; not yet tg_check-ed), or a negative
- * tg_status (TG_ERR_COBS, TG_ERR_OVERSIZE) for a frame that cannot be a message. */
+ * tg_status (TG_ERR_COBS, TG_ERR_OVERSIZE) for a frame that cannot be a message. A frame whose bytes are
+ * not one COBS encoding but end with tagged parity bytes is decoded without them (the parity is not
+ * checked here: the CRCs decide). */
 int tg_framer_push(tg_framer* f, uint8_t byte, uint8_t* msg);
 
 #ifdef __cplusplus

@@ -71,7 +71,7 @@ static void route(uint32_t ms, uint8_t* host, size_t* host_len) {
       }
       for (size_t b = 0; b < n; ++b) {
         if (parent_of[i] < 0) {
-          if (*host_len < 4096) host[(*host_len)++] = buf[b];
+          if (*host_len < 3072u) host[(*host_len)++] = buf[b];
         } else {
           tg_part_rx(&parts[parent_of[i]], port_of[i], buf[b], ms);
         }
@@ -86,7 +86,7 @@ static void route(uint32_t ms, uint8_t* host, size_t* host_len) {
   }
 }
 
-static uint8_t host_bytes[4096];
+static uint8_t host_bytes[3072];
 
 int main(void) {
   print("qemu firmware test: Cortex-M0\n");
@@ -104,9 +104,11 @@ int main(void) {
   {
     static tg_queue q;
     uint8_t m[TG_MSG_MAX];
-    const uint16_t raw[4] = {1, 2, 3, 4};
+    tg_data_info d;
+    memset(&d, 0, sizeof d);
+    d.raw[0] = 1;
     tg_queue_init(&q);
-    for (uint16_t s = 0; s < 3; ++s) tg_queue_push(&q, m, tg_build_data(m, 7, s, raw));
+    for (uint16_t s = 0; s < 3; ++s) tg_queue_push(&q, m, tg_build_data(m, 7, s, &d));
     check(tg_queue_count(&q) == 1 && q.superseded == 2, "queue keeps the newest DATA per creator");
     check(tg_queue_pop(&q, m) > 0 && tg_seq_of(m) == 2, "queue keeps the newest");
   }
@@ -124,9 +126,34 @@ int main(void) {
     boards[i].raw_angles[0] = (uint16_t)(1000 * (i + 1));
     tg_part_init(&parts[i], &c, &tg_host_board_ops, &boards[i], 0);
   }
+  {
+    /* Version 2 layout: the parity of a frame is zero-free, tagged, and makes a codeword. */
+    uint8_t m[TG_MSG_MAX], wire[TG_FRAME_MAX], back[TG_MSG_MAX];
+    tg_data_info d;
+    memset(&d, 0, sizeof d);
+    d.sample = 9;
+    d.raw[1] = 4000;
+    d.prev_age_ms = 20;
+    d.prev_raw[1] = 3990;
+    const size_t n = tg_build_data(m, 7, 3, &d);
+    const size_t w = tg_wire_frame(m, n, wire);
+    int zeros = 0;
+    for (size_t i = 0; i + 1 < w; ++i) zeros += wire[i] == 0;
+    check(n == 37 && w == 38 + TG_FEC_WIRE + 1 && zeros == 0 && tg_fec_tagged(wire, w - 1), "v2 DATA frame");
+    tg_framer f;
+    tg_framer_reset(&f);
+    int got = 0;
+    for (size_t i = 0; i < w; ++i) got = tg_framer_push(&f, wire[i], back);
+    tg_data_info e;
+    tg_data_of(back, &e);
+    check(got == 37 && tg_check(back, 37) == TG_OK && e.sample == 9 && e.prev_age_ms == 20 &&
+              e.prev_raw[1] == 3990 && e.raw[1] == 4000,
+          "v2 DATA round trip (sample number, previous sample)");
+  }
   uint8_t poll[TG_FRAME_MAX], m[TG_POLL_SIZE];
   const size_t poll_len = tg_cobs_encode(m, tg_build_poll(m, 24), poll);
-  int data_from[N] = {0, 0, 0}, type_from[N] = {0, 0, 0}, child = 0, bad_link = 0;
+  int data_from[N] = {0, 0, 0}, type_from[N] = {0, 0, 0}, child = 0, bad_link = 0, bad_prev = 0;
+  int last_sample[N] = {-1, -1, -1};
   tg_framer host_rx;
   tg_framer_reset(&host_rx);
   for (uint32_t ms = 1; ms <= 400; ++ms) {
@@ -154,7 +181,12 @@ int main(void) {
       if (tg_parent_of(msg, (size_t)n) != want_parent || tg_port_of(msg, (size_t)n) != want_port) bad_link++;
       if (kind == TG_KIND_DATA) {
         data_from[who]++;
-        if (tg_get_u16(tg_payload_of(msg)) != 1000u * (uint16_t)(who + 1)) bad_link++;
+        tg_data_info d;
+        tg_data_of(msg, &d);
+        if (tg_version_of(msg) != TG_PROTOCOL_VERSION || d.raw[0] != 1000u * (uint16_t)(who + 1)) bad_link++;
+        /* Each DATA repeats the previous sample, about 20 ms old (none in the very first one). */
+        if (last_sample[who] >= 0 && (d.prev_age_ms + 2u < TG_DATA_PERIOD_MS || d.prev_age_ms > TG_DATA_PERIOD_MS + 2u || d.prev_raw[0] != d.raw[0])) bad_prev++;
+        last_sample[who] = d.sample;
       }
       if (kind == TG_KIND_TYPE) type_from[who]++;
       if (kind == TG_KIND_CHILD) child++;
@@ -165,6 +197,7 @@ int main(void) {
   check(type_from[J] > 0 && type_from[S] > 0 && type_from[K] > 0, "TYPE of every part reaches the host");
   check(child > 0, "CHILD messages of the splitter reach the host");
   check(bad_link == 0, "parent ids, ports and angles as wired");
+  check(bad_prev == 0, "every DATA carries the previous sample with its age");
   check(parts[S].stats.rejected + parts[S].stats.framing == 1, "the splitter caught the corrupted byte");
   finish(failures == 0);
   return 0;

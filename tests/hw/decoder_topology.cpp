@@ -1,28 +1,39 @@
 // FrameDecoder counters and the TopologyTracker, on hand-made byte streams.
+#include <random>
 #include <vector>
 
+#include "hw/fec_repair.h"
 #include "hw/frame_decoder.h"
 #include "hw/host_link.h"
 #include "hw/topology.h"
 #include "test_support.h"
+#include "tests/hw/v1_frames.h"
 
 using namespace tangible::hw;
 
 namespace {
+// A version-2 frame on the wire (COBS, parity, delimiter). DATA: sample number = seq, the previous
+// sample 20 ms old (none for sample 0), angles that tell the samples apart.
 std::vector<uint8_t> frame(uint8_t kind, uint32_t id, uint16_t seq, uint32_t parent = 0,
                            uint8_t port = TG_PORT_EMPTY) {
   uint8_t m[TG_MSG_MAX];
   size_t n = 0;
   if (kind == TG_KIND_DATA) {
-    const uint16_t raw[4] = {100, 200, 300, 400};
-    n = tg_build_data(m, id, seq, raw);
+    tg_data_info d{};
+    d.sample = seq;
+    for (int i = 0; i < 4; ++i) {
+      d.raw[i] = static_cast<uint16_t>(100 * (i + 1) + seq);
+      d.prev_raw[i] = static_cast<uint16_t>(100 * (i + 1) + seq - 1);
+    }
+    d.prev_age_ms = seq > 0 ? 20 : 0;
+    n = tg_build_data(m, id, seq, &d);
   } else {
     tg_type_info info{TG_PART_JOINT, TG_SUBTYPE_NONE, {1, 2, 3}, 1, 0, 1};
     n = tg_build_type(m, id, seq, &info);
   }
   if (parent) tg_fill_link(m, n, parent, port);
   std::vector<uint8_t> enc(TG_FRAME_MAX);
-  enc.resize(tg_cobs_encode(m, n, enc.data()));
+  enc.resize(tg_wire_frame(m, n, enc.data()));
   return enc;
 }
 }  // namespace
@@ -38,11 +49,25 @@ TEST_CASE("decoder: garbage and corrupted frames are counted, never accepted", "
   d.feed(f.data(), f.size(), 0.1, out);  // known part now
   REQUIRE(out.size() == 1);
   auto bad = frame(TG_KIND_DATA, 9, 1);
-  bad[12] ^= 0x40;
+  for (size_t i : {3u, 12u, 20u, 30u}) bad[i] ^= 0x40;  // 4 symbols: beyond the parity's reach
   d.feed(bad.data(), bad.size(), 0.2, out);
   CHECK(out.size() == 1);
+  CHECK(d.totals().rejected() == 3);  // (a byte of the COBS structure may be among them: counted as COBS)
+  CHECK(d.totals().repaired == 0);
+  auto crc = frame(TG_KIND_DATA, 9, 1);
+  crc.pop_back();
+  crc.resize(crc.size() - TG_FEC_WIRE);  // no parity (as a version-1 frame): a CRC error, not repairable
+  crc[12] ^= 0x40;
+  crc.push_back(0);
+  d.feed(crc.data(), crc.size(), 0.25, out);
   CHECK(d.totals().crc_errors == 1);
   CHECK(d.parts().at(9).crc_errors == 1);
+  auto one = frame(TG_KIND_DATA, 9, 2);
+  one[12] ^= 0x40;  // one substituted byte: repaired by the parity
+  d.feed(one.data(), one.size(), 0.3, out);
+  REQUIRE(out.size() >= 2);
+  CHECK(out.back().seq == 2);
+  CHECK(d.totals().repaired == 1);
 }
 
 TEST_CASE("decoder: sequence gaps count losses, reboots and long silences resynchronise", "[hw][decoder]") {
@@ -66,6 +91,113 @@ TEST_CASE("decoder: sequence gaps count losses, reboots and long silences resync
   auto f = frame(TG_KIND_TYPE, 4, 0);
   for (uint8_t b : f) d.feed(&b, 1, 6.0, out);
   CHECK(d.parts().at(4).type == 1);
+}
+
+TEST_CASE("decoder: the parity repairs substituted and lost bytes, and nothing else", "[hw][decoder][fec]") {
+  uint8_t msg[TG_MSG_MAX];
+  // Invalid first: a frame of no message length, an empty one, a clean frame damaged beyond repair.
+  const uint8_t odd[5] = {1, 2, 3, 4, 5};
+  CHECK(fec_repair(odd, sizeof odd, msg).length == 0);
+  CHECK(fec_repair(odd, 0, msg).length == 0);
+  std::mt19937 rng(11);
+  int beyond_accepted = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const uint8_t kind = trial % 3 == 0 ? TG_KIND_TYPE : TG_KIND_DATA;
+    auto w = frame(kind, 0x1000u + trial, static_cast<uint16_t>(trial), trial % 2 ? 0x55u : 0u, 1);
+    w.pop_back();  // the delimiter
+    uint8_t clean[TG_MSG_MAX];
+    const int n = tg_cobs_decode(w.data(), w.size() - TG_FEC_WIRE, clean, TG_MSG_MAX);
+    REQUIRE(n > 0);
+    auto sub = [&](std::vector<uint8_t>& v) {
+      const size_t at = rng() % v.size();
+      uint8_t x = 0;
+      while (x == 0 || x == v[at]) x = static_cast<uint8_t>(rng());
+      v[at] = x;  // a substituted byte (never the delimiter)
+    };
+    auto drop = [&](std::vector<uint8_t>& v) { v.erase(v.begin() + static_cast<long>(rng() % v.size())); };
+    const int scenario = trial % 6;
+    auto v = w;
+    switch (scenario) {
+      case 0: sub(v); break;
+      case 1: sub(v); sub(v); break;
+      case 2: drop(v); break;
+      case 3: drop(v); sub(v); break;
+      case 4: drop(v); drop(v); break;
+      case 5: sub(v); sub(v); sub(v); sub(v); sub(v); break;  // beyond the code
+    }
+    const FecRepairResult r = fec_repair(v.data(), v.size(), msg);
+    if (scenario == 5) {
+      beyond_accepted += r.length > 0;
+      if (r.length > 0) CHECK(std::memcmp(msg, clean, static_cast<size_t>(n)) == 0);  // never a wrong message
+      continue;
+    }
+    INFO("trial " << trial << " scenario " << scenario);
+    REQUIRE(r.length == n);
+    CHECK(std::memcmp(msg, clean, static_cast<size_t>(n)) == 0);
+    CHECK(r.lost_bytes == (scenario == 2 || scenario == 3 ? 1 : scenario == 4 ? 2 : 0));
+  }
+  CHECK(beyond_accepted < 5);  // five substitutions: the CRCs reject what the parity cannot fix
+}
+
+TEST_CASE("decoder: a lost sample is recovered from the next DATA message at its own time", "[hw][decoder]") {
+  FrameDecoder d;
+  std::vector<Message> out;
+  // Samples 0..11 of part 7, every 20 ms; the frames of samples 4, 7 and 8 never arrive.
+  for (uint16_t s = 0; s < 12; ++s) {
+    if (s == 4 || s == 7 || s == 8) continue;
+    auto f = frame(TG_KIND_DATA, 7, s);
+    d.feed(f.data(), f.size(), 1.0 + 0.02 * s + 0.003, out);
+  }
+  std::vector<Message> recovered;
+  for (const Message& m : out)
+    if (m.recovered) recovered.push_back(m);
+  REQUIRE(recovered.size() == 2);
+  CHECK(recovered[0].sample == 4);
+  CHECK(recovered[0].time == Approx(1.0 + 0.02 * 4 + 0.003).margin(1e-9));  // the carrier's minus 20 ms
+  CHECK(recovered[0].raw_angles[0] == 104);
+  CHECK(recovered[1].sample == 8);  // 7 is gone for good: only the previous sample travels again
+  const PartCounters& c = d.parts().at(7);
+  CHECK(c.samples == 9);
+  CHECK(c.samples_recovered == 2);
+  CHECK(c.samples_lost == 1);
+  CHECK(c.samples_sent() == 12);
+  CHECK(c.lost == 3);  // messages: what the link lost, whatever was recovered
+  CHECK(c.longest_data_gap == Approx(0.04).margin(1e-9));  // 6 -> 8 (recovered): 7 is missing
+  CHECK(c.data_gaps == 0);
+  CHECK(c.version == TG_PROTOCOL_VERSION);
+  // The recovered message comes just before its carrier.
+  for (size_t i = 0; i + 1 < out.size(); ++i)
+    if (out[i].recovered) CHECK(out[i + 1].sample == out[i].sample + 1);
+  // A silence of 0.3 s: a device gap.
+  auto late = frame(TG_KIND_DATA, 7, 30);
+  d.feed(late.data(), late.size(), 1.0 + 0.02 * 11 + 0.3, out);
+  CHECK(d.parts().at(7).data_gaps == 1);
+  CHECK(d.parts().at(7).samples_lost == 1 + 17);
+}
+
+TEST_CASE("decoder: version-1 frames decode, and the part is said to speak version 1", "[hw][decoder]") {
+  FrameDecoder d;
+  std::vector<Message> out;
+  const uint16_t raw[4] = {5, 6, 7, 8};
+  for (uint16_t s = 0; s < 3; ++s) {
+    const auto w = tangible::test::v1_wire(tangible::test::v1_data_message(0x42u, s, raw, 0x10u, 2));
+    d.feed(w.data(), w.size(), 0.02 * s, out);
+  }
+  REQUIRE(out.size() == 3);
+  CHECK(out[0].version == TG_PROTOCOL_VERSION_V1);
+  CHECK(out[2].raw_angles == std::array<uint16_t, 4>{5, 6, 7, 8});
+  CHECK(out[2].parent == 0x10u);
+  CHECK(out[2].port == 2);
+  CHECK_FALSE(out[2].recovered);
+  CHECK(d.parts().at(0x42u).version == TG_PROTOCOL_VERSION_V1);
+  CHECK(d.parts().at(0x42u).samples == 3);
+  CHECK(d.totals().version1 == 3);
+  // A damaged version-1 frame has no parity: rejected.
+  auto w = tangible::test::v1_wire(tangible::test::v1_data_message(0x42u, 3, raw));
+  w[6] ^= 0x01;
+  d.feed(w.data(), w.size(), 0.1, out);
+  CHECK(out.size() == 3);
+  CHECK(d.totals().crc_errors == 1);
 }
 
 TEST_CASE("topology: tree from parent ids, 2 s detach with subtree, re-plug, type change", "[hw][topology]") {
@@ -114,7 +246,7 @@ TEST_CASE("topology: tree from parent ids, 2 s detach with subtree, re-plug, typ
   const size_t n = tg_build_type(m, 2, 7, &other);
   tg_fill_link(m, n, 1, 0);
   std::vector<uint8_t> enc(TG_FRAME_MAX);
-  enc.resize(tg_cobs_encode(m, n, enc.data()));
+  enc.resize(tg_wire_frame(m, n, enc.data()));
   feed(enc, 3.2);
   ev = link.take_events();
   REQUIRE(ev.size() == 1);

@@ -6,12 +6,20 @@
 #include "firmware/part/tg_queue.h"
 #include "firmware/protocol/tg_protocol.h"
 #include "test_support.h"
+#include "tests/hw/v1_frames.h"
 
 namespace {
 std::vector<uint8_t> data_msg(uint32_t id, uint16_t seq) {
   std::vector<uint8_t> m(TG_MSG_MAX);
-  const uint16_t raw[4] = {1, 200, 16383, 8192};
-  m.resize(tg_build_data(m.data(), id, seq, raw));
+  tg_data_info d{};
+  d.sample = static_cast<uint16_t>(seq / 2);
+  d.raw[0] = 1;
+  d.raw[1] = 200;
+  d.raw[2] = 16383;
+  d.raw[3] = 8192;
+  d.prev_age_ms = 20;
+  d.prev_raw[1] = 190;
+  m.resize(tg_build_data(m.data(), id, seq, &d));
   return m;
 }
 }  // namespace
@@ -21,8 +29,14 @@ TEST_CASE("protocol: invalid frames are rejected with a reason", "[hw][protocol]
   CHECK(tg_check(m.data(), 0) == TG_ERR_EMPTY);
   CHECK(tg_check(m.data(), m.size() - 1) == TG_ERR_LENGTH);
   auto v = m;
-  v[0] = static_cast<uint8_t>((2u << 4) | TG_KIND_DATA);
+  v[0] = static_cast<uint8_t>((3u << 4) | TG_KIND_DATA);
   CHECK(tg_check(v.data(), v.size()) == TG_ERR_VERSION);
+  v[0] = static_cast<uint8_t>((TG_PROTOCOL_VERSION_V1 << 4) | TG_KIND_DATA);  // a v2 length under a v1 header
+  CHECK(tg_check(v.data(), v.size()) == TG_ERR_LENGTH);
+  uint8_t poll[TG_POLL_SIZE];
+  tg_build_poll(poll, 3);
+  poll[0] = static_cast<uint8_t>((2u << 4) | TG_KIND_POLL);  // POLL and END stay version 1
+  CHECK(tg_check(poll, sizeof poll) == TG_ERR_VERSION);
   v = m;
   v[0] = static_cast<uint8_t>((TG_PROTOCOL_VERSION << 4) | 9u);
   CHECK(tg_check(v.data(), v.size()) == TG_ERR_KIND);
@@ -59,7 +73,13 @@ TEST_CASE("protocol: CRC check values and COBS round trips", "[hw][protocol]") {
 
 TEST_CASE("protocol: message layout, link fill and the end-to-end CRC", "[hw][protocol]") {
   auto m = data_msg(0xA1B2C3D4u, 300);
-  REQUIRE(m.size() == 26);
+  REQUIRE(m.size() == 37);
+  tg_data_info d{};
+  tg_data_of(m.data(), &d);
+  CHECK(d.sample == 150);
+  CHECK(d.raw[2] == 16383);
+  CHECK(d.prev_age_ms == 20);
+  CHECK(d.prev_raw[1] == 190);
   CHECK(tg_check(m.data(), m.size()) == TG_OK);
   CHECK(tg_creator_of(m.data()) == 0xA1B2C3D4u);
   CHECK(tg_seq_of(m.data()) == 300);
@@ -101,10 +121,11 @@ TEST_CASE("protocol: the framer resynchronises after a lost byte", "[hw][protoco
   for (uint16_t s = 0; s < 3; ++s) {
     auto m = data_msg(5, s);
     std::vector<uint8_t> enc(TG_FRAME_MAX);
-    enc.resize(tg_cobs_encode(m.data(), m.size(), enc.data()));
+    enc.resize(tg_wire_frame(m.data(), m.size(), enc.data()));
+    REQUIRE(enc.size() == 38 + TG_FEC_WIRE + 1);
     wire.insert(wire.end(), enc.begin(), enc.end());
   }
-  wire.erase(wire.begin() + 10);  // inside the first frame
+  wire.erase(wire.begin() + 10);  // inside the first frame (a relay does not repair: it drops the frame)
   tg_framer f;
   tg_framer_reset(&f);
   std::vector<uint16_t> seqs;
@@ -152,4 +173,55 @@ TEST_CASE("queue: keeps the newest DATA per creator, in order, bounded", "[hw][p
   CHECK(q.dropped == 5);
   REQUIRE(tg_queue_pop(&q, out) > 0);
   CHECK(tg_creator_of(out) == 6);  // the oldest ones went
+}
+
+TEST_CASE("protocol: version-1 frames are still accepted by tg_check and the framer", "[hw][protocol]") {
+  const uint16_t raw[4] = {10, 20, 30, 40};
+  auto m = tangible::test::v1_data_message(0x77u, 9, raw);
+  REQUIRE(m.size() == 26);
+  CHECK(tg_frame_size_v(TG_PROTOCOL_VERSION_V1, TG_KIND_DATA) == 26);
+  CHECK(tg_check(m.data(), m.size()) == TG_OK);
+  CHECK(tg_version_of(m.data()) == TG_PROTOCOL_VERSION_V1);
+  m[8] ^= 4;
+  CHECK(tg_check(m.data(), m.size()) == TG_ERR_CRC);
+  m[8] ^= 4;
+  tg_fill_link(m.data(), m.size(), 0x99u, 2);  // a version-2 relay fills a version-1 message alike
+  CHECK(tg_check(m.data(), m.size()) == TG_OK);
+  CHECK(tg_parent_of(m.data(), m.size()) == 0x99u);
+  const auto wire = tangible::test::v1_wire(m);
+  tg_framer f;
+  tg_framer_reset(&f);
+  uint8_t out[TG_MSG_MAX];
+  int n = 0;
+  for (uint8_t b : wire) n = tg_framer_push(&f, b, out);
+  REQUIRE(n == 26);
+  CHECK(std::memcmp(out, m.data(), 26) == 0);
+}
+
+TEST_CASE("protocol: the parity makes a Reed-Solomon codeword, zero-free and tagged", "[hw][protocol]") {
+  // Invalid first: too short to carry parity, or an untagged byte among the last eight.
+  uint8_t short_frame[TG_FEC_WIRE] = {0xA1, 0xA2, 0xA3, 0xA4, 0xA5, 0xA6, 0xA7, 0xA8};
+  CHECK_FALSE(tg_fec_tagged(short_frame, sizeof short_frame));
+  auto m = data_msg(0x1234u, 77);
+  std::vector<uint8_t> w(TG_FRAME_MAX);
+  w.resize(tg_wire_frame(m.data(), m.size(), w.data()));
+  REQUIRE(w.back() == 0);
+  for (size_t i = 0; i + 1 < w.size(); ++i) REQUIRE(w[i] != 0);
+  CHECK(tg_fec_tagged(w.data(), w.size() - 1));
+  w[w.size() - 3] = 0x35;
+  CHECK_FALSE(tg_fec_tagged(w.data(), w.size() - 1));
+  // Codeword: the parity of (symbols, parity) is zero (the remainder of a multiple of the generator).
+  std::vector<uint8_t> sym(w.begin(), w.begin() + 38);
+  uint8_t p[TG_FEC_SYMBOLS];
+  tg_fec_parity(sym.data(), sym.size(), p);
+  sym.insert(sym.end(), p, p + TG_FEC_SYMBOLS);
+  uint8_t zero[TG_FEC_SYMBOLS];
+  tg_fec_parity(sym.data(), sym.size(), zero);
+  CHECK((zero[0] | zero[1] | zero[2] | zero[3]) == 0);
+  sym[5] ^= 0x40;
+  tg_fec_parity(sym.data(), sym.size(), zero);
+  CHECK((zero[0] | zero[1] | zero[2] | zero[3]) != 0);
+  // POLL and END carry no parity.
+  uint8_t poll[TG_POLL_SIZE], pw[TG_FRAME_MAX];
+  CHECK(tg_wire_frame(poll, tg_build_poll(poll, 4), pw) == TG_COBS_MAX_ENCODED(TG_POLL_SIZE) + 1);
 }

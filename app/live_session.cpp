@@ -45,8 +45,13 @@ DeviceFrame device_frame(const hw::DeviceState& state) {
   f.parts = physical_parts(state);
   for (const hw::PartState& p : state.parts) {
     if (!p.attached || !p.has_angles) continue;
-    PartSample s{p.id, p.data_seq, p.data_time, p.angles, {}, p.counters.received - p.counters.duplicates,
-                 p.counters.lost};
+    PartSample s;
+    s.id = p.id;
+    s.data_seq = p.data_seq;
+    s.arrival = p.data_time;
+    s.sensor_angles = p.angles;
+    s.messages = p.counters.received - p.counters.duplicates;
+    s.lost = p.counters.lost;
     for (const hw::SampleRecord& r : p.recent_samples)  // the newest is the one above
       if (r.time < p.data_time) s.earlier.push_back({r.time, r.angles, r.recovered});
     s.samples = p.counters.samples;
@@ -81,6 +86,7 @@ Result<RecordingResult> export_takes(const Rig& rig, const Recorder& recorder, c
   if (!rep.ok()) return Error{rep.error()};
   result.out_path = out_path;
   result.keys_written = static_cast<int>(rep->keys_written);
+  result.keys_recorded = static_cast<int>(rep->keys_recorded);
   result.reduction_error_degrees = rep->max_rotation_error_degrees;
   result.repairs = rep->repairs;
   result.decompressed = rep->decompressed;
@@ -216,16 +222,20 @@ Result<RecordingResult> record_simulated_session(const SimulatedRecording& req) 
     }
     return out;
   };
-  auto sent_counts = [&] {  // samples the bound joint parts sent (arrived, recovered, lost), per part
+  // Samples the bound joint parts sent (arrived, recovered, lost), per part; `recovered`: only those
+  // recovered from the next message.
+  auto sent_counts = [&](bool recovered) {
     std::vector<uint64_t> out;
     for (size_t i = 0; i < plan->parts.size(); ++i) {
       if (plan->parts[i].kind != PartKind::kJoint) continue;
       auto it = link.decoder().parts().find(live.binding().part_ids[i]);
-      out.push_back(it == link.decoder().parts().end() ? 0 : it->second.samples_sent());
+      out.push_back(it == link.decoder().parts().end() ? 0
+                    : recovered                         ? it->second.samples_recovered
+                                                        : it->second.samples_sent());
     }
     return out;
   };
-  const std::vector<uint64_t> sent_before = sent_counts();
+  const std::vector<uint64_t> sent_before = sent_counts(false), recovered_before = sent_counts(true);
   data_before = data_counts();
   auto take = live.begin_take(req.take_name, t);
   if (!take.ok()) return Error{take.error()};
@@ -237,8 +247,12 @@ Result<RecordingResult> record_simulated_session(const SimulatedRecording& req) 
   result.data_messages = data_counts();
   result.free_data_messages = free_data() - free_before;
   for (size_t k = 0; k < result.data_messages.size(); ++k) result.data_messages[k] -= data_before[k];
-  result.samples_sent = sent_counts();
-  for (size_t k = 0; k < result.samples_sent.size(); ++k) result.samples_sent[k] -= sent_before[k];
+  result.samples_sent = sent_counts(false);
+  result.samples_recovered = sent_counts(true);
+  for (size_t k = 0; k < result.samples_sent.size(); ++k) {
+    result.samples_sent[k] -= sent_before[k];
+    result.samples_recovered[k] -= recovered_before[k];
+  }
   for (size_t i = 0; i < plan->parts.size(); ++i) {
     if (plan->parts[i].kind != PartKind::kJoint) continue;
     result.part_labels.push_back(plan->parts[i].label);

@@ -62,6 +62,7 @@ struct RecordingResult {
   double duration = 0;      // seconds
   double bind_seconds = 0;  // simulated seconds until the device was bound
   int keys_written = 0;
+  int keys_recorded = 0;  // channel keys before the reduction (what --reduce 0 writes)
   double reduction_error_degrees = 0;
   std::vector<TakeGap> gaps;  // of the recorded take
   LinkQuality link;           // messages of the bound joint parts received / lost
@@ -73,6 +74,7 @@ struct RecordingResult {
   std::vector<uint64_t> part_keys;
   std::vector<uint64_t> samples_sent;  // per part: samples it sent during the take (decoder: arrived,
                                        // recovered from the next message, lost)
+  std::vector<uint64_t> samples_recovered;  // per part: of them, recovered from the next message
   int weights_keys = 0;       // keys of the take that hold the blend-shape weights (free joints)
   uint64_t free_data_messages = 0;  // DATA messages of free joint F1 the decoder accepted during the take
   std::string mapping_note;   // how the free joint maps to the blend shapes, one line

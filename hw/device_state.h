@@ -21,8 +21,10 @@ struct SampleRecord {
   std::array<double, 4> angles{};  // radians in [-pi, pi), before calibration
 };
 
-// How many of a part's newest samples a snapshot keeps (a consumer stepping once per poll sees all).
-constexpr size_t kRecentSamples = 8;
+// How many of a part's newest samples a snapshot keeps: 640 ms at 50 Hz, so that a consumer that steps
+// once per display frame still takes every sample across a stall of the window (loading, a reduction),
+// and its take's gaps are the device's own silences, not the window's.
+constexpr size_t kRecentSamples = 32;
 
 struct PartState {
   uint32_t id = 0;

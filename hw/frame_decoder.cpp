@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <iterator>
 
 #include "hw/fec_repair.h"
 
@@ -59,7 +60,7 @@ void FrameDecoder::feed(const uint8_t* bytes, size_t n, double now, std::vector<
   totals_.bytes += n;
   for (size_t i = 0; i < n; ++i) {
     if (bytes[i] != 0) {
-      if (wire_n_ < TG_FRAME_MAX)
+      if (wire_n_ < wire_.size())
         wire_[wire_n_++] = bytes[i];
       else
         wire_overflow_ = true;
@@ -71,26 +72,85 @@ void FrameDecoder::feed(const uint8_t* bytes, size_t n, double now, std::vector<
   }
 }
 
+namespace {
+
+// Decodes the n wire bytes of one frame (delimiter excluded) into m (TG_MSG_MAX): as sent (one COBS
+// encoding: POLL/END, version-1 messages; or COBS bytes and the parity), else repaired by the parity.
+// Returns the message length (> 0, passed tg_check) or the negative tg_status of the frame as received.
+int decode_wire(const uint8_t* w, size_t n, uint8_t* m, bool& repaired, int& attributed_len) {
+  repaired = false;
+  int status = TG_ERR_COBS;
+  int len = tg_cobs_decode(w, n, m, TG_MSG_MAX);
+  if (len > 0 && (status = tg_check(m, static_cast<size_t>(len))) == TG_OK) return len;
+  if (tg_fec_tagged(w, n)) {
+    len = tg_cobs_decode(w, n - TG_FEC_WIRE, m, TG_MSG_MAX);
+    status = len > 0 ? tg_check(m, static_cast<size_t>(len)) : TG_ERR_COBS;
+    if (status == TG_OK) return len;
+  }
+  attributed_len = len;
+  uint8_t fixed[TG_MSG_MAX];
+  if (const FecRepairResult r = fec_repair(w, n, fixed); r.length > 0) {
+    repaired = true;
+    std::memcpy(m, fixed, static_cast<size_t>(r.length));
+    return r.length;
+  }
+  return status;
+}
+
+// Wire lengths (delimiter excluded) of the frames a part sends upward, longest first: version-2 messages
+// (COBS adds one byte below 254, then the parity), END, and version-1 messages (no parity).
+constexpr size_t kWireLengths[] = {
+    TG_COBS_MAX_ENCODED(TG_HEADER_SIZE + TG_DATA_PAYLOAD + TG_TRAILER_SIZE) + TG_FEC_WIRE,
+    TG_COBS_MAX_ENCODED(TG_HEADER_SIZE + TG_CHILD_PAYLOAD + TG_TRAILER_SIZE) + TG_FEC_WIRE,
+    TG_COBS_MAX_ENCODED(TG_HEADER_SIZE + TG_TYPE_PAYLOAD + TG_TRAILER_SIZE) + TG_FEC_WIRE,
+    TG_COBS_MAX_ENCODED(TG_HEADER_SIZE + TG_DATA_PAYLOAD_V1 + TG_TRAILER_SIZE),
+    TG_COBS_MAX_ENCODED(TG_END_SIZE)};
+
+}  // namespace
+
 void FrameDecoder::on_wire(double now, std::vector<Message>& out) {
-  uint8_t m[TG_MSG_MAX];
   totals_.frames++;
   if (wire_overflow_) {
     totals_.oversize++;
     return;
   }
-  const uint8_t* w = wire_.data();
-  // As sent: one COBS encoding (POLL/END, version-1 messages), or COBS bytes and the parity.
-  int status = TG_ERR_COBS;
-  int len = tg_cobs_decode(w, wire_n_, m, TG_MSG_MAX);
-  if (len > 0 && (status = tg_check(m, static_cast<size_t>(len))) == TG_OK) return on_frame(m, len, false, now, out);
-  const bool tagged = tg_fec_tagged(w, wire_n_);
-  if (tagged) {
-    len = tg_cobs_decode(w, wire_n_ - TG_FEC_WIRE, m, TG_MSG_MAX);
-    status = len > 0 ? tg_check(m, static_cast<size_t>(len)) : TG_ERR_COBS;
-    if (status == TG_OK) return on_frame(m, len, false, now, out);
+  on_wire_bytes(wire_.data(), wire_n_, now, out, 0, true);
+}
+
+bool FrameDecoder::on_wire_bytes(const uint8_t* w, size_t n, double now, std::vector<Message>& out, int depth,
+                                 bool count) {
+  uint8_t m[TG_MSG_MAX];
+  bool repaired = false;
+  int attributed = -1;
+  const int status = decode_wire(w, n, m, repaired, attributed);
+  if (status > 0) {
+    on_frame(m, status, repaired, now, out);
+    return true;
   }
-  // Damaged: the parity may repair it (substituted and lost bytes).
-  if (const FecRepairResult r = fec_repair(w, wire_n_, m); r.length > 0) return on_frame(m, r.length, true, now, out);
+  // Two frames run together: the delimiter between them was lost or changed into another byte. Each
+  // frame has a known length, so try the first one at each of them, intact or one byte short; keep the
+  // first split whose first frame decodes (possibly repaired), and decode the rest on its own (it may hold
+  // another merge), from just after the first frame (the delimiter dropped) or one byte later (changed).
+  constexpr size_t kShortest = kWireLengths[std::size(kWireLengths) - 1];
+  if (depth < 2 && n >= 2 * kShortest - 1) {
+    for (size_t want : kWireLengths)
+      for (size_t lost = 0; lost <= 1; ++lost) {
+        const size_t first = want - lost;
+        if (first + kShortest - 1 > n) continue;
+        uint8_t part[TG_MSG_MAX];
+        bool rep = false;
+        int unused = -1;
+        const int len = decode_wire(w, first, part, rep, unused);
+        if (len <= 0) continue;
+        totals_.split++;
+        on_frame(part, len, rep, now, out);
+        if (!on_wire_bytes(w + first, n - first, now, out, depth + 1, false) &&
+            !(n - first > 1 && on_wire_bytes(w + first + 1, n - first - 1, now, out, depth + 1, false)) && count)
+          totals_.cobs_errors++;  // the rest is not a frame
+        return true;
+      }
+  }
+  if (!count) return false;
   switch (status) {
     case TG_ERR_COBS:
       totals_.cobs_errors++;
@@ -112,10 +172,11 @@ void FrameDecoder::on_wire(double now, std::vector<Message>& out) {
       break;
   }
   // Best effort attribution: the creator field of a frame of the right length, if it names a known part.
-  if ((status == TG_ERR_CRC || status == TG_ERR_LINK_CRC) && len > static_cast<int>(TG_HEADER_SIZE)) {
+  if ((status == TG_ERR_CRC || status == TG_ERR_LINK_CRC) && attributed > static_cast<int>(TG_HEADER_SIZE)) {
     auto it = parts_.find(tg_creator_of(m));
     if (it != parts_.end()) it->second.crc_errors++;
   }
+  return false;
 }
 
 void FrameDecoder::on_frame(const uint8_t* m, int len, bool repaired, double now, std::vector<Message>& out) {

@@ -48,6 +48,7 @@ struct DecoderTotals {
   uint64_t accepted = 0;    // messages (DATA/TYPE/CHILD) that passed every check (repaired ones included)
   uint64_t repaired = 0;    // of them: frames corrected by the parity (version 2; fec_repair.h)
   uint64_t version1 = 0;    // of them: version-1 messages (an older part)
+  uint64_t split = 0;       // of them: frames found inside two frames run together (a lost delimiter)
   uint64_t recovered = 0;   // samples recovered from the next DATA message (extra messages in the output)
   uint64_t end_frames = 0;  // valid END frames (answers closed)
   uint64_t cobs_errors = 0, oversize = 0, version_errors = 0, kind_errors = 0, length_errors = 0;
@@ -71,11 +72,14 @@ class FrameDecoder {
 
  private:
   void on_wire(double now, std::vector<Message>& out);
+  // Decodes the n wire bytes of one frame (or of frames run together: depth counts the splits so far);
+  // counts a rejected frame only when `count`. Returns whether a frame was accepted.
+  bool on_wire_bytes(const uint8_t* w, size_t n, double now, std::vector<Message>& out, int depth, bool count);
   void on_frame(const uint8_t* m, int n, bool repaired, double now, std::vector<Message>& out);
   void count_sample(PartCounters& c, const Message& msg, bool continuous, std::vector<Message>& out);
 
   // The encoded bytes of the frame being received (the decoder frames itself: a damaged frame is kept
-  // whole for the repair).
+  // whole for the repair, and two frames run together by a lost delimiter are split again).
   std::array<uint8_t, 2 * TG_FRAME_MAX> wire_{};
   size_t wire_n_ = 0;
   bool wire_overflow_ = false;

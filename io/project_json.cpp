@@ -1,5 +1,7 @@
 #include "io/project_json.h"
 
+#include "io/calibration_json.h"
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -7,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "io/calibration_json.h"
 #include "io/kit_json.h"
 
 namespace tangible::io {
@@ -166,7 +169,11 @@ Result<Project> parse_project(const std::string& text, const std::string& where)
     if (!m) return Error{m.error()};
     p.morph_mapping = std::move(m.value());
   }
-  if (j.contains("calibration")) p.calibration_json = j["calibration"].dump();
+  if (j.contains("calibration")) {
+    p.calibration_json = j["calibration"].dump();
+    if (!j["calibration"].is_null())  // checked here, so that a bad one is named when the project opens
+      if (auto c = parse_calibration(p.calibration_json, where + ": calibration"); !c) return Error{c.error()};
+  }
   if (j.contains("takes")) p.takes_json = j["takes"].dump();
   return p;
 }

@@ -15,7 +15,9 @@
 //                 "channel": 2, "target": "smile",     // morph channel of the character; "target" is its
 //                                                      // name, written for the reader and not read back
 //                 "angle_zero": 0.0, "angle_one": 0.785398}]},  // radians (weight 0 / weight 1)
-//     "calibration": null, "takes": [] }    // filled in by the live-mode features; kept verbatim
+//     "calibration": null,                  // the device calibration (io/calibration_json.h), null = none;
+//                                           // checked on reading, typed access: io/project_calibration.h
+//     "takes": [] }                         // filled in by the live-mode features; kept verbatim
 #pragma once
 
 #include <optional>
@@ -44,7 +46,7 @@ struct Project {
   // channel count is the opener's job, which knows the character.
   MorphMapping morph_mapping;
   std::vector<std::string> morph_channel_names;  // written as the rows' "target" (may be empty); not read
-  std::string calibration_json = "null";  // verbatim JSON owned by later features
+  std::string calibration_json = "null";  // calibration JSON ("null" = none); io/project_calibration.h
   std::string takes_json = "[]";
 };
 

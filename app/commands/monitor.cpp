@@ -102,6 +102,7 @@ std::string format_device_state(const hw::DeviceState& s, const std::vector<hw::
                    {"cobs_errors", t.cobs_errors},
                    {"length_errors", t.length_errors},
                    {"repaired", t.repaired},
+                   {"split", t.split},
                    {"version1", t.version1},
                    {"samples_recovered", t.recovered}};
     nlohmann::json ev = nlohmann::json::array();
@@ -151,12 +152,14 @@ std::string format_device_state(const hw::DeviceState& s, const std::vector<hw::
   std::snprintf(
       line, sizeof line,
       "  link: %llu bytes, %llu frames, %llu accepted, %llu rejected (crc %llu, link crc %llu, cobs %llu, "
-      "length %llu); %llu repaired by the parity, %llu samples recovered, %llu version-1 messages\n",
+      "length %llu); %llu repaired by the parity, %llu split from frames run together, %llu samples "
+      "recovered, %llu version-1 messages\n",
       static_cast<unsigned long long>(t.bytes), static_cast<unsigned long long>(t.frames),
       static_cast<unsigned long long>(t.accepted), static_cast<unsigned long long>(t.rejected()),
       static_cast<unsigned long long>(t.crc_errors), static_cast<unsigned long long>(t.link_crc_errors),
       static_cast<unsigned long long>(t.cobs_errors), static_cast<unsigned long long>(t.length_errors),
-      static_cast<unsigned long long>(t.repaired), static_cast<unsigned long long>(t.recovered),
+      static_cast<unsigned long long>(t.repaired), static_cast<unsigned long long>(t.split),
+      static_cast<unsigned long long>(t.recovered),
       static_cast<unsigned long long>(t.version1));
   o += line;
   return o;

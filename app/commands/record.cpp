@@ -65,10 +65,11 @@ int run_record(RecordOptions& o) {
   std::printf("take: '%s', %.2f s, %d key times (each bone keyed at its own part's samples, the others every "
               "20 ms)\n",
               o.req.take_name.c_str(), r->duration, r->keys);
-  for (size_t i = 0; i < r->part_keys.size(); ++i)  // each key of a part is a distinct DATA message of it
-    std::printf("part %s: %llu keys from %llu DATA messages\n", r->part_labels[i].c_str(),
-                static_cast<unsigned long long>(r->part_keys[i]),
-                static_cast<unsigned long long>(r->data_messages[i]));
+  for (size_t i = 0; i < r->part_keys.size(); ++i)  // each key of a part is a distinct sample of it
+    std::printf("part %s: %llu keys from %llu DATA messages and %llu samples recovered from the next one\n",
+                r->part_labels[i].c_str(), static_cast<unsigned long long>(r->part_keys[i]),
+                static_cast<unsigned long long>(r->data_messages[i]),
+                static_cast<unsigned long long>(i < r->samples_recovered.size() ? r->samples_recovered[i] : 0));
   if (o.req.free_joints > 0)
     std::printf("blend shapes: %d weights keys from %llu DATA messages of free joint F1, %s\n", r->weights_keys,
                 static_cast<unsigned long long>(r->free_data_messages), r->mapping_note.c_str());
@@ -96,7 +97,8 @@ int run_record(RecordOptions& o) {
                 r->gaps.size(), 1000.0 * (longest->end - longest->start),
                 longest->parts.empty() ? "?" : longest->parts[0].c_str(), longest->start);
   }
-  std::printf("animation: %s (%d channel keys written", r->out_path.c_str(), r->keys_written);
+  std::printf("animation: %s (%d channel keys written of %d recorded", r->out_path.c_str(), r->keys_written,
+              r->keys_recorded);
   if (o.req.reduction_tolerance_degrees > 0)
     std::printf(", reduction tolerance %.3f deg, max error %.3f deg", o.req.reduction_tolerance_degrees,
                 r->reduction_error_degrees);

@@ -57,9 +57,6 @@ struct PartSample {
   uint16_t data_seq = 0;                  // sequence number of that DATA message
   double arrival = -1.0;                  // host seconds it arrived
   std::array<double, 4> sensor_angles{};  // radians in [-pi, pi), before calibration
-  // The part's samples just before the newest, oldest first (a few): step takes those newer than the
-  // newest sample it took before, in order, each at its own time.
-  std::vector<EarlierSample> earlier;
   // The decoder's counts for this part since the link came up (all message kinds): messages that arrived
   // (duplicates excluded) and messages it sent that never arrived (gaps in its sequence numbers). They let
   // a consumer that looks at only some of the samples still count what the link really lost.
@@ -71,6 +68,9 @@ struct PartSample {
   uint64_t samples = 0, samples_recovered = 0, samples_lost = 0;
   double longest_gap = 0.0;
   uint64_t gaps = 0;  // intervals longer than 0.1 s between successive samples (device silences)
+  // The part's samples just before the newest, oldest first (a few): step takes those newer than the
+  // newest sample it took before, in order, each at its own time.
+  std::vector<EarlierSample> earlier;
 };
 
 // What the host knows about the device at one moment (the app fills it from hw::DeviceState).

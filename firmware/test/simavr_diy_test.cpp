@@ -340,6 +340,8 @@ int main(int argc, char** argv) {
     const PartState* d = find(diy, ids[i]);
     const PartState* p = find(paper, ids[i]);
     check(d && d->attached && d->type_known, boards[i].name + " attached with its type known");
+    check(d && d->counters.version == TG_PROTOCOL_VERSION,
+          boards[i].name + " speaks protocol version " + std::to_string(TG_PROTOCOL_VERSION));
     check(p && p->attached, boards[i].name + " attached in the paper-parts device");
     if (!d || !p) continue;
     const uint32_t want_parent = parent[i] < 0 ? 0 : ids[parent[i]];

@@ -54,13 +54,17 @@ size_t animation_accessor_bytes(const std::filesystem::path& file, const std::st
 struct Recorded {
   double worst = 0;        // degrees: the largest driven-bone error at the sample times
   size_t take_bytes = 0;   // the take's accessor bytes
+  double reached = 0;      // percent of the samples the parts sent that reached the take (record's figure)
+  int keys_written = 0, keys_recorded = 0;  // channel keys in the file, and before the reduction
 };
 
 // Records `rig` headless and checks the result. `faults`: the simulator's --faults argument ("" = a clean
 // link); `bound`: the largest driven-bone error allowed at the sample times, degrees; `extra`: more
-// arguments for `tangible record` (e.g. "--reduce 0").
+// arguments for `tangible record` (e.g. "--reduce 0"); `min_reached`: the least percentage of the samples
+// the parts sent that must reach the take.
 Recorded record_and_check(const std::filesystem::path& rig_path, const std::string& tag,
-                          const std::string& faults = "", double bound = 0.5, const std::string& extra = "") {
+                          const std::string& faults = "", double bound = 0.5, const std::string& extra = "",
+                          double min_reached = 99.0) {
   INFO(rig_path);
   REQUIRE(std::filesystem::exists(test::tangible_exe()));
   const auto dir = test::scratch_dir("record_" + tag);
@@ -76,22 +80,38 @@ Recorded record_and_check(const std::filesystem::path& rig_path, const std::stri
   INFO(rec.output);
   REQUIRE(rec.status == 0);
   CHECK(rec.output.find("animation: " + out.string()) != std::string::npos);
-  // Every key of a part is a distinct DATA message of it: no more keys than the decoder accepted, and
-  // (these links lose a few percent at most) nearly one for each.
+  // Every key of a part is a distinct sample of it: its own DATA message, or (protocol version 2) recovered
+  // from the next one; no more keys than that, and (these links lose a few percent at most) nearly one for
+  // each.
   int parts_seen = 0;
   for (size_t at = rec.output.find("part "); at != std::string::npos; at = rec.output.find("part ", at + 1)) {
     char label[32] = {};
-    unsigned long long keys = 0, messages = 0;
-    if (std::sscanf(rec.output.c_str() + at, "part %31s %llu keys from %llu DATA messages", label, &keys,
-                    &messages) != 3)
+    unsigned long long keys = 0, messages = 0, recovered = 0;
+    if (std::sscanf(rec.output.c_str() + at,
+                    "part %31s %llu keys from %llu DATA messages and %llu samples recovered", label, &keys,
+                    &messages, &recovered) != 4)
       continue;
-    INFO("part " << label << ": " << keys << " keys, " << messages << " messages");
-    CHECK(keys <= messages);
-    CHECK(keys >= messages * 9 / 10);
+    INFO("part " << label << ": " << keys << " keys, " << messages << " messages, " << recovered << " recovered");
+    CHECK(keys <= messages + recovered);
+    CHECK(keys >= (messages + recovered) * 9 / 10);
     CHECK(messages > 0);
     ++parts_seen;
   }
   CHECK(parts_seen > 0);
+  // Issue 28: the share of the samples the parts sent that reached the take, as record states it.
+  double reached = -1;
+  unsigned long long sent = 0;
+  const size_t at = rec.output.find("samples: ");
+  REQUIRE(at != std::string::npos);
+  REQUIRE(std::sscanf(rec.output.c_str() + at, "samples: %lf%% of the %llu samples", &reached, &sent) == 2);
+  CHECK(sent > 0);
+  CHECK(reached >= min_reached);
+  // The reduced export against every key (--reduce 0 writes what was recorded).
+  int written = 0, recorded = 0;
+  const size_t an = rec.output.find("animation: ");
+  REQUIRE(an != std::string::npos);
+  REQUIRE(std::sscanf(rec.output.c_str() + rec.output.find('(', an), "(%d channel keys written of %d recorded",
+                      &written, &recorded) == 2);
   CHECK_FALSE(std::filesystem::exists(out.string() + ".journal"));  // removed after a good export
 
   test::check_gltf_validator_clean(out);
@@ -143,9 +163,13 @@ Recorded record_and_check(const std::filesystem::path& rig_path, const std::stri
   Recorded r;
   r.worst = worst;
   r.take_bytes = animation_accessor_bytes(out, "live take");
-  std::printf("record %-12s %zu samples, driven-bone max error %.4f deg, take %zu bytes%s%s\n", tag.c_str(),
-              plan->samples.size(), worst, r.take_bytes, faults.empty() ? "" : (" (faults " + faults + ")").c_str(),
-              extra.empty() ? "" : (" " + extra).c_str());
+  r.reached = reached;
+  r.keys_written = written;
+  r.keys_recorded = recorded;
+  std::printf("record %-12s %zu samples, driven-bone max error %.4f deg, %.2f%% of %llu samples reached the "
+              "take, take %zu bytes, %d of %d keys%s%s\n",
+              tag.c_str(), plan->samples.size(), worst, reached, sent, r.take_bytes, written, recorded,
+              faults.empty() ? "" : (" (faults " + faults + ")").c_str(), extra.empty() ? "" : (" " + extra).c_str());
   return r;
 }
 
@@ -190,18 +214,29 @@ TEST_CASE("headless record of two corpus characters", "[record][corpus]") {
   record_and_check(test::corpus_dir() / "QuaterniusDragon/Dragon.glb", "qdragon");
 }
 
-// Issue 16: a lossy link (1% of bytes corrupted, 1% dropped) still gives a take whose driven bones are within
-// 0.5 degrees of the plan at the sample times: keys come only from genuine DATA messages, timed by the
-// device's sample clock, never a stale value repeated.
-TEST_CASE("headless record over a lossy link stays within half a degree", "[record][faults]") {
-  for (const char* name : {"dragon", "horse", "scorpion", "dancer"})
-    record_and_check(test::source_dir() / "assets" / (std::string(name) + ".glb"), std::string("lossy_") + name,
-                     "corrupt=1%,drop=1%");
+// Issues 16 and 28: a lossy link (1% of bytes corrupted, 1% dropped) still gives a take whose driven bones are
+// within 0.25 degrees of the plan at the sample times, with at least 99% of the samples the parts sent in it:
+// keys come only from genuine samples (their own DATA message, the parity's repair of it, or the next
+// message's copy), each at its own time, never a stale value repeated. The export stays at least 4x smaller
+// than every key (accessor bytes against a --reduce 0 export of the same seeded run).
+TEST_CASE("headless record over a lossy link stays within a quarter degree", "[record][faults]") {
+  for (const char* name : {"dragon", "horse", "scorpion", "dancer"}) {
+    const auto path = test::source_dir() / "assets" / (std::string(name) + ".glb");
+    const Recorded reduced = record_and_check(path, std::string("lossy_") + name, "corrupt=1%,drop=1%", 0.25);
+    const Recorded every =
+        record_and_check(path, std::string("lossy_every_") + name, "corrupt=1%,drop=1%", 0.25, "--reduce 0");
+    CHECK(every.keys_written == every.keys_recorded);
+    CHECK(reduced.take_bytes * 4 <= every.take_bytes);
+    std::printf("record lossy %-8s default take %zu bytes, every key %zu bytes: %.1fx smaller\n", name,
+                reduced.take_bytes, every.take_bytes,
+                static_cast<double>(every.take_bytes) / static_cast<double>(reduced.take_bytes));
+  }
 }
 
 // The same on every corpus rig: each driven bone is keyed at its own part's samples, so a message lost by one
 // part does not hold back the others' keys (when a key waited for every part, Apatosaurus, Dragon and Wolf
-// were 0.67, 0.69 and 0.89 degrees off).
+// were 0.67, 0.69 and 0.89 degrees off). Against every key: the channel keys record states (what --reduce 0
+// writes), so that each rig is recorded once.
 TEST_CASE("headless record of the corpus characters over a lossy link", "[record][faults][corpus]") {
   TANGIBLE_REQUIRE_CORPUS();
   for (const char* path :
@@ -209,18 +244,19 @@ TEST_CASE("headless record of the corpus characters over a lossy link", "[record
         "QuaterniusHorse/Horse.glb", "QuaterniusSnake/Snake.glb", "QuaterniusWolf/Wolf.glb",
         "RiggedFigure/RiggedFigure.glb", "RiggedSimple/RiggedSimple.glb", "RobotExpressive/RobotExpressive.glb"}) {
     const std::filesystem::path p = test::corpus_dir() / path;
-    record_and_check(p, "lossy_" + p.stem().string(), "corrupt=1%,drop=1%");
+    const Recorded r = record_and_check(p, "lossy_" + p.stem().string(), "corrupt=1%,drop=1%", 0.25);
+    CHECK(r.keys_written * 4 <= r.keys_recorded);
   }
 }
 
-// The same bound under other fault patterns (the simulator's faults are seeded), on the rigs closest to it.
+// The same bounds under other fault patterns (the simulator's faults are seeded), on the rigs closest to them.
 TEST_CASE("headless record over a lossy link with other fault seeds", "[record][faults][corpus]") {
   TANGIBLE_REQUIRE_CORPUS();
-  for (const char* path : {"QuaterniusApatosaurus/Apatosaurus.glb", "QuaterniusDragon/Dragon.glb",
-                           "QuaterniusWolf/Wolf.glb"})
+  for (const char* path : {"QuaterniusApatosaurus/Apatosaurus.glb", "QuaterniusSnake/Snake.glb",
+                           "RiggedSimple/RiggedSimple.glb"})
     for (const char* seed : {"2", "3"}) {
       const std::filesystem::path p = test::corpus_dir() / path;
       record_and_check(p, "lossy_seed" + std::string(seed) + "_" + p.stem().string(),
-                       std::string("corrupt=1%,drop=1%,seed=") + seed);
+                       std::string("corrupt=1%,drop=1%,seed=") + seed, 0.25);
     }
 }

@@ -139,6 +139,48 @@ TEST_CASE("decoder: the parity repairs substituted and lost bytes, and nothing e
   CHECK(beyond_accepted < 5);  // five substitutions: the CRCs reject what the parity cannot fix
 }
 
+TEST_CASE("decoder: two frames run together by a lost delimiter are split again", "[hw][decoder][fec]") {
+  // Invalid first: garbage of two frames' length is not split into anything.
+  {
+    FrameDecoder d;
+    std::vector<Message> out;
+    std::vector<uint8_t> junk(90, 0x5a);
+    junk.push_back(0);
+    d.feed(junk.data(), junk.size(), 0.0, out);
+    CHECK(out.empty());
+    CHECK(d.totals().split == 0);
+    CHECK(d.totals().rejected() == 1);
+  }
+  std::mt19937 rng(5);
+  for (int trial = 0; trial < 60; ++trial) {
+    const uint8_t first_kind = trial % 3 == 0 ? TG_KIND_TYPE : TG_KIND_DATA;
+    auto a = frame(first_kind, 0x300u, static_cast<uint16_t>(2 * trial + 1));
+    auto b = frame(TG_KIND_DATA, 0x301u, static_cast<uint16_t>(2 * trial + 2), 0x300u, 0);
+    const int scenario = trial % 4;
+    if (scenario == 1 || scenario == 3) a.back() = static_cast<uint8_t>(1 + rng() % 255);  // delimiter changed
+    else a.pop_back();                                                                  // delimiter lost
+    if (scenario >= 2) {  // and a byte substituted in the first frame
+      const size_t at = rng() % a.size();
+      uint8_t x = 0;
+      while (x == 0 || x == a[at]) x = static_cast<uint8_t>(rng());
+      if (at + 1 < a.size() || scenario == 2) a[at] = x;
+    }
+    FrameDecoder d;
+    std::vector<Message> out;
+    std::vector<uint8_t> wire = a;
+    wire.insert(wire.end(), b.begin(), b.end());
+    d.feed(wire.data(), wire.size(), 1.0, out);
+    INFO("trial " << trial << " scenario " << scenario);
+    REQUIRE(out.size() == 2);
+    CHECK(out[0].creator == 0x300u);
+    CHECK(static_cast<uint8_t>(out[0].kind) == first_kind);
+    CHECK(out[1].creator == 0x301u);
+    CHECK(out[1].parent == 0x300u);
+    CHECK(d.totals().split == 1);
+    CHECK(d.totals().rejected() == 0);
+  }
+}
+
 TEST_CASE("decoder: a lost sample is recovered from the next DATA message at its own time", "[hw][decoder]") {
   FrameDecoder d;
   std::vector<Message> out;

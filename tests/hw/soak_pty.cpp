@@ -136,7 +136,9 @@ TEST_CASE("soak: 10-part device over a real pty, 1% corrupt + 1% drop, random un
       if (m.kind == MessageKind::kData) {
         ++data_checked;
         bool match = false;
-        for (const DataTruth& truth : sim.data_truth(m.creator, m.seq)) {
+        // A recovered sample (its own message lost) has its carrier's seq: its truth is by sample number.
+        for (const DataTruth& truth :
+             m.recovered ? sim.sample_truth(m.creator, m.sample) : sim.data_truth(m.creator, m.seq)) {
           bool all = truth.raw == m.raw_angles;
           for (int a = 0; a < 4; ++a)
             all = all && std::abs(wrap_angle(raw_to_radians(m.raw_angles[a]) - truth.sensor[a])) <=

@@ -426,3 +426,43 @@ TEST_CASE("live session: with no plan (blend shapes only), a joint at the host i
   CHECK(take.keys[keyed.back()].weights[0] == Approx(1.0));   // bend a +67: channel 0, clamped
   CHECK(take.keys[keyed.back()].weights[1] == Approx(0.0));
 }
+
+// Issue 28: the window steps once per display frame; a stall of the window (loading, a reduction) must not
+// become a gap in the take: the frame after it lists the samples in between (PartSample::earlier, the hw
+// snapshot keeps 640 ms of them), and the session keys each at its own time.
+TEST_CASE("live session: a stalled consumer still keys every sample, at its own time", "[live_session]") {
+  SessionFixture f;
+  Recorder rec = Recorder::for_skeleton(f.ps.rig.skeleton);
+  auto s = LiveSession::create(f.ps.rig, f.ps.plan, rec);
+  REQUIRE(s.ok());
+  LiveSession& live = **s;
+  const DeviceCalibration cal;
+  const std::vector<int>& bones = live.live().retarget().bones;
+  auto frame_at = [&](uint16_t newest, int earlier) {  // samples newest-earlier .. newest, 20 ms apart
+    DeviceFrame fr = f.frame(0.02 * newest, newest);
+    for (PartSample& p : fr.samples)
+      for (int e = earlier; e >= 1; --e) {
+        const uint16_t k = static_cast<uint16_t>(newest - e);
+        p.earlier.push_back({0.02 * k, {0.1 * k, 0, 0, 0}, false});
+      }
+    return fr;
+  };
+  live.step(frame_at(0, 0), cal);
+  live.step(frame_at(1, 1), cal);
+  REQUIRE(live.begin_take("t", 0.02).ok());
+  live.step(frame_at(2, 2), cal);
+  // A stall of 300 ms: the next frame holds 15 samples (the newest and 14 earlier ones; older ones too).
+  live.step(frame_at(17, 20), cal);
+  live.step(frame_at(18, 20), cal);  // the same samples again: nothing is keyed twice
+  REQUIRE(live.end_take(0.02 * 18).ok());
+  const Take& take = live.recorder().takes().back();
+  CHECK(take.gaps.empty());
+  for (int k = 0; k < 3; ++k) {
+    const std::vector<int> keys = channel_keys(take, bones[k]);
+    INFO("part " << k);
+    CHECK(keys.size() == 17);  // samples 2..18
+    CHECK(keys.size() == live.part_keys()[k]);
+    for (size_t i = 1; i < keys.size(); ++i)
+      CHECK(take.keys[keys[i]].time - take.keys[keys[i - 1]].time == Approx(0.02).margin(1e-6));
+  }
+}

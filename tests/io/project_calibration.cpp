@@ -17,7 +17,7 @@ TEST_CASE("a project with a damaged calibration does not open, and says where", 
   CHECK_FALSE(io::project_calibration(p, "p.json").ok());
 }
 
-TEST_CASE("calibrate, save, open; reset, save, open", "[io][project][calibration]") {
+TEST_CASE("calibrate, save and open, then reset, save and open", "[io][project][calibration]") {
   const auto dir = test::scratch_dir("project_calibration_typed");
   const std::string path = (dir / "Fox.tangible.json").string();
   io::Project p;

@@ -66,16 +66,29 @@ int run_record(RecordOptions& o) {
   std::printf("take: '%s', %.2f s, %d key times (each bone keyed at its own part's samples, the others every "
               "20 ms)\n",
               o.req.take_name.c_str(), r->duration, r->keys);
-  for (size_t i = 0; i < r->part_keys.size(); ++i)  // each key of a part is a distinct DATA message of it
-    std::printf("part %s: %llu keys from %llu DATA messages\n", r->part_labels[i].c_str(),
-                static_cast<unsigned long long>(r->part_keys[i]),
-                static_cast<unsigned long long>(r->data_messages[i]));
+  for (size_t i = 0; i < r->part_keys.size(); ++i)  // each key of a part is a distinct sample of it
+    std::printf("part %s: %llu keys from %llu DATA messages and %llu samples recovered from the next one\n",
+                r->part_labels[i].c_str(), static_cast<unsigned long long>(r->part_keys[i]),
+                static_cast<unsigned long long>(r->data_messages[i]),
+                static_cast<unsigned long long>(i < r->samples_recovered.size() ? r->samples_recovered[i] : 0));
   if (o.req.free_joints > 0)
     std::printf("blend shapes: %d weights keys from %llu DATA messages of free joint F1, %s\n", r->weights_keys,
                 static_cast<unsigned long long>(r->free_data_messages), r->mapping_note.c_str());
-  std::printf("link: %.1f%% of the messages received (%llu lost), longest silence %.0f ms\n",
-              100.0 * r->link.received_fraction(), static_cast<unsigned long long>(r->link.lost),
-              1000.0 * r->link.worst_silence);
+  uint64_t keyed = 0, sent = 0;  // the take's keys of the driven bones vs the samples their parts sent
+  for (size_t i = 0; i < r->part_keys.size() && i < r->samples_sent.size(); ++i) {
+    keyed += r->part_keys[i];
+    sent += r->samples_sent[i];
+  }
+  std::printf("link: %llu messages lost (%.1f%% received), %llu samples recovered from the next message, "
+              "%llu samples lost; longest gap between a part's samples %.0f ms (decoder), %llu longer than "
+              "100 ms\n",
+              static_cast<unsigned long long>(r->link.lost), 100.0 * r->link.received_fraction(),
+              static_cast<unsigned long long>(r->link.samples_recovered),
+              static_cast<unsigned long long>(r->link.samples_lost), 1000.0 * r->link.longest_device_gap,
+              static_cast<unsigned long long>(r->link.device_gaps));
+  std::printf("samples: %.2f%% of the %llu samples the parts sent during the take reached it (%llu keys)\n",
+              sent == 0 ? 100.0 : 100.0 * static_cast<double>(keyed) / static_cast<double>(sent),
+              static_cast<unsigned long long>(sent), static_cast<unsigned long long>(keyed));
   if (!r->gaps.empty()) {  // silences of a part longer than 0.1 s; each is listed in the export's extras
     const auto longest = std::max_element(r->gaps.begin(), r->gaps.end(), [](const TakeGap& a, const TakeGap& b) {
       return a.end - a.start < b.end - b.start;
@@ -85,7 +98,8 @@ int run_record(RecordOptions& o) {
                 r->gaps.size(), 1000.0 * (longest->end - longest->start),
                 longest->parts.empty() ? "?" : longest->parts[0].c_str(), longest->start);
   }
-  std::printf("animation: %s (%d channel keys written", r->out_path.c_str(), r->keys_written);
+  std::printf("animation: %s (%d channel keys written of %d recorded", r->out_path.c_str(), r->keys_written,
+              r->keys_recorded);
   if (o.req.reduction_tolerance_degrees > 0)
     std::printf(", reduction tolerance %.3f deg, max error %.3f deg", o.req.reduction_tolerance_degrees,
                 r->reduction_error_degrees);

@@ -34,7 +34,7 @@ namespace tangible {
 
 struct PuppetChoiceOptions {
   std::vector<double> displacement_weights = {0.0, 50.0, 300.0};
-  std::vector<double> limit_weights = {1.0, 10.0};
+  std::vector<double> limit_weights = {0.0, 1.0, 10.0};
   std::vector<int> example_starts = {4};
   // At most this many samples are held out in turn (evenly spaced over the given ones; all when fewer):
   // bounds the cost on characters with many samples (the corpus rigs' plans keep 64).

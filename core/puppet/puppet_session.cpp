@@ -116,7 +116,9 @@ Result<PuppetSession> PuppetSession::create(const Rig& rig, const Plan& plan, st
     s.choice_ = std::move(*c);
     if (s.choice_.measured) {
       s.options.ik.displacement_weight = s.choice_.options.displacement_weight;
-      s.options.ik.limit_weight = s.choice_.options.limit_weight;
+      // The puppet stays inside the limits even where the choice weighs them 0 (held-out poses beyond the
+      // other samples' range: pose-eval's reach to them is better without): at least weight 1.
+      s.options.ik.limit_weight = std::max(1.0, s.choice_.options.limit_weight);
       s.options.ik.example_starts = s.choice_.options.example_starts;
     }
   }

@@ -305,7 +305,7 @@ TEST_CASE("puppet choice: the setting with the lowest leave-one-out error on the
   auto c = choose_puppet_solver(in, base);
   REQUIRE(c.ok());
   REQUIRE(c->measured);
-  REQUIRE(c->candidates.size() == 6);
+  REQUIRE(c->candidates.size() == 9);
   CHECK(c->held_out == 12);
   double lowest = 1e9;
   for (const PuppetChoiceCandidate& k : c->candidates) {

@@ -125,7 +125,7 @@ void puppet_drag_frame(benchmark::State& state) {
       state.SkipWithError(session.error().c_str());
       return;
     }
-    const IkOptions& chosen = session->solver_choice().options;
+    const IkOptions& chosen = session->options.ik;  // the choice as the puppet applies it
     options.displacement_weight = chosen.displacement_weight;
     options.limit_weight = chosen.limit_weight;
     options.example_starts = chosen.example_starts;

@@ -11,16 +11,6 @@ namespace tangible {
 
 namespace {
 
-// Rotation vector of a unit quaternion (log map), radians.
-Eigen::Vector3d puppet_rotation_log(const Eigen::Quaterniond& q_in) {
-  Eigen::Quaterniond q = q_in;
-  if (q.w() < 0) q.coeffs() = -q.coeffs();
-  const Eigen::Vector3d v = q.vec();
-  const double s = v.norm();
-  if (s < 1e-12) return 2.0 * v;
-  return (2.0 * std::atan2(s, q.w()) / s) * v;
-}
-
 Eigen::Quaterniond puppet_rotation_exp(const Eigen::Vector3d& w) {
   const double a = w.norm();
   if (a < 1e-12) return Eigen::Quaterniond(1.0, 0.5 * w.x(), 0.5 * w.y(), 0.5 * w.z()).normalized();
@@ -202,7 +192,7 @@ void PuppetIk::joint_rates(const Pose& pose) {
         if (controlled_flag_[j]) continue;
         if (skeleton_->parents[j] < 0 && fill_.keep_roots) continue;  // roots keep the pose's rotation
         joint_rates_.block<3, 1>(3 * j, 3 * f + k) =
-            puppet_rotation_log(filled_[j].conjugate() * perturbed_filled_[j]) / h;
+            rotation_log(filled_[j].conjugate() * perturbed_filled_[j]) / h;
       }
     }
   }
@@ -225,7 +215,7 @@ double PuppetIk::regularisation(const Pose& p, std::span<const Eigen::Quaternion
   double r = 0.0;
   for (size_t f = 0; f < free_.size(); ++f) {
     const Eigen::Vector3d g =
-        puppet_rotation_log(reference[free_[f]].conjugate() * p.local[free_[f]].rotation);
+        rotation_log(reference[free_[f]].conjugate() * p.local[free_[f]].rotation);
     r += g.dot(metric_[f] * g);
   }
   return lambda * r;
@@ -402,7 +392,7 @@ IkResult PuppetIk::descend(Pose& pose, std::span<const Eigen::Quaterniond> refer
     if (!woodbury) normal_.noalias() = jacobian_.transpose() * jacobian_;
     for (int f = 0; f < F; ++f) {
       const Eigen::Vector3d g =
-          puppet_rotation_log(reference[free_[f]].conjugate() * pose.local[free_[f]].rotation);
+          rotation_log(reference[free_[f]].conjugate() * pose.local[free_[f]].rotation);
       gradient_.segment<3>(3 * f) += lambda * (metric_[f] * g);
       Eigen::Matrix3d block = lambda * metric_[f];
       if (wl > 0) {

@@ -5,21 +5,9 @@
 
 #include "core/device/joint_limits.h"
 #include "core/rig/forward_kinematics.h"
+#include "core/rig/transform.h"
 
 namespace tangible {
-
-namespace {
-
-Eigen::Vector3d puppet_limit_log(const Eigen::Quaterniond& q_in) {
-  Eigen::Quaterniond q = q_in;
-  if (q.w() < 0) q.coeffs() = -q.coeffs();
-  const Eigen::Vector3d v = q.vec();
-  const double s = v.norm();
-  if (s < 1e-12) return 2.0 * v;
-  return (2.0 * std::atan2(s, q.w()) / s) * v;
-}
-
-}  // namespace
 
 PuppetJointLimits puppet_joint_limits(const Skeleton& skeleton,
                                       std::span<const std::vector<Eigen::Quaterniond>> sample_rotations) {
@@ -61,7 +49,7 @@ PuppetJointLimits puppet_joint_limits(const Skeleton& skeleton,
 
 Eigen::Vector3d puppet_limit_coordinates(const PuppetJointLimits& limits, int joint,
                                          const Eigen::Quaterniond& r) {
-  return puppet_limit_log(limits.bind[joint].conjugate() * r);
+  return rotation_log(limits.bind[joint].conjugate() * r);
 }
 
 Eigen::Vector3d puppet_limit_excess(const PuppetJointLimits& limits, int joint, const Eigen::Quaterniond& r) {
@@ -105,7 +93,7 @@ Eigen::Vector3d puppet_stop_excess(const PuppetJointLimits& limits, int joint, c
   const PuppetDeviceStop& s = limits.stops[limits.stop[joint]];
   const Eigen::Quaterniond device = (s.pre.conjugate() * r * s.post.conjugate()).normalized();
   const Eigen::Quaterniond reachable = reachable_joint_rotation(device, s.type);
-  return s.post.conjugate() * puppet_limit_log(reachable.conjugate() * device);
+  return s.post.conjugate() * rotation_log(reachable.conjugate() * device);
 }
 
 double puppet_limit_violation(const PuppetJointLimits& limits, int joint, const Eigen::Quaterniond& r) {

@@ -35,6 +35,10 @@ Eigen::Quaterniond quat_align(const Eigen::Quaterniond& q, const Eigen::Quaterni
 // Exponential map: rotation by |w| radians about w / |w| (w in radians, any frame).
 Eigen::Matrix3d rotation_exp(const Eigen::Vector3d& w);
 
+// Logarithm map of a unit quaternion: the rotation vector (axis times angle, radians, in [0, pi] about the
+// shorter way: q and -q give the same vector), the inverse of rotation_exp.
+Eigen::Vector3d rotation_log(const Eigen::Quaterniond& q);
+
 // Skew-symmetric cross-product matrix [w]x, so that [w]x v = w x v.
 Eigen::Matrix3d skew(const Eigen::Vector3d& w);
 

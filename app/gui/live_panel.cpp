@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "app/gui/layout_check.h"
+#include "app/gui/live_calibration.h"
 #include "app/gui/live_takes.h"
 #include "app/gui/live_widgets.h"
 #include "app/gui/ui_script.h"
@@ -228,14 +229,21 @@ void draw_link_quality(const LivePanelState& s) {
                         : received >= 95.0 ? ImVec4(1, 0.8f, 0.3f, 1)
                                            : ImVec4(1, 0.4f, 0.3f, 1);
   ImGui::PushStyleColor(ImGuiCol_Text, colour);
-  ImGui::TextWrapped("Link: %.1f%% of messages received, longest silence %.0f ms", received,
-                     1000.0 * q.worst_silence);
+  // The decoder's figures (device gaps, not the window's own frame stalls): messages that arrived, samples
+  // recovered from the next message, samples lost for good, and the longest interval between two samples of
+  // one part.
+  ImGui::TextWrapped("Link: %.1f%% of messages received; %llu samples recovered, %llu lost; longest device gap "
+                     "%.0f ms",
+                     received, static_cast<unsigned long long>(q.samples_recovered),
+                     static_cast<unsigned long long>(q.samples_lost), 1000.0 * q.longest_device_gap);
   ImGui::PopStyleColor();
   item_tooltip(kLinkTip);
   publish_item_point("live.link");
   if (ScriptRegistry& r = script_registry(); r.active()) {
     r.publish("live.link_received", received);  // percent
     r.publish("live.link_lost", static_cast<double>(q.lost));
+    r.publish("live.samples_lost", static_cast<double>(q.samples_lost));
+    r.publish("live.device_gaps", static_cast<double>(q.device_gaps));
   }
 }
 
@@ -315,15 +323,7 @@ void draw_parts(LivePanelState& s, Workspace& ws) {
       ImGui::TextWrapped("%s", d.c_str());
     }
   }
-  ImGui::TextWrapped("Hold the device straight, then press Calibrate.");
-  if (ImGui::Button("Calibrate")) {
-    std::vector<SensorReading> readings;
-    for (const hw::PartState& p : st.parts)
-      if (p.attached && p.has_angles) readings.push_back({p.id, p.angles});
-    const Status c = calibrate_straight(ws.calibration, readings);
-    s.message =
-        c ? "calibrated " + std::to_string(readings.size()) + " joints (Save project keeps it)" : c.error();
-  }
+  draw_calibration(s, ws, st);
 }
 
 void draw_recording(LivePanelState& s, Workspace& ws) {

@@ -76,6 +76,9 @@ struct LivePanelState {
   char rename_buffer[128] = {};
   char export_path[512] = {};  // the field's text: the document's export_path
   std::string message;         // last action's outcome
+  // Calibrate far from straight: the readings and the question while the confirmation is open.
+  std::vector<SensorReading> calibrate_readings;
+  std::string calibrate_question;
 };
 
 void draw_live_panel(LivePanelState& state, Workspace& ws);

@@ -111,6 +111,12 @@ std::string live_tab_script(const fs::path& dir, const std::string& project, con
   d += "move @live.link\nwait 2\nexpect live.tooltip contains \"Good: above 99%\"\n";
   // The simulator's clean link loses nothing, though the window steps only the newest state each frame.
   d += "expect live.link_received >= 99\nexpect live.link_lost == 0\n";
+  // Issue 28: no gap warning on a clean simulated link (the decoder's device gaps, not the window's frame
+  // stalls), and Calibrate is unavailable with the simulator, saying why (a zero taken from its moving
+  // sample poses would bend every pose after it).
+  d += "expect live.device_gaps == 0\nexpect live.samples_lost == 0\n";
+  d += "expect widget \"Calibrate\" disabled\nexpect live.calibrate_enabled == false\n";
+  d += "expect live.calibrate_why contains \"simulator\"\n";
   d += "move @live.fill\nwait 2\nexpect live.tooltip contains \"under 1% is good\"\n";
   d += "move 900,400\nwait 2\n";
   // 21. No label cut off on the Live tab with the parts table (its headers included) at 1280x800.

@@ -81,12 +81,15 @@ void BM_LatencyInProcess(benchmark::State& state) {
   link.feed(warm.data(), warm.size(), 0.0);
   StatePublisher pub;
   uint16_t seq = 1000;
-  const uint16_t raw[4] = {1, 2, 3, 4};
+  tg_data_info data{};
+  for (int i = 0; i < 4; ++i) data.raw[i] = data.prev_raw[i] = static_cast<uint16_t>(i + 1);
+  data.prev_age_ms = 20;
   for (auto _ : state) {
     uint8_t m[TG_MSG_MAX], enc[TG_FRAME_MAX];
-    const size_t n = tg_build_data(m, 0x1234u, seq++, raw);
+    data.sample = seq;
+    const size_t n = tg_build_data(m, 0x1234u, seq++, &data);
     tg_fill_link(m, n, 0x99u, 0);
-    const size_t e = tg_cobs_encode(m, n, enc);
+    const size_t e = tg_wire_frame(m, n, enc);  // COBS, the parity, the delimiter (protocol version 2)
     const auto t0 = std::chrono::steady_clock::now();
     link.feed(enc, e, 1.0);
     link.tick(1.0);
@@ -115,15 +118,18 @@ void BM_LatencyPty(benchmark::State& state) {
   reader.start();
   while (!reader.status().connected) std::this_thread::sleep_for(std::chrono::milliseconds(1));
   uint16_t seq = 0;
-  const uint16_t raw[4] = {5, 6, 7, 8};
+  tg_data_info data{};
+  for (int i = 0; i < 4; ++i) data.raw[i] = data.prev_raw[i] = static_cast<uint16_t>(i + 5);
+  data.prev_age_ms = 20;
   uint8_t sink[4096];
   for (auto _ : state) {
     while (pty->read(sink, sizeof sink, 0).value() > 0) {
     }  // the reader's polls
     uint8_t m[TG_MSG_MAX], enc[TG_FRAME_MAX];
     const uint16_t want = seq++;
-    const size_t n = tg_build_data(m, 0x4242u, want, raw);
-    const size_t e = tg_cobs_encode(m, n, enc);
+    data.sample = want;
+    const size_t n = tg_build_data(m, 0x4242u, want, &data);
+    const size_t e = tg_wire_frame(m, n, enc);
     const auto t0 = std::chrono::steady_clock::now();
     if (!pty->write(enc, e)) state.SkipWithError("pty write");
     for (;;) {

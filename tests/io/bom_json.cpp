@@ -89,7 +89,7 @@ TEST_CASE("bom_json: invalid item files are rejected with the file and the field
   CHECK(missing.error() == "/nonexistent/bom.json: cannot open the bill-of-materials file");
 }
 
-TEST_CASE("bom: quantities per part, joint, splitter, outlet and device; pieces rounded up", "[bom][io]") {
+TEST_CASE("bom: quantities per part, joint, splitter, outlet and device, pieces rounded up", "[bom][io]") {
   Result<io::BomItems> items = io::parse_bom_items(std::string(kBomMinimal) + R"(
     {"item": "board", "part_number": "B1", "group": "boards", "unit": "pcs", "unit_price": 9, "per_part": 1},
     {"item": "diode", "part_number": "BAT43", "group": "link", "unit": "pcs", "unit_price": 0.06,

@@ -90,7 +90,7 @@ std::vector<Pose> distinct_random_walk(std::mt19937& rng, int count, int joints,
 
 }  // namespace
 
-TEST_CASE("DistinctPoses: an empty list has no duplicates; take empties it", "[sample_poses]") {
+TEST_CASE("DistinctPoses: an empty list has no duplicates, and take empties it", "[sample_poses]") {
   DistinctPoses set{DuplicateThresholds{}};
   CHECK_FALSE(set.has_near_duplicate(distinct_test_pose(3, 0)));
   CHECK_FALSE(set.has_near_duplicate(Pose{}));

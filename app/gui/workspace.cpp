@@ -10,6 +10,7 @@
 #include "core/rig/forward_kinematics.h"
 #include "core/rig/morphing.h"
 #include "io/calibration_json.h"
+#include "io/sample_pose_source.h"
 #include "io/gltf_import.h"
 #include "io/kit_json.h"
 #include "io/plan_json.h"
@@ -128,6 +129,12 @@ bool Workspace::open_character(const std::string& path, const std::vector<std::s
     load_error = loaded.error();
     return false;
   }
+  // A character without clips that is a humanoid (a VRM avatar, say) takes the built-in humanoid pose library
+  // as its sample poses, as the commands do (io/sample_pose_source.h), so that Reduce has poses to span; any
+  // other file keeps what it has (its own clips; nothing, for a non-humanoid without clips).
+  std::string poses_line;
+  if (loaded->clips.empty() && loaded->humanoid.is_humanoid())
+    if (auto applied = io::apply_sample_pose_source(*loaded, ""); applied) poses_line = applied->line;
   auto rig = std::make_shared<Rig>(std::move(loaded.value()));
   auto scene = render::CharacterScene::create(*rig);
   if (!scene) {
@@ -154,6 +161,7 @@ bool Workspace::open_character(const std::string& path, const std::vector<std::s
   frame_camera();
   recent.add(path);
   status_line = "opened " + fs::path(path).filename().string();
+  if (!poses_line.empty()) status_line += "; " + poses_line;
   // The character's document: its takes (with what a crashed session left in its journal), keys, undo
   // history and export path, in the folder of the file opened.
   doc_ = document_for(rig_, opened_from.empty() ? path : opened_from);

@@ -297,3 +297,18 @@ TEST_CASE("window scenarios: the corpus Fox", "[app][window][scenarios][corpus]"
   CHECK(fs::exists(fs::weakly_canonical(dir) / "Fox.tangible.json"));
   CHECK(fs::exists(fs::weakly_canonical(dir) / "Fox.plan.json"));
 }
+
+// Issue 26: a VRM avatar has no clips; the window gives it the built-in humanoid library as sample poses (and
+// says so in the status line), so Reduce designs its device. Before, Reduce had no sample poses to span.
+TEST_CASE("window scenarios: a clip-less VRM avatar reduces from the built-in humanoid library", "[app][window]") {
+  if (!scenario_have_xvfb()) {
+    TANGIBLE_SKIP("xvfb-run is not installed");
+  }
+  const fs::path dir = test::scratch_dir("window_vrm_library");
+  const fs::path vrm = test::source_dir() / "assets/dancer_vrm1.vrm";
+  std::string s = "timeout 150\nwait 3\n";
+  s += "expect window.status_line contains \"built-in humanoid library\"\n";
+  s += "click Tangible/steps/Reduce\nclick Tangible/steps/Reduce/Reduce\nwait_job 120\nwait 2\n";
+  s += "expect plan.ready == true\n";  // before: the status line had no such word and Reduce no sample poses
+  CHECK(run_scenarios(dir, "vrm_library", vrm, s) == 0);
+}

@@ -70,7 +70,7 @@ struct PartSample {
   uint64_t gaps = 0;  // intervals longer than 0.1 s between successive samples (device silences)
   // The part's samples just before the newest, oldest first (a few): step takes those newer than the
   // newest sample it took before, in order, each at its own time.
-  std::vector<EarlierSample> earlier;
+  std::vector<EarlierSample> earlier{};
 };
 
 // What the host knows about the device at one moment (the app fills it from hw::DeviceState).

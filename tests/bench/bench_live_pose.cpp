@@ -133,8 +133,11 @@ void live_session_recording(benchmark::State& state) {
     const auto& a = s.angles[(seq / 10) % s.angles.size()];
     for (size_t i = 0; i < s.plan.parts.size(); ++i)
       if (s.plan.parts[i].kind == PartKind::kJoint)
-        frame.samples.push_back({100u + static_cast<uint32_t>(i), seq, time,
-                                 {a[i].twist1 + 1e-3 * seq, a[i].bend_a, a[i].bend_b, a[i].twist2}});
+        frame.samples.push_back(
+            {.id = 100u + static_cast<uint32_t>(i),
+             .data_seq = seq,
+             .arrival = time,
+             .sensor_angles = {a[i].twist1 + 1e-3 * seq, a[i].bend_a, a[i].bend_b, a[i].twist2}});
   };
   fill(1, 0.0);
   live.step(frame, calibration);

@@ -223,8 +223,12 @@ struct DecodedLink {
       ++arrived;
     }
     if (last_arrived < 0) return s;
-    s = PartSample{id, static_cast<uint16_t>(last_arrived), last_arrived * period, {0.01 * last_arrived, 0, 0, 0},
-                   arrived, gap};
+    s = PartSample{.id = id,
+                   .data_seq = static_cast<uint16_t>(last_arrived),
+                   .arrival = last_arrived * period,
+                   .sensor_angles = {0.01 * last_arrived, 0, 0, 0},
+                   .messages = arrived,
+                   .lost = gap};
     return s;
   }
 };

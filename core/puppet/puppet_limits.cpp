@@ -9,6 +9,24 @@
 
 namespace tangible {
 
+namespace {
+
+// Limits that limit no joint yet, measured from the skeleton's bind rotations (every array sized).
+PuppetJointLimits unlimited_at_bind(const Skeleton& skeleton) {
+  PuppetJointLimits l;
+  const int J = skeleton.joint_count();
+  const Pose bind = bind_pose(skeleton);
+  l.limited.assign(J, 0);
+  l.low.assign(J, Eigen::Vector3d::Zero());
+  l.high.assign(J, Eigen::Vector3d::Zero());
+  l.margin.assign(J, 0.0);
+  l.bind.resize(J);
+  for (int j = 0; j < J; ++j) l.bind[j] = bind.local[j].rotation;
+  return l;
+}
+
+}  // namespace
+
 PuppetJointLimits puppet_joint_limits(const Skeleton& skeleton,
                                       std::span<const std::vector<Eigen::Quaterniond>> sample_rotations) {
   PuppetJointLimits l;
@@ -17,13 +35,7 @@ PuppetJointLimits puppet_joint_limits(const Skeleton& skeleton,
   if (S < 2) return l;
   for (const auto& s : sample_rotations)
     if (static_cast<int>(s.size()) != J) return l;
-  const Pose bind = bind_pose(skeleton);
-  l.limited.assign(J, 0);
-  l.low.assign(J, Eigen::Vector3d::Zero());
-  l.high.assign(J, Eigen::Vector3d::Zero());
-  l.margin.assign(J, 0.0);
-  l.bind.resize(J);
-  for (int j = 0; j < J; ++j) l.bind[j] = bind.local[j].rotation;
+  l = unlimited_at_bind(skeleton);
   std::vector<double> axis_values(S);
   for (int j = 0; j < J; ++j) {
     if (skeleton.parents[j] < 0) continue;  // roots are placed, not limited
@@ -69,15 +81,7 @@ void puppet_add_device_stops(PuppetJointLimits& limits, const Skeleton& skeleton
                              const JointType& type) {
   if (type.unrestricted()) return;
   const int J = skeleton.joint_count();
-  if (limits.empty()) {
-    const Pose bind = bind_pose(skeleton);
-    limits.limited.assign(J, 0);
-    limits.low.assign(J, Eigen::Vector3d::Zero());
-    limits.high.assign(J, Eigen::Vector3d::Zero());
-    limits.margin.assign(J, 0.0);
-    limits.bind.resize(J);
-    for (int j = 0; j < J; ++j) limits.bind[j] = bind.local[j].rotation;
-  }
+  if (limits.empty()) limits = unlimited_at_bind(skeleton);
   if (limits.stop.size() != static_cast<size_t>(J)) limits.stop.assign(J, -1);
   for (size_t d = 0; d < retarget.bones.size() && d < retarget.pre.size() && d < retarget.post.size(); ++d) {
     const int b = retarget.bones[d];

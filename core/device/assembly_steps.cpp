@@ -97,10 +97,11 @@ Result<AssemblyInstructions> assembly_steps(const Plan& plan, const Skeleton* sk
       std::string list;
       for (const auto& [name, value] : angles) {
         if (std::abs(value) <= options.rest_tolerance) continue;
-        list += (list.empty() ? "" : ", ") + std::string(name) + " " + degrees(value);
+        list += (list.empty() ? "" : ", ") + std::string(name) + " to " + degrees(value);
       }
       s.set_rest = !list.empty();
-      if (s.set_rest) s.rest_text = "Set " + s.label + " to its rest pose: " + list + " (other angles 0°).";
+      if (s.set_rest)
+        s.rest_text = "Set " + s.label + " to its rest pose: " + list + " (leave the other angles at 0°).";
     } else if (!s.bone.empty()) {
       s.text += " It branches at \"" + s.bone + "\".";
     }

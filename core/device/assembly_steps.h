@@ -29,7 +29,7 @@ struct AssemblyStep {
   std::string text;          // "Plug joint J3 into outlet 2 of splitter S1 (H)."
   bool set_rest = false;     // joints: the rest angles differ from zero by more than the tolerance
   JointAngles rest;          // joints: rest angles (radians)
-  std::string rest_text;     // "Set J3 to: bend A 35°, twist 2 -90°." ("" when !set_rest)
+  std::string rest_text;     // "Set J3 to its rest pose: bend A to 35°, ..." ("" when !set_rest)
 };
 
 struct BillLine {

@@ -79,7 +79,8 @@ TEST_CASE("assembly_steps names bones and the rest angles that matter", "[assemb
   CHECK(j4.bone == "bone5");
   CHECK(j4.text == "Plug joint J4 into outlet 1 of 5-way splitter S1. It drives the bone \"bone5\".");
   CHECK(j4.set_rest);
-  CHECK(j4.rest_text == "Set J4 to its rest pose: bend A 35°, twist 2 -90° (other angles 0°).");
+  CHECK(j4.rest_text ==
+        "Set J4 to its rest pose: bend A to 35°, twist 2 to -90° (leave the other angles at 0°).");
   CHECK(r->steps[5].label == "J5");
   CHECK_FALSE(r->steps[5].set_rest);
   CHECK(r->steps[5].rest_text.empty());

@@ -169,6 +169,21 @@ Result<Project> parse_project(const std::string& text, const std::string& where)
     if (!m) return Error{m.error()};
     p.morph_mapping = std::move(m.value());
   }
+  if (j.contains("sample_pose_source") && !j["sample_pose_source"].is_null()) {
+    const json& src = j["sample_pose_source"];
+    const std::string at = where + ": sample_pose_source";
+    if (!src.is_object() || !src.contains("kind") || !src["kind"].is_string())
+      return Error{at + ": expected {\"kind\": \"clips\"|\"library\"|\"file\", \"path\": ...}"};
+    p.sample_pose_kind = src["kind"].get<std::string>();
+    if (p.sample_pose_kind != "clips" && p.sample_pose_kind != "library" && p.sample_pose_kind != "file")
+      return Error{at + ": kind: expected \"clips\", \"library\" or \"file\", not \"" + p.sample_pose_kind +
+                   "\""};
+    if (p.sample_pose_kind == "file") {
+      if (!src.contains("path") || !src["path"].is_string() || src["path"].get<std::string>().empty())
+        return Error{at + ": path: expected the glTF file whose clips give the sample poses"};
+      p.sample_pose_path = src["path"].get<std::string>();
+    }
+  }
   if (j.contains("calibration")) {
     p.calibration_json = j["calibration"].dump();
     if (!j["calibration"].is_null())  // checked here, so that a bad one is named when the project opens
@@ -205,6 +220,10 @@ std::string project_to_json_text(const Project& p) {
                           {"greedy_ratio", c.greedy_ratio}});
   if (!p.morph_mapping.sources.empty() || !p.morph_mapping.rows.empty())
     j["morph_mapping"] = morph_mapping_to_json(p.morph_mapping, p.morph_channel_names);
+  if (!p.sample_pose_kind.empty()) {
+    j["sample_pose_source"] = {{"kind", p.sample_pose_kind}};
+    if (p.sample_pose_kind == "file") j["sample_pose_source"]["path"] = p.sample_pose_path;
+  }
   j["calibration"] = json::parse(p.calibration_json, nullptr, false);
   if (j["calibration"].is_discarded()) j["calibration"] = nullptr;
   j["takes"] = json::parse(p.takes_json, nullptr, false);

@@ -1,9 +1,11 @@
 // Inspect tab: the rig summary (the `tangible info` data), what the character shows (bind pose, a clip,
 // the sample poses one by one), and the clip list, where ticks choose the clips whose keyframes count as
-// sample poses. Also the timeline bar under the 3D view.
+// sample poses; where the sample poses come from (this file's clips, the built-in humanoid poses, another
+// file's clips: issue 26). Also the timeline bar under the 3D view.
 #include <cmath>
 #include <filesystem>
 
+#include <GLFW/glfw3.h>
 #include <imgui.h>
 
 #include "app/gui/layout_check.h"
@@ -47,11 +49,51 @@ void rig_summary(const Rig& rig) {
   }
 }
 
+// "Sample poses from: this file's clips / built-in humanoid poses / another file...": each choice an
+// undoable edit of the document (Ctrl+Z here as in the Pose tab), saved in the project; the line under it
+// says how many poses come from where.
+void sample_pose_choice(Workspace& ws, UiState& ui) {
+  const Rig& rig = ws.rig();
+  const SamplePoseKind now = ws.sample_poses.kind;
+  if (ImGui::RadioButton("this file's clips", now == SamplePoseKind::kClips))
+    ws.choose_sample_poses({SamplePoseKind::kClips, ""});
+  ImGui::BeginDisabled(!rig.humanoid.is_humanoid());
+  if (ImGui::RadioButton("built-in humanoid poses", now == SamplePoseKind::kLibrary))
+    ws.choose_sample_poses({SamplePoseKind::kLibrary, ""});
+  ImGui::EndDisabled();
+  if (!rig.humanoid.is_humanoid() && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+    ImGui::SetTooltip("The built-in poses are for humanoids; this character is not one.");
+  if (ImGui::RadioButton("another file...", now == SamplePoseKind::kFile)) {
+    const std::string start = now == SamplePoseKind::kFile ? ws.sample_poses.path : rig.source_path;
+    ui.poses_browser.open(std::filesystem::path(start).parent_path().string());
+  }
+  if (ui.poses_browser.draw("Sample poses from another file"))
+    ws.choose_sample_poses({SamplePoseKind::kFile, ui.poses_browser.picked()});
+  if (now == SamplePoseKind::kFile)
+    ImGui::TextWrapped("file: %s", std::filesystem::path(ws.sample_poses.path).filename().string().c_str());
+  ImGui::TextWrapped("%s", ws.sample_poses_line.c_str());
+  if (!ws.sample_poses_error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "%s", ws.sample_poses_error.c_str());
+  const ImGuiIO& io = ImGui::GetIO();
+  if (Document* doc = ws.doc(); doc && !io.WantTextInput && !ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId)) {
+    if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_Z, false))
+      ws.status_line = io.KeyShift ? doc->undo.redo() : doc->undo.undo();
+    if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_Y, false)) ws.status_line = doc->undo.redo();
+  }
+  if (ScriptRegistry& r = script_registry(); r.active()) {
+    r.publish("inspect.sample_poses_from", std::string(sample_pose_kind_name(ws.sample_poses.kind)));
+    r.publish("inspect.sample_poses_file", ws.sample_poses.path);
+    r.publish("inspect.sample_poses_line", ws.sample_poses_line);
+    r.publish("inspect.sample_poses_error", ws.sample_poses_error);
+    r.publish("inspect.sample_poses", static_cast<double>(rig.samples.size()));
+  }
+}
+
 }  // namespace
 
-void draw_inspect_tab(Workspace& ws, UiState&) {
+void draw_inspect_tab(Workspace& ws, UiState& ui) {
   const Rig& rig = ws.rig();
   if (ImGui::CollapsingHeader("Character", ImGuiTreeNodeFlags_DefaultOpen)) rig_summary(rig);
+  if (ImGui::CollapsingHeader("Sample poses from", ImGuiTreeNodeFlags_DefaultOpen)) sample_pose_choice(ws, ui);
 
   if (ImGui::CollapsingHeader("Show", ImGuiTreeNodeFlags_DefaultOpen)) {
     int source = static_cast<int>(ws.source);

@@ -17,6 +17,7 @@ namespace tangible::app {
 
 struct UiState {
   FileBrowser browser{{".glb", ".gltf", ".vrm", ".json"}};
+  FileBrowser poses_browser{{".glb", ".gltf", ".vrm"}};  // Inspect's "Sample poses from: another file..."
   float side_panel_width = 380.0f;  // UI points
   float timeline_height = 0.0f;     // set by draw_timeline, UI points
   bool show_skeleton = true;

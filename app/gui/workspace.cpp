@@ -10,7 +10,6 @@
 #include "core/rig/forward_kinematics.h"
 #include "core/rig/morphing.h"
 #include "io/calibration_json.h"
-#include "io/sample_pose_source.h"
 #include "io/gltf_import.h"
 #include "io/kit_json.h"
 #include "io/plan_json.h"
@@ -90,6 +89,39 @@ bool Workspace::open(const std::string& path) {
   return ok;
 }
 
+bool Workspace::apply_sample_poses(const SamplePoseChoice& choice) {
+  if (!rig_) return false;
+  auto line = apply_sample_pose_choice(*rig_, own_samples_, choice);
+  if (!line) {
+    sample_poses_error = line.error();
+    return false;
+  }
+  sample_poses = choice;
+  sample_poses_line = line.value();
+  sample_poses_error.clear();
+  sample_cursor = 0;
+  return true;
+}
+
+bool Workspace::choose_sample_poses(const SamplePoseChoice& choice) {
+  if (!rig_ || !doc_) return false;
+  if (job.running()) {
+    sample_poses_error = "a reduction is running: cancel it before changing the sample poses";
+    return false;
+  }
+  if (choice == sample_poses) return true;
+  const SamplePoseChoice before = sample_poses;
+  if (!apply_sample_poses(choice)) {
+    status_line = "sample poses not changed: " + sample_poses_error;
+    return false;
+  }
+  status_line = "sample poses: " + sample_poses_line;
+  // Undo and redo apply the choices again (another file is read again): false when it no longer applies.
+  doc_->undo.push({EditKind::kSamplePoses, [this, before] { return !job.running() && apply_sample_poses(before); },
+                   [this, choice] { return !job.running() && apply_sample_poses(choice); }});
+  return true;
+}
+
 void Workspace::clear_plan_state() {
   plan.reset();
   curve.clear();
@@ -129,12 +161,7 @@ bool Workspace::open_character(const std::string& path, const std::vector<std::s
     load_error = loaded.error();
     return false;
   }
-  // A character without clips that is a humanoid (a VRM avatar, say) takes the built-in humanoid pose library
-  // as its sample poses, as the commands do (io/sample_pose_source.h), so that Reduce has poses to span; any
-  // other file keeps what it has (its own clips; nothing, for a non-humanoid without clips).
-  std::string poses_line;
-  if (loaded->clips.empty() && loaded->humanoid.is_humanoid())
-    if (auto applied = io::apply_sample_pose_source(*loaded, ""); applied) poses_line = applied->line;
+  std::vector<SamplePose> own_samples = loaded->samples;
   auto rig = std::make_shared<Rig>(std::move(loaded.value()));
   auto scene = render::CharacterScene::create(*rig);
   if (!scene) {
@@ -148,6 +175,12 @@ bool Workspace::open_character(const std::string& path, const std::vector<std::s
   load_error.clear();
   clear_plan_state();
   blend_shapes.reset(rig_.get());
+  // A character without clips that is a humanoid (a VRM avatar, say) takes the built-in humanoid pose library
+  // as its sample poses, as the commands do (io/sample_pose_source.h), so that Reduce has poses to span; any
+  // other file keeps its own clips' (none, for a non-humanoid without clips: the line says what to do).
+  own_samples_ = std::move(own_samples);
+  sample_poses = default_sample_pose_choice(*rig_);
+  apply_sample_poses(sample_poses);
   clip_used.assign(rig_->clips.size(), 1);
   if (sample_clips && !sample_clips->empty())
     for (size_t c = 0; c < rig_->clips.size(); ++c)
@@ -161,7 +194,9 @@ bool Workspace::open_character(const std::string& path, const std::vector<std::s
   frame_camera();
   recent.add(path);
   status_line = "opened " + fs::path(path).filename().string();
-  if (!poses_line.empty()) status_line += "; " + poses_line;
+  if (rig_->clips.empty())
+    status_line += sample_poses.kind == SamplePoseKind::kLibrary ? "; no clips: " + sample_poses_line
+                                                                  : "; " + sample_poses_line;
   // The character's document: its takes (with what a crashed session left in its journal), keys, undo
   // history and export path, in the folder of the file opened.
   doc_ = document_for(rig_, opened_from.empty() ? path : opened_from);
@@ -183,6 +218,12 @@ bool Workspace::open_project(const std::string& path) {
   }
   recent.add(path);
   opened_project_ = path;
+  if (!project->sample_pose_kind.empty()) {
+    SamplePoseChoice choice;
+    choice.kind = sample_pose_kind_from_name(project->sample_pose_kind).value_or(SamplePoseKind::kClips);
+    if (choice.kind == SamplePoseKind::kFile) choice.path = io::resolve_project_path(path, project->sample_pose_path);
+    if (!apply_sample_poses(choice)) load_error = path + ": sample_pose_source: " + sample_poses_error;
+  }
   if (project->kit) {
     kit = *project->kit;
     kit_index = -1;
@@ -250,7 +291,9 @@ bool Workspace::start_reduction() {
   subset->samples.clear();
   for (int i : used_samples()) subset->samples.push_back(rig_->samples[i]);
   if (subset->samples.empty()) {
-    reduction_error = "no sample poses: tick at least one clip in Inspect";
+    reduction_error = rig_->samples.empty()
+                          ? "no sample poses: choose where they come from in Inspect (Sample poses from)"
+                          : "no sample poses: tick at least one clip in Inspect";
     return false;
   }
   reduction_error.clear();
@@ -397,6 +440,8 @@ bool Workspace::save_project() {
   project.kit_source = kit_index >= 0 ? shipped_kits[kit_index].name : "";
   for (size_t c = 0; c < rig_->clips.size(); ++c)
     if (clip_used[c]) project.sample_clips.push_back(rig_->clips[c].name);
+  project.sample_pose_kind = sample_pose_kind_name(sample_poses.kind);
+  if (sample_poses.kind == SamplePoseKind::kFile) project.sample_pose_path = stored_path(path, sample_poses.path);
   if (plan) {
     const std::string plan_file = plan_path_for(path);
     if (Status s = io::write_plan(*plan, *rig_, plan_file); !s) return fail(s.error());

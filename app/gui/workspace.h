@@ -13,6 +13,7 @@
 #include "app/gui/recent_files.h"
 #include "app/gui/reduction_job.h"
 #include "app/model/document.h"
+#include "app/model/sample_pose_choice.h"
 #include "core/device/calibration.h"
 #include "core/device/kit.h"
 #include "core/device/plan.h"
@@ -73,6 +74,17 @@ class Workspace {
   std::vector<uint8_t> clip_used;
   std::vector<int> used_samples() const;  // indices into Rig::samples whose clip is used
 
+  // Where the sample poses come from (issue 26: Inspect's "Sample poses from", saved in the project): the
+  // file's clips, the built-in humanoid library (the default for a humanoid without clips) or another
+  // file's clips. `sample_poses_line` says how many come from where; `sample_poses_error` why the last
+  // choice was refused ("" when it was not).
+  SamplePoseChoice sample_poses;
+  std::string sample_poses_line;
+  std::string sample_poses_error;
+  // Takes the poses of `choice`, as an edit of the document's undo history; false (the reason in
+  // sample_poses_error) keeps the poses there were. Refused while a reduction runs.
+  bool choose_sample_poses(const SamplePoseChoice& choice);
+
   // Kit.
   std::vector<ShippedKit> shipped_kits;  // assets/kits/*.json
   int kit_index = -1;                    // into shipped_kits; -1 once edited
@@ -132,6 +144,8 @@ class Workspace {
                       const std::string& opened_from = "");
   bool open_project(const std::string& path);
   void apply_plan_marks();
+  // Replaces the rig's sample poses by `choice`'s (no undo entry); false: sample_poses_error says why.
+  bool apply_sample_poses(const SamplePoseChoice& choice);
   // A pose the scene refused (sizes that do not fit) goes to the status line.
   void report_pose_problem(const Status& shown);
   // Forgets the plan and everything made from it (curve, errors, save state, project path): what opening
@@ -139,6 +153,7 @@ class Workspace {
   void clear_plan_state();
   std::string opened_project_;  // project file the workspace came from, "" for a bare character
   std::shared_ptr<Rig> rig_;
+  std::vector<SamplePose> own_samples_;  // the sample poses of the character's own clips, as imported
   std::unique_ptr<render::CharacterScene> scene_;
   std::unique_ptr<Document> doc_;
 };

@@ -172,3 +172,30 @@ TEST_CASE("a project keeps the blend-shape mapping (the window's Blend shapes ta
   // The targets' names are written beside the channels for whoever reads the file.
   CHECK(io::project_to_json_text(p).find("\"target\": \"mouth open\"") != std::string::npos);
 }
+
+TEST_CASE("a project keeps where the sample poses come from (Inspect's choice); old projects open without it",
+          "[io][project][humanoid]") {
+  const std::string head = R"({"format":"tangible-project","version":1,"character":"a.glb","sample_pose_source":)";
+  CHECK_THAT(io::parse_project(head + "3}", "p.json").error(), Catch::Contains("p.json: sample_pose_source"));
+  CHECK_THAT(io::parse_project(head + R"({"kind":"dance"}})", "p.json").error(),
+             Catch::Contains("kind") && Catch::Contains("dance"));
+  CHECK_THAT(io::parse_project(head + R"({"kind":"file"}})", "p.json").error(),
+             Catch::Contains("sample_pose_source: path"));
+  // A project written before the key: the default (nothing stored).
+  auto old = io::parse_project(R"({"format":"tangible-project","version":1,"character":"a.glb"})", "p.json");
+  REQUIRE(old.ok());
+  CHECK(old->sample_pose_kind.empty());
+  CHECK(io::project_to_json_text(*old).find("sample_pose_source") == std::string::npos);
+  for (const auto& [kind, path] : {std::pair<std::string, std::string>{"clips", ""}, {"library", ""},
+                                   {"file", "dancer.glb"}}) {
+    io::Project p;
+    p.character = "a.glb";
+    p.sample_pose_kind = kind;
+    p.sample_pose_path = path;
+    auto back = io::parse_project(io::project_to_json_text(p), "p.json");
+    INFO(kind << ": " << back.error());
+    REQUIRE(back.ok());
+    CHECK(back->sample_pose_kind == kind);
+    CHECK(back->sample_pose_path == path);
+  }
+}

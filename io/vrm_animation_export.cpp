@@ -8,7 +8,9 @@
 #include "core/rig/forward_kinematics.h"
 #include "io/gltf_builder.h"
 #include "io/gltf_write.h"
+#include "io/gltf_document.h"
 #include "io/keyframe_reduction.h"
+#include "io/vrm_expressions.h"
 #include "io/vrm_humanoid.h"
 
 namespace tangible::io {
@@ -31,6 +33,39 @@ void vrma_world(const Skeleton& s, const Pose& pose, std::vector<Eigen::Quaterni
     rotation[j] = t.rotation.normalized();
     position[j] = world[j].block<3, 1>(0, 3);
   }
+}
+
+// VRM 1.0's name of a VRM 0.x preset ("a" -> "aa", "joy" -> "happy"); other names unchanged.
+std::string vrm1_expression_name(const std::string& name) {
+  static const std::map<std::string, std::string> kVrm0 = {
+      {"a", "aa"},         {"i", "ih"},          {"u", "ou"},           {"e", "ee"},
+      {"o", "oh"},         {"joy", "happy"},     {"sorrow", "sad"},     {"fun", "relaxed"},
+      {"blink_l", "blinkLeft"}, {"blink_r", "blinkRight"}, {"lookup", "lookUp"}, {"lookdown", "lookDown"},
+      {"lookleft", "lookLeft"}, {"lookright", "lookRight"}};
+  const auto it = kVrm0.find(name);
+  return it == kVrm0.end() ? name : it->second;
+}
+
+// The expressions of the character's VRM file that are one blend shape each (a single bind: the ones the
+// mapping lists by name), as (name, preset, channel, bind weight); empty when the file has none or cannot
+// be read again.
+struct DrivenExpression {
+  std::string name;
+  bool preset = false;
+  int channel = -1;
+  float weight = 1.0f;
+};
+std::vector<DrivenExpression> single_bind_expressions(const Rig& rig) {
+  std::vector<DrivenExpression> out;
+  if (rig.source_path.empty() || rig.mesh.morph_channel_count() == 0) return out;
+  auto doc = load_gltf_document(rig.source_path);
+  if (!doc) return out;
+  auto expressions = read_vrm_expressions(doc->json, rig.mesh.morphs, doc->filename);
+  if (!expressions) return out;
+  for (const VrmExpression& e : *expressions)
+    if (e.channels.size() == 1 && e.channels[0].second > 0)
+      out.push_back({vrm1_expression_name(e.name), e.preset, e.channels[0].first, e.channels[0].second});
+  return out;
 }
 
 }  // namespace
@@ -121,6 +156,13 @@ Result<VrmAnimationExportReport> export_vrm_animation(const Rig& rig, const Take
   const size_t nk = times.size();
   std::vector<std::vector<Eigen::Quaterniond>> rotations(nb, std::vector<Eigen::Quaterniond>(nk));
   std::vector<Eigen::Vector3d> hips_translation(nk);
+  // Expressions the take drives: each single-bind expression's value (its blend shape's weight over the
+  // bind's weight, in [0, 1]) at every key; written when it leaves 0 at some key.
+  const bool has_weights = take.morph_count > 0 && take.morph_count == rig.mesh.morph_channel_count();
+  const std::vector<DrivenExpression> expressions =
+      has_weights ? single_bind_expressions(rig) : std::vector<DrivenExpression>{};
+  std::vector<std::vector<float>> expression_values(expressions.size(), std::vector<float>(nk, 0.0f));
+  std::vector<float> weights;
   const int hips = map.joint(HumanBone::kHips);
   Pose pose = rest;
   std::vector<Eigen::Quaterniond> local_rotations, world_rotation;
@@ -131,7 +173,10 @@ Result<VrmAnimationExportReport> export_vrm_animation(const Rig& rig, const Take
     root_translations.clear();
     for (int j = 0; j < joints; ++j) local_rotations.push_back(s.default_local[j].rotation);
     for (int r : roots) root_translations.push_back(s.default_local[r].translation);
-    sample_take(take, times[k], local_rotations, root_translations);
+    weights.assign(has_weights ? take.morph_count : 0, 0.0f);
+    sample_take(take, times[k], local_rotations, root_translations, has_weights ? &weights : nullptr);
+    for (size_t e = 0; e < expressions.size(); ++e)
+      expression_values[e][k] = std::clamp(weights[expressions[e].channel] / expressions[e].weight, 0.0f, 1.0f);
     for (int j = 0; j < joints; ++j) pose.local[j].rotation = local_rotations[j].normalized();
     for (size_t r = 0; r < roots.size() && r < root_translations.size(); ++r)
       pose.local[roots[r]].translation = root_translations[r];
@@ -219,6 +264,31 @@ Result<VrmAnimationExportReport> export_vrm_animation(const Rig& rig, const Take
     for (double c : {hips_translation[k].x(), hips_translation[k].y(), hips_translation[k].z()})
       values.push_back(static_cast<float>(c));
   add_channel(kept, std::move(values), 3, node_of_joint[hips], "translation");
+  // VRMC_vrm_animation expressions: a node per driven expression, its value as the node's translation.x
+  // (y and z 0), under expressions.preset or .custom by name.
+  json expression_map = json::object();
+  for (size_t e = 0; e < expressions.size(); ++e) {
+    const std::vector<float>& v = expression_values[e];
+    if (std::none_of(v.begin(), v.end(), [](float x) { return x > 1e-6f; })) continue;
+    const int node = static_cast<int>(doc["nodes"].size());
+    doc["nodes"].push_back({{"name", "expression " + expressions[e].name}});
+    doc["scenes"][0]["nodes"].push_back(node);
+    expression_map[expressions[e].preset ? "preset" : "custom"][expressions[e].name] = {{"node", node}};
+    std::vector<int> kept_e = all;
+    if (reduce)
+      kept_e = reduce_keys(
+          static_cast<int>(nk),
+          [&](int a, int b, int k) {
+            const double u = u_of(a, b, k);
+            return std::abs((1 - u) * v[a] + u * v[b] - v[k]) <= 1e-4;
+          },
+          kMaxSpan);
+    std::vector<float> xyz;
+    for (int k : kept_e) xyz.insert(xyz.end(), {v[k], 0.0f, 0.0f});
+    add_channel(kept_e, std::move(xyz), 3, node, "translation");
+    ++report.expressions;
+  }
+  if (!expression_map.empty()) doc["extensions"]["VRMC_vrm_animation"]["expressions"] = expression_map;
   doc["animations"] = json::array(
       {{{"name", take.name.empty() ? "take" : take.name}, {"samplers", samplers}, {"channels", channels}}});
   if (Status st = write_gltf(built, out_path); !st) return Error{st.error()};

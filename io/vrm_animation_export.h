@@ -2,7 +2,11 @@
 // specification/VRMC_vrm_animation-1.0): binary glTF holding only a node hierarchy of the character's human
 // bones, the root extension VRMC_vrm_animation {specVersion "1.0", humanoid.humanBones: bone -> node} and
 // one animation (the take): a rotation channel per human bone (eyes excepted, the spec gives them to
-// lookAt) and a translation channel on the hips.
+// lookAt) and a translation channel on the hips; and, when the take drives blend shapes, the VRM
+// expressions that are one blend shape each (read again from rig.source_path; a VRM 0.x preset under its
+// VRM 1.0 name: "a" -> "aa", "joy" -> "happy") whose value leaves 0: a node each under
+// VRMC_vrm_animation.expressions.{preset,custom}.NAME.node, the value (blend shape weight / bind weight,
+// clamped to [0, 1]) keyed as the node's translation.x, as the spec defines.
 //
 // The normalized humanoid space: every node of the file has the identity rotation at rest and sits at its
 // bone's rest position (relative to the nearest mapped ancestor bone), in VRM 1.0's frame (+Y up, the
@@ -33,7 +37,10 @@ struct VrmAnimationExportOptions {
 struct VrmAnimationExportReport {
   int bones = 0;                            // human bones written (nodes of the humanoid map)
   int keys = 0;                             // key times of the take (before reduction)
-  int channels = 0;                         // a rotation channel per bone and the hips' translation
+  int channels = 0;                         // a rotation channel per bone, the hips' translation and
+                                            // one translation channel per expression written
+  int expressions = 0;                      // expressions the take drives, written (VRMC_vrm_animation
+                                            // expressions: the value as its node's translation.x)
   long long keys_written = 0;               // channel keys written, all channels
   double max_rotation_error_degrees = 0.0;  // largest error reduction introduced (0 without reduction)
 };

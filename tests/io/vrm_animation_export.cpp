@@ -17,6 +17,7 @@
 #include "io/gltf_animation_export.h"
 #include "io/gltf_document.h"
 #include "io/gltf_import.h"
+#include "io/vrm_expressions.h"
 #include "io/vrm_humanoid.h"
 #include "test_support.h"
 
@@ -218,5 +219,74 @@ TEST_CASE("three-vrm plays our .vrma and our .vrm take with the bone rotations w
         "keys, "
         "0.1 deg) %.4f deg, .vrm clip worst %.4f deg\n",
         name, worst_vrma, rep->keys_written, rep->keys * rep->channels, worst_reduced, worst_clip);
+  }
+}
+
+TEST_CASE("a take that drives an expression's blend shape writes it into the .vrma; three-vrm plays it back",
+          "[io][vrm][three-vrm][validator]") {
+  for (const char* name : {"dancer_vrm1", "dancer_vrm0"}) {
+    INFO(name);
+    auto rig = io::import_gltf(vrm_asset(name).string());
+    REQUIRE(rig);
+    // The blend shape that is the whole of the expression "aa" (VRM 0.x: the preset "a").
+    auto expressions = io::read_vrm_expressions(vrm_json_of(vrm_asset(name)), rig->mesh.morphs, name);
+    REQUIRE(expressions);
+    int aa = -1;
+    for (const io::VrmExpression& e : *expressions)
+      if ((e.name == "aa" || e.name == "a") && e.channels.size() == 1) aa = e.channels[0].first;
+    REQUIRE(aa >= 0);
+    Take take = vrm_swing_take(rig->skeleton);
+    const auto dir = test::scratch_dir(std::string("vrma_expressions_") + name);
+    // Without weights: no expressions (the existing bone channels only).
+    auto plain = io::export_vrm_animation(*rig, take, (dir / "plain.vrma").string());
+    REQUIRE(plain);
+    CHECK(plain->expressions == 0);
+    CHECK_FALSE(vrm_json_of(dir / "plain.vrma")["extensions"]["VRMC_vrm_animation"].contains("expressions"));
+    // "aa" opens and closes; "happy" stays 0 (not driven: not written).
+    take.morph_count = rig->mesh.morph_channel_count();
+    for (TakeKey& key : take.keys) {
+      key.weights.assign(take.morph_count, 0.0f);
+      key.weights[aa] = static_cast<float>(0.5 - 0.5 * std::cos(3.0 * key.time));
+    }
+    const auto out = dir / "take.vrma";
+    auto rep = io::export_vrm_animation(*rig, take, out.string());
+    REQUIRE(rep);
+    CHECK(rep->expressions == 1);
+    CHECK(rep->channels == 24);  // 22 rotations, the hips' translation, aa
+    const json doc = vrm_json_of(out);
+    const json& ext = doc["extensions"]["VRMC_vrm_animation"];
+    REQUIRE(ext.contains("expressions"));
+    CHECK(ext["expressions"]["preset"].size() == 1);
+    REQUIRE(ext["expressions"]["preset"].contains("aa"));
+    const int node = ext["expressions"]["preset"]["aa"]["node"];
+    int on_node = 0;
+    for (const json& c : doc["animations"][0]["channels"])
+      on_node += c["target"]["node"] == node && c["target"]["path"] == "translation";
+    CHECK(on_node == 1);
+    test::check_gltf_validator_clean(out);
+
+    if (std::system("node --version > /dev/null 2>&1") != 0 || !have_three_vrm()) continue;  // checked above
+    REQUIRE(io::export_gltf_with_takes(*rig, {take}, (dir / "take.vrm").string()));
+    int status = -1;
+    const std::string output =
+        run_capture("node '" + (test::source_dir() / "tests/vrm/vrm_pose.mjs").string() + "' '" +
+                        (dir / "take.vrm").string() + "' '" + out.string() + "' 0.35 1.0 1.725",
+                    &status);
+    INFO(output);
+    REQUIRE(status == 0);
+    const json result = json::parse(output);
+    double worst = 0;
+    for (size_t k = 0; k < 3; ++k) {
+      const double t = result["times"][k];
+      std::vector<Eigen::Quaterniond> r;
+      std::vector<Eigen::Vector3d> roots;
+      std::vector<float> weights(take.morph_count, 0.0f);
+      sample_take(take, t, r, roots, &weights);
+      REQUIRE(result["expressions"][k].contains("aa"));
+      worst = std::max(worst, std::abs(double(result["expressions"][k]["aa"]) - weights[aa]));
+      CHECK(double(result["expressions"][k]["happy"]) == 0.0);
+    }
+    CHECK(worst < 1e-4);
+    std::printf("%s: three-vrm's aa vs ours at 3 times: worst %.2e\n", name, worst);
   }
 }

@@ -3,7 +3,7 @@
 // Animation on the model (createVRMAnimationClip -> AnimationMixer on the normalized bones -> the humanoid's
 // update onto the raw bones) and, separately, MODEL.vrm's own first glTF animation on its raw nodes (plain
 // GLTFLoader). Prints JSON: {"times": [...], "vrma": [{bone: [x,y,z,w] raw local rotation}], "clip": [...],
-// "meta_version": "0"|"1"}. Exit 1 with a message on stderr when a file does not load.
+// "expressions": [{name: value 0..1 the VRM Animation gives it}], "meta_version": "0"|"1"}. Exit 1 with a message on stderr when a file does not load.
 import fs from 'node:fs';
 
 globalThis.self = globalThis;  // three's GLTFLoader looks for `self` (platform notes)
@@ -39,7 +39,8 @@ try {
   const plainMixer = new THREE.AnimationMixer(plain.scene);
   if (plain.animations.length) plainMixer.clipAction(plain.animations[0]).play();
 
-  const out = { times, meta_version: vrm.meta.metaVersion, bones, vrma: [], clip: [] };
+  const out = { times, meta_version: vrm.meta.metaVersion, bones, vrma: [], clip: [], expressions: [] };
+  const expressionNames = vrm.expressionManager ? Object.keys(vrm.expressionManager.expressionMap) : [];
   for (const t of times) {
     mixer.setTime(t);
     vrm.humanoid.update();
@@ -51,6 +52,9 @@ try {
       const node = plain.scene.getObjectByName(raw.name);
       if (node) c[b] = node.quaternion.toArray();
     }
+    const e = {};
+    for (const name of expressionNames) e[name] = vrm.expressionManager.getValue(name);
+    out.expressions.push(e);
     out.vrma.push(a);
     out.clip.push(c);
   }

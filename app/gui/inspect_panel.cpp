@@ -11,6 +11,7 @@
 #include "app/gui/layout_check.h"
 #include "app/gui/panels.h"
 #include "app/gui/ui_script.h"
+#include "core/humanoid/pose_library.h"
 
 namespace tangible::app {
 
@@ -47,6 +48,17 @@ void rig_summary(const Rig& rig) {
     layout_check_table("Inspect/summary");
     ImGui::EndTable();
   }
+}
+
+// What a sample pose not from the character's own clips is: the library pose's name, else the file it came
+// from (io/sample_pose_source.h numbers such poses: clip = -1, time = their index).
+std::string sample_pose_label(const Workspace& ws, const SamplePose& sp) {
+  const int index = static_cast<int>(sp.time);
+  if (ws.sample_poses.kind == SamplePoseKind::kLibrary && index >= 0 && index < library_pose_count())
+    return std::string(library_pose_name(index)) + " (built-in)";
+  if (ws.sample_poses.kind == SamplePoseKind::kFile)
+    return "from " + std::filesystem::path(ws.sample_poses.path).filename().string();
+  return "a pose without a clip";
 }
 
 // "Sample poses from: this file's clips / built-in humanoid poses / another file...": each choice an
@@ -117,13 +129,15 @@ void draw_inspect_tab(Workspace& ws, UiState& ui) {
         int shown = ws.sample_cursor + 1;
         if (ImGui::SliderInt("##sample", &shown, 1, n, "pose %d")) ws.sample_cursor = shown - 1;
         const SamplePose& sp = rig.samples[used[std::clamp(ws.sample_cursor, 0, n - 1)]];
-        const std::string clip = sp.clip >= 0 && sp.clip < static_cast<int>(rig.clips.size()) ? rig.clips[sp.clip].name : "?";
-        ImGui::TextWrapped("%d of %d: %s at %.2f s", ws.sample_cursor + 1, n, clip.c_str(), sp.time);
+        if (sp.clip >= 0 && sp.clip < static_cast<int>(rig.clips.size()))
+          ImGui::TextWrapped("%d of %d: %s at %.2f s", ws.sample_cursor + 1, n, rig.clips[sp.clip].name.c_str(), sp.time);
+        else  // from the library (its pose's name) or another file's clips (numbered: clip = -1, time = index)
+          ImGui::TextWrapped("%d of %d: %s", ws.sample_cursor + 1, n, sample_pose_label(ws, sp).c_str());
       }
     }
   }
 
-  if (ImGui::CollapsingHeader("Clips", ImGuiTreeNodeFlags_DefaultOpen)) {
+  if (!rig.clips.empty() && ImGui::CollapsingHeader("Clips", ImGuiTreeNodeFlags_DefaultOpen)) {
     ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
     ImGui::TextWrapped("Ticked clips give the sample poses the reduction uses. Click a name to play it.");
     ImGui::PopStyleColor();

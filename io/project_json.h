@@ -15,11 +15,12 @@
 //                 "channel": 2, "target": "smile",     // morph channel of the character; "target" is its
 //                                                      // name, written for the reader and not read back
 //                 "angle_zero": 0.0, "angle_one": 0.785398}]},  // radians (weight 0 / weight 1)
-//     "sample_pose_source": {"kind": "file", "path": "dancer.glb"},  // where the sample poses come from
-//                                           // (issue 26): "clips" (the file's own), "library" (the built-in
-//                                           // humanoid poses) or "file" (another glTF's clips; "path" relative
-//                                           // like "character"); absent = the default (the clips, or the
-//                                           // library for a humanoid without clips)
+//     "sample_pose_source": {"kind": "file", "path": "dancer.glb"},
+//                                           // where the sample poses come from (issue 26): "clips" (the
+//                                           // file's own), "library" (the built-in humanoid poses) or "file"
+//                                           // (another glTF's clips; "path" relative like "character");
+//                                           // absent = the default (the clips, or the library for a
+//                                           // humanoid without clips)
 //     "calibration": null,                  // the device calibration (io/calibration_json.h), null = none;
 //                                           // checked on reading, typed access: io/project_calibration.h
 //     "takes": [] }                         // filled in by the live-mode features; kept verbatim

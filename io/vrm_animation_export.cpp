@@ -7,8 +7,8 @@
 
 #include "core/rig/forward_kinematics.h"
 #include "io/gltf_builder.h"
-#include "io/gltf_write.h"
 #include "io/gltf_document.h"
+#include "io/gltf_write.h"
 #include "io/keyframe_reduction.h"
 #include "io/vrm_expressions.h"
 #include "io/vrm_humanoid.h"
@@ -37,11 +37,20 @@ void vrma_world(const Skeleton& s, const Pose& pose, std::vector<Eigen::Quaterni
 
 // VRM 1.0's name of a VRM 0.x preset ("a" -> "aa", "joy" -> "happy"); other names unchanged.
 std::string vrm1_expression_name(const std::string& name) {
-  static const std::map<std::string, std::string> kVrm0 = {
-      {"a", "aa"},         {"i", "ih"},          {"u", "ou"},           {"e", "ee"},
-      {"o", "oh"},         {"joy", "happy"},     {"sorrow", "sad"},     {"fun", "relaxed"},
-      {"blink_l", "blinkLeft"}, {"blink_r", "blinkRight"}, {"lookup", "lookUp"}, {"lookdown", "lookDown"},
-      {"lookleft", "lookLeft"}, {"lookright", "lookRight"}};
+  static const std::map<std::string, std::string> kVrm0 = {{"a", "aa"},
+                                                           {"i", "ih"},
+                                                           {"u", "ou"},
+                                                           {"e", "ee"},
+                                                           {"o", "oh"},
+                                                           {"joy", "happy"},
+                                                           {"sorrow", "sad"},
+                                                           {"fun", "relaxed"},
+                                                           {"blink_l", "blinkLeft"},
+                                                           {"blink_r", "blinkRight"},
+                                                           {"lookup", "lookUp"},
+                                                           {"lookdown", "lookDown"},
+                                                           {"lookleft", "lookLeft"},
+                                                           {"lookright", "lookRight"}};
   const auto it = kVrm0.find(name);
   return it == kVrm0.end() ? name : it->second;
 }
@@ -176,7 +185,8 @@ Result<VrmAnimationExportReport> export_vrm_animation(const Rig& rig, const Take
     weights.assign(has_weights ? take.morph_count : 0, 0.0f);
     sample_take(take, times[k], local_rotations, root_translations, has_weights ? &weights : nullptr);
     for (size_t e = 0; e < expressions.size(); ++e)
-      expression_values[e][k] = std::clamp(weights[expressions[e].channel] / expressions[e].weight, 0.0f, 1.0f);
+      expression_values[e][k] =
+          std::clamp(weights[expressions[e].channel] / expressions[e].weight, 0.0f, 1.0f);
     for (int j = 0; j < joints; ++j) pose.local[j].rotation = local_rotations[j].normalized();
     for (size_t r = 0; r < roots.size() && r < root_translations.size(); ++r)
       pose.local[roots[r]].translation = root_translations[r];

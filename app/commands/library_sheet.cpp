@@ -32,8 +32,8 @@ namespace {
 struct SheetOptions {
   std::vector<std::string> rigs;
   std::string out, cell = "112x150";
-  int columns = 5;   // pose blocks per row
-  int samples = 4;   // multisampling
+  int columns = 5;  // pose blocks per row
+  int samples = 4;  // multisampling
 };
 
 constexpr int kLabelHeight = 30;   // pixels above each block: the pose's name
@@ -58,7 +58,8 @@ Result<render::Image> label_strip(const std::string& font, const std::string& te
 
 void blit(render::Image& into, const render::Image& from, int x0, int y0) {
   for (int y = 0; y < from.height && y0 + y < into.height; ++y)
-    std::copy_n(&from.rgba[4 * static_cast<size_t>(y) * from.width], 4 * std::min(from.width, into.width - x0),
+    std::copy_n(&from.rgba[4 * static_cast<size_t>(y) * from.width],
+                4 * std::min(from.width, into.width - x0),
                 &into.rgba[4 * (static_cast<size_t>(y0 + y) * into.width + x0)]);
 }
 
@@ -69,14 +70,15 @@ int run_sheet(const SheetOptions& o) {
     return fail_sheet("--cell " + o.cell + ": expected WIDTHxHEIGHT of at least 16x16, e.g. 112x150");
   if (o.columns < 1) return fail_sheet("--columns " + std::to_string(o.columns) + ": expected at least 1");
   const std::string font = ui_font_file();
-  if (font.empty()) return fail_sheet("no TrueType font installed for the labels (fonts-dejavu-core, or $TANGIBLE_FONT)");
+  if (font.empty())
+    return fail_sheet("no TrueType font installed for the labels (fonts-dejavu-core, or $TANGIBLE_FONT)");
   std::vector<Rig> rigs;
   for (const std::string& path : o.rigs) {
     auto rig = io::import_gltf(path);
     if (!rig) return fail_sheet(rig.error());
     if (!rig->humanoid.is_humanoid())
-      return fail_sheet(path + " is not a humanoid (the library's poses are for humanoids; `tangible info " + path +
-                        "` says what is missing)");
+      return fail_sheet(path + " is not a humanoid (the library's poses are for humanoids; `tangible info " +
+                        path + "` says what is missing)");
     rigs.push_back(std::move(rig.value()));
   }
   auto context = render::OffscreenContext::create();
@@ -92,8 +94,9 @@ int run_sheet(const SheetOptions& o) {
   std::string names;
   for (const std::string& path : o.rigs)
     names += (names.empty() ? "" : ", ") + std::filesystem::path(path).stem().string();
-  auto header = label_strip(font, std::to_string(poses) + " built-in humanoid poses on " + names +
-                                      " (left to right in each block)", width, kHeaderHeight);
+  auto header = label_strip(
+      font, std::to_string(poses) + " built-in humanoid poses on " + names + " (left to right in each block)",
+      width, kHeaderHeight);
   if (!header) return fail_sheet(header.error());
   blit(sheet, *header, 0, 0);
   const auto block_origin = [&](int k) {
@@ -140,7 +143,8 @@ int run_sheet(const SheetOptions& o) {
         hi = p.colwise().maxCoeff().transpose();
       }
       const Eigen::Vector3d mid = 0.5 * (lo + hi);
-      const Eigen::Vector3d half = 0.525 * (hi - lo) + Eigen::Vector3d::Constant(1e-3 * bind_diagonal(rig.skeleton));
+      const Eigen::Vector3d half =
+          0.525 * (hi - lo) + Eigen::Vector3d::Constant(1e-3 * bind_diagonal(rig.skeleton));
       render::OrbitCamera camera;
       camera.yaw = 0.5f;
       camera.pitch = 0.2f;
@@ -155,13 +159,15 @@ int run_sheet(const SheetOptions& o) {
     }
   }
   if (Status s = render::write_png(o.out, sheet); !s) return fail_sheet(s.error());
-  std::fprintf(stderr, "tangible library-sheet: wrote %s (%dx%d: %d poses x %d characters, cells %dx%d, %s)\n",
+  std::fprintf(stderr,
+               "tangible library-sheet: wrote %s (%dx%d: %d poses x %d characters, cells %dx%d, %s)\n",
                o.out.c_str(), width, height, poses, r_count, cw, ch, (*context)->description().c_str());
   return 0;
 }
 
 const RegisterCommand register_library_sheet{
-    {"library-sheet", "Draw the built-in humanoid poses on one or more humanoids into one PNG (a contact sheet)",
+    {"library-sheet",
+     "Draw the built-in humanoid poses on one or more humanoids into one PNG (a contact sheet)",
      [](CLI::App& cmd) -> Runner {
        auto o = std::make_shared<SheetOptions>();
        cmd.add_option("rigs", o->rigs, "Humanoid characters (.glb, .gltf, .vrm), one cell each per pose")

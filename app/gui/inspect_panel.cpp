@@ -2,11 +2,11 @@
 // the sample poses one by one), and the clip list, where ticks choose the clips whose keyframes count as
 // sample poses; where the sample poses come from (this file's clips, the built-in humanoid poses, another
 // file's clips: issue 26). Also the timeline bar under the 3D view.
-#include <cmath>
-#include <filesystem>
-
 #include <GLFW/glfw3.h>
 #include <imgui.h>
+
+#include <cmath>
+#include <filesystem>
 
 #include "app/gui/layout_check.h"
 #include "app/gui/panels.h"
@@ -84,9 +84,11 @@ void sample_pose_choice(Workspace& ws, UiState& ui) {
   if (now == SamplePoseKind::kFile)
     ImGui::TextWrapped("file: %s", std::filesystem::path(ws.sample_poses.path).filename().string().c_str());
   ImGui::TextWrapped("%s", ws.sample_poses_line.c_str());
-  if (!ws.sample_poses_error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "%s", ws.sample_poses_error.c_str());
+  if (!ws.sample_poses_error.empty())
+    ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "%s", ws.sample_poses_error.c_str());
   const ImGuiIO& io = ImGui::GetIO();
-  if (Document* doc = ws.doc(); doc && !io.WantTextInput && !ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId)) {
+  if (Document* doc = ws.doc();
+      doc && !io.WantTextInput && !ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId)) {
     if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_Z, false))
       ws.status_line = io.KeyShift ? doc->undo.redo() : doc->undo.undo();
     if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_Y, false)) ws.status_line = doc->undo.redo();
@@ -105,7 +107,8 @@ void sample_pose_choice(Workspace& ws, UiState& ui) {
 void draw_inspect_tab(Workspace& ws, UiState& ui) {
   const Rig& rig = ws.rig();
   if (ImGui::CollapsingHeader("Character", ImGuiTreeNodeFlags_DefaultOpen)) rig_summary(rig);
-  if (ImGui::CollapsingHeader("Sample poses from", ImGuiTreeNodeFlags_DefaultOpen)) sample_pose_choice(ws, ui);
+  if (ImGui::CollapsingHeader("Sample poses from", ImGuiTreeNodeFlags_DefaultOpen))
+    sample_pose_choice(ws, ui);
 
   if (ImGui::CollapsingHeader("Show", ImGuiTreeNodeFlags_DefaultOpen)) {
     int source = static_cast<int>(ws.source);
@@ -130,8 +133,10 @@ void draw_inspect_tab(Workspace& ws, UiState& ui) {
         if (ImGui::SliderInt("##sample", &shown, 1, n, "pose %d")) ws.sample_cursor = shown - 1;
         const SamplePose& sp = rig.samples[used[std::clamp(ws.sample_cursor, 0, n - 1)]];
         if (sp.clip >= 0 && sp.clip < static_cast<int>(rig.clips.size()))
-          ImGui::TextWrapped("%d of %d: %s at %.2f s", ws.sample_cursor + 1, n, rig.clips[sp.clip].name.c_str(), sp.time);
-        else  // from the library (its pose's name) or another file's clips (numbered: clip = -1, time = index)
+          ImGui::TextWrapped("%d of %d: %s at %.2f s", ws.sample_cursor + 1, n,
+                             rig.clips[sp.clip].name.c_str(), sp.time);
+        else  // from the library (its pose's name) or another file's clips (numbered: clip = -1, time =
+              // index)
           ImGui::TextWrapped("%d of %d: %s", ws.sample_cursor + 1, n, sample_pose_label(ws, sp).c_str());
       }
     }

@@ -117,7 +117,8 @@ bool Workspace::choose_sample_poses(const SamplePoseChoice& choice) {
   }
   status_line = "sample poses: " + sample_poses_line;
   // Undo and redo apply the choices again (another file is read again): false when it no longer applies.
-  doc_->undo.push({EditKind::kSamplePoses, [this, before] { return !job.running() && apply_sample_poses(before); },
+  doc_->undo.push({EditKind::kSamplePoses,
+                   [this, before] { return !job.running() && apply_sample_poses(before); },
                    [this, choice] { return !job.running() && apply_sample_poses(choice); }});
   return true;
 }
@@ -196,7 +197,7 @@ bool Workspace::open_character(const std::string& path, const std::vector<std::s
   status_line = "opened " + fs::path(path).filename().string();
   if (rig_->clips.empty())
     status_line += sample_poses.kind == SamplePoseKind::kLibrary ? "; no clips: " + sample_poses_line
-                                                                  : "; " + sample_poses_line;
+                                                                 : "; " + sample_poses_line;
   // The character's document: its takes (with what a crashed session left in its journal), keys, undo
   // history and export path, in the folder of the file opened.
   doc_ = document_for(rig_, opened_from.empty() ? path : opened_from);
@@ -221,7 +222,8 @@ bool Workspace::open_project(const std::string& path) {
   if (!project->sample_pose_kind.empty()) {
     SamplePoseChoice choice;
     choice.kind = sample_pose_kind_from_name(project->sample_pose_kind).value_or(SamplePoseKind::kClips);
-    if (choice.kind == SamplePoseKind::kFile) choice.path = io::resolve_project_path(path, project->sample_pose_path);
+    if (choice.kind == SamplePoseKind::kFile)
+      choice.path = io::resolve_project_path(path, project->sample_pose_path);
     if (!apply_sample_poses(choice)) load_error = path + ": sample_pose_source: " + sample_poses_error;
   }
   if (project->kit) {
@@ -441,7 +443,8 @@ bool Workspace::save_project() {
   for (size_t c = 0; c < rig_->clips.size(); ++c)
     if (clip_used[c]) project.sample_clips.push_back(rig_->clips[c].name);
   project.sample_pose_kind = sample_pose_kind_name(sample_poses.kind);
-  if (sample_poses.kind == SamplePoseKind::kFile) project.sample_pose_path = stored_path(path, sample_poses.path);
+  if (sample_poses.kind == SamplePoseKind::kFile)
+    project.sample_pose_path = stored_path(path, sample_poses.path);
   if (plan) {
     const std::string plan_file = plan_path_for(path);
     if (Status s = io::write_plan(*plan, *rig_, plan_file); !s) return fail(s.error());

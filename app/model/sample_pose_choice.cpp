@@ -41,7 +41,8 @@ Result<std::string> apply_sample_pose_choice(Rig& rig, const std::vector<SampleP
   if (choice.kind == SamplePoseKind::kFile && choice.path.empty())
     return Error{"another file's clips: no file chosen"};
   std::vector<SamplePose> before = rig.samples;
-  auto applied = io::apply_sample_pose_source(rig, choice.kind == SamplePoseKind::kLibrary ? "library" : choice.path);
+  auto applied =
+      io::apply_sample_pose_source(rig, choice.kind == SamplePoseKind::kLibrary ? "library" : choice.path);
   if (!applied) {
     rig.samples = std::move(before);
     return Error{applied.error()};

@@ -16,7 +16,8 @@ using namespace tangible;
 TEST_CASE("library-sheet refuses a character that is not a humanoid and a bad cell size", "[app][humanoid]") {
   const fs::path dir = test::scratch_dir("library_sheet_refuse");
   const std::string out = test::quote(dir / "sheet.png");
-  auto r = test::run_tangible("library-sheet " + test::quote(test::source_dir() / "assets/scorpion.glb") + " -o " + out);
+  auto r = test::run_tangible("library-sheet " + test::quote(test::source_dir() / "assets/scorpion.glb") +
+                              " -o " + out);
   CHECK(r.status != 0);
   CHECK_THAT(r.output, Catch::Contains("scorpion.glb is not a humanoid"));
   r = test::run_tangible("library-sheet " + test::quote(test::source_dir() / "assets/dancer_vrm1.vrm") +
@@ -26,12 +27,14 @@ TEST_CASE("library-sheet refuses a character that is not a humanoid and a bad ce
   CHECK_FALSE(fs::exists(dir / "sheet.png"));
 }
 
-TEST_CASE("library-sheet draws every library pose on a humanoid in a labelled grid", "[app][humanoid][render]") {
+TEST_CASE("library-sheet draws every library pose on a humanoid in a labelled grid",
+          "[app][humanoid][render]") {
   const fs::path dir = test::scratch_dir("library_sheet");
   const fs::path out = dir / "sheet.png";
   const int cw = 64, ch = 80, columns = 13;
-  const auto r = test::run_tangible("library-sheet " + test::quote(test::source_dir() / "assets/dancer_vrm1.vrm") +
-                                    " --cell 64x80 --columns 13 --samples 1 -o " + test::quote(out));
+  const auto r =
+      test::run_tangible("library-sheet " + test::quote(test::source_dir() / "assets/dancer_vrm1.vrm") +
+                         " --cell 64x80 --columns 13 --samples 1 -o " + test::quote(out));
   INFO(r.output);
   REQUIRE(r.status == 0);
   auto image = render::read_png(out.string());
@@ -44,7 +47,9 @@ TEST_CASE("library-sheet draws every library pose on a humanoid in a labelled gr
   int empty_cells = 0, blank_labels = 0;
   for (int k = 0; k < poses; ++k) {
     const int x0 = (k % columns) * (cw + 8), y0 = 36 + (k / columns) * (30 + ch + 8);
-    const auto pixel = [&](int x, int y) { return &image->rgba[4 * (static_cast<size_t>(y) * image->width + x)]; };
+    const auto pixel = [&](int x, int y) {
+      return &image->rgba[4 * (static_cast<size_t>(y) * image->width + x)];
+    };
     // Cell: pixels far from its top-left pixel (the background there).
     const uint8_t* bg = pixel(x0, y0 + 30);
     int figure = 0, ink = 0;

@@ -1,7 +1,6 @@
 // Where the sample poses come from (app/model/sample_pose_choice.h, Inspect's "Sample poses from"): refused
 // choices first (they keep the poses there were), then each source's poses and line.
 #include "app/model/sample_pose_choice.h"
-
 #include "io/gltf_import.h"
 #include "test_support.h"
 
@@ -60,7 +59,8 @@ TEST_CASE("sample pose choice: clips, the library and another file's clips, each
   auto library = apply_sample_pose_choice(avatar, {}, {SamplePoseKind::kLibrary, ""});
   REQUIRE(library.ok());
   CHECK(avatar.samples.size() >= 40);
-  CHECK(library.value() == std::to_string(avatar.samples.size()) + " sample poses from the built-in humanoid library");
+  CHECK(library.value() ==
+        std::to_string(avatar.samples.size()) + " sample poses from the built-in humanoid library");
   const std::string dancer = (test::source_dir() / "assets/dancer.glb").string();
   auto file = apply_sample_pose_choice(avatar, {}, {SamplePoseKind::kFile, dancer});
   REQUIRE(file.ok());

@@ -3,7 +3,8 @@
 //   1. a clip-less humanoid (the VRM avatar dancer_vrm1.vrm) takes the built-in humanoid poses, reduces from
 //      them, is posed with the puppet (a scripted drag), keyed twice and exported: the exported file exists
 //      and passes the Khronos validator; the project saved after Reduce keeps the choice;
-//   2. "another file..." (the file browser) gives the VRM avatar turned half a turn (dancer_vrm0.vrm) the demo
+//   2. "another file..." (the file browser) gives the VRM avatar turned half a turn (dancer_vrm0.vrm) the
+//   demo
 //      dancer's clips, retargeted through the humanoid maps; the choice is undone and redone (Ctrl+Z in
 //      Inspect); Reduce designs from those poses; the saved project names the file and reopens with it.
 #include <algorithm>
@@ -148,7 +149,8 @@ TEST_CASE("window: sample poses from another file (the file browser), undone, re
   s += "screenshot " + (dir / "inspect_file.png").string() + "\n";
   s += "key ctrl+z\nwait 2\nexpect inspect.sample_poses_from == \"library\"\n";
   s += "expect inspect.sample_poses >= 40\n";
-  s += "key ctrl+shift+z\nwait 2\nexpect inspect.sample_poses_from == \"file\"\nexpect inspect.sample_poses == 24\n";
+  s += "key ctrl+shift+z\nwait 2\nexpect inspect.sample_poses_from == \"file\"\nexpect inspect.sample_poses "
+       "== 24\n";
   s += kReduce;
   s += "click \"Save project\"\nwait 1\n";
   REQUIRE(run_sources_script(dir, "choose", vrm, s) == 0);

@@ -175,7 +175,8 @@ TEST_CASE("a project keeps the blend-shape mapping (the window's Blend shapes ta
 
 TEST_CASE("a project keeps where the sample poses come from (Inspect's choice); old projects open without it",
           "[io][project][humanoid]") {
-  const std::string head = R"({"format":"tangible-project","version":1,"character":"a.glb","sample_pose_source":)";
+  const std::string head =
+      R"({"format":"tangible-project","version":1,"character":"a.glb","sample_pose_source":)";
   CHECK_THAT(io::parse_project(head + "3}", "p.json").error(), Catch::Contains("p.json: sample_pose_source"));
   CHECK_THAT(io::parse_project(head + R"({"kind":"dance"}})", "p.json").error(),
              Catch::Contains("kind") && Catch::Contains("dance"));
@@ -186,8 +187,8 @@ TEST_CASE("a project keeps where the sample poses come from (Inspect's choice); 
   REQUIRE(old.ok());
   CHECK(old->sample_pose_kind.empty());
   CHECK(io::project_to_json_text(*old).find("sample_pose_source") == std::string::npos);
-  for (const auto& [kind, path] : {std::pair<std::string, std::string>{"clips", ""}, {"library", ""},
-                                   {"file", "dancer.glb"}}) {
+  for (const auto& [kind, path] :
+       {std::pair<std::string, std::string>{"clips", ""}, {"library", ""}, {"file", "dancer.glb"}}) {
     io::Project p;
     p.character = "a.glb";
     p.sample_pose_kind = kind;

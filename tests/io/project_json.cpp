@@ -173,7 +173,7 @@ TEST_CASE("a project keeps the blend-shape mapping (the window's Blend shapes ta
   CHECK(io::project_to_json_text(p).find("\"target\": \"mouth open\"") != std::string::npos);
 }
 
-TEST_CASE("a project keeps where the sample poses come from (Inspect's choice); old projects open without it",
+TEST_CASE("a project keeps where the sample poses come from (Inspect's choice), and old projects open without it",
           "[io][project][humanoid]") {
   const std::string head =
       R"({"format":"tangible-project","version":1,"character":"a.glb","sample_pose_source":)";

@@ -222,7 +222,7 @@ TEST_CASE("three-vrm plays our .vrma and our .vrm take with the bone rotations w
   }
 }
 
-TEST_CASE("a take that drives an expression's blend shape writes it into the .vrma; three-vrm plays it back",
+TEST_CASE("a take that drives an expression's blend shape writes it into the .vrma, and three-vrm plays it back",
           "[io][vrm][three-vrm][validator]") {
   for (const char* name : {"dancer_vrm1", "dancer_vrm0"}) {
     INFO(name);

@@ -1,5 +1,6 @@
 // Humanoid recognition, the pose library and humanoid retargeting on the corpus and the demo characters
 // (core/humanoid; these tests live here because they load files through io).
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 
@@ -170,4 +171,46 @@ TEST_CASE(
   }
   std::cout << "retarget dancer -> RobotExpressive: " << standing << " standing samples of " << out.size()
             << ", worst target feet " << worst << " of the bind diagonal\n";
+}
+
+// The library's upright poses keep the body facing where the character's bind pose faces: across the hips
+// (left - right upper leg) and across the shoulders (left - right upper arm), seen from above, the library's
+// "stand" turns neither more than 10 degrees from the bind pose (a wrongly found body frame turns them).
+TEST_CASE("pose library: 'stand' faces the way the bind pose faces, on every humanoid",
+          "[corpus][humanoid]") {
+  TANGIBLE_REQUIRE_CORPUS();
+  const char* paths[] = {"RobotExpressive/RobotExpressive.glb",
+                         "RiggedFigure/RiggedFigure.glb",
+                         "assets/dancer.glb",
+                         "assets/dancer_vrm0.vrm",
+                         "assets/dancer_vrm1.vrm",
+                         "bad-inputs/CesiumMan_Draco/CesiumMan.gltf"};
+  for (const char* path : paths) {
+    INFO(path);
+    Result<Rig> rig = io::import_gltf(humanoid_case_path(path));
+    REQUIRE(rig.ok());
+    const Skeleton& sk = rig->skeleton;
+    const HumanoidMap m = recognize_humanoid(sk);
+    REQUIRE(m.is_humanoid());
+    const std::vector<SamplePose> poses = library_sample_poses(sk, m);
+    int stand = -1;
+    for (int i = 0; i < library_pose_count(); ++i)
+      if (library_pose_name(i) == "stand") stand = i;
+    REQUIRE(stand >= 0);
+    Matrix4dVector bind_world, stand_world;
+    forward_kinematics(sk, bind_pose(sk), bind_world);
+    forward_kinematics(sk, poses[stand].pose, stand_world);
+    auto across = [&](const Matrix4dVector& w, HumanBone l, HumanBone r) {
+      const Eigen::Vector3d d = w[m.joint(l)].block<3, 1>(0, 3) - w[m.joint(r)].block<3, 1>(0, 3);
+      return Eigen::Vector2d(d.x(), d.z()).normalized();
+    };
+    for (auto [l, r] : {std::pair{HumanBone::kLeftUpperLeg, HumanBone::kRightUpperLeg},
+                        std::pair{HumanBone::kLeftUpperArm, HumanBone::kRightUpperArm}}) {
+      const double turn =
+          std::acos(std::clamp(across(bind_world, l, r).dot(across(stand_world, l, r)), -1.0, 1.0));
+      std::cout << "stand " << path << " " << human_bone_name(l) << ": turned " << turn * 180 / M_PI
+                << " deg\n";
+      CHECK(turn * 180 / M_PI < 10.0);
+    }
+  }
 }

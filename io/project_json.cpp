@@ -103,6 +103,49 @@ json morph_mapping_to_json(const MorphMapping& m, const std::vector<std::string>
 
 }  // namespace
 
+namespace {
+
+// "hand_poses": [{"rotations": [[w,x,y,z], ...], "translations": [[x,y,z], ...]}, ...] (project_json.h).
+Result<std::vector<Project::HandPose>> parse_hand_poses(const json& a, const std::string& where) {
+  const std::string at = where + ": hand_poses";
+  if (!a.is_array()) return Error{at + ": expected an array of poses"};
+  std::vector<Project::HandPose> out;
+  const auto numbers = [](const json& v, size_t n, double* out_values) {
+    if (!v.is_array() || v.size() != n) return false;
+    for (size_t k = 0; k < n; ++k) {
+      if (!v[k].is_number()) return false;
+      out_values[k] = v[k].get<double>();
+      if (!std::isfinite(out_values[k])) return false;
+    }
+    return true;
+  };
+  for (size_t i = 0; i < a.size(); ++i) {
+    const std::string here = at + "[" + std::to_string(i) + "]";
+    const json& o = a[i];
+    if (!o.is_object() || !o.contains("rotations") || !o["rotations"].is_array() ||
+        !o.contains("translations") || !o["translations"].is_array())
+      return Error{here + ": expected {\"rotations\": [...], \"translations\": [...]}"};
+    if (o["rotations"].size() != o["translations"].size())
+      return Error{here + ": " + std::to_string(o["rotations"].size()) + " rotations but " +
+                   std::to_string(o["translations"].size()) + " translations"};
+    Project::HandPose h;
+    for (size_t k = 0; k < o["rotations"].size(); ++k) {
+      double q[4];
+      if (!numbers(o["rotations"][k], 4, q) || q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3] < 1e-12)
+        return Error{here + ".rotations[" + std::to_string(k) + "]: expected a quaternion [w, x, y, z]"};
+      h.rotations.push_back(Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized());
+      double t[3];
+      if (!numbers(o["translations"][k], 3, t))
+        return Error{here + ".translations[" + std::to_string(k) + "]: expected [x, y, z]"};
+      h.translations.emplace_back(t[0], t[1], t[2]);
+    }
+    out.push_back(std::move(h));
+  }
+  return out;
+}
+
+}  // namespace
+
 Result<Project> parse_project(const std::string& text, const std::string& where) {
   json j = json::parse(text, nullptr, false);
   if (j.is_discarded()) return Error{where + ": not valid JSON"};
@@ -175,6 +218,11 @@ Result<Project> parse_project(const std::string& text, const std::string& where)
       if (auto c = parse_calibration(p.calibration_json, where + ": calibration"); !c) return Error{c.error()};
   }
   if (j.contains("takes")) p.takes_json = j["takes"].dump();
+  if (j.contains("hand_poses") && !j["hand_poses"].is_null()) {
+    auto poses = parse_hand_poses(j["hand_poses"], where);
+    if (!poses) return Error{poses.error()};
+    p.hand_poses = std::move(poses.value());
+  }
   return p;
 }
 
@@ -209,6 +257,16 @@ std::string project_to_json_text(const Project& p) {
   if (j["calibration"].is_discarded()) j["calibration"] = nullptr;
   j["takes"] = json::parse(p.takes_json, nullptr, false);
   if (j["takes"].is_discarded()) j["takes"] = json::array();
+  if (!p.hand_poses.empty()) {
+    json poses = json::array();
+    for (const Project::HandPose& h : p.hand_poses) {
+      json r = json::array(), t = json::array();
+      for (const Eigen::Quaterniond& q : h.rotations) r.push_back({q.w(), q.x(), q.y(), q.z()});
+      for (const Eigen::Vector3d& v : h.translations) t.push_back({v.x(), v.y(), v.z()});
+      poses.push_back({{"rotations", std::move(r)}, {"translations", std::move(t)}});
+    }
+    j["hand_poses"] = std::move(poses);
+  }
   return j.dump(2) + "\n";
 }
 

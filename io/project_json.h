@@ -8,7 +8,8 @@
 //     "reduction_seconds": 12.5,            // wall time of the reduction that made the plan (0 = unknown)
 //     "curve": [{"joints": 0, "error": 3.1, "ratio": 1, "position_ratio": 1, "greedy_ratio": 1}, ...],
 //                                           // the error-vs-joints curve computed with the plan ([] = none)
-//     "morph_mapping": {                    // blend shapes driven by joints or sliders (issue 18); absent = none
+//     "morph_mapping": {                    // blend shapes driven by joints or sliders (issue 18); absent =
+//     none
 //       "sources": [{"kind": "slider", "index": 0}],   // morph_source_kind_name: free joint, plan joint,
 //                                                      // slider, pose joint; index >= 0 (meaning per kind)
 //       "rows": [{"source": 0, "angle": "bend a",      // morph_angle_name; source indexes "sources"
@@ -17,17 +18,24 @@
 //                 "angle_zero": 0.0, "angle_one": 0.785398}]},  // radians (weight 0 / weight 1)
 //     "calibration": null,                  // the device calibration (io/calibration_json.h), null = none;
 //                                           // checked on reading, typed access: io/project_calibration.h
-//     "takes": [] }                         // filled in by the live-mode features; kept verbatim
+//     "takes": [],                          // filled in by the live-mode features; kept verbatim
+//     "hand_poses": [                       // sample poses posed by hand in the Pose tab (issue 26); absent
+//     = none
+//       {"rotations": [[w, x, y, z], ...],  // #J local rotations (unit quaternions), joint order
+//        "translations": [[x, y, z], ...]}] // #J local translations, the character's units
+//   }
 #pragma once
 
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "core/common/result.h"
 #include "core/device/kit.h"
 #include "core/device/morph_mapping.h"
 #include "core/reduction/reduction.h"
-#include "core/common/result.h"
 
 namespace tangible::io {
 
@@ -48,6 +56,13 @@ struct Project {
   std::vector<std::string> morph_channel_names;  // written as the rows' "target" (may be empty); not read
   std::string calibration_json = "null";  // calibration JSON ("null" = none); io/project_calibration.h
   std::string takes_json = "[]";
+  // Sample poses made by hand (Pose tab, "Add as sample pose"). The parser checks their form (same count of
+  // rotations and translations, finite, non-zero quaternions); the joint count is the opener's to check.
+  struct HandPose {
+    std::vector<Eigen::Quaterniond> rotations;  // #J, unit
+    std::vector<Eigen::Vector3d> translations;  // #J
+  };
+  std::vector<HandPose> hand_poses;
 };
 
 // "folder/Dragon.glb" -> "folder/Dragon.tangible.json".

@@ -19,6 +19,7 @@
 #include "app/gui/puppet_panel_parts.h"
 #include "app/gui/ui_script.h"
 #include "app/model/key_edits.h"
+#include "core/puppet/puppet_limits.h"
 #include "core/rig/forward_kinematics.h"
 #include "core/rig/transform.h"
 
@@ -41,12 +42,16 @@ void rebuild_puppet_session(PuppetPanelState& s, Workspace& ws) {
   s.error.clear();
   s.drag = PuppetPanelState::Drag::kNone;
   s.playing = false;
-  if (!rig || !plan) return;
-  auto made = PuppetSession::create(*rig, *plan);
+  s.by_hand = false;
+  if (!rig || morph_only(*rig)) return;
+  // No plan: every deforming bone is a handle (pose by hand, then design: issue 26).
+  auto made = plan ? PuppetSession::create(*rig, *plan) : make_hand_puppet(*rig, s.hand_plan);
   if (!made) {
     s.error = made.error();
     return;
   }
+  s.by_hand = !plan;
+  if (!plan) plan = &s.hand_plan;
   s.session.emplace(std::move(*made));
   const Skeleton& sk = rig->skeleton;
   const auto children = sk.children();
@@ -94,6 +99,24 @@ std::string puppet_export(Workspace& ws, const std::string& path) {
   return last_export_ok(ws) ? std::string() : line;
 }
 
+// "Add as sample pose": the puppet's pose joins the project's sample poses (one undo step of the document).
+bool puppet_add_sample_pose(PuppetPanelState& s, Workspace& ws) {
+  Document& doc = *ws.doc();
+  if (!ws.add_hand_pose(s.session->pose())) {
+    doc.message = "could not add the pose (it does not fit this character)";
+    return false;
+  }
+  const std::shared_ptr<const Rig> rig = ws.rig_ptr();
+  const Pose pose = s.session->pose();
+  // The edit holds the character it was made on: after another one is opened it no longer applies.
+  doc.undo.push({EditKind::kSamplePoses,
+                 [&ws, rig] { return ws.rig_ptr() == rig && ws.remove_last_hand_pose(); },
+                 [&ws, rig, pose] { return ws.rig_ptr() == rig && ws.add_hand_pose(pose); }});
+  doc.message = "added sample pose " + std::to_string(ws.hand_poses().size()) + " (" +
+                std::to_string(ws.used_samples().size()) + " sample poses for Reduce)";
+  return true;
+}
+
 void register_puppet_actions(PuppetPanelState& s, Workspace& ws) {
   ScriptRegistry& r = script_registry();
   const auto pin = [&s](bool on) {
@@ -120,6 +143,10 @@ void register_puppet_actions(PuppetPanelState& s, Workspace& ws) {
     puppet_set_key_now(s, *ws.doc(), ws);
     return ws.doc()->message.rfind("key at", 0) == 0 ? "" : ws.doc()->message;
   });
+  r.action("puppet.add_sample", [&s, &ws](const ScriptArgs&) -> std::string {
+    if (!ws.doc() || !s.session) return "no puppet (open a character)";
+    return puppet_add_sample_pose(s, ws) ? "" : ws.doc()->message;
+  });
   r.action("puppet.export", [&ws](const ScriptArgs& a) -> std::string {
     if (!ws.doc()) return "no character open";
     if (a.size() > 1) return "want a path, or none (the document's export path)";
@@ -127,10 +154,12 @@ void register_puppet_actions(PuppetPanelState& s, Workspace& ws) {
   });
 }
 
-void publish_puppet(const PuppetPanelState& s, const Document& doc, const PuppetView& v) {
+void publish_puppet(const PuppetPanelState& s, const Document& doc, const PuppetView& v,
+                    size_t ws_hand_poses) {
   ScriptRegistry& r = script_registry();
   if (!r.active()) return;
   r.publish("puppet.ready", s.session.has_value());
+  r.publish("puppet.sample_poses_by_hand", static_cast<double>(ws_hand_poses));
   r.publish("puppet.error", s.error);
   r.publish("puppet.time", doc.keys.time);
   r.publish("puppet.message", doc.message);
@@ -158,19 +187,39 @@ void publish_puppet(const PuppetPanelState& s, const Document& doc, const Puppet
   r.publish("puppet.pin_error", ps.pin_error());
   r.publish("puppet.reach_error", s.last_reach_error);
   r.publish("puppet.rotate_degrees", s.last_rotate_degrees);
+  r.publish("puppet.reach_unreachable", s.last_reach_unreachable);
+  r.publish("puppet.reach_target",
+            std::vector<double>{s.reach_target.x(), s.reach_target.y(), s.reach_target.z()});
+  r.publish("puppet.rotate_trace", s.rotate_trace);
+  r.publish("puppet.diagonal", ps.diagonal());
+  r.publish("puppet.by_hand", s.by_hand);
+  r.publish("puppet.handles", static_cast<double>(s.bone_end.size()));
+  r.publish("puppet.limits", !ps.joint_limits().empty());
   r.publish("puppet.playing", s.playing);
   for (size_t e = 0; e < ps.effectors().size(); ++e) {
     const Eigen::Vector3d p = ps.effector_position(static_cast<int>(e));
     r.publish("puppet.effector." + ps.effectors()[e].name, std::vector<double>{p.x(), p.y(), p.z()});
     r.publish("puppet.chain." + ps.effectors()[e].name,
               static_cast<double>(ps.effectors()[e].chain_bones.size()));
+    // A limit reached (what the handle shows), and how far the chain's bones stand outside their limits
+    // (radians, largest over the bones and axes; 0 inside, or without limits).
+    r.publish("puppet.limit_reached." + ps.effectors()[e].name, ps.limit_reached(static_cast<int>(e)));
+    double excess = 0.0;
+    if (!ps.joint_limits().empty())
+      for (int b : ps.effectors()[e].chain_bones)
+        excess = std::max(
+            excess,
+            puppet_limit_excess(ps.joint_limits(), b, ps.pose().local[b].rotation).lpNorm<Eigen::Infinity>());
+    r.publish("puppet.limit_excess." + ps.effectors()[e].name, excess);
     ImVec2 sp;
     if (puppet_project(v, p, sp)) r.point(puppet_effector_point_name(ps.effectors()[e]), {sp.x, sp.y});
   }
   for (size_t d = 0; d < s.handle_names.size(); ++d) {
     ImVec2 sp;
-    if (puppet_project(v, puppet_rotate_handle(s, static_cast<int>(d)), sp))
+    if (puppet_project(v, puppet_rotate_handle(s, v, static_cast<int>(d)), sp))
       r.point(s.handle_names[d], {sp.x, sp.y});
+    if (puppet_project(v, ps.joint_position(ps.retarget().bones[d]), sp))  // the joint it turns about
+      r.publish("puppet.joint_px." + s.handle_names[d], std::vector<double>{sp.x, sp.y});
     const Eigen::Quaterniond& q = ps.pose().local[ps.retarget().bones[d]].rotation;
     r.publish("puppet.rotation." + s.handle_names[d], std::vector<double>{q.w(), q.x(), q.y(), q.z()});
   }
@@ -194,14 +243,12 @@ void draw_puppet_panel(PuppetPanelState& s, Workspace& ws, float side_panel_widt
   if (!s.session && morph_only(ws.rig())) {
     ImGui::TextWrapped("No puppet: this character has only blend shapes (no skin, no bones to pose). Drive "
                        "them in the Blend shapes tab.");
-    publish_puppet(s, doc, PuppetView{});
+    publish_puppet(s, doc, PuppetView{}, ws.hand_poses().size());
     return;
   }
   if (!s.session) {
-    ImGui::TextWrapped("%s", s.error.empty()
-                                 ? "Reduce first (Reduce tab): the puppet's handles are the device's joints."
-                                 : s.error.c_str());
-    publish_puppet(s, doc, PuppetView{});
+    ImGui::TextWrapped("%s", s.error.empty() ? "No puppet for this character." : s.error.c_str());
+    publish_puppet(s, doc, PuppetView{}, ws.hand_poses().size());
     return;
   }
   PuppetSession& ps = *s.session;
@@ -216,9 +263,20 @@ void draw_puppet_panel(PuppetPanelState& s, Workspace& ws, float side_panel_widt
     if (!io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_K, false)) puppet_set_key_now(s, doc, ws);
   }
 
+  if (s.by_hand)
+    ImGui::TextWrapped(
+        "No device yet: every bone is a handle. Pose the character, press \"Add as sample pose\" for each "
+        "pose you want it to make (a few different ones), then Reduce designs a device from them.");
   ImGui::Text("%zu handles, %zu effectors, %zu pinned", s.bone_end.size(), ps.effectors().size(),
               ps.pins().size());
-  ImGui::TextWrapped("Bones without a joint: %s", ps.fill_description().c_str());
+  if (!s.by_hand) ImGui::TextWrapped("Bones without a joint: %s", ps.fill_description().c_str());
+  if (ImGui::Button("Add as sample pose")) puppet_add_sample_pose(s, ws);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip(
+        "Keeps this pose as a sample pose of the project (saved with it); Reduce designs the "
+        "device from the sample poses, the ticked clips' and these.");
+  ImGui::SameLine();
+  ImGui::TextDisabled("%zu posed by hand", ws.hand_poses().size());
   if (ImGui::Button("Undo")) doc.message = doc.undo.undo();
   ImGui::SameLine();
   if (ImGui::Button("Redo")) doc.message = doc.undo.redo();
@@ -272,7 +330,7 @@ void draw_puppet_panel(PuppetPanelState& s, Workspace& ws, float side_panel_widt
     ws.show_pose(ps.pose());
     draw_puppet_handles(s, view, ui_scale);
   }
-  publish_puppet(s, doc, view);
+  publish_puppet(s, doc, view, ws.hand_poses().size());
 }
 
 }  // namespace tangible::app

@@ -225,8 +225,19 @@ void draw_reduce_tab(Workspace& ws, UiState& ui) {
     return;
   }
   const auto used = ws.used_samples();
-  ImGui::TextWrapped("Kit: %s, %d joints. %zu sample poses from the ticked clips.", ws.kit.name.c_str(),
-                     ws.kit.joints, used.size());
+  const size_t by_hand = ws.hand_poses().size();
+  if (by_hand > 0)
+    ImGui::TextWrapped(
+        "Kit: %s, %d joints. %zu sample poses: %zu from the ticked clips, %zu posed by hand (Pose "
+        "tab).",
+        ws.kit.name.c_str(), ws.kit.joints, used.size(), used.size() - by_hand, by_hand);
+  else
+    ImGui::TextWrapped("Kit: %s, %d joints. %zu sample poses from the ticked clips.", ws.kit.name.c_str(),
+                       ws.kit.joints, used.size());
+  if (ScriptRegistry& r = script_registry(); r.active()) {
+    r.publish("reduce.sample_poses", static_cast<double>(used.size()));
+    r.publish("reduce.hand_poses", static_cast<double>(by_hand));
+  }
   if (ws.job.running()) {
     progress_view(ws);
   } else {

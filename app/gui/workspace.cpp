@@ -148,6 +148,8 @@ bool Workspace::open_character(const std::string& path, const std::vector<std::s
   load_error.clear();
   clear_plan_state();
   blend_shapes.reset(rig_.get());
+  hand_poses_.clear();
+  samples_before_hand_ = rig_->samples.size();
   clip_used.assign(rig_->clips.size(), 1);
   if (sample_clips && !sample_clips->empty())
     for (size_t c = 0; c < rig_->clips.size(); ++c)
@@ -183,6 +185,24 @@ bool Workspace::open_project(const std::string& path) {
   }
   recent.add(path);
   opened_project_ = path;
+  // Hand-made sample poses before the plan: a plan made from them names them among its samples.
+  for (size_t i = 0; i < project->hand_poses.size(); ++i) {
+    const io::Project::HandPose& h = project->hand_poses[i];
+    const size_t J = static_cast<size_t>(rig_->skeleton.joint_count());
+    if (h.rotations.size() != J) {
+      load_error = path + ": hand_poses[" + std::to_string(i) + "]: " + std::to_string(h.rotations.size()) +
+                   " rotations for a character of " + std::to_string(J) + " joints (not used)";
+      continue;
+    }
+    Pose p;
+    p.local = rig_->skeleton.bind_local;
+    for (size_t j = 0; j < J; ++j) {
+      p.local[j].rotation = h.rotations[j];
+      p.local[j].translation = h.translations[j];
+    }
+    hand_poses_.push_back(std::move(p));
+  }
+  sync_hand_poses();
   if (project->kit) {
     kit = *project->kit;
     kit_index = -1;
@@ -225,6 +245,36 @@ void Workspace::frame_camera() {
   if (scene_) scene_->frame_camera(camera, view_aspect);
 }
 
+bool Workspace::add_hand_pose(const Pose& pose) {
+  if (!rig_ || pose.local.size() != static_cast<size_t>(rig_->skeleton.joint_count())) return false;
+  Pose p;
+  p.local = pose.local;  // the blend shapes are not part of a sample pose
+  hand_poses_.push_back(std::move(p));
+  sync_hand_poses();
+  return true;
+}
+
+bool Workspace::remove_last_hand_pose() {
+  if (!rig_ || hand_poses_.empty()) return false;
+  hand_poses_.pop_back();
+  sync_hand_poses();
+  return true;
+}
+
+void Workspace::sync_hand_poses() {
+  if (!rig_) return;
+  rig_->samples.resize(std::min(samples_before_hand_, rig_->samples.size()));
+  int numbered = 0;  // clip -1 poses already there (the humanoid library's are numbered 0, 1, ...)
+  for (const SamplePose& sp : rig_->samples) numbered += sp.clip < 0;
+  for (const Pose& p : hand_poses_) {
+    SamplePose sp;
+    sp.clip = -1;
+    sp.time = static_cast<double>(numbered++);
+    sp.pose = p;
+    rig_->samples.push_back(std::move(sp));
+  }
+}
+
 std::vector<int> Workspace::used_samples() const {
   std::vector<int> out;
   if (!rig_) return out;
@@ -250,7 +300,11 @@ bool Workspace::start_reduction() {
   subset->samples.clear();
   for (int i : used_samples()) subset->samples.push_back(rig_->samples[i]);
   if (subset->samples.empty()) {
-    reduction_error = "no sample poses: tick at least one clip in Inspect";
+    reduction_error = rig_->clips.empty()
+                          ? "no sample poses: this character has no clips; pose it in the Pose tab and press "
+                            "\"Add as sample pose\" (a few different poses), then Reduce"
+                          : "no sample poses: tick at least one clip in Inspect (or add poses by hand in the "
+                            "Pose tab)";
     return false;
   }
   reduction_error.clear();
@@ -407,6 +461,14 @@ bool Workspace::save_project() {
   project.morph_mapping = blend_shapes.mapping;
   for (int c = 0; c < rig_->mesh.morph_channel_count(); ++c)
     project.morph_channel_names.push_back(morph_channel_name(rig_->mesh, c));
+  for (const Pose& p : hand_poses_) {
+    io::Project::HandPose h;
+    for (const Trs& t : p.local) {
+      h.rotations.push_back(t.rotation);
+      h.translations.push_back(t.translation);
+    }
+    project.hand_poses.push_back(std::move(h));
+  }
   if (!calibration.parts.empty()) project.calibration_json = io::calibration_to_json_text(calibration);
   if (Status s = io::write_project(project, path); !s) return fail(s.error());
   recent.add(path);

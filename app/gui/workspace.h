@@ -73,6 +73,14 @@ class Workspace {
   std::vector<uint8_t> clip_used;
   std::vector<int> used_samples() const;  // indices into Rig::samples whose clip is used
 
+  // Sample poses posed by hand (Pose tab, "Add as sample pose"; issue 26): #J local transforms each, saved in
+  // the project ("hand_poses"). They are also the last Rig::samples (clip -1, numbered after the other clip
+  // -1 poses, such as the humanoid library's), so Inspect shows them and Reduce uses them beside the clips.
+  const std::vector<Pose>& hand_poses() const { return hand_poses_; }
+  // Adds one (a pose of this character: #J locals) / removes the last; false when none fits or is left.
+  bool add_hand_pose(const Pose& pose);
+  bool remove_last_hand_pose();
+
   // Kit.
   std::vector<ShippedKit> shipped_kits;  // assets/kits/*.json
   int kit_index = -1;                    // into shipped_kits; -1 once edited
@@ -137,6 +145,9 @@ class Workspace {
   // Forgets the plan and everything made from it (curve, errors, save state, project path): what opening
   // another character or closing this one must not carry over.
   void clear_plan_state();
+  void sync_hand_poses();  // rewrites the hand poses at the end of rig_->samples
+  std::vector<Pose> hand_poses_;
+  size_t samples_before_hand_ = 0;  // rig_->samples that are not hand poses (they come first)
   std::string opened_project_;  // project file the workspace came from, "" for a bare character
   std::shared_ptr<Rig> rig_;
   std::unique_ptr<render::CharacterScene> scene_;

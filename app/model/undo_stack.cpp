@@ -10,6 +10,8 @@ const char* edit_kind_word(EditKind kind) {
       return "pose";
     case EditKind::kKeys:
       return "keys";
+    case EditKind::kSamplePoses:
+      return "sample poses";
   }
   return "edit";
 }

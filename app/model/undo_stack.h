@@ -9,9 +9,9 @@
 
 namespace tangible::app {
 
-enum class EditKind { kPose, kKeys };
+enum class EditKind { kPose, kKeys, kSamplePoses };
 
-const char* edit_kind_word(EditKind kind);  // "pose", "keys"
+const char* edit_kind_word(EditKind kind);  // "pose", "keys", "sample poses"
 
 struct Edit {
   EditKind kind = EditKind::kPose;

@@ -50,7 +50,8 @@ Plan puppet_hand_plan(const Skeleton& skeleton) {
   // Outlets of a splitter: one per child part, in order.
   std::vector<int> next_outlet(plan.parts.size(), 0);
   for (PlanPart& p : plan.parts)
-    if (p.parent >= 0 && plan.parts[p.parent].kind == PartKind::kSplitter) p.parent_outlet = next_outlet[p.parent]++;
+    if (p.parent >= 0 && plan.parts[p.parent].kind == PartKind::kSplitter)
+      p.parent_outlet = next_outlet[p.parent]++;
   return plan;
 }
 

@@ -5,7 +5,8 @@
 // The plan made here is not a device (no kit, never written or validated as a file): it only gives the
 // puppet (PuppetSession) its handles and chains, the way a reduced plan does:
 //   * every deforming joint that has a child (a bone with a length) is a joint part, pre = its bind local
-//     rotation, post = identity, so the part's rotation R is the bone's turn from its bind pose (R = 1 at bind);
+//     rotation, post = identity, so the part's rotation R is the bone's turn from its bind pose (R = 1 at
+//     bind);
 //   * a joint part's parent is the part of its nearest ancestor that is one, through a splitter part sitting
 //     on that ancestor when it has two or more such children: so chains (puppet_effectors.h) end at the
 //     branchings of the skeleton (an arm from the chest to the hand, a wing from its shoulder to its tip),

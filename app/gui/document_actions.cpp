@@ -23,6 +23,7 @@ UnsavedWork unsaved_work(const Workspace& ws) {
   UnsavedWork w;
   w.plan = ws.plan.has_value() && ws.plan_unsaved;
   w.mapping = ws.has_character() && ws.blend_shapes.unsaved;
+  w.sample_poses = ws.has_character() && ws.hand_poses_unsaved;
   w.takes = ws.doc() ? ws.doc()->takes.unexported_count() : 0;
   return w;
 }

@@ -1,15 +1,18 @@
 #include "app/gui/unsaved_work.h"
 
+#include <vector>
+
 namespace tangible::app {
 
 std::string UnsavedWork::describe() const {
+  std::vector<std::string> items;
+  if (plan) items.push_back("the device plan");
+  if (mapping) items.push_back("the blend-shape mapping");
+  if (sample_poses) items.push_back("the sample poses posed by hand");
+  if (takes > 0) items.push_back(std::to_string(takes) + (takes == 1 ? " recorded take" : " recorded takes"));
   std::string s;
-  if (plan) s = "the device plan";
-  if (mapping) s += std::string(s.empty() ? "" : takes > 0 ? ", " : " and ") + "the blend-shape mapping";
-  if (takes > 0) {
-    if (!s.empty()) s += " and ";
-    s += std::to_string(takes) + (takes == 1 ? " recorded take" : " recorded takes");
-  }
+  for (size_t i = 0; i < items.size(); ++i)
+    s += (i == 0 ? "" : i + 1 == items.size() ? " and " : ", ") + items[i];
   return s;
 }
 

@@ -14,8 +14,9 @@ struct UnsavedWork {
   bool plan = false;     // a reduction's plan not saved in a project
   int takes = 0;         // live takes not exported
   bool mapping = false;  // a blend-shape mapping edited since the project was saved (saved with the project)
-  bool any() const { return plan || mapping || takes > 0; }
-  bool project() const { return plan || mapping; }  // what Save project keeps
+  bool sample_poses = false;  // sample poses added or removed by hand (Pose tab) since the project was saved
+  bool any() const { return plan || mapping || sample_poses || takes > 0; }
+  bool project() const { return plan || mapping || sample_poses; }  // what Save project keeps
   // "the device plan, the blend-shape mapping and 2 takes", for the question.
   std::string describe() const;
 };

@@ -149,6 +149,7 @@ bool Workspace::open_character(const std::string& path, const std::vector<std::s
   clear_plan_state();
   blend_shapes.reset(rig_.get());
   hand_poses_.clear();
+  hand_poses_unsaved = false;
   samples_before_hand_ = rig_->samples.size();
   clip_used.assign(rig_->clips.size(), 1);
   if (sample_clips && !sample_clips->empty())
@@ -251,6 +252,7 @@ bool Workspace::add_hand_pose(const Pose& pose) {
   p.local = pose.local;  // the blend shapes are not part of a sample pose
   hand_poses_.push_back(std::move(p));
   sync_hand_poses();
+  hand_poses_unsaved = true;
   return true;
 }
 
@@ -258,6 +260,7 @@ bool Workspace::remove_last_hand_pose() {
   if (!rig_ || hand_poses_.empty()) return false;
   hand_poses_.pop_back();
   sync_hand_poses();
+  hand_poses_unsaved = true;
   return true;
 }
 
@@ -475,6 +478,7 @@ bool Workspace::save_project() {
   opened_project_ = path;
   plan_unsaved = false;
   blend_shapes.unsaved = false;
+  hand_poses_unsaved = false;
   save_feedback = "Saved to " + path;
   save_feedback_ok = true;
   status_line = "saved " + path;

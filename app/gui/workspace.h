@@ -80,6 +80,7 @@ class Workspace {
   // Adds one (a pose of this character: #J locals) / removes the last; false when none fits or is left.
   bool add_hand_pose(const Pose& pose);
   bool remove_last_hand_pose();
+  bool hand_poses_unsaved = false;  // added or removed since the project was saved or opened
 
   // Kit.
   std::vector<ShippedKit> shipped_kits;  // assets/kits/*.json

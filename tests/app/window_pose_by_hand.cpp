@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "app/gui/unsaved_work.h"
 #include "io/gltf_builder.h"
 #include "io/gltf_document.h"
 #include "io/gltf_write.h"
@@ -142,4 +143,20 @@ TEST_CASE(
               "click Pose\nwait 3\n"
               "expect puppet.ready == true\n"
               "expect puppet.sample_poses_by_hand == 3\n");
+}
+
+TEST_CASE("unsaved work: sample poses posed by hand are named, and Save project keeps them",
+          "[app][model][puppet]") {
+  app::UnsavedWork w;
+  CHECK_FALSE(w.any());
+  w.sample_poses = true;
+  CHECK(w.any());
+  CHECK(w.project());
+  CHECK(w.describe() == "the sample poses posed by hand");
+  w.plan = true;
+  w.takes = 2;
+  CHECK(w.describe() == "the device plan, the sample poses posed by hand and 2 recorded takes");
+  w.sample_poses = false;
+  w.mapping = true;
+  CHECK(w.describe() == "the device plan, the blend-shape mapping and 2 recorded takes");
 }

@@ -77,6 +77,14 @@ nlohmann::json follow_run(const fs::path& dir, const fs::path& file, const std::
   return probe;
 }
 
+// A published value (REQUIRE: a build that does not publish it fails here, not later on a missing key).
+const nlohmann::json& follow_value(const nlohmann::json& probe, const std::string& name) {
+  INFO("value " << name);
+  REQUIRE(probe.contains("values"));
+  REQUIRE(probe["values"].contains(name));
+  return probe["values"][name];
+}
+
 std::string follow_px(double x, double y) {
   return std::to_string(static_cast<int>(std::lround(x))) + "," +
          std::to_string(static_cast<int>(std::lround(y)));
@@ -127,15 +135,17 @@ TEST_CASE("window: a hoof dragged far above the shoulder stops at its joint limi
   INFO("shoulder handle " << shoulder << ", hoof " << hoof);
   REQUIRE(!hoof.empty());
   REQUIRE(points.contains("tip " + hoof));
-  CHECK(listed["values"]["puppet.limits"] == true);
-  CHECK(listed["values"]["puppet.limit_reached." + hoof] == false);  // at bind: inside
+  CHECK(follow_value(listed, "puppet.limits") == true);
+  CHECK(follow_value(listed, "puppet.limit_reached." + hoof) == false);  // at bind: inside
   // Far above the shoulder: 300 px over the upper arm's handle (the horse stands about 400 px tall).
   const double sx = points[shoulder][0], sy = points[shoulder][1];
   const nlohmann::json dragged = follow_run(
       dir, project, "drag", "drag \"@tip " + hoof + "\" " + follow_px(sx, sy - 300) + " frames=20\nwait 2\n");
   const nlohmann::json& v = dragged["values"];
-  const double excess = v["puppet.limit_excess." + hoof];
-  const double reach_error = v["puppet.reach_error"];
+  const double excess = follow_value(dragged, "puppet.limit_excess." + hoof);
+  const double reach_error = follow_value(dragged, "puppet.reach_error");
+  follow_value(dragged, "puppet.limit_reached." + hoof);
+  follow_value(dragged, "puppet.reach_unreachable");
   INFO("limit excess " << excess << " rad, reach error " << reach_error << " of the diagonal, message "
                        << v["puppet.message"]);
   // It stops at the limit: the handle shows it, the bones stand within their range (the soft limits leave
@@ -149,7 +159,7 @@ TEST_CASE("window: a hoof dragged far above the shoulder stops at its joint limi
   // It stops near the shoulder's height (the range the horse's sample poses cover, rear-up among them), far
   // below the cursor: not swung up over the shoulder.
   const double hoof_y = dragged["points"]["tip " + hoof][1];
-  const double shoulder_y = listed["values"]["puppet.joint_px." + shoulder][1];
+  const double shoulder_y = follow_value(listed, "puppet.joint_px." + shoulder)[1];
   INFO("hoof ends at y " << hoof_y << " px, the shoulder joint at " << shoulder_y << ", the cursor at "
                          << sy - 300);
   CHECK(hoof_y > shoulder_y - 50);
@@ -166,7 +176,7 @@ TEST_CASE("window: a short bone's handle stays within 10 px of the cursor during
   const std::string handle = follow_handle(listed["points"], "wing_hand_L");
   REQUIRE(!handle.empty());
   const nlohmann::json& h = listed["points"][handle];
-  const nlohmann::json& joint = listed["values"]["puppet.joint_px." + handle];
+  const nlohmann::json& joint = follow_value(listed, "puppet.joint_px." + handle);
   REQUIRE(joint.size() == 2);
   const double hx = h[0], hy = h[1], jx = joint[0], jy = joint[1];
   const double apart = std::hypot(hx - jx, hy - jy);  // on screen (the bone may point at the camera)
@@ -187,7 +197,7 @@ TEST_CASE("window: a short bone's handle stays within 10 px of the cursor during
   double worst = 0;
   size_t frames = 0;
   for (const nlohmann::json* probe : {&first, &dragged}) {
-    const nlohmann::json& trace = (*probe)["values"]["puppet.rotate_trace"];
+    const nlohmann::json& trace = follow_value(*probe, "puppet.rotate_trace");
     REQUIRE(trace.size() % 4 == 0);
     CHECK(trace.size() / 4 >= 12);
     frames += trace.size() / 4;

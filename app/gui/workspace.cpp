@@ -96,6 +96,9 @@ bool Workspace::apply_sample_poses(const SamplePoseChoice& choice) {
     sample_poses_error = line.error();
     return false;
   }
+  // The hand-made poses (Pose tab) stay, after the chosen source's.
+  samples_before_hand_ = rig_->samples.size();
+  sync_hand_poses();
   sample_poses = choice;
   sample_poses_line = line.value();
   sample_poses_error.clear();
@@ -176,6 +179,8 @@ bool Workspace::open_character(const std::string& path, const std::vector<std::s
   load_error.clear();
   clear_plan_state();
   blend_shapes.reset(rig_.get());
+  hand_poses_.clear();
+  hand_poses_unsaved = false;
   // A character without clips that is a humanoid (a VRM avatar, say) takes the built-in humanoid pose library
   // as its sample poses, as the commands do (io/sample_pose_source.h), so that Reduce has poses to span; any
   // other file keeps its own clips' (none, for a non-humanoid without clips: the line says what to do).
@@ -226,6 +231,24 @@ bool Workspace::open_project(const std::string& path) {
       choice.path = io::resolve_project_path(path, project->sample_pose_path);
     if (!apply_sample_poses(choice)) load_error = path + ": sample_pose_source: " + sample_poses_error;
   }
+  // Hand-made sample poses before the plan: a plan made from them names them among its samples.
+  for (size_t i = 0; i < project->hand_poses.size(); ++i) {
+    const io::Project::HandPose& h = project->hand_poses[i];
+    const size_t J = static_cast<size_t>(rig_->skeleton.joint_count());
+    if (h.rotations.size() != J) {
+      load_error = path + ": hand_poses[" + std::to_string(i) + "]: " + std::to_string(h.rotations.size()) +
+                   " rotations for a character of " + std::to_string(J) + " joints (not used)";
+      continue;
+    }
+    Pose p;
+    p.local = rig_->skeleton.bind_local;
+    for (size_t j = 0; j < J; ++j) {
+      p.local[j].rotation = h.rotations[j];
+      p.local[j].translation = h.translations[j];
+    }
+    hand_poses_.push_back(std::move(p));
+  }
+  sync_hand_poses();
   if (project->kit) {
     kit = *project->kit;
     kit_index = -1;
@@ -268,6 +291,38 @@ void Workspace::frame_camera() {
   if (scene_) scene_->frame_camera(camera, view_aspect);
 }
 
+bool Workspace::add_hand_pose(const Pose& pose) {
+  if (!rig_ || pose.local.size() != static_cast<size_t>(rig_->skeleton.joint_count())) return false;
+  Pose p;
+  p.local = pose.local;  // the blend shapes are not part of a sample pose
+  hand_poses_.push_back(std::move(p));
+  sync_hand_poses();
+  hand_poses_unsaved = true;
+  return true;
+}
+
+bool Workspace::remove_last_hand_pose() {
+  if (!rig_ || hand_poses_.empty()) return false;
+  hand_poses_.pop_back();
+  sync_hand_poses();
+  hand_poses_unsaved = true;
+  return true;
+}
+
+void Workspace::sync_hand_poses() {
+  if (!rig_) return;
+  rig_->samples.resize(std::min(samples_before_hand_, rig_->samples.size()));
+  int numbered = 0;  // clip -1 poses already there (the humanoid library's are numbered 0, 1, ...)
+  for (const SamplePose& sp : rig_->samples) numbered += sp.clip < 0;
+  for (const Pose& p : hand_poses_) {
+    SamplePose sp;
+    sp.clip = -1;
+    sp.time = static_cast<double>(numbered++);
+    sp.pose = p;
+    rig_->samples.push_back(std::move(sp));
+  }
+}
+
 std::vector<int> Workspace::used_samples() const {
   std::vector<int> out;
   if (!rig_) return out;
@@ -293,9 +348,12 @@ bool Workspace::start_reduction() {
   subset->samples.clear();
   for (int i : used_samples()) subset->samples.push_back(rig_->samples[i]);
   if (subset->samples.empty()) {
-    reduction_error = rig_->samples.empty()
-                          ? "no sample poses: choose where they come from in Inspect (Sample poses from)"
-                          : "no sample poses: tick at least one clip in Inspect";
+    reduction_error = rig_->clips.empty() || rig_->samples.empty()
+                          ? "no sample poses: choose where they come from in Inspect (Sample poses from), or "
+                            "pose the character in the Pose tab and press \"Add as sample pose\" (a few "
+                            "different poses), then Reduce"
+                          : "no sample poses: tick at least one clip in Inspect (or add poses by hand in the "
+                            "Pose tab)";
     return false;
   }
   reduction_error.clear();
@@ -455,12 +513,21 @@ bool Workspace::save_project() {
   project.morph_mapping = blend_shapes.mapping;
   for (int c = 0; c < rig_->mesh.morph_channel_count(); ++c)
     project.morph_channel_names.push_back(morph_channel_name(rig_->mesh, c));
+  for (const Pose& p : hand_poses_) {
+    io::Project::HandPose h;
+    for (const Trs& t : p.local) {
+      h.rotations.push_back(t.rotation);
+      h.translations.push_back(t.translation);
+    }
+    project.hand_poses.push_back(std::move(h));
+  }
   if (!calibration.parts.empty()) project.calibration_json = io::calibration_to_json_text(calibration);
   if (Status s = io::write_project(project, path); !s) return fail(s.error());
   recent.add(path);
   opened_project_ = path;
   plan_unsaved = false;
   blend_shapes.unsaved = false;
+  hand_poses_unsaved = false;
   save_feedback = "Saved to " + path;
   save_feedback_ok = true;
   status_line = "saved " + path;

@@ -6,6 +6,9 @@
 
 #include <imgui.h>
 
+#include "app/gui/shortcuts.h"
+#include "app/gui/ui_script.h"
+
 namespace fs = std::filesystem;
 
 namespace tangible::app {
@@ -34,9 +37,12 @@ void FileBrowser::list(const std::string& folder) {
     if (it->is_directory(e2)) {
       dirs_.push_back(name);
     } else {
-      std::string ext = it->path().extension().string();
-      std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-      if (std::find(extensions_.begin(), extensions_.end(), ext) != extensions_.end()) files_.push_back(name);
+      std::string lower = name;
+      std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
+      const auto ends_with = [&](const std::string& end) {
+        return lower.size() > end.size() && lower.compare(lower.size() - end.size(), end.size(), end) == 0;
+      };
+      if (std::any_of(extensions_.begin(), extensions_.end(), ends_with)) files_.push_back(name);
     }
   }
   if (ec) error_ = folder_ + ": " + ec.message();
@@ -54,7 +60,14 @@ bool FileBrowser::draw(const char* title) {
   ImGui::SetNextWindowPos(ImVec2(vp->Pos.x + vp->Size.x * 0.5f, vp->Pos.y + vp->Size.y * 0.5f), ImGuiCond_Appearing,
                           ImVec2(0.5f, 0.5f));
   bool done = false;
-  if (!ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_NoSavedSettings)) return false;
+  shown_ = ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_NoSavedSettings);
+  if (!shown_) return false;
+  if (ScriptRegistry& r = script_registry(); r.active()) {
+    std::string names;
+    for (const auto& f : files_) names += f + "\n";
+    r.publish("open_dialog.folder", folder_);
+    r.publish("open_dialog.files", names);
+  }
   if (ImGui::Button("Up")) list(fs::path(folder_).parent_path().string());
   ImGui::SameLine();
   ImGui::SetNextItemWidth(-1);
@@ -93,8 +106,12 @@ bool FileBrowser::draw(const char* title) {
   }
   ImGui::EndDisabled();
   ImGui::SameLine();
-  if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) ImGui::CloseCurrentPopup();
-  if (done) ImGui::CloseCurrentPopup();
+  bool close = done;
+  if (ImGui::Button("Cancel") || shortcut_pressed(Shortcut::kEscape, false)) close = true;
+  if (close) {
+    ImGui::CloseCurrentPopup();
+    shown_ = false;
+  }
   ImGui::EndPopup();
   return done;
 }

@@ -1,6 +1,7 @@
 // The window: run_gui opens it (GLFW window, high-DPI aware, ImGui with the TrueType font), runs the frame
-// loop (events, panels, 3D view, ImGui, swap), the test hooks (--auto-reduce, --tab, --screenshot, --script)
-// and the --bench-frames measurement (frame_bench.h), then tears it down. See README.md in this folder.
+// loop (paced events (frame_pacing.h, input_queue.h), panels, 3D view, ImGui, swap), the test hooks
+// (--auto-reduce, --tab, --screenshot, --script) and the --bench-frames measurement (frame_bench.h), then
+// tears it down. See README.md in this folder.
 #include "app/gui/gui_app.h"
 
 #include <malloc.h>
@@ -20,8 +21,11 @@
 
 #include "app/assets_dir.h"
 #include "app/gui/frame_bench.h"
+#include "app/gui/frame_pacing.h"
+#include "app/gui/input_queue.h"
 #include "app/gui/layout_check.h"
 #include "app/gui/panels.h"
+#include "app/gui/shortcuts.h"
 #include "app/gui/ui_font.h"
 #include "app/gui/ui_script.h"
 #include "app/gui/workspace.h"
@@ -73,6 +77,8 @@ GLFWwindow* open_window(const MainJobOptions& options, float* ui_scale) {
     return nullptr;
   }
   glfwMakeContextCurrent(window);
+  // The display's refresh caps the frame rate (frame_pacing.h sleeps where vsync does not work); benchmarks,
+  // scripts and screenshots count frames, not time, and run uncapped.
   glfwSwapInterval(bench || !options.screenshot.empty() || !options.script.empty() ? 0 : 1);
   glfwSetDropCallback(window, on_drop);
   float xscale = 1.0f, yscale = 1.0f;
@@ -90,7 +96,7 @@ void start_imgui(GLFWwindow* window, float ui_scale) {
   ImGui::GetStyle().ScaleAllSizes(ui_scale);
   if (load_ui_font(io, ui_scale).empty())
     std::fprintf(stderr, "tangible: no TrueType font found (fonts-dejavu-core): using ImGui's pixel font\n");
-  ImGui_ImplGlfw_InitForOpenGL(window, true);
+  ImGui_ImplGlfw_InitForOpenGL(window, false);  // the input queue (input_queue.h) calls its callbacks
   ImGui_ImplOpenGL3_Init("#version 330 core");
 }
 
@@ -117,25 +123,24 @@ void nearest_font_sampling(const ImGuiIO& io) {
 
 // ---- Input over the 3D view ----
 
-// Left drag orbits, right/middle (or shift+left) drag pans, wheel zooms, F frames the character, arrow keys
-// orbit.
+// The 3D view's bindings of the shortcut table (shortcuts.h): drags orbit and pan, the wheel zooms, F frames
+// the character, arrow keys orbit.
 void viewport_input(Workspace& ws, float view_height_points) {
   const ImGuiIO& io = ImGui::GetIO();
   if (!io.WantCaptureMouse) {
-    const bool pan = ImGui::IsMouseDown(1) || ImGui::IsMouseDown(2) || (ImGui::IsMouseDown(0) && io.KeyShift);
-    if (pan)
+    if (shortcut_down(Shortcut::kPanDrag))
       ws.camera.pan(io.MouseDelta.x, io.MouseDelta.y, view_height_points);
-    else if (ImGui::IsMouseDown(0))
+    else if (shortcut_down(Shortcut::kOrbitDrag))
       ws.camera.orbit(io.MouseDelta.x, io.MouseDelta.y);
-    if (io.MouseWheel != 0.0f) ws.camera.zoom(io.MouseWheel);
+    if (shortcut_down(Shortcut::kZoom)) ws.camera.zoom(io.MouseWheel);
   }
   if (!io.WantCaptureKeyboard) {
-    if (ImGui::IsKeyPressed('F')) ws.frame_camera();
+    if (shortcut_pressed(Shortcut::kFrame)) ws.frame_camera();
     const float step = 6.0f;
-    if (ImGui::IsKeyDown(GLFW_KEY_LEFT)) ws.camera.orbit(-step, 0);
-    if (ImGui::IsKeyDown(GLFW_KEY_RIGHT)) ws.camera.orbit(step, 0);
-    if (ImGui::IsKeyDown(GLFW_KEY_UP)) ws.camera.orbit(0, step);
-    if (ImGui::IsKeyDown(GLFW_KEY_DOWN)) ws.camera.orbit(0, -step);
+    if (shortcut_down(Shortcut::kOrbitLeft)) ws.camera.orbit(-step, 0);
+    if (shortcut_down(Shortcut::kOrbitRight)) ws.camera.orbit(step, 0);
+    if (shortcut_down(Shortcut::kOrbitUp)) ws.camera.orbit(0, step);
+    if (shortcut_down(Shortcut::kOrbitDown)) ws.camera.orbit(0, -step);
   }
 }
 
@@ -208,13 +213,17 @@ class TestHooks {
 
 // ---- One frame ----
 
-// Builds the panels (menu bar, side panel, timeline) and handles the 3D view's input.
-void build_ui(Workspace& ws, UiState& ui, UiScript* script) {
+// Builds the panels (menu bar, side panel, timeline) and handles the 3D view's input: this frame's share of
+// the queued input first, then (when a script runs) the script's.
+void build_ui(Workspace& ws, UiState& ui, UiScript* script, InputQueue& input) {
   ImGui_ImplOpenGL3_NewFrame();
+  input.deliver();
   ImGui_ImplGlfw_NewFrame();
+  input.after_backend_new_frame();
   if (script) script->before_imgui_frame(ImGui::GetIO());
   ImGui::NewFrame();
   if (script) script->after_imgui_new_frame();
+  close_popup_on_escape();
   draw_menu_bar(ws, ui);
   draw_side_panel(ws, ui);
   draw_timeline(ws, ui);
@@ -250,19 +259,35 @@ void draw_scene(GLFWwindow* window, Workspace& ws, const UiState& ui, double sec
   ws.renderer.render(ws.camera, x, y, w, h, ui.ui_scale * sx, seconds);
 }
 
-// The loop until Quit (confirmed), the end of a script or screenshot, or the benchmark's last frame.
-int run_frames(GLFWwindow* window, Workspace& ws, UiState& ui, TestHooks& hooks, FrameBench& bench) {
+// The monitor's refresh rate (0 when unknown).
+double refresh_rate(GLFWwindow* window) {
+  GLFWmonitor* monitor = glfwGetWindowMonitor(window);
+  if (!monitor) monitor = glfwGetPrimaryMonitor();
+  const GLFWvidmode* mode = monitor ? glfwGetVideoMode(monitor) : nullptr;
+  return mode ? mode->refreshRate : 0.0;
+}
+
+// The loop until Quit (confirmed), the end of a script or screenshot, or the benchmark's last frame. Each
+// frame first waits as the pacer says (frame_pacing.h): uncapped for benchmarks, screenshots and script
+// steps (but a script's `idle`), else at the refresh rate while something moves and for events when nothing
+// does.
+int run_frames(GLFWwindow* window, Workspace& ws, UiState& ui, TestHooks& hooks, FrameBench& bench,
+               InputQueue& input, const MainJobOptions& options) {
   using Clock = FrameBench::Clock;
   int status = 0;
   int frame = 0;
+  FramePacer pacer(refresh_rate(window));
+  const bool counted = bench.enabled() || !options.screenshot.empty() || options.auto_reduce;
   auto last = Clock::now();
   const auto started = last;
   while (!ui.quit) {
+    const bool uncapped = counted || (hooks.script() && !hooks.script()->idling());
+    bench.begin_frame(Clock::now());  // benchmarks are uncapped: the frame time includes polling the events
+    pacer.wait_and_poll(window_moving(ws, ui) || input.pending() || !g_dropped.empty(), input.events(),
+                        uncapped);
     const auto t0 = Clock::now();
-    bench.begin_frame(t0);
     const double dt = std::min(std::chrono::duration<double>(t0 - last).count(), 0.1);
     last = t0;
-    glfwPollEvents();
     if (glfwWindowShouldClose(window)) {  // the window's close button: Quit, asking first
       glfwSetWindowShouldClose(window, GLFW_FALSE);
       request_action(ws, ui, GuardedAction::kQuit);
@@ -278,7 +303,7 @@ int run_frames(GLFWwindow* window, Workspace& ws, UiState& ui, TestHooks& hooks,
     ws.update(step_dt);
     update_live(ui.live, ws, step_dt);  // the live pose overrides the workspace's pose
     bench.phase(FrameBench::kUiBuild, Clock::now());
-    build_ui(ws, ui, hooks.script());
+    build_ui(ws, ui, hooks.script(), input);
     if (frame == 0) nearest_font_sampling(ImGui::GetIO());
     bench.phase(FrameBench::kScene, Clock::now());
     int fb_w = 0, fb_h = 0;
@@ -309,9 +334,10 @@ int run_gui(const MainJobOptions& options) {
   float ui_scale = 1.0f;
   GLFWwindow* window = open_window(options, &ui_scale);
   if (!window) return 1;
-  start_imgui(window, ui_scale);
   int status = 0;
   {
+    InputQueue input(window);  // before the backend, whose callbacks it calls
+    start_imgui(window, ui_scale);
     Workspace ws;
     UiState ui;
     ui.ui_scale = ui_scale;
@@ -324,7 +350,7 @@ int run_gui(const MainJobOptions& options) {
     if (!hooks.load_script()) {
       status = 1;
     } else {
-      status = run_frames(window, ws, ui, hooks, bench);
+      status = run_frames(window, ws, ui, hooks, bench, input, options);
       if (bench.enabled()) {
         int fb_w = 0, fb_h = 0;
         glfwGetFramebufferSize(window, &fb_w, &fb_h);

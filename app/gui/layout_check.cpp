@@ -1,6 +1,8 @@
 #include "app/gui/layout_check.h"
 
 #include <imgui.h>
+
+#include <algorithm>
 #include <imgui_internal.h>
 
 #include "app/gui/ui_script.h"
@@ -36,6 +38,14 @@ void layout_check_table(const std::string& where) {
     note_overflow(col.ContentMaxXHeadersIdeal - col.ClipRect.Max.x,
                   where + " header " + std::to_string(c + 1));
   }
+}
+
+float layout_item_outside(const ImGuiWindow* window, float x0, float y0, float x1, float y1) {
+  if (!window) return 1e9f;
+  ImRect shown = window->InnerClipRect;
+  const ImGuiViewport* vp = ImGui::GetMainViewport();
+  shown.ClipWith(ImRect(vp->Pos, ImVec2(vp->Pos.x + vp->Size.x, vp->Pos.y + vp->Size.y)));
+  return std::max({shown.Min.x - x0, shown.Min.y - y0, x1 - shown.Max.x, y1 - shown.Max.y});
 }
 
 void layout_check_frame_end() {

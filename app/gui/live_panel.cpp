@@ -333,6 +333,27 @@ void draw_recording(LivePanelState& s, Workspace& ws) {
   draw_takes(s, ws);
 }
 
+// The takes and the last message are at the panel's foot, below the device's parts when one is connected:
+// when the message changes (it goes on the status line too, the newest there) or the panel's contents do (a
+// device connected or bound, a take recorded, selected or exported), the panel scrolls to its foot, so that
+// the selected take's Play and the message are in view. Call after the panel's last item.
+void keep_news_in_view(LivePanelState& s, Workspace& ws) {
+  const Recorder* rec = s.recorder();
+  const std::string layout = std::string(source_word(s.source)) + (s.session && s.session->bound() ? " bound" : "") +
+                             " take " + std::to_string(s.selected_take) + " of " +
+                             std::to_string(rec ? rec->takes().size() : 0) + (rec && rec->recording() ? " rec" : "");
+  bool news = false;
+  if (s.message != s.shown_message) {
+    s.shown_message = s.message;
+    if (!s.message.empty()) ws.status_line = s.message, news = true;
+  }
+  if (layout != s.shown_layout) {
+    news = news || (rec && rec->find_take(s.selected_take));
+    s.shown_layout = layout;
+  }
+  if (news) ImGui::SetScrollHereY(1.0f);
+}
+
 }  // namespace
 
 LivePanelState::LivePanelState() = default;
@@ -384,6 +405,7 @@ void draw_live_panel(LivePanelState& s, Workspace& ws) {
     if (s.live_drives) ImGui::TextWrapped("The device drives the character: the clip player is paused.");
     draw_recording(s, ws);
     if (!s.message.empty()) ImGui::TextWrapped("%s", s.message.c_str());
+    keep_news_in_view(s, ws);
   }
   if (r.active()) {  // the state after this frame's clicks
     r.publish("live.source", std::string(source_word(s.source)));

@@ -8,6 +8,7 @@
 
 #include "app/gui/live_widgets.h"
 #include "app/gui/document_actions.h"
+#include "app/gui/shortcuts.h"
 #include "app/gui/ui_script.h"
 #include "app/live_host.h"
 #include "hw/serial_reader.h"
@@ -58,7 +59,7 @@ void draw_record_buttons(LivePanelState& s, Workspace& ws) {
   }
   ImGui::SameLine();
   if (ImGui::Button("Key (K)") ||
-      (why.empty() && ImGui::IsKeyPressed(75 /* GLFW_KEY_K */, false) && !ImGui::GetIO().WantTextInput)) {
+      (why.empty() && shortcut_pressed(Shortcut::kLiveKey, false) && !ImGui::GetIO().WantTextInput)) {
     const Take* sel = rec.find_take(s.selected_take);
     // Keys go into the selected keyframe take, or a new one.
     if (!sel || sel->mode != TakeMode::kKeyframe) {
@@ -89,10 +90,15 @@ void draw_record_buttons(LivePanelState& s, Workspace& ws) {
   }
 }
 
-// The take's time slider with its gaps drawn over it in red.
+// Play / Pause, then the take's time slider (the rest of the line) with its gaps drawn over it in red.
 void draw_take_timeline(LivePanelState& s, const Take& take) {
+  if (ImGui::Button(s.playing ? "Pause##take" : "Play##take")) s.playing = !s.playing;
+  ImGui::SameLine();
   float t = (float)s.play_time;
   const float duration = (float)std::max(take.duration(), 0.01);
+  ImGui::SetNextItemWidth(std::max(ImGui::GetContentRegionAvail().x - ImGui::CalcTextSize("time").x -
+                                       ImGui::GetStyle().ItemInnerSpacing.x,
+                                   ImGui::GetFontSize() * 4.0f));
   if (ImGui::SliderFloat("time", &t, 0.0f, duration, "%.2f s")) {
     s.play_time = t;
     s.playing = false;
@@ -120,8 +126,6 @@ void draw_take_timeline(LivePanelState& s, const Take& take) {
       ImGui::SetTooltip("%s", tip.c_str());
     }
   }
-  ImGui::SameLine();
-  if (ImGui::Button(s.playing ? "Pause" : "Play")) s.playing = !s.playing;
 }
 
 void draw_take_list(LivePanelState& s) {
@@ -131,13 +135,14 @@ void draw_take_list(LivePanelState& s) {
     char label[200];
     std::snprintf(label, sizeof label, "%s  (%s, %zu keys, %.1f s)##%d", t.name.c_str(),
                   t.mode == TakeMode::kKeyframe ? "keys" : "continuous", t.keys.size(), t.duration(), t.id);
-    if (ImGui::Selectable(label, t.id == s.selected_take)) {
-      s.selected_take = t.id;
-      std::snprintf(s.rename_buffer, sizeof s.rename_buffer, "%s", t.name.c_str());
-    }
+    if (ImGui::Selectable(label, t.id == s.selected_take)) s.selected_take = t.id;
   }
   const Take* sel = rec.find_take(s.selected_take);
   if (!sel || rec.recording()) return;
+  if (s.rename_for != sel->id) {  // a take just selected or recorded: its name in the field
+    s.rename_for = sel->id;
+    std::snprintf(s.rename_buffer, sizeof s.rename_buffer, "%s", sel->name.c_str());
+  }
   ImGui::InputText("name", s.rename_buffer, sizeof s.rename_buffer);
   ImGui::SameLine();
   if (ImGui::Button("Rename")) {

@@ -1,8 +1,7 @@
 // Menu bar: File (new, open, recent, save project, quit), View (overlays, camera), Help (keyboard shortcuts,
 // the user guide, version), the status line; the "unsaved work" question (app/gui/unsaved_work.h) and the
 // Help windows.
-// Keyboard shortcuts use GLFW key codes, which the ImGui 1.86 GLFW backend puts in io.KeysDown ('O' ==
-// GLFW_KEY_O).
+// The keys are rows of the shortcut table (shortcuts.h), which Help > Keyboard shortcuts lists.
 #include <imgui.h>
 
 #include <cstdlib>
@@ -11,14 +10,13 @@
 #include "app/assets_dir.h"
 #include "app/gui/document_actions.h"
 #include "app/gui/panels.h"
+#include "app/gui/shortcuts.h"
 #include "app/gui/ui_script.h"
 #include "app/version.h"
 
 namespace tangible::app {
 
 namespace {
-
-constexpr int kKeyF1 = 290;  // GLFW_KEY_F1
 
 void run_action(Workspace& ws, UiState& ui, GuardedAction action, const std::string& path) {
   switch (action) {
@@ -88,8 +86,7 @@ void unsaved_question(Workspace& ws, UiState& ui) {
     run = guard.discard(), close = true;
   }
   ImGui::SameLine();
-  if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)))
-    run = guard.cancel(), close = true;
+  if (ImGui::Button("Cancel") || shortcut_pressed(Shortcut::kEscape, false)) run = guard.cancel(), close = true;
   if (close) ImGui::CloseCurrentPopup();
   const std::string path = guard.pending_path();
   ImGui::EndPopup();
@@ -102,41 +99,28 @@ std::string user_guide_path() {
   return std::filesystem::exists(guide) ? guide.lexically_normal().string() : std::string();
 }
 
+// Escape closes the Help window that has the focus (when no menu or popup is open: those close first).
+void close_on_escape(bool& shown) {
+  if (ImGui::IsWindowFocused() && !ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId) &&
+      shortcut_pressed(Shortcut::kEscape, false))
+    shown = false;
+}
+
 void help_windows(UiState& ui) {
   const ImGuiViewport* vp = ImGui::GetMainViewport();
   const ImGuiWindowFlags flags = ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse;
   if (ui.show_shortcuts) {
     ImGui::SetNextWindowPos(vp->GetCenter(), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
     if (ImGui::Begin("Keyboard shortcuts", &ui.show_shortcuts, flags)) {
-      static const char* const kRows[][2] = {
-          {"Ctrl+N", "New: close the character"},
-          {"Ctrl+O", "Open a character or project"},
-          {"Ctrl+S", "Save the project"},
-          {"Ctrl+E", "Export the character with every take (File > Export)"},
-          {"Ctrl+Q", "Quit"},
-          {"F", "Frame the character in the 3D view"},
-          {"Arrow keys", "Orbit the 3D view"},
-          {"Left drag", "Orbit (in the 3D view)"},
-          {"Right or middle drag, Shift+left drag", "Pan"},
-          {"Mouse wheel", "Zoom"},
-          {"F1", "This list"},
-      };
-      if (ImGui::BeginTable("shortcuts", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit)) {
-        for (const auto& row : kRows) {
-          ImGui::TableNextRow();
-          ImGui::TableNextColumn();
-          ImGui::TextUnformatted(row[0]);
-          ImGui::TableNextColumn();
-          ImGui::TextUnformatted(row[1]);
-        }
-        ImGui::EndTable();
-      }
+      draw_shortcut_table();
+      close_on_escape(ui.show_shortcuts);
     }
     ImGui::End();
   }
   if (ui.show_guide) {
     ImGui::SetNextWindowPos(vp->GetCenter(), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
     if (ImGui::Begin("User guide", &ui.show_guide, flags)) {
+      close_on_escape(ui.show_guide);
       const std::string guide = user_guide_path();
       ImGui::PushTextWrapPos(ImGui::GetFontSize() * 32.0f);
       if (guide.empty()) {
@@ -161,6 +145,7 @@ void help_windows(UiState& ui) {
   if (ui.show_about) {
     ImGui::SetNextWindowPos(vp->GetCenter(), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
     if (ImGui::Begin("About Tangible", &ui.show_about, flags)) {
+      close_on_escape(ui.show_about);
       ImGui::Text("Tangible %s", kTangibleVersion);
       ImGui::TextUnformatted("Animate a rigged glTF character with a small modular physical controller.");
       ImGui::TextDisabled("Dear ImGui %s", IMGUI_VERSION);
@@ -179,9 +164,9 @@ void draw_menu_bar(Workspace& ws, UiState& ui) {
   bool open_browser = false;
   if (ImGui::BeginMainMenuBar()) {
     if (ImGui::BeginMenu("File")) {
-      if (ImGui::MenuItem("New", "Ctrl+N", false, ws.has_character()))
+      if (ImGui::MenuItem("New", shortcut_keys(Shortcut::kNew).c_str(), false, ws.has_character()))
         request_action(ws, ui, GuardedAction::kNew);
-      if (ImGui::MenuItem("Open...", "Ctrl+O")) open_browser = true;
+      if (ImGui::MenuItem("Open...", shortcut_keys(Shortcut::kOpen).c_str())) open_browser = true;
       if (ImGui::MenuItem("Open demo dragon"))
         request_action(ws, ui, GuardedAction::kOpen, demo_character_path());
       if (ImGui::BeginMenu("Recent", !ws.recent.paths().empty())) {
@@ -194,10 +179,10 @@ void draw_menu_bar(Workspace& ws, UiState& ui) {
         if (!chosen.empty()) request_action(ws, ui, GuardedAction::kOpen, chosen);
       }
       ImGui::Separator();
-      if (ImGui::MenuItem("Save project", "Ctrl+S", false, ws.has_character())) ws.save_project();
-      if (ImGui::MenuItem("Export", "Ctrl+E", false, ws.has_character())) export_document(ws);
+      if (ImGui::MenuItem("Save project", shortcut_keys(Shortcut::kSave).c_str(), false, ws.has_character())) ws.save_project();
+      if (ImGui::MenuItem("Export", shortcut_keys(Shortcut::kExport).c_str(), false, ws.has_character())) export_document(ws);
       ImGui::Separator();
-      if (ImGui::MenuItem("Quit", "Ctrl+Q")) request_action(ws, ui, GuardedAction::kQuit);
+      if (ImGui::MenuItem("Quit", shortcut_keys(Shortcut::kQuit).c_str())) request_action(ws, ui, GuardedAction::kQuit);
       ImGui::EndMenu();
     }
     if (ImGui::BeginMenu("View")) {
@@ -207,11 +192,11 @@ void draw_menu_bar(Workspace& ws, UiState& ui) {
       ImGui::MenuItem("Ground grid", nullptr, &ui.show_grid);
       ImGui::SetNextItemWidth(ImGui::GetFontSize() * 9.0f);
       ImGui::SliderFloat("Mesh opacity", &ui.mesh_opacity, 0.0f, 1.0f);
-      if (ImGui::MenuItem("Frame character", "F")) ws.frame_camera();
+      if (ImGui::MenuItem("Frame character", shortcut_keys(Shortcut::kFrame).c_str())) ws.frame_camera();
       ImGui::EndMenu();
     }
     if (ImGui::BeginMenu("Help")) {
-      ImGui::MenuItem("Keyboard shortcuts", "F1", &ui.show_shortcuts);
+      ImGui::MenuItem("Keyboard shortcuts", shortcut_keys(Shortcut::kHelp).c_str(), &ui.show_shortcuts);
       ImGui::MenuItem("User guide", nullptr, &ui.show_guide);
       ImGui::MenuItem("About Tangible", nullptr, &ui.show_about);
       ImGui::EndMenu();
@@ -233,21 +218,28 @@ void draw_menu_bar(Workspace& ws, UiState& ui) {
     ImGui::EndMainMenuBar();
   }
   const ImGuiIO& io = ImGui::GetIO();
-  if (!io.WantTextInput && io.KeyCtrl && ImGui::IsKeyPressed('O')) open_browser = true;
-  if (!io.WantTextInput && io.KeyCtrl && ImGui::IsKeyPressed('S') && ws.has_character()) ws.save_project();
-  if (!io.WantTextInput && io.KeyCtrl && ImGui::IsKeyPressed('E') && ws.has_character()) export_document(ws);
-  if (!io.WantTextInput && io.KeyCtrl && ImGui::IsKeyPressed('N') && ws.has_character())
-    request_action(ws, ui, GuardedAction::kNew);
-  if (!io.WantTextInput && io.KeyCtrl && ImGui::IsKeyPressed('Q'))
-    request_action(ws, ui, GuardedAction::kQuit);
-  if (!io.WantTextInput && ImGui::IsKeyPressed(kKeyF1)) ui.show_shortcuts = !ui.show_shortcuts;
+  if (!io.WantTextInput) {
+    if (shortcut_pressed(Shortcut::kOpen)) open_browser = true;
+    if (shortcut_pressed(Shortcut::kSave) && ws.has_character()) ws.save_project();
+    if (shortcut_pressed(Shortcut::kExport) && ws.has_character()) export_document(ws);
+    if (shortcut_pressed(Shortcut::kNew) && ws.has_character()) request_action(ws, ui, GuardedAction::kNew);
+    if (shortcut_pressed(Shortcut::kQuit)) request_action(ws, ui, GuardedAction::kQuit);
+    if (shortcut_pressed(Shortcut::kHelp, false)) ui.show_shortcuts = !ui.show_shortcuts;
+  }
   if (open_browser) {
-    std::string start =
-        ws.has_character() ? std::filesystem::path(ws.rig().source_path).parent_path().string() : "";
+    // The folder the dialog was last in (kept with the recent files), else the character's, else the
+    // current folder.
+    std::string start = ws.recent.last_folder();
+    if (start.empty() || !std::filesystem::is_directory(start))
+      start = ws.has_character() ? std::filesystem::path(ws.rig().source_path).parent_path().string() : "";
     ui.browser.open(start);
   }
-  if (ui.browser.draw("Open a character or project"))
-    request_action(ws, ui, GuardedAction::kOpen, ui.browser.picked());
+  const bool was_open = ui.browser.is_open();
+  const bool picked = ui.browser.draw("Open a character or project");
+  if (was_open && !ui.browser.is_open())  // picked (the file's folder, also when typed) or cancelled
+    ws.recent.set_last_folder(picked ? std::filesystem::path(ui.browser.picked()).parent_path().string()
+                                     : ui.browser.folder());
+  if (picked) request_action(ws, ui, GuardedAction::kOpen, ui.browser.picked());
   unsaved_question(ws, ui);
   help_windows(ui);
   if (ScriptRegistry& r = script_registry(); r.active()) {  // for the scripted tests (ui_script.h)
@@ -259,6 +251,7 @@ void draw_menu_bar(Workspace& ws, UiState& ui) {
                                                          ui.guard.work().describe()
                                                    : std::string());
     r.publish("window.help_shortcuts", ui.show_shortcuts);
+    r.publish("window.popup_open", ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId));
     r.publish("window.help_guide", ui.show_guide);
     r.publish("window.help_about", ui.show_about);
     r.publish("window.ui_scale", static_cast<double>(ui.ui_scale));

@@ -16,7 +16,7 @@
 namespace tangible::app {
 
 struct UiState {
-  FileBrowser browser{{".glb", ".gltf", ".vrm", ".json"}};
+  FileBrowser browser{{".glb", ".gltf", ".vrm", ".tangible.json"}};  // characters and projects
   float side_panel_width = 380.0f;  // UI points
   float timeline_height = 0.0f;     // set by draw_timeline, UI points
   bool show_skeleton = true;

@@ -21,6 +21,21 @@ RecentFiles::RecentFiles(std::string store_path) : store_(std::move(store_path))
   std::ifstream in(store_);
   for (std::string line; std::getline(in, line);)
     if (!line.empty() && paths_.size() < 10) paths_.push_back(line);
+  std::ifstream folder(last_folder_store());
+  std::getline(folder, last_folder_);
+}
+
+std::string RecentFiles::last_folder_store() const {
+  return store_.empty() ? std::string() : (std::filesystem::path(store_).parent_path() / "last-folder.txt").string();
+}
+
+void RecentFiles::set_last_folder(const std::string& folder) {
+  if (folder == last_folder_) return;
+  last_folder_ = folder;
+  if (store_.empty()) return;
+  std::error_code ec;
+  std::filesystem::create_directories(std::filesystem::path(store_).parent_path(), ec);
+  std::ofstream(last_folder_store()) << last_folder_ << '\n';
 }
 
 void RecentFiles::add(const std::string& path) {

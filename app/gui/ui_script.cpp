@@ -70,8 +70,13 @@ Result<std::unique_ptr<UiScript>> UiScript::load(const std::string& path) {
 
 UiScript::~UiScript() { script_registry().set_active(false); }
 
+bool UiScript::idling() const {
+  return state_->step < steps_.size() && state_->started && steps_[state_->step].verb == "idle";
+}
+
 void UiScript::before_imgui_frame(ImGuiIO& io) {
   State& s = *state_;
+  if (s.real_input) return;  // `real_input`: the X server's mouse and keys (e.g. xdotool) reach the window
   io.MousePos = s.mouse;
   for (int b = 0; b < 3; ++b) io.MouseDown[b] = s.buttons[b];
   for (int b = 3; b < 5; ++b) io.MouseDown[b] = false;

@@ -94,6 +94,8 @@ class UiScript {
   void after_widgets(Workspace& ws);
   bool after_render(Workspace& ws, int framebuffer_width, int framebuffer_height);
   int exit_status() const { return status_; }
+  // The running step is `idle`: the window paces its frames as without a script (frame_pacing.h).
+  bool idling() const;
 
   struct State;  // the running action's progress (ui_script.cpp)
 

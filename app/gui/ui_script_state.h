@@ -63,6 +63,8 @@ struct UiScript::State {
   ScriptModifiers mods;
   std::vector<int> keys_down;
   std::vector<unsigned> chars;
+  bool real_input = false;  // after `real_input`: nothing injected, the window reads the X server's input
+  int idle_from_frame = 0;  // the frame an `idle` step began
 
   // Widget look-up of the current step.
   std::string widget_ref;
@@ -81,6 +83,7 @@ struct UiScript::State {
 
   std::map<std::string, ScriptValue> saved;  // `save NAME as KEY` -> $KEY
   int scroll_tries = 0;                      // scrolls to bring the looked-up widget into view
+  float first_outside = 0.0f;                // the looked-up widget's overflow before any scroll
   int stage = 0;                             // sub-step of click/hover
   ImGuiWindow* saved_nav_window = nullptr;   // restored after a look-up frame
 };

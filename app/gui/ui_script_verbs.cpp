@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <fstream>
 
+#include "app/gui/layout_check.h"
 #include "app/gui/ui_script_state.h"
 #include "app/gui/workspace.h"
 #include "render/gl.h"
@@ -47,6 +48,9 @@ int locate_widget(VerbContext& c, const std::string& ref) {
     // Scrolled out of its window: scroll it into view and look again (a few times at most).
     ImGuiWindow* w = s.found.window;
     const ImVec2 centre = s.info.rect.GetCenter();
+    if (s.scroll_tries == 0)
+      s.first_outside = layout_item_outside(w, s.info.rect.Min.x, s.info.rect.Min.y, s.info.rect.Max.x,
+                                            s.info.rect.Max.y);
     if (w && !w->InnerClipRect.Contains(centre) && s.scroll_tries < 4) {
       ++s.scroll_tries;
       ImGui::SetScrollY(w, w->Scroll.y + (centre.y - w->InnerClipRect.GetCenter().y));
@@ -58,12 +62,14 @@ int locate_widget(VerbContext& c, const std::string& ref) {
     s.info.hovered = false;
     return 0;  // one frame with the mouse over it
   }
+  s.info.outside_px = s.first_outside;
   s.widgets_seen[ref] = {{"x", s.info.rect.Min.x},
                          {"y", s.info.rect.Min.y},
                          {"w", s.info.rect.GetWidth()},
                          {"h", s.info.rect.GetHeight()},
                          {"enabled", s.info.hovered && !s.info.disabled},
-                         {"hoverable", s.info.hovered}};
+                         {"hoverable", s.info.hovered},
+                         {"outside_px", s.info.outside_px}};
   return 1;
 }
 
@@ -105,10 +111,10 @@ StepRun verb_click_or_hover(VerbContext& c, bool click) {
 StepRun verb_click(VerbContext& c) { return verb_click_or_hover(c, true); }
 StepRun verb_hover(VerbContext& c) { return verb_click_or_hover(c, false); }
 
-// expect widget LABEL enabled|disabled|exists|missing
+// expect widget LABEL enabled|disabled|exists|missing|visible
 StepRun verb_expect_widget(VerbContext& c) {
   const auto& w = c.w;
-  if (w.size() != 3) return c.fail("want: expect widget LABEL enabled|disabled|exists|missing");
+  if (w.size() != 3) return c.fail("want: expect widget LABEL enabled|disabled|exists|missing|visible");
   const int r = locate_widget(c, w[1]);
   if (r == 0) return StepRun::kFrame;
   const ScriptWidgetInfo& info = c.s.info;
@@ -121,7 +127,12 @@ StepRun verb_expect_widget(VerbContext& c) {
   if (want == "enabled" && (!info.hovered || info.disabled))
     return c.fail("widget '" + w[1] + "' is " + (info.hovered ? "disabled" : "covered"));
   if (want == "disabled" && !info.disabled) return c.fail("widget '" + w[1] + "' is enabled");
-  if (want != "enabled" && want != "disabled" && want != "exists")
+  if (want == "visible" && info.outside_px > 0.5f)
+    return c.fail("widget '" + w[1] + "' is not fully visible: " + std::to_string(info.outside_px) +
+                  " px outside its window's visible area (" + std::to_string(info.rect.Min.x) + "," +
+                  std::to_string(info.rect.Min.y) + " " + std::to_string(info.rect.GetWidth()) + "x" +
+                  std::to_string(info.rect.GetHeight()) + ")");
+  if (want != "enabled" && want != "disabled" && want != "exists" && want != "visible")
     return c.fail("unknown widget state '" + want + "'");
   return StepRun::kDone;
 }
@@ -359,6 +370,28 @@ StepRun verb_echo(VerbContext& c) {
   return StepRun::kDone;
 }
 
+// idle SECONDS: no input and no step pending for that long, so that the window paces its frames as without
+// a script (frame_pacing.h: waiting for events when nothing moves). Then publishes idle.frames (frames drawn
+// meanwhile) and idle.seconds.
+StepRun verb_idle(VerbContext& c) {
+  double seconds = 0;
+  if (!parse_script_number(c.w[0], seconds) || seconds < 0) return c.fail("bad seconds '" + c.w[0] + "'");
+  if (c.first) c.s.idle_from_frame = c.s.frame;
+  if (c.step_seconds < seconds) return StepRun::kFrame;
+  script_registry().publish("idle.frames", static_cast<double>(c.s.frame - c.s.idle_from_frame));
+  script_registry().publish("idle.seconds", c.step_seconds);
+  return StepRun::kDone;
+}
+
+// real_input: from here on the script injects no mouse or keys; the window reads the X server's (a test
+// drives it with xdotool, e.g. after a `probe` told it where a widget is).
+StepRun verb_real_input(VerbContext& c) {
+  c.s.real_input = true;
+  c.s.buttons[0] = c.s.buttons[1] = c.s.buttons[2] = false;
+  c.s.keys_down.clear();
+  return StepRun::kDone;
+}
+
 // timeout SECONDS: of the whole script.
 StepRun verb_timeout(VerbContext& c) {
   if (!parse_script_number(c.w[0], c.s.timeout_seconds)) return c.fail("bad seconds '" + c.w[0] + "'");
@@ -386,6 +419,8 @@ const std::vector<ScriptVerb>& script_verbs() {
       {"action", 1, -1, verb_action},
       {"echo", 0, -1, verb_echo},
       {"timeout", 1, 1, verb_timeout},
+      {"idle", 1, 1, verb_idle},
+      {"real_input", 0, 0, verb_real_input},
   };
   return kVerbs;
 }

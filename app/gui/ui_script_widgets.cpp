@@ -40,7 +40,8 @@ std::vector<ScriptWidgetCandidate> script_widget_candidates(const std::string& r
   // An explicit window name first: "Tangible/steps/Reduce".
   if (parts.size() > 1)
     if (ImGuiWindow* w = ImGui::FindWindowByName(parts[0].c_str())) add(hash_widget_path(parts, 1, w->ID), w);
-  // The windows a tab bar is drawn in: those whose rectangle holds the bar (innermost first).
+  // The windows a tab bar is drawn in: those whose rectangle holds the bar (innermost first), also when the
+  // window is scrolled so that the bar is out of view (its place before the scroll).
   struct BarSeeds {
     ImGuiTabBar* bar;
     std::vector<ImGuiWindow*> hosts;
@@ -51,7 +52,9 @@ std::vector<ScriptWidgetCandidate> script_widget_candidates(const std::string& r
     if (!bar || bar->PrevFrameVisible < g.FrameCount - 2) continue;
     BarSeeds seeds{bar, {}};
     for (auto it = windows.rbegin(); it != windows.rend(); ++it)
-      if ((*it)->Rect().Contains(bar->BarRect.GetCenter())) seeds.hosts.push_back(*it);
+      if (const ImVec2 c = bar->BarRect.GetCenter();
+          (*it)->Rect().Contains(c) || (*it)->Rect().Contains(ImVec2(c.x + (*it)->Scroll.x, c.y + (*it)->Scroll.y)))
+        seeds.hosts.push_back(*it);
     bars.push_back(std::move(seeds));
   }
   for (const BarSeeds& b : bars)

@@ -30,6 +30,8 @@ struct ScriptWidgetInfo {
   ImRect rect;
   bool hovered = false;
   bool disabled = false;
+  float outside_px = 0.0f;  // how far it stuck out of its window's visible area when first found (before
+                            // any scroll into view): <= 0 when fully visible (layout_check.h)
 };
 
 // Splits "a/b/c" at unescaped slashes ("\/" is a slash inside a label).

@@ -1,0 +1,55 @@
+#include "app/gui/frame_pacing.h"
+
+#include <thread>
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+
+#include "app/gui/panels.h"
+
+namespace tangible::app {
+
+bool window_moving(const Workspace& ws, const UiState& ui) {
+  if (ws.job.running() || ws.job.finished()) return true;  // progress, then the result to take
+  if (ws.has_character() && ws.source == PoseSource::kClip && ws.playback.playing && !ws.rig().clips.empty())
+    return true;
+  const LivePanelState& live = ui.live;
+  if (live.reader || live.playing) return true;  // a device or the simulator streaming; a take playing
+  if (const Recorder* rec = live.recorder(); rec && rec->recording()) return true;  // the virtual device's take
+  if (ui.puppet.playing) return true;
+  if (ImGui::GetCurrentContext()) {
+    const ImGuiIO& io = ImGui::GetIO();
+    for (bool down : io.MouseDown)
+      if (down) return true;  // a drag (orbit, pan, a slider, a puppet handle)
+  }
+  return false;
+}
+
+FramePacer::FramePacer(double refresh_hz)
+    : period_(1.0 / (refresh_hz >= 20.0 && refresh_hz <= 500.0 ? refresh_hz : 60.0)) {}
+
+void FramePacer::wait_and_poll(bool moving, uint64_t events, bool uncapped) {
+  idle_ = false;
+  if (uncapped) {
+    glfwPollEvents();
+    last_frame_ = Clock::now();
+    events_seen_ = events;
+    return;
+  }
+  if (moving || events != events_seen_) settle_ = kSettleFrames;
+  if (settle_ > 0) {
+    --settle_;
+    // Where the swap waited for the display this has passed already; else sleep the rest of the period.
+    const auto next = last_frame_ + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(period_));
+    if (Clock::now() < next) std::this_thread::sleep_until(next);
+    glfwPollEvents();
+  } else {
+    idle_ = true;
+    glfwWaitEventsTimeout(kIdleTimeoutSeconds);
+  }
+  last_frame_ = Clock::now();
+  events_seen_ = events;
+}
+
+}  // namespace tangible::app

@@ -67,6 +67,7 @@ bool FileBrowser::draw(const char* title) {
     for (const auto& f : files_) names += f + "\n";
     r.publish("open_dialog.folder", folder_);
     r.publish("open_dialog.files", names);
+    r.publish("open_dialog.file_count", static_cast<double>(files_.size()));
   }
   if (ImGui::Button("Up")) list(fs::path(folder_).parent_path().string());
   ImGui::SameLine();

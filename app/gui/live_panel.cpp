@@ -1,6 +1,7 @@
 #include "app/gui/live_panel.h"
 
 #include <imgui.h>
+#include <imgui_internal.h>
 
 #include <algorithm>
 #include <cmath>
@@ -351,7 +352,18 @@ void keep_news_in_view(LivePanelState& s, Workspace& ws) {
     news = news || (rec && rec->find_take(s.selected_take));
     s.shown_layout = layout;
   }
-  if (news) ImGui::SetScrollHereY(1.0f);
+  // Also while the panel's height still changes after the news (the parts table and the binding fill in
+  // over the frames after a device connects), unless the user scrolls or clicks meanwhile.
+  const float height = ImGui::GetCursorPosY();
+  if (news) s.follow_frames = 3;
+  else if (s.follow_frames > 0 && height != s.shown_height) s.follow_frames = 3;
+  s.shown_height = height;
+  const ImGuiIO& io = ImGui::GetIO();
+  if (io.MouseWheel != 0.0f || ImGui::IsMouseClicked(0)) s.follow_frames = 0;
+  if (s.follow_frames > 0) {
+    --s.follow_frames;
+    ImGui::SetScrollHereY(1.0f);
+  }
 }
 
 }  // namespace
@@ -404,7 +416,14 @@ void draw_live_panel(LivePanelState& s, Workspace& ws) {
     ImGui::Checkbox("Character follows the device", &s.drive_character);
     if (s.live_drives) ImGui::TextWrapped("The device drives the character: the clip player is paused.");
     draw_recording(s, ws);
-    if (!s.message.empty()) ImGui::TextWrapped("%s", s.message.c_str());
+    if (!s.message.empty()) {
+      ImGui::TextWrapped("%s", s.message.c_str());
+      if (r.active()) {
+        const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
+        r.publish("live.message_outside_px",
+                  static_cast<double>(layout_item_outside(ImGui::GetCurrentWindowRead(), lo.x, lo.y, hi.x, hi.y)));
+      }
+    }
     keep_news_in_view(s, ws);
   }
   if (r.active()) {  // the state after this frame's clicks

@@ -80,6 +80,8 @@ struct LivePanelState {
   // What the panel last showed, to bring what changed into view (the takes and the message are at its foot).
   std::string shown_message;
   std::string shown_layout;  // source, binding, selected take, take count
+  int follow_frames = 0;     // frames left to keep the panel scrolled to its foot
+  float shown_height = 0.0f;  // the panel's contents' height last frame (points)
   // Calibrate far from straight: the readings and the question while the confirmation is open.
   std::vector<SensorReading> calibrate_readings;
   std::string calibrate_question;

@@ -143,6 +143,11 @@ void draw_take_list(LivePanelState& s) {
     s.rename_for = sel->id;
     std::snprintf(s.rename_buffer, sizeof s.rename_buffer, "%s", sel->name.c_str());
   }
+  const ImGuiStyle& style = ImGui::GetStyle();  // the field, its label and Rename on one line
+  ImGui::SetNextItemWidth(std::max(ImGui::GetContentRegionAvail().x - ImGui::CalcTextSize("name").x -
+                                       ImGui::CalcTextSize("Rename").x - 2 * style.FramePadding.x -
+                                       style.ItemInnerSpacing.x - style.ItemSpacing.x,
+                                   ImGui::GetFontSize() * 4.0f));
   ImGui::InputText("name", s.rename_buffer, sizeof s.rename_buffer);
   ImGui::SameLine();
   if (ImGui::Button("Rename")) {

@@ -1,10 +1,10 @@
 #include "app/gui/file_browser.h"
 
+#include <imgui.h>
+
 #include <algorithm>
 #include <cstring>
 #include <filesystem>
-
-#include <imgui.h>
 
 #include "app/gui/shortcuts.h"
 #include "app/gui/ui_script.h"
@@ -38,7 +38,8 @@ void FileBrowser::list(const std::string& folder) {
       dirs_.push_back(name);
     } else {
       std::string lower = name;
-      std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
+      std::transform(lower.begin(), lower.end(), lower.begin(),
+                     [](unsigned char c) { return std::tolower(c); });
       const auto ends_with = [&](const std::string& end) {
         return lower.size() > end.size() && lower.compare(lower.size() - end.size(), end.size(), end) == 0;
       };

@@ -16,7 +16,8 @@ bool window_moving(const Workspace& ws, const UiState& ui) {
     return true;
   const LivePanelState& live = ui.live;
   if (live.reader || live.playing) return true;  // a device or the simulator streaming; a take playing
-  if (const Recorder* rec = live.recorder(); rec && rec->recording()) return true;  // the virtual device's take
+  if (const Recorder* rec = live.recorder(); rec && rec->recording())
+    return true;  // the virtual device's take
   if (ui.puppet.playing) return true;
   if (ImGui::GetCurrentContext()) {
     const ImGuiIO& io = ImGui::GetIO();
@@ -41,7 +42,8 @@ void FramePacer::wait_and_poll(bool moving, uint64_t events, bool uncapped) {
   if (settle_ > 0) {
     --settle_;
     // Where the swap waited for the display this has passed already; else sleep the rest of the period.
-    const auto next = last_frame_ + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(period_));
+    const auto next =
+        last_frame_ + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(period_));
     if (Clock::now() < next) std::this_thread::sleep_until(next);
     glfwPollEvents();
   } else {

@@ -16,9 +16,9 @@ namespace tangible::app {
 
 class InputQueue {
  public:
-  // Installs the callbacks on `window` (call before ImGui_ImplGlfw_InitForOpenGL(window, false): the backend's
-  // own callbacks are not installed, these call them). One queue per process (GLFW callbacks are plain
-  // functions); `window` outlives it.
+  // Installs the callbacks on `window` (call before ImGui_ImplGlfw_InitForOpenGL(window, false): the
+  // backend's own callbacks are not installed, these call them). One queue per process (GLFW callbacks are
+  // plain functions); `window` outlives it.
   explicit InputQueue(GLFWwindow* window);
   ~InputQueue();
   InputQueue(const InputQueue&) = delete;

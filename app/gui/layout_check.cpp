@@ -1,9 +1,9 @@
 #include "app/gui/layout_check.h"
 
 #include <imgui.h>
+#include <imgui_internal.h>
 
 #include <algorithm>
-#include <imgui_internal.h>
 
 #include "app/gui/ui_script.h"
 

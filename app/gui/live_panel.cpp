@@ -340,9 +340,10 @@ void draw_recording(LivePanelState& s, Workspace& ws) {
 // the selected take's Play and the message are in view. Call after the panel's last item.
 void keep_news_in_view(LivePanelState& s, Workspace& ws) {
   const Recorder* rec = s.recorder();
-  const std::string layout = std::string(source_word(s.source)) + (s.session && s.session->bound() ? " bound" : "") +
-                             " take " + std::to_string(s.selected_take) + " of " +
-                             std::to_string(rec ? rec->takes().size() : 0) + (rec && rec->recording() ? " rec" : "");
+  const std::string layout =
+      std::string(source_word(s.source)) + (s.session && s.session->bound() ? " bound" : "") + " take " +
+      std::to_string(s.selected_take) + " of " + std::to_string(rec ? rec->takes().size() : 0) +
+      (rec && rec->recording() ? " rec" : "");
   bool news = false;
   if (s.message != s.shown_message) {
     s.shown_message = s.message;
@@ -355,8 +356,10 @@ void keep_news_in_view(LivePanelState& s, Workspace& ws) {
   // Also while the panel's height still changes after the news (the parts table and the binding fill in
   // over the frames after a device connects), unless the user scrolls or clicks meanwhile.
   const float height = ImGui::GetCursorPosY();
-  if (news) s.follow_frames = 3;
-  else if (s.follow_frames > 0 && height != s.shown_height) s.follow_frames = 3;
+  if (news)
+    s.follow_frames = 3;
+  else if (s.follow_frames > 0 && height != s.shown_height)
+    s.follow_frames = 3;
   s.shown_height = height;
   const ImGuiIO& io = ImGui::GetIO();
   if (io.MouseWheel != 0.0f || ImGui::IsMouseClicked(0)) s.follow_frames = 0;
@@ -420,8 +423,8 @@ void draw_live_panel(LivePanelState& s, Workspace& ws) {
       ImGui::TextWrapped("%s", s.message.c_str());
       if (r.active()) {
         const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
-        r.publish("live.message_outside_px",
-                  static_cast<double>(layout_item_outside(ImGui::GetCurrentWindowRead(), lo.x, lo.y, hi.x, hi.y)));
+        r.publish("live.message_outside_px", static_cast<double>(layout_item_outside(
+                                                 ImGui::GetCurrentWindowRead(), lo.x, lo.y, hi.x, hi.y)));
       }
     }
     keep_news_in_view(s, ws);

@@ -74,13 +74,13 @@ struct LivePanelState {
   bool playing = false;
   double play_time = 0.0;
   char rename_buffer[128] = {};
-  int rename_for = -1;  // the take whose name rename_buffer was filled with
+  int rename_for = -1;         // the take whose name rename_buffer was filled with
   char export_path[512] = {};  // the field's text: the document's export_path
   std::string message;         // last action's outcome (also put on the status line when it changes)
   // What the panel last showed, to bring what changed into view (the takes and the message are at its foot).
   std::string shown_message;
-  std::string shown_layout;  // source, binding, selected take, take count
-  int follow_frames = 0;     // frames left to keep the panel scrolled to its foot
+  std::string shown_layout;   // source, binding, selected take, take count
+  int follow_frames = 0;      // frames left to keep the panel scrolled to its foot
   float shown_height = 0.0f;  // the panel's contents' height last frame (points)
   // Calibrate far from straight: the readings and the question while the confirmation is open.
   std::vector<SensorReading> calibrate_readings;

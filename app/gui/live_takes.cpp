@@ -6,8 +6,8 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "app/gui/live_widgets.h"
 #include "app/gui/document_actions.h"
+#include "app/gui/live_widgets.h"
 #include "app/gui/shortcuts.h"
 #include "app/gui/ui_script.h"
 #include "app/live_host.h"
@@ -96,9 +96,9 @@ void draw_take_timeline(LivePanelState& s, const Take& take) {
   ImGui::SameLine();
   float t = (float)s.play_time;
   const float duration = (float)std::max(take.duration(), 0.01);
-  ImGui::SetNextItemWidth(std::max(ImGui::GetContentRegionAvail().x - ImGui::CalcTextSize("time").x -
-                                       ImGui::GetStyle().ItemInnerSpacing.x,
-                                   ImGui::GetFontSize() * 4.0f));
+  ImGui::SetNextItemWidth(std::max(
+      ImGui::GetContentRegionAvail().x - ImGui::CalcTextSize("time").x - ImGui::GetStyle().ItemInnerSpacing.x,
+      ImGui::GetFontSize() * 4.0f));
   if (ImGui::SliderFloat("time", &t, 0.0f, duration, "%.2f s")) {
     s.play_time = t;
     s.playing = false;

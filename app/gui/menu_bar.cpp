@@ -86,7 +86,8 @@ void unsaved_question(Workspace& ws, UiState& ui) {
     run = guard.discard(), close = true;
   }
   ImGui::SameLine();
-  if (ImGui::Button("Cancel") || shortcut_pressed(Shortcut::kEscape, false)) run = guard.cancel(), close = true;
+  if (ImGui::Button("Cancel") || shortcut_pressed(Shortcut::kEscape, false))
+    run = guard.cancel(), close = true;
   if (close) ImGui::CloseCurrentPopup();
   const std::string path = guard.pending_path();
   ImGui::EndPopup();
@@ -179,10 +180,13 @@ void draw_menu_bar(Workspace& ws, UiState& ui) {
         if (!chosen.empty()) request_action(ws, ui, GuardedAction::kOpen, chosen);
       }
       ImGui::Separator();
-      if (ImGui::MenuItem("Save project", shortcut_keys(Shortcut::kSave).c_str(), false, ws.has_character())) ws.save_project();
-      if (ImGui::MenuItem("Export", shortcut_keys(Shortcut::kExport).c_str(), false, ws.has_character())) export_document(ws);
+      if (ImGui::MenuItem("Save project", shortcut_keys(Shortcut::kSave).c_str(), false, ws.has_character()))
+        ws.save_project();
+      if (ImGui::MenuItem("Export", shortcut_keys(Shortcut::kExport).c_str(), false, ws.has_character()))
+        export_document(ws);
       ImGui::Separator();
-      if (ImGui::MenuItem("Quit", shortcut_keys(Shortcut::kQuit).c_str())) request_action(ws, ui, GuardedAction::kQuit);
+      if (ImGui::MenuItem("Quit", shortcut_keys(Shortcut::kQuit).c_str()))
+        request_action(ws, ui, GuardedAction::kQuit);
       ImGui::EndMenu();
     }
     if (ImGui::BeginMenu("View")) {

@@ -26,7 +26,8 @@ RecentFiles::RecentFiles(std::string store_path) : store_(std::move(store_path))
 }
 
 std::string RecentFiles::last_folder_store() const {
-  return store_.empty() ? std::string() : (std::filesystem::path(store_).parent_path() / "last-folder.txt").string();
+  return store_.empty() ? std::string()
+                        : (std::filesystem::path(store_).parent_path() / "last-folder.txt").string();
 }
 
 void RecentFiles::set_last_folder(const std::string& folder) {

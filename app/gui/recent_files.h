@@ -16,7 +16,7 @@ class RecentFiles {
   void add(const std::string& path);  // moves it to the front, keeps at most 10; saves
   void clear();
   const std::string& last_folder() const { return last_folder_; }  // "" when none
-  void set_last_folder(const std::string& folder);                  // saves when it changed
+  void set_last_folder(const std::string& folder);                 // saves when it changed
 
  private:
   void save() const;

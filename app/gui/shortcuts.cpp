@@ -24,11 +24,15 @@ const std::vector<ShortcutSpec>& table() {
       {Shortcut::kNew, "New: close the character", "anywhere", {key(GLFW_KEY_N, true)}},
       {Shortcut::kOpen, "Open a character or project", "anywhere", {key(GLFW_KEY_O, true)}},
       {Shortcut::kSave, "Save the project", "a character is open", {key(GLFW_KEY_S, true)}},
-      {Shortcut::kExport, "Export the character with every take (File > Export)", "a character is open",
+      {Shortcut::kExport,
+       "Export the character with every take (File > Export)",
+       "a character is open",
        {key(GLFW_KEY_E, true)}},
       {Shortcut::kQuit, "Quit (asks first when work would be lost)", "anywhere", {key(GLFW_KEY_Q, true)}},
       {Shortcut::kHelp, "Show or hide this list", "anywhere", {key(GLFW_KEY_F1)}},
-      {Shortcut::kEscape, "Close the open menu or popup; cancel a dialog", "a menu, popup or dialog is open",
+      {Shortcut::kEscape,
+       "Close the open menu or popup; cancel a dialog",
+       "a menu, popup or dialog is open",
        {key(GLFW_KEY_ESCAPE)}},
       {Shortcut::kFrame, "Frame the character", "3D view", {key(GLFW_KEY_F)}},
       {Shortcut::kOrbitLeft, "Orbit left", "3D view", {held(GLFW_KEY_LEFT)}},
@@ -36,17 +40,29 @@ const std::vector<ShortcutSpec>& table() {
       {Shortcut::kOrbitUp, "Orbit up", "3D view", {held(GLFW_KEY_UP)}},
       {Shortcut::kOrbitDown, "Orbit down", "3D view", {held(GLFW_KEY_DOWN)}},
       {Shortcut::kOrbitDrag, "Orbit the camera", "3D view", {drag(0)}},
-      {Shortcut::kPanDrag, "Pan the camera", "3D view", {drag(1, false, true), drag(2, false, true), drag(0, true)}},
+      {Shortcut::kPanDrag,
+       "Pan the camera",
+       "3D view",
+       {drag(1, false, true), drag(2, false, true), drag(0, true)}},
       {Shortcut::kZoom, "Zoom", "3D view", {{C::kWheel, 0, false, false, true}}},
-      {Shortcut::kLiveKey, "Key: the device's pose as a key of the selected keyframe take", "Live tab, recording possible",
+      {Shortcut::kLiveKey,
+       "Key: the device's pose as a key of the selected keyframe take",
+       "Live tab, recording possible",
        {key(GLFW_KEY_K)}},
       {Shortcut::kPoseKey, "Key: the puppet's pose at the cursor", "Pose tab", {key(GLFW_KEY_K)}},
       {Shortcut::kUndo, "Undo the last pose edit", "Pose tab", {key(GLFW_KEY_Z, true)}},
       {Shortcut::kRedo, "Redo", "Pose tab", {key(GLFW_KEY_Z, true, true), key(GLFW_KEY_Y, true)}},
-      {Shortcut::kPoseDrag, "Drag a bone handle: rotate it; an end handle: reach with it", "Pose tab, on a handle",
+      {Shortcut::kPoseDrag,
+       "Drag a bone handle: rotate it; an end handle: reach with it",
+       "Pose tab, on a handle",
        {drag(0)}},
-      {Shortcut::kTwistDrag, "Twist the bone about its own axis", "Pose tab, on a bone handle", {drag(0, true)}},
-      {Shortcut::kPin, "Pin or unpin an end (it stays put while others move)", "Pose tab, on an end handle",
+      {Shortcut::kTwistDrag,
+       "Twist the bone about its own axis",
+       "Pose tab, on a bone handle",
+       {drag(0, true)}},
+      {Shortcut::kPin,
+       "Pin or unpin an end (it stays put while others move)",
+       "Pose tab, on an end handle",
        {click(1)}},
       {Shortcut::kRootDrag, "Move the whole character", "Pose tab, on the root handle", {drag(0)}},
       {Shortcut::kTurnRootDrag, "Turn the whole character", "Pose tab, on the root handle", {drag(0, true)}},
@@ -55,7 +71,8 @@ const std::vector<ShortcutSpec>& table() {
 }
 
 std::string key_name(int code) {
-  if (code >= GLFW_KEY_A && code <= GLFW_KEY_Z) return std::string(1, static_cast<char>('A' + code - GLFW_KEY_A));
+  if (code >= GLFW_KEY_A && code <= GLFW_KEY_Z)
+    return std::string(1, static_cast<char>('A' + code - GLFW_KEY_A));
   if (code >= GLFW_KEY_F1 && code <= GLFW_KEY_F12) return "F" + std::to_string(1 + code - GLFW_KEY_F1);
   switch (code) {
     case GLFW_KEY_ESCAPE:
@@ -82,12 +99,14 @@ std::string chord_words(const C& c) {
     case C::kHeldKey:
       return mods + key_name(c.code);
     case C::kDrag:
-      return mods + (mods.empty() ? std::string(1, static_cast<char>(std::toupper(button[0]))) + button.substr(1)
-                                  : button) +
+      return mods +
+             (mods.empty() ? std::string(1, static_cast<char>(std::toupper(button[0]))) + button.substr(1)
+                           : button) +
              " drag";
     case C::kClick:
-      return mods + (mods.empty() ? std::string(1, static_cast<char>(std::toupper(button[0]))) + button.substr(1)
-                                  : button) +
+      return mods +
+             (mods.empty() ? std::string(1, static_cast<char>(std::toupper(button[0]))) + button.substr(1)
+                           : button) +
              "-click";
     case C::kWheel:
       return "Mouse wheel";

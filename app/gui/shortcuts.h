@@ -1,5 +1,5 @@
-// The window's keys and mouse gestures: one table (shortcuts.cpp: what triggers it, what it does, when), which
-// the input handling reads (shortcut_pressed / shortcut_down / shortcut_clicked) and Help > Keyboard
+// The window's keys and mouse gestures: one table (shortcuts.cpp: what triggers it, what it does, when),
+// which the input handling reads (shortcut_pressed / shortcut_down / shortcut_clicked) and Help > Keyboard
 // shortcuts lists row by row, so that the list is every binding there is. Call inside an ImGui frame.
 #pragma once
 
@@ -9,17 +9,37 @@
 namespace tangible::app {
 
 enum class Shortcut {
-  kNew, kOpen, kSave, kExport, kQuit, kHelp, kEscape,                    // menus and windows
-  kFrame, kOrbitLeft, kOrbitRight, kOrbitUp, kOrbitDown,                 // 3D view, keys
-  kOrbitDrag, kPanDrag, kZoom,                                          // 3D view, mouse
-  kLiveKey,                                                             // Live tab
-  kPoseKey, kUndo, kRedo, kRedoY, kPoseDrag, kTwistDrag, kPin, kRootDrag, kTurnRootDrag,  // Pose tab
+  kNew,
+  kOpen,
+  kSave,
+  kExport,
+  kQuit,
+  kHelp,
+  kEscape,  // menus and windows
+  kFrame,
+  kOrbitLeft,
+  kOrbitRight,
+  kOrbitUp,
+  kOrbitDown,  // 3D view, keys
+  kOrbitDrag,
+  kPanDrag,
+  kZoom,     // 3D view, mouse
+  kLiveKey,  // Live tab
+  kPoseKey,
+  kUndo,
+  kRedo,
+  kRedoY,
+  kPoseDrag,
+  kTwistDrag,
+  kPin,
+  kRootDrag,
+  kTurnRootDrag,  // Pose tab
 };
 
 // One way to trigger a shortcut.
 struct ShortcutChord {
   enum Kind { kKey, kHeldKey, kDrag, kClick, kWheel } kind = kKey;
-  int code = 0;          // GLFW key (kKey, kHeldKey) or mouse button 0 left, 1 right, 2 middle (kDrag, kClick)
+  int code = 0;  // GLFW key (kKey, kHeldKey) or mouse button 0 left, 1 right, 2 middle (kDrag, kClick)
   bool ctrl = false, shift = false;
   bool any_mods = false;  // the modifiers do not matter (else they must be exactly ctrl / shift)
 };
@@ -33,7 +53,8 @@ struct ShortcutSpec {
 
 const std::vector<ShortcutSpec>& shortcut_table();
 const ShortcutSpec& shortcut_spec(Shortcut id);
-// The chords in words, as the Help window and the menus show them: "Ctrl+Shift+Z", "Right drag, Shift+left drag".
+// The chords in words, as the Help window and the menus show them: "Ctrl+Shift+Z", "Right drag, Shift+left
+// drag".
 std::string shortcut_keys(Shortcut id);
 
 // This frame: a key chord pressed (`repeat`: also the key's auto-repeat), a held key or a drag's button

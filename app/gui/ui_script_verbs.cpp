@@ -49,8 +49,8 @@ int locate_widget(VerbContext& c, const std::string& ref) {
     ImGuiWindow* w = s.found.window;
     const ImVec2 centre = s.info.rect.GetCenter();
     if (s.scroll_tries == 0)
-      s.first_outside = layout_item_outside(w, s.info.rect.Min.x, s.info.rect.Min.y, s.info.rect.Max.x,
-                                            s.info.rect.Max.y);
+      s.first_outside =
+          layout_item_outside(w, s.info.rect.Min.x, s.info.rect.Min.y, s.info.rect.Max.x, s.info.rect.Max.y);
     if (w && !w->InnerClipRect.Contains(centre) && s.scroll_tries < 4) {
       ++s.scroll_tries;
       ImGui::SetScrollY(w, w->Scroll.y + (centre.y - w->InnerClipRect.GetCenter().y));

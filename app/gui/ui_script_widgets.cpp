@@ -53,7 +53,8 @@ std::vector<ScriptWidgetCandidate> script_widget_candidates(const std::string& r
     BarSeeds seeds{bar, {}};
     for (auto it = windows.rbegin(); it != windows.rend(); ++it)
       if (const ImVec2 c = bar->BarRect.GetCenter();
-          (*it)->Rect().Contains(c) || (*it)->Rect().Contains(ImVec2(c.x + (*it)->Scroll.x, c.y + (*it)->Scroll.y)))
+          (*it)->Rect().Contains(c) ||
+          (*it)->Rect().Contains(ImVec2(c.x + (*it)->Scroll.x, c.y + (*it)->Scroll.y)))
         seeds.hosts.push_back(*it);
     bars.push_back(std::move(seeds));
   }

@@ -1,7 +1,7 @@
-// Issue 29, the window's second round: one short window scenario per item (scripted input, app/gui/ui_script.h,
-// under a virtual X server), as a new user met them. What each one did on main before (0add108, run with main's
-// binary) is named at each test. Item 1's CPU figures are measured by tests/bench/window_cpu.sh, not here;
-// its test below only counts the frames an idle window draws.
+// Issue 29, the window's second round: one short window scenario per item (scripted input,
+// app/gui/ui_script.h, under a virtual X server), as a new user met them. What each one did on main before
+// (0add108, run with main's binary) is named at each test. Item 1's CPU figures are measured by
+// tests/bench/window_cpu.sh, not here; its test below only counts the frames an idle window draws.
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -32,7 +32,8 @@ struct Issue29Setup {
     dir = fs::weakly_canonical(test::scratch_dir("window_issue29_" + name));
     fs::create_directories(dir / "proj/plans");
     fs::copy_file(test::source_dir() / "assets/dragon.glb", dir / "proj/dragon.glb");
-    fs::copy_file(test::source_dir() / "assets/plans/dragon-diy.plan.json", dir / "proj/plans/dragon.plan.json");
+    fs::copy_file(test::source_dir() / "assets/plans/dragon-diy.plan.json",
+                  dir / "proj/plans/dragon.plan.json");
     project = dir / "proj/dragon.tangible.json";
     std::ofstream(project) << "{\"format\":\"tangible-project\",\"version\":1,\"character\":\"dragon.glb\","
                               "\"plan\":\"plans/dragon.plan.json\"}\n";
@@ -45,8 +46,8 @@ struct Issue29Setup {
                       const std::string& body, const std::string& extra = "") {
     const fs::path script = dir / (name + ".txt");
     std::ofstream(script) << "timeout 250\nwait 3\n" << body << "\n";
-    return test::quote(test::tangible_exe()) + " " +
-           (file.empty() ? "" : test::quote(file)) + " --script " + test::quote(script) + " " + extra;
+    return test::quote(test::tangible_exe()) + " " + (file.empty() ? "" : test::quote(file)) + " --script " +
+           test::quote(script) + " " + extra;
   }
   std::string environment(const std::string& config) const {
     return "ASAN_OPTIONS=detect_leaks=0 XDG_CONFIG_HOME=" + test::quote(dir / ("config-" + config)) +
@@ -58,7 +59,9 @@ struct Issue29Setup {
                             command(name, file, config, body, extra) + " > " +
                             test::quote(dir / (name + ".log")) + " 2>&1";
     const int status = std::system(cmd.c_str());
-    UNSCOPED_INFO(cmd << "\n" << issue29_read(dir / (name + ".txt")) << "\n" << issue29_read(dir / (name + ".log")));
+    UNSCOPED_INFO(cmd << "\n"
+                      << issue29_read(dir / (name + ".txt")) << "\n"
+                      << issue29_read(dir / (name + ".log")));
     return status;
   }
 };
@@ -74,14 +77,12 @@ std::string issue29_live_states() {
          "click Tangible/steps/Live\nwait 3\n"
          "click \"Start the built-in simulator\"\nwait_until live.bound == true seconds=30\nwait 5\n"
          "click \"Record take\"\nwait 40\nclick Stop\nwait 5\n" +
-         play +
-         "click \"Key (K)\"\nwait 3\nexpect status_line contains \"key at\"\n" + play +
+         play + "click \"Key (K)\"\nwait 3\nexpect status_line contains \"key at\"\n" + play +
          "click \"Export takes as glTF\"\nwait 5\n" + play +
          "expect status_line contains \"exported 2 take(s)\"\nexpect live.message_outside_px <= 0.5\n"
          "click Disconnect\nwait 5\n" +
-         play +
-         "click \"Start the built-in simulator\"\nwait_until live.bound == true seconds=30\nwait 5\n" + play +
-         "expect layout.overflow_px <= 0\n";
+         play + "click \"Start the built-in simulator\"\nwait_until live.bound == true seconds=30\nwait 5\n" +
+         play + "expect layout.overflow_px <= 0\n";
 }
 
 }  // namespace
@@ -96,8 +97,9 @@ TEST_CASE("window: issue 29 item 1: a paused window waits for events instead of 
     TANGIBLE_SKIP("xvfb-run is not installed");
   }
   Issue29Setup t("idle");
-  const std::string body = "idle 6\nexpect idle.frames >= 12\nclick timeline/Pause\nwait 3\n"
-                           "idle 6\nexpect idle.frames <= 30\n";
+  const std::string body =
+      "idle 6\nexpect idle.frames >= 12\nclick timeline/Pause\nwait 3\n"
+      "idle 6\nexpect idle.frames <= 30\n";
   REQUIRE(t.run("idle", test::source_dir() / "assets/dragon.glb", "idle", body) == 0);
 }
 
@@ -141,13 +143,16 @@ TEST_CASE("window: issue 29 item 4: the Open dialog lists a .vrm and starts in t
   fs::create_directories(t.dir / "dragon");
   fs::copy_file(test::source_dir() / "assets/dragon.glb", t.dir / "dragon/dragon.glb");
   const std::string dialog = "key ctrl+o\nwait 3\n";
-  const std::string listed = "expect open_dialog.files contains \"dancer_vrm1.vrm\"\n"
-                             "expect open_dialog.files contains \"dragon.tangible.json\"\n"
-                             "expect open_dialog.file_count == 2\n";
+  const std::string listed =
+      "expect open_dialog.files contains \"dancer_vrm1.vrm\"\n"
+      "expect open_dialog.files contains \"dragon.tangible.json\"\n"
+      "expect open_dialog.file_count == 2\n";
   // First run: into avatars/ by the path field, the VRM listed; open it.
-  const std::string first = dialog + "click \"##path\"\nkey ctrl+a\ntype \"" + avatars.string() +
-                            "\"\nkey enter\nwait 3\n" + listed + "click dancer_vrm1.vrm\n"
-                            "wait 2\nclick Open\nwait 10\nexpect window.status_line contains \"dancer_vrm1.vrm\"\n";
+  const std::string first =
+      dialog + "click \"##path\"\nkey ctrl+a\ntype \"" + avatars.string() + "\"\nkey enter\nwait 3\n" +
+      listed +
+      "click dancer_vrm1.vrm\n"
+      "wait 2\nclick Open\nwait 10\nexpect window.status_line contains \"dancer_vrm1.vrm\"\n";
   REQUIRE(t.run("open_first", t.dir / "dragon/dragon.glb", "open", first) == 0);
   // Second run, on the dragon of another folder: the dialog starts in avatars/.
   const std::string again = dialog + "expect open_dialog.folder == \"" + avatars.string() + "\"\n" + listed +
@@ -165,27 +170,31 @@ TEST_CASE("window: issue 29 item 5: the shortcuts window lists every binding and
     TANGIBLE_SKIP("xvfb-run is not installed");
   }
   Issue29Setup t("keys");
-  std::string body = "click Help\nwait 2\nclick \"Keyboard shortcuts\"\nwait 3\n"
-                     "expect window.help_shortcuts == true\n"
-                     "save help.shortcut_table as rows\nexpect help.shortcut_rows == $rows\n"
-                     "expect help.shortcut_rows >= 20\n";
-  for (const char* keys : {"K: Key", "Ctrl+Z: Undo", "Ctrl+Shift+Z, Ctrl+Y: Redo", "Right-click: Pin",
-                           "Shift+left drag: Twist", "Ctrl+E: Export", "Escape: Close", "F1: ", "Mouse wheel: Zoom",
-                           "Right drag, Middle drag, Shift+left drag: Pan", "Left arrow: Orbit left", "F: Frame"})
+  std::string body =
+      "click Help\nwait 2\nclick \"Keyboard shortcuts\"\nwait 3\n"
+      "expect window.help_shortcuts == true\n"
+      "save help.shortcut_table as rows\nexpect help.shortcut_rows == $rows\n"
+      "expect help.shortcut_rows >= 20\n";
+  for (const char* keys :
+       {"K: Key", "Ctrl+Z: Undo", "Ctrl+Shift+Z, Ctrl+Y: Redo", "Right-click: Pin", "Shift+left drag: Twist",
+        "Ctrl+E: Export", "Escape: Close", "F1: ", "Mouse wheel: Zoom",
+        "Right drag, Middle drag, Shift+left drag: Pan", "Left arrow: Orbit left", "F: Frame"})
     body += "expect help.shortcuts contains \"" + std::string(keys) + "\"\n";
-  body += "key escape\nwait 3\nexpect window.help_shortcuts == false\n"
-          "key f1\nwait 3\nexpect window.help_shortcuts == true\nkey f1\nwait 3\n"
-          "click File\nwait 2\nexpect window.popup_open == true\nkey escape\nwait 3\n"
-          "expect window.popup_open == false\n"
-          "click Help\nwait 2\nexpect window.popup_open == true\nkey escape\nwait 3\n"
-          "expect window.popup_open == false\n";
+  body +=
+      "key escape\nwait 3\nexpect window.help_shortcuts == false\n"
+      "key f1\nwait 3\nexpect window.help_shortcuts == true\nkey f1\nwait 3\n"
+      "click File\nwait 2\nexpect window.popup_open == true\nkey escape\nwait 3\n"
+      "expect window.popup_open == false\n"
+      "click Help\nwait 2\nexpect window.popup_open == true\nkey escape\nwait 3\n"
+      "expect window.popup_open == false\n";
   REQUIRE(t.run("keys", test::source_dir() / "assets/dragon.glb", "keys", body) == 0);
 }
 
 // Item 7, with the X server's own input (xdotool), as a user's: a 1-ms click on Reduce (press, release 1 ms
-// later: within one frame) starts the reduction, and a 1-ms tap of F1 opens the shortcuts. The window's script
-// finds the button, then leaves the input to the X server (`real_input`) and waits. Main (the same xdotool
-// input, no script): the click works (its GLFW backend keeps a press seen within a frame), the F1 tap is lost.
+// later: within one frame) starts the reduction, and a 1-ms tap of F1 opens the shortcuts. The window's
+// script finds the button, then leaves the input to the X server (`real_input`) and waits. Main (the same
+// xdotool input, no script): the click works (its GLFW backend keeps a press seen within a frame), the F1 tap
+// is lost.
 TEST_CASE("window: issue 29 item 7: a 1-ms click presses Reduce and a 1-ms key tap is seen",
           "[app][window][issue29]") {
   if (!issue29_have("xvfb-run") || !issue29_have("xdotool") || !issue29_have("python3")) {
@@ -193,22 +202,29 @@ TEST_CASE("window: issue 29 item 7: a 1-ms click presses Reduce and a 1-ms key t
   }
   Issue29Setup t("quick");
   const fs::path where = t.dir / "where.json";
-  const std::string body = "click Tangible/steps/Reduce\nwait 3\nhover Tangible/steps/Reduce/Reduce\n"
-                           "probe " + where.string() + "\nreal_input\n"
-                           "wait_until job.running == true seconds=60\nwait_job 200\nexpect plan.ready == true\n"
-                           "wait_until window.help_shortcuts == true seconds=60\n";
-  const std::string window = t.environment("quick") + " " + t.command("quick", test::source_dir() / "assets/dragon.glb", "quick", body);
+  const std::string body =
+      "click Tangible/steps/Reduce\nwait 3\nhover Tangible/steps/Reduce/Reduce\n"
+      "probe " +
+      where.string() +
+      "\nreal_input\n"
+      "wait_until job.running == true seconds=60\nwait_job 200\nexpect plan.ready == true\n"
+      "wait_until window.help_shortcuts == true seconds=60\n";
+  const std::string window = t.environment("quick") + " " +
+                             t.command("quick", test::source_dir() / "assets/dragon.glb", "quick", body);
   const fs::path harness = t.dir / "harness.sh";
-  std::ofstream(harness)
-      << "#!/bin/sh\n" << window << " &\npid=$!\n"
-      << "n=0; while [ ! -f " << test::quote(where) << " ] && [ $n -lt 600 ]; do sleep 0.1; n=$((n+1)); done\n"
-      << "xy=$(python3 -c \"import json,sys; w=json.load(open(sys.argv[1]))['widgets']['Tangible/steps/Reduce/Reduce'];"
-         " print(int(w['x']+w['w']/2), int(w['y']+w['h']/2))\" " << test::quote(where) << ")\n"
-      << "xdotool mousemove $xy sleep 0.5 mousedown 1 sleep 0.001 mouseup 1\n"
-      << "sleep 1\nxdotool keydown F1 sleep 0.001 keyup F1\n"
-      << "wait $pid\n";
-  const std::string cmd = "timeout 300 xvfb-run -a -s '-screen 0 1400x900x24' sh " + test::quote(harness) + " > " +
-                          test::quote(t.dir / "quick.log") + " 2>&1";
+  std::ofstream(harness) << "#!/bin/sh\n"
+                         << window << " &\npid=$!\n"
+                         << "n=0; while [ ! -f " << test::quote(where)
+                         << " ] && [ $n -lt 600 ]; do sleep 0.1; n=$((n+1)); done\n"
+                         << "xy=$(python3 -c \"import json,sys; "
+                            "w=json.load(open(sys.argv[1]))['widgets']['Tangible/steps/Reduce/Reduce'];"
+                            " print(int(w['x']+w['w']/2), int(w['y']+w['h']/2))\" "
+                         << test::quote(where) << ")\n"
+                         << "xdotool mousemove $xy sleep 0.5 mousedown 1 sleep 0.001 mouseup 1\n"
+                         << "sleep 1\nxdotool keydown F1 sleep 0.001 keyup F1\n"
+                         << "wait $pid\n";
+  const std::string cmd = "timeout 300 xvfb-run -a -s '-screen 0 1400x900x24' sh " + test::quote(harness) +
+                          " > " + test::quote(t.dir / "quick.log") + " 2>&1";
   const int status = std::system(cmd.c_str());
   UNSCOPED_INFO(cmd << "\n" << issue29_read(harness) << "\n" << issue29_read(t.dir / "quick.log"));
   REQUIRE(status == 0);

@@ -40,15 +40,16 @@ struct Issue29Setup {
   }
 
   // The window command on `file` with the script `body` (after a settling wait); environment(config) goes
-  // before it: `config` names the config folder (recent files, the Open dialog's last folder), shared by
-  // runs that continue one another.
-  std::string command(const std::string& name, const fs::path& file, const std::string& config,
-                      const std::string& body, const std::string& extra = "") {
+  // before it.
+  std::string command(const std::string& name, const fs::path& file, const std::string& body,
+                      const std::string& extra = "") {
     const fs::path script = dir / (name + ".txt");
     std::ofstream(script) << "timeout 250\nwait 3\n" << body << "\n";
     return test::quote(test::tangible_exe()) + " " + (file.empty() ? "" : test::quote(file)) + " --script " +
            test::quote(script) + " " + extra;
   }
+  // `config` names the config folder (recent files, the Open dialog's last folder), shared by runs that
+  // continue one another.
   std::string environment(const std::string& config) const {
     return "ASAN_OPTIONS=detect_leaks=0 XDG_CONFIG_HOME=" + test::quote(dir / ("config-" + config)) +
            " XDG_DATA_HOME=" + test::quote(dir / "data");
@@ -56,7 +57,7 @@ struct Issue29Setup {
   int run(const std::string& name, const fs::path& file, const std::string& config, const std::string& body,
           const std::string& extra = "", const std::string& screen = "1400x900x24") {
     const std::string cmd = environment(config) + " timeout 300 xvfb-run -a -s '-screen 0 " + screen + "' " +
-                            command(name, file, config, body, extra) + " > " +
+                            command(name, file, body, extra) + " > " +
                             test::quote(dir / (name + ".log")) + " 2>&1";
     const int status = std::system(cmd.c_str());
     UNSCOPED_INFO(cmd << "\n"
@@ -210,7 +211,7 @@ TEST_CASE("window: issue 29 item 7: a 1-ms click presses Reduce and a 1-ms key t
       "wait_until job.running == true seconds=60\nwait_job 200\nexpect plan.ready == true\n"
       "wait_until window.help_shortcuts == true seconds=60\n";
   const std::string window = t.environment("quick") + " " +
-                             t.command("quick", test::source_dir() / "assets/dragon.glb", "quick", body);
+                             t.command("quick", test::source_dir() / "assets/dragon.glb", body);
   const fs::path harness = t.dir / "harness.sh";
   std::ofstream(harness) << "#!/bin/sh\n"
                          << window << " &\npid=$!\n"

@@ -23,6 +23,8 @@ bool window_moving(const Workspace& ws, const UiState& ui) {
     const ImGuiIO& io = ImGui::GetIO();
     for (bool down : io.MouseDown)
       if (down) return true;  // a drag (orbit, pan, a slider, a puppet handle)
+    for (bool down : io.KeysDown)
+      if (down) return true;  // a held key (the arrows orbit every frame)
   }
   return false;
 }

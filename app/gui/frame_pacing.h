@@ -20,7 +20,7 @@ class Workspace;
 struct UiState;
 
 // True while something on screen changes without input: the clip player, the Live tab's take playing or a
-// device / the simulator streaming, the Pose tab's playback, the reduction job, a mouse button held.
+// device / the simulator streaming, the Pose tab's playback, the reduction job, a mouse button or key held.
 bool window_moving(const Workspace& ws, const UiState& ui);
 
 class FramePacer {

@@ -1,5 +1,6 @@
 #include "app/instructions_export.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -15,6 +16,7 @@
 #include "render/character_scene.h"
 #include "render/device_renderer.h"
 #include "render/image_io.h"
+#include "render/instruction_step_views.h"
 #include "render/instruction_views.h"
 
 namespace tangible::app {
@@ -117,7 +119,9 @@ Result<InstructionsExportReport> export_instructions(const Plan& plan, const Rig
                                                      const std::string& rig_name, const std::string& out_dir,
                                                      const InstructionsExportOptions& options) {
   namespace fs = std::filesystem;
-  Result<AssemblyInstructions> steps = assembly_steps(plan, rig ? &rig->skeleton : nullptr);
+  AssemblyOptions named;  // bones named for people (part_names.h): "left upper leg", not "node11"
+  if (rig) named.bone_names = bone_labels(rig->skeleton);
+  Result<AssemblyInstructions> steps = assembly_steps(plan, rig ? &rig->skeleton : nullptr, named);
   if (!steps) return Error{steps.error()};
   const Eigen::Isometry3d base = render::base_frame_for_rig(plan, rig);
   Result<DeviceLayout> layout = device_layout(plan, {}, base);
@@ -190,22 +194,20 @@ Result<InstructionsExportReport> export_instructions(const Plan& plan, const Rig
     ++report.images;
   }
 
-  // Steps.
+  // Steps: each seen from where its new part shows best, every part of the step inside the picture and the
+  // caption band above them free (render/instruction_step_views.h).
   render::SceneRenderer scene;
   auto pass = std::make_shared<render::DevicePass>(renderer);
   scene.add_pass(pass);
-  pass->view.layout = &*layout;
-  pass->view.model = millimetres_to_metres();
   const int count = static_cast<int>(steps->steps.size());
+  auto views = render::booklet_step_views(*renderer, *steps, *layout, millimetres_to_metres(),
+                                          static_cast<float>(options.width) / std::max(options.height, 1),
+                                          options.yaw, options.pitch);
+  if (!views) return Error{views.error()};
   for (int i = 0; i < count; ++i) {
     const AssemblyStep& s = steps->steps[i];
-    pass->view = render::step_view(plan, *steps, i, *layout, millimetres_to_metres());
-    // Framed on what this step shows (at least a 0.1 m box), so early steps are not lost in the whole
-    // device; the view direction stays the same on every page.
-    auto b = render::view_bounds(pass->view, plan);
-    const glm::vec3 centre = 0.5f * (b.first + b.second), half = glm::max(0.5f * (b.second - b.first), 0.05f);
-    b = {centre - half, centre + half};
-    const render::OrbitCamera cam = render::camera_for(b, options.yaw, options.pitch);
+    pass->view = (*views)[i].view;
+    const render::OrbitCamera& cam = (*views)[i].choice.camera;
     const std::string title = "Step " + std::to_string(i + 1) + " of " + std::to_string(count) + ": " +
                               part_display_name(plan, s.part, rig ? &rig->skeleton : nullptr);
     const std::string text = s.text + (s.set_rest ? " " + s.rest_text : "");

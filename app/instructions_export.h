@@ -16,7 +16,7 @@ namespace tangible::app {
 struct InstructionsExportOptions {
   int width = 1024, height = 768;  // pixels of every picture
   int samples = 4;                 // multisampling of the pictures
-  float yaw = 0.7f, pitch = 0.4f;  // step camera (radians, render::OrbitCamera)
+  float yaw = 0.7f, pitch = 0.4f;  // first step camera direction tried (radians, render::OrbitCamera)
 };
 
 struct InstructionsExportReport {

@@ -1,12 +1,37 @@
 #include "app/part_names.h"
 
+#include <mutex>
+
+#include "core/humanoid/readable_bone_names.h"
+
 namespace tangible::app {
+
+const std::vector<std::string>& bone_labels(const Skeleton& skeleton) {
+  // One entry: the window names parts every frame, of one character at a time. Keyed by the skeleton's names,
+  // tree and bind translations, so another character (or the same address reused) is never confused with it.
+  static std::mutex mutex;
+  static std::string key;
+  static std::vector<std::string> labels;
+  std::string k;
+  for (int j = 0; j < skeleton.joint_count(); ++j) {
+    k += skeleton.names[j];
+    k += '\0' + std::to_string(skeleton.parents[j]);
+    const Eigen::Vector3d& t = skeleton.bind_local[j].translation;
+    k += ':' + std::to_string(t.x()) + ',' + std::to_string(t.y()) + ',' + std::to_string(t.z()) + ';';
+  }
+  std::lock_guard lock(mutex);
+  if (k != key || labels.size() != static_cast<size_t>(skeleton.joint_count())) {
+    labels = readable_bone_names(skeleton);
+    key = std::move(k);
+  }
+  return labels;
+}
 
 std::string part_display_name(const Plan& plan, int part, const Skeleton* skeleton) {
   if (part < 0 || part >= static_cast<int>(plan.parts.size())) return "part " + std::to_string(part);
   const PlanPart& p = plan.parts[part];
   const bool known_joint = skeleton && p.joint >= 0 && p.joint < skeleton->joint_count();
-  const std::string bone = known_joint ? skeleton->names[p.joint] : std::string();
+  const std::string bone = known_joint ? bone_labels(*skeleton)[p.joint] : std::string();
   std::string name = p.label;
   const std::string dot = " \xC2\xB7 ";  // U+00B7 middle dot
   if (p.kind == PartKind::kJoint) {

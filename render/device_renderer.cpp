@@ -37,9 +37,13 @@ in vec3 v_normal;
 flat in int v_tone;
 uniform vec3 u_color;
 uniform vec3 u_eye;
-uniform int u_state;  // 1 faded, 2 shown, 3 highlighted
+uniform int u_state;  // 1 faded, 2 shown, 3 highlighted, 4 flat u_color (id pictures)
 out vec4 frag_color;
 void main() {
+  if (u_state == 4) {
+    frag_color = vec4(u_color, 1.0);
+    return;
+  }
   vec3 base = u_color;
   if (v_tone == 1) base = u_color * 0.62;
   else if (v_tone == 2) base = vec3(0.20, 0.21, 0.23);
@@ -90,6 +94,17 @@ PartMesh marker_mesh() {
   return m;
 }
 
+DeviceRenderer::Box mesh_box(const PartMesh& mesh) {
+  DeviceRenderer::Box b;
+  if (mesh.positions.empty()) return b;
+  b.lo = b.hi = glm::vec3(mesh.positions[0].x(), mesh.positions[0].y(), mesh.positions[0].z());
+  for (const Eigen::Vector3f& p : mesh.positions) {
+    b.lo = glm::min(b.lo, glm::vec3(p.x(), p.y(), p.z()));
+    b.hi = glm::max(b.hi, glm::vec3(p.x(), p.y(), p.z()));
+  }
+  return b;
+}
+
 }  // namespace
 
 float text_width(const std::string& text, float scale) {
@@ -128,15 +143,17 @@ Result<std::unique_ptr<DeviceRenderer>> DeviceRenderer::create(const Plan& plan,
   for (const JointPiece& piece : drawn_joint_pieces(plan.kit, dims)) {
     auto gpu = r->upload(piece.mesh);
     if (!gpu) return Error{gpu.error()};
-    r->joint_pieces_.push_back({*gpu, piece.frame});
+    r->joint_pieces_.push_back({*gpu, piece.frame, mesh_box(piece.mesh)});
   }
   auto marker = r->upload(marker_mesh());
   if (!marker) return Error{marker.error()};
   r->marker_ = *marker;
   for (const SplitterType& type : plan.kit.splitters) {
-    auto gpu = r->upload(splitter_mesh(type, dims));
+    const PartMesh mesh = splitter_mesh(type, dims);
+    auto gpu = r->upload(mesh);
     if (!gpu) return Error{gpu.error()};
     r->splitters_.push_back(*gpu);
+    r->splitter_boxes_.push_back(mesh_box(mesh));
   }
   // Distinct colours: hues spaced by the golden angle, alternating two brightness levels.
   int k = 0;
@@ -201,6 +218,66 @@ void DeviceRenderer::draw_mesh(const GpuMesh& mesh, const glm::mat4& model, cons
   glDrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);
 }
 
+template <class F>
+void DeviceRenderer::for_each_mesh(const DeviceView& view, int part, F&& f) const {
+  if (!view.layout || view.layout->parts.size() != plan_.parts.size()) return;
+  if (part < 0 || part >= static_cast<int>(plan_.parts.size())) return;
+  const PlanPart& p = plan_.parts[part];
+  const PartState state = view.states.size() == plan_.parts.size() ? view.states[part] : PartState::kShown;
+  if (state == PartState::kHidden || p.phantom) return;
+  glm::mat4 shift = view.model;
+  if (state == PartState::kHighlighted) shift = view.model * glm::translate(glm::mat4(1.0f), view.highlight_offset);
+  const PartPlacement& place = view.layout->parts[part];
+  if (p.kind == PartKind::kJoint) {
+    for (const GpuPiece& piece : joint_pieces_) {
+      const Eigen::Isometry3d& frame = piece.frame == JointPieceFrame::kInlet       ? place.inlet
+                                       : piece.frame == JointPieceFrame::kInletHalf ? place.inlet_half
+                                       : piece.frame == JointPieceFrame::kCross     ? place.cross
+                                                                                    : place.outlet_half;
+      f(piece.mesh, piece.box, shift * to_glm(frame));
+    }
+  } else if (p.splitter_type >= 0 && p.splitter_type < static_cast<int>(splitters_.size())) {
+    f(splitters_[p.splitter_type], splitter_boxes_[p.splitter_type], shift * to_glm(place.inlet));
+  }
+}
+
+void DeviceRenderer::part_corners(const DeviceView& view, int part, std::vector<glm::vec3>& out) const {
+  for_each_mesh(view, part, [&](const GpuMesh&, const Box& b, const glm::mat4& model) {
+    for (int k = 0; k < 8; ++k) {
+      const glm::vec3 c((k & 1) ? b.hi.x : b.lo.x, (k & 2) ? b.hi.y : b.lo.y, (k & 4) ? b.hi.z : b.lo.z);
+      out.push_back(glm::vec3(model * glm::vec4(c, 1.0f)));
+    }
+  });
+}
+
+glm::vec3 DeviceRenderer::id_color(int id) {
+  return glm::vec3(static_cast<float>(id & 255), static_cast<float>((id >> 8) & 255), 0.0f) / 255.0f;
+}
+
+void DeviceRenderer::draw_ids(const FrameContext& frame, const DeviceView& view, int only_part) {
+  if (!view.layout || view.layout->parts.size() != plan_.parts.size()) return;
+  const int n = static_cast<int>(plan_.parts.size());
+  glEnable(GL_DEPTH_TEST);
+  glDepthMask(GL_TRUE);
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_BLEND);
+  program_.use();
+  glUniformMatrix4fv(program_.uniform("u_view_projection"), 1, GL_FALSE, glm::value_ptr(frame.view_projection));
+  glUniform3fv(program_.uniform("u_eye"), 1, glm::value_ptr(frame.eye));
+  for (int i = 0; i < n; ++i) {
+    if (only_part != -1 && i != only_part) continue;
+    for_each_mesh(view, i, [&](const GpuMesh& mesh, const Box&, const glm::mat4& model) {
+      draw_mesh(mesh, model, id_color(i + 1), PartState(4));
+    });
+  }
+  const bool marked = (only_part == -1 || only_part == kMarkerOnly) && view.marked_part >= 0 && view.marked_part < n && view.marked_outlet >= 0 &&
+                      view.marked_outlet < static_cast<int>(view.layout->parts[view.marked_part].outlets.size());
+  if (marked)
+    draw_mesh(marker_, view.model * to_glm(view.layout->parts[view.marked_part].outlets[view.marked_outlet]),
+              id_color(kMarkerId), PartState(4));
+  glBindVertexArray(0);
+}
+
 int DeviceRenderer::joint_triangle_count() const {
   int n = 0;
   for (const GpuPiece& p : joint_pieces_) n += p.mesh.index_count / 3;
@@ -225,23 +302,11 @@ void DeviceRenderer::draw(const FrameContext& frame, const DeviceView& view) {
   glUniform3fv(program_.uniform("u_eye"), 1, glm::value_ptr(frame.eye));
   std::vector<glm::mat4> shift(n, view.model);
   for (int i = 0; i < n; ++i) {
-    const PlanPart& p = plan_.parts[i];
     const PartState state = state_of(i);
-    if (state == PartState::kHidden || p.phantom) continue;
     if (state == PartState::kHighlighted) shift[i] = view.model * glm::translate(glm::mat4(1.0f), view.highlight_offset);
-    const PartPlacement& place = view.layout->parts[i];
-    const glm::vec3 color = colors_[i];
-    if (p.kind == PartKind::kJoint) {
-      for (const GpuPiece& piece : joint_pieces_) {
-        const Eigen::Isometry3d& frame = piece.frame == JointPieceFrame::kInlet       ? place.inlet
-                                         : piece.frame == JointPieceFrame::kInletHalf ? place.inlet_half
-                                         : piece.frame == JointPieceFrame::kCross     ? place.cross
-                                                                                      : place.outlet_half;
-        draw_mesh(piece.mesh, shift[i] * to_glm(frame), color, state);
-      }
-    } else {
-      draw_mesh(splitters_[p.splitter_type], shift[i] * to_glm(place.inlet), color, state);
-    }
+    for_each_mesh(view, i, [&](const GpuMesh& mesh, const Box&, const glm::mat4& model) {
+      draw_mesh(mesh, model, colors_[i], state);
+    });
   }
   const bool marked = view.marked_part >= 0 && view.marked_part < n && view.marked_outlet >= 0 &&
                       view.marked_outlet < static_cast<int>(view.layout->parts[view.marked_part].outlets.size());

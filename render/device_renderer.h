@@ -52,9 +52,26 @@ class DeviceRenderer {
   // Draws into the bound framebuffer with depth test (meshes), then labels and links on top.
   void draw(const FrameContext& frame, const DeviceView& view);
 
+  // Id picture (for framing and tests): every visible part flat in id_color(part + 1) (only `only_part` when
+  // >= 0, then no outlet marker; only the marker for kMarkerOnly), the outlet marker in id_color(kMarkerId);
+  // no lighting, labels or links. Background: whatever the caller cleared to (0 = no part).
+  void draw_ids(const FrameContext& frame, const DeviceView& view, int only_part = -1);
+  static constexpr int kMarkerId = 65535;
+  static constexpr int kMarkerOnly = -2;
+  static glm::vec3 id_color(int id);  // red = id & 255, green = id >> 8 (0..255 each, /255)
+
+  // World corners of the boxes around the pieces of `part` as `view` draws it (8 per piece, the exploded
+  // offset included; none when hidden or a phantom), appended to `out`. Every drawn vertex of the part lies
+  // in the convex hull of its pieces' corners.
+  void part_corners(const DeviceView& view, int part, std::vector<glm::vec3>& out) const;
+
   glm::vec3 part_color(int part) const;  // distinct per physical part (phantoms grey)
   const Plan& plan() const { return plan_; }
   int joint_triangle_count() const;  // of one joint part, all its pieces
+
+  struct Box {  // a mesh's axis-aligned box in its own frame (mm)
+    glm::vec3 lo{0.0f}, hi{0.0f};
+  };
 
  private:
   DeviceRenderer() = default;
@@ -67,13 +84,18 @@ class DeviceRenderer {
 
   Plan plan_;
   GlProgram program_;
+  // Calls f(mesh, box, model) for each mesh of `part` as `view` places it (model: mesh frame -> world).
+  template <class F>
+  void for_each_mesh(const DeviceView& view, int part, F&& f) const;
   struct GpuPiece {
     GpuMesh mesh;
     JointPieceFrame frame;
+    Box box;
   };
   std::vector<GpuPiece> joint_pieces_;  // drawn for every joint part
   GpuMesh marker_;
   std::vector<GpuMesh> splitters_;  // one per kit splitter type
+  std::vector<Box> splitter_boxes_;
   std::vector<glm::vec3> colors_;
   ColorBatch overlay_;
 };

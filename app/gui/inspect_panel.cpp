@@ -9,6 +9,7 @@
 #include "app/gui/layout_check.h"
 #include "app/gui/panels.h"
 #include "app/gui/ui_script.h"
+#include "app/import_note_words.h"
 
 namespace tangible::app {
 
@@ -41,7 +42,14 @@ void rig_summary(const Rig& rig) {
     row("fixes", std::to_string(r.renormalised_weights) + " renormalised weights, " +
                      std::to_string(r.computed_normals) + " computed normals");
     if (r.rigid_mesh_vertices) row("rigid", std::to_string(r.rigid_mesh_vertices) + " vertices on joints");
-    for (const auto& note : r.notes) row("note", note);
+    std::string notes;  // as shown, one a line (for scripts)
+    for (const auto& note : r.notes) {
+      const NoteWords words = plain_import_note(note);  // plain words; the file's wording on hover
+      row("note", words.text);
+      if (!words.details.empty() && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", words.details.c_str());
+      notes += (notes.empty() ? "" : "\n") + words.text;
+    }
+    if (ScriptRegistry& reg = script_registry(); reg.active()) reg.publish("inspect.notes", notes);
     layout_check_table("Inspect/summary");
     ImGui::EndTable();
   }

@@ -2,6 +2,7 @@
 
 #include <imgui.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "app/gui/layout_check.h"
@@ -9,6 +10,7 @@
 #include "app/instructions_export.h"
 #include "app/part_names.h"
 #include "render/device_renderer.h"
+#include "render/instruction_step_views.h"
 #include "render/instruction_views.h"
 
 namespace tangible::app {
@@ -53,7 +55,10 @@ void rebuild(InstructionsPanelState& s, Workspace& ws) {
   s.steps.reset();
   s.layout.reset();
   s.step = 0;
-  auto steps = assembly_steps(*ws.plan, &ws.rig().skeleton);
+  s.view_for_step = -1;
+  AssemblyOptions named;  // bones named for people (part_names.h): "left upper leg", not "node11"
+  named.bone_names = bone_labels(ws.rig().skeleton);
+  auto steps = assembly_steps(*ws.plan, &ws.rig().skeleton, named);
   if (!steps) {
     s.error = steps.error();
     return;
@@ -95,30 +100,17 @@ std::pair<glm::vec2, glm::vec2> screen_extent(const render::OrbitCamera& cam, fl
 
 }  // namespace
 
-render::OrbitCamera step_camera(const Plan& plan, const AssemblyInstructions& ins, int step,
-                                const render::DeviceView& view, float yaw, float pitch, float aspect) {
-  // What to frame: the step's part (pulled out of its outlet) and the part it plugs into, outlets included.
-  render::DeviceView focus = view;
-  const int count = static_cast<int>(ins.steps.size());
-  if (count > 0 && focus.states.size() == plan.parts.size()) {
-    const AssemblyStep& st = ins.steps[std::clamp(step, 0, count - 1)];
-    for (size_t i = 0; i < focus.states.size(); ++i) {
-      const int part = static_cast<int>(i);
-      if (part == st.part)
-        focus.states[i] = render::PartState::kHighlighted;
-      else if (part == st.parent_part)
-        focus.states[i] = render::PartState::kShown;
-      else
-        focus.states[i] = render::PartState::kHidden;
-    }
+render::OrbitCamera step_camera(const render::DeviceRenderer& device, const render::DeviceView& view, float yaw,
+                                float pitch, float aspect) {
+  render::OrbitCamera cam = render::frame_step(device, view, yaw, pitch, aspect);
+  // No closer than a 6 cm box needs, so a single small part does not fill the whole view.
+  render::OrbitCamera least = cam;
+  least.frame(cam.target - glm::vec3(0.03f), cam.target + glm::vec3(0.03f), aspect);
+  if (least.distance > cam.distance) {
+    cam.distance = least.distance;
+    cam.near_plane = std::min(cam.near_plane, least.near_plane);
+    cam.far_plane = std::max(cam.far_plane, least.far_plane);
   }
-  auto b = render::view_bounds(focus, plan);
-  // At least a 6 cm box, so a small part does not fill the whole view.
-  const glm::vec3 centre = 0.5f * (b.first + b.second), half = glm::max(0.5f * (b.second - b.first), 0.03f);
-  render::OrbitCamera cam;
-  cam.yaw = yaw;
-  cam.pitch = pitch;
-  cam.frame(centre - half, centre + half, aspect);
   return cam;
 }
 
@@ -179,7 +171,18 @@ void update_instructions_view(InstructionsPanelState& s, Workspace& ws, const As
     const glm::mat4 model = glm::mat4(glm::vec4(0.001f, 0, 0, 0), glm::vec4(0, 0.001f, 0, 0),
                                       glm::vec4(0, 0, 0.001f, 0), glm::vec4(0, 0, 0, 1));
     pass.view = render::step_view(*ws.plan, ins, s.step, *s.layout, model);
-    pass.camera = step_camera(*ws.plan, ins, s.step, pass.view, s.yaw, s.pitch, ws.view_aspect);
+    if (s.view_for_step != s.step && count > 0) {
+      // A new step: turn to where its new part shows best (the previous turn preferred), at zoom 1.
+      auto choice = render::choose_step_view(*pass.device, pass.view, ins.steps[s.step].part, ws.view_aspect,
+                                             s.yaw, s.chosen_pitch);
+      if (choice) {
+        s.yaw = s.chosen_yaw = choice->yaw;
+        s.pitch = s.chosen_pitch_of_step = choice->pitch;
+        s.zoom = 1.0f;
+      }
+      s.view_for_step = s.step;
+    }
+    pass.camera = step_camera(*pass.device, pass.view, s.yaw, s.pitch, ws.view_aspect);
     pass.camera.distance /= s.zoom;
     if (ScriptRegistry& r = script_registry(); r.active() && count > 0) {
       // How much of the view the step's part and the part it plugs into fill (1 = the whole height or width).
@@ -191,6 +194,13 @@ void update_instructions_view(InstructionsPanelState& s, Workspace& ws, const As
       const auto e = screen_extent(pass.camera, ws.view_aspect, render::view_bounds(focus, *ws.plan));
       r.publish("instructions.focus_fill",
                 static_cast<double>(std::max(e.second.x - e.first.x, e.second.y - e.first.y) / 2.0f));
+      // The new part's visible share and whether every part is inside, from an id picture of this camera in
+      // the view's shape (render/instruction_step_views.h).
+      const int h = 200, w = std::clamp(static_cast<int>(h * ws.view_aspect), 50, 800);
+      if (auto seen = render::measure_step_view(*pass.device, pass.view, st.part, pass.camera, w, h)) {
+        r.publish("instructions.new_part_visible", seen->fraction);
+        r.publish("instructions.parts_inside", seen->all_inside);
+      }
     }
   }
 }
@@ -245,7 +255,7 @@ void draw_instructions_panel(InstructionsPanelState& s, Workspace& ws) {
     ImGui::SameLine();
     if (ImGui::Button("Rotate right")) s.yaw -= 0.4f;
     ImGui::SameLine();
-    if (ImGui::Button("Reset view")) s.yaw = 0.7f, s.pitch = 0.4f, s.zoom = 1.0f;
+    if (ImGui::Button("Reset view")) s.yaw = s.chosen_yaw, s.pitch = s.chosen_pitch_of_step, s.zoom = 1.0f;
     ImGui::SliderAngle("Turn", &s.yaw, -180.0f, 180.0f);
     ImGui::SliderAngle("Tilt", &s.pitch, -80.0f, 80.0f);
     ImGui::SliderFloat("Zoom", &s.zoom, 0.4f, 2.5f);
@@ -288,6 +298,7 @@ void draw_instructions_panel(InstructionsPanelState& s, Workspace& ws) {
     r.publish(
         "instructions.current",
         count > 0 ? part_display_name(*ws.plan, ins.steps[s.step].part, &ws.rig().skeleton) : std::string());
+    r.publish("instructions.text", count > 0 ? ins.steps[s.step].text : std::string());
     r.publish("instructions.export_dir", s.export_dir);
     r.publish("instructions.status", s.status);
   }

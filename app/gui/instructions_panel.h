@@ -29,6 +29,11 @@ struct InstructionsPanelState {
   bool show_on_character = false;
   float yaw = 0.7f, pitch = 0.4f;  // device-only view, radians
   float zoom = 1.0f;
+  // Each new step turns the view to where its new part shows best (render::choose_step_view, from the
+  // current turn and chosen_pitch); "Reset view" returns there.
+  int view_for_step = -1;
+  float chosen_yaw = 0.7f, chosen_pitch_of_step = 0.4f;
+  float chosen_pitch = 0.4f;  // the tilt the choice starts from
   bool frame_on_character = false;  // set when "Show on character" is ticked: frame character and device once
   std::string export_dir;           // "" = <Workspace::output_folder()>/<stem>-instructions/
   std::string export_for;           // the character export_dir was chosen for
@@ -46,9 +51,10 @@ struct InstructionsPanelState {
 
 void draw_instructions_panel(InstructionsPanelState& state, Workspace& ws);
 
-// The device-alone camera of step `step`: framed on the step's part (as `view` places it, pulled out of its
-// outlet) and the part it plugs into, seen from (yaw, pitch) radians, for a view of `aspect` (width/height).
-render::OrbitCamera step_camera(const Plan& plan, const AssemblyInstructions& ins, int step,
-                                const render::DeviceView& view, float yaw, float pitch, float aspect);
+// The device-alone camera of a step: every part `view` shows (the step's part pulled out of its outlet, the
+// parts built before it) inside a view of `aspect` (width/height), seen from (yaw, pitch) radians; never
+// closer than a 6 cm box needs.
+render::OrbitCamera step_camera(const render::DeviceRenderer& device, const render::DeviceView& view, float yaw,
+                                float pitch, float aspect);
 
 }  // namespace tangible::app

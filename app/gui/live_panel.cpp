@@ -49,9 +49,10 @@ constexpr const char* kLinkTip =
     "Good: above 99%. Short losses (up to 100 ms) are bridged by interpolation between genuine\n"
     "samples; longer silences are marked as gaps in the take (red on its timeline).";
 constexpr const char* kFillTip =
-    "Filled from the sample poses by pose-space interpolation. 'auto' chose this\n"
-    "configuration for this character by leave-one-out over its samples; the error\n"
-    "is how far a held-out sample pose is missed (lower is better; under 1% is good).";
+    "The bones no joint part drives are filled from the sample poses by pose-space\n"
+    "interpolation. 'auto' chose this configuration for this character by leave-one-out\n"
+    "over its samples; the error is how far a held-out sample pose is missed, as a share of\n"
+    "the character's bind-pose diagonal (lower is better; under 1% is good).";
 
 const char* source_word(LiveSource s) {
   switch (s) {
@@ -376,8 +377,10 @@ void draw_live_panel(LivePanelState& s, Workspace& ws) {
     draw_virtual_device(s, ws);
     if (!s.live_error.empty()) text_wrapped_coloured(ImVec4(1, 0.4f, 0.3f, 1), s.live_error);
     if (s.session) {
-      ImGui::TextWrapped("Bones without a joint: %s", s.session->live().fill_description().c_str());
-      item_tooltip(kFillTip);
+      const FillWords fill = s.session->live().fill_words();
+      ImGui::TextWrapped("%s", fill.text.c_str());
+      item_tooltip(("Method: " + fill.method + "\n" + kFillTip).c_str());
+      if (ScriptRegistry& r = script_registry(); r.active()) r.publish("live.fill_text", fill.text);
       publish_item_point("live.fill");
     }
     ImGui::Checkbox("Character follows the device", &s.drive_character);

@@ -218,7 +218,9 @@ void draw_puppet_panel(PuppetPanelState& s, Workspace& ws, float side_panel_widt
 
   ImGui::Text("%zu handles, %zu effectors, %zu pinned", s.bone_end.size(), ps.effectors().size(),
               ps.pins().size());
-  ImGui::TextWrapped("Bones without a joint: %s", ps.fill_description().c_str());
+  const FillWords fill = ps.fill_words();
+  ImGui::TextWrapped("%s", fill.text.c_str());
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Method: %s", fill.method.c_str());
   if (ImGui::Button("Undo")) doc.message = doc.undo.undo();
   ImGui::SameLine();
   if (ImGui::Button("Redo")) doc.message = doc.undo.redo();

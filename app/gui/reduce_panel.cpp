@@ -4,6 +4,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <map>
 
@@ -128,7 +129,20 @@ void plan_view(Workspace& ws, UiState& ui) {
       "Root-mean-square distance of the joints from where the animation puts them, as a percentage "
       "of the character's size (its bind-pose bounding-box diagonal). Lower is better.");
   const double seconds = ws.reduction_seconds > 0 ? ws.reduction_seconds : plan.timings.total_seconds;
-  ImGui::TextDisabled("%zu sample poses, reduced in %.1f s", plan.samples.size(), seconds);
+  // The plan keeps the sample poses the reduction used: at most Workspace::max_samples of the ticked ones.
+  const size_t ticked = ws.used_samples().size();
+  char used_text[256];
+  if (plan.samples.size() < ticked)
+    std::snprintf(used_text, sizeof used_text,
+                  "Reduced in %.1f s from %zu of the %zu sample poses, spread over all of them (the reduction "
+                  "uses at most %d: change it under \"Sample poses used\").",
+                  seconds, plan.samples.size(), ticked, ws.max_samples);
+  else
+    std::snprintf(used_text, sizeof used_text, "Reduced in %.1f s from all %zu sample poses.", seconds,
+                  plan.samples.size());
+  ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+  ImGui::TextWrapped("%s", used_text);
+  ImGui::PopStyleColor();
 
   if (ScriptRegistry& r = script_registry(); r.active()) {
     std::string names;
@@ -137,6 +151,7 @@ void plan_view(Workspace& ws, UiState& ui) {
       names += part_display_name(plan, static_cast<int>(i), &rig.skeleton);
     }
     r.publish("reduce.parts", names);
+    r.publish("reduce.used_text", std::string(used_text));
     r.publish("reduce.seconds", seconds);
     r.publish("reduce.curve_points", static_cast<double>(ws.curve.size()));
     r.publish("reduce.error_ratio", ratio);
@@ -225,8 +240,27 @@ void draw_reduce_tab(Workspace& ws, UiState& ui) {
     return;
   }
   const auto used = ws.used_samples();
-  ImGui::TextWrapped("Kit: %s, %d joints. %zu sample poses from the ticked clips.", ws.kit.name.c_str(),
-                     ws.kit.joints, used.size());
+  // How many of the ticked clips' sample poses the reduction takes (Workspace::max_samples), said before it
+  // runs, so that the count under its result is no surprise.
+  char samples_text[256];
+  if (ws.max_samples > 0 && used.size() > static_cast<size_t>(ws.max_samples))
+    std::snprintf(samples_text, sizeof samples_text,
+                  "Kit: %s, %d joints. %zu sample poses from the ticked clips; the reduction uses %d of them, "
+                  "spread over all (more follow the animation more closely, and take longer).",
+                  ws.kit.name.c_str(), ws.kit.joints, used.size(), ws.max_samples);
+  else
+    std::snprintf(samples_text, sizeof samples_text,
+                  "Kit: %s, %d joints. %zu sample poses from the ticked clips; the reduction uses all of them.",
+                  ws.kit.name.c_str(), ws.kit.joints, used.size());
+  ImGui::TextWrapped("%s", samples_text);
+  if (!ws.job.running()) {
+    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 7.0f);
+    if (ImGui::InputInt("Sample poses used", &ws.max_samples, 16, 64)) ws.max_samples = std::max(ws.max_samples, 0);
+    help_marker("The reduction fits the device to at most this many of the sample poses, chosen spread over "
+                "all of them (0 = all). More follow the animation more closely and take longer; the command "
+                "line's `tangible reduce --max-samples N` is the same setting.");
+  }
+  if (ScriptRegistry& r = script_registry(); r.active()) r.publish("reduce.samples_text", std::string(samples_text));
   if (ws.job.running()) {
     progress_view(ws);
   } else {

@@ -1,5 +1,6 @@
 #include "app/gui/reduction_job.h"
 
+#include <algorithm>
 #include <chrono>
 
 namespace tangible::app {
@@ -9,7 +10,7 @@ ReductionJob::~ReductionJob() {
   if (thread_.joinable()) thread_.join();
 }
 
-bool ReductionJob::start(std::shared_ptr<const Rig> rig, const Kit& kit, int curve_max_joints) {
+bool ReductionJob::start(std::shared_ptr<const Rig> rig, const Kit& kit, int curve_max_joints, int max_samples) {
   if (running_) return false;
   if (thread_.joinable()) thread_.join();
   cancel_ = false;
@@ -22,15 +23,18 @@ bool ReductionJob::start(std::shared_ptr<const Rig> rig, const Kit& kit, int cur
     progress_.view.start(curve_max_joints);
     outcome_ = {};
   }
-  thread_ = std::thread([this, rig = std::move(rig), kit, curve_max_joints] { run(rig, kit, curve_max_joints); });
+  thread_ = std::thread([this, rig = std::move(rig), kit, curve_max_joints, max_samples] {
+    run(rig, kit, curve_max_joints, max_samples);
+  });
   return true;
 }
 
-void ReductionJob::run(std::shared_ptr<const Rig> rig, Kit kit, int curve_max_joints) {
+void ReductionJob::run(std::shared_ptr<const Rig> rig, Kit kit, int curve_max_joints, int max_samples) {
   const auto t0 = std::chrono::steady_clock::now();
   const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
   ReductionOptions options;
   options.cancel = &cancel_;
+  options.max_samples = std::max(max_samples, 0);
   std::string stage = "reduction";
   options.progress = [&](const ReductionProgress& p) {
     std::lock_guard lock(mutex_);

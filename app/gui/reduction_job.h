@@ -30,8 +30,9 @@ class ReductionJob {
  public:
   ~ReductionJob();
   // `curve_max_joints` > 0 also computes the error-versus-joints curve for 0..curve_max_joints joints.
+  // `max_samples`: sample poses the reduction uses at most (ReductionOptions::max_samples; 0 = all).
   // Starting while running is refused (returns false).
-  bool start(std::shared_ptr<const Rig> rig, const Kit& kit, int curve_max_joints);
+  bool start(std::shared_ptr<const Rig> rig, const Kit& kit, int curve_max_joints, int max_samples = 64);
   void cancel() { cancel_ = true; }
   bool running() const { return running_; }
   bool finished() const { return finished_; }
@@ -49,7 +50,7 @@ class ReductionJob {
   Progress progress() const;
 
  private:
-  void run(std::shared_ptr<const Rig> rig, Kit kit, int curve_max_joints);
+  void run(std::shared_ptr<const Rig> rig, Kit kit, int curve_max_joints, int max_samples);
   std::thread thread_;
   std::atomic<bool> cancel_{false}, running_{false}, finished_{false};
   mutable std::mutex mutex_;

@@ -254,7 +254,7 @@ bool Workspace::start_reduction() {
     return false;
   }
   reduction_error.clear();
-  return job.start(subset, kit, compute_curve ? kit.joints : 0);
+  return job.start(subset, kit, compute_curve ? kit.joints : 0, max_samples);
 }
 
 void Workspace::poll_reduction() {

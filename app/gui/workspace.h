@@ -82,6 +82,9 @@ class Workspace {
   // Reduction.
   ReductionJob job;
   bool compute_curve = true;
+  // Sample poses the reduction uses at most (farthest-point subset; 0 = all), as `tangible reduce
+  // --max-samples`: more follow the animation more closely and take longer.
+  int max_samples = ReductionOptions{}.max_samples;
   std::optional<Plan> plan;
   std::vector<CurvePoint> curve;
   std::string reduction_error;

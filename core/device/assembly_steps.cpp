@@ -74,7 +74,9 @@ Result<AssemblyInstructions> assembly_steps(const Plan& plan, const Skeleton* sk
     s.parent_outlet = phys_outlet[i];
     s.label = fallback_label(plan, i);
     s.kind_name = part_kind_name(plan, i);
-    if (skeleton && p.joint >= 0) s.bone = skeleton->names[p.joint];
+    if (skeleton && p.joint >= 0)
+      s.bone = static_cast<int>(options.bone_names.size()) == skeleton->joint_count() ? options.bone_names[p.joint]
+                                                                                   : skeleton->names[p.joint];
     if (s.parent_part < 0) {
       s.text = "Start with " + s.kind_name + " " + s.label + ": it is the base of the device.";
     } else {

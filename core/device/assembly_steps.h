@@ -47,6 +47,8 @@ struct AssemblyInstructions {
 
 struct AssemblyOptions {
   double rest_tolerance = 1.0 * std::numbers::pi / 180.0;  // radians: smaller angles are "0"
+  // #J names to call the skeleton's bones by in the steps (e.g. readable_bone_names); empty: its own names.
+  std::vector<std::string> bone_names;
 };
 
 // `plan` obeys validate_plan (core/device/plan.h; io::read_plan and the reduction guarantee it). `skeleton`

@@ -52,6 +52,11 @@ class LivePose {
   std::string fill_description() const {
     return interpolator_ ? describe_pose_interpolator(*interpolator_) : std::string("rigid");
   }
+  // The same in plain words, and the method for a tooltip (pose_interpolator_factory.h).
+  FillWords fill_words() const {
+    return plain_fill_words(interpolator_.get(),
+                            retarget_.joint_count - static_cast<int>(retarget_.bones.size()));
+  }
 
  private:
   const Skeleton* skeleton_ = nullptr;  // the rig outlives the LivePose

@@ -55,4 +55,28 @@ std::string describe_pose_interpolator(const PoseInterpolator& interpolator) {
   return out + ": " + c->label + text;
 }
 
+FillWords plain_fill_words(const PoseInterpolator* interpolator, int other_bones) {
+  FillWords w;
+  w.method = interpolator ? describe_pose_interpolator(*interpolator) : std::string("rigid");
+  const std::string bones = other_bones == 1 ? "The other bone" : "The other " + std::to_string(other_bones) + " bones";
+  if (other_bones <= 0) {
+    w.text = "Every bone has a joint part.";
+    return w;
+  }
+  if (!interpolator || interpolator->name() == "rigid") {
+    w.text = bones + (other_bones == 1 ? " keeps its" : " keep their") + " rest pose.";
+    return w;
+  }
+  w.text = bones + (other_bones == 1 ? " follows" : " follow") + " your sample poses";
+  const auto* chooser = dynamic_cast<const PoseSpaceAuto*>(interpolator);
+  const PoseSpaceChoice* c = chooser ? chooser->choice() : nullptr;
+  if (c && c->measured) {
+    char text[96];
+    std::snprintf(text, sizeof text, " (typical error %.2f%% of the character's size)", 100.0 * c->loo_error);
+    w.text += text;
+  }
+  w.text += ".";
+  return w;
+}
+
 }  // namespace tangible

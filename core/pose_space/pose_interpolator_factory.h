@@ -25,6 +25,17 @@ bool pose_interpolator_smooths(std::string_view method);
 // the bind diagonal)".
 std::string describe_pose_interpolator(const PoseInterpolator& interpolator);
 
+// The same for a novice: what the bones without a joint part do, in plain words, and the method for a
+// tooltip. `interpolator` null (or "rigid"): they keep their rest pose. `other_bones`: how many bones no
+// joint part drives (#J - Retarget::bones.size()). E.g. text "The other 102 bones follow your sample poses
+// (typical error 0.35% of the character's size).", method "auto: rbf-gaussian:per-joint (leave-one-out
+// error 0.35% of the bind diagonal)".
+struct FillWords {
+  std::string text;
+  std::string method;
+};
+FillWords plain_fill_words(const PoseInterpolator* interpolator, int other_bones);
+
 // The default: "auto", the configuration chosen per character by leave-one-out (pose_space_choice.h,
 // docs/pose-space.md).
 std::string_view default_pose_interpolator();

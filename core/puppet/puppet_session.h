@@ -81,6 +81,11 @@ class PuppetSession {
   std::string_view method() const { return interpolator_->name(); }
   // The fill for people: for "auto" the configuration chosen and its leave-one-out error.
   std::string fill_description() const { return describe_pose_interpolator(*interpolator_); }
+  // The same in plain words, and the method for a tooltip (pose_interpolator_factory.h).
+  FillWords fill_words() const {
+    return plain_fill_words(interpolator_.get(),
+                            retarget_.joint_count - static_cast<int>(retarget_.bones.size()));
+  }
   Eigen::Vector3d joint_position(int joint) const { return world_[joint].block<3, 1>(0, 3); }
   Eigen::Vector3d effector_position(int e) const { return joint_position(effectors_[e].joint); }
   PuppetOptions options;

@@ -13,9 +13,12 @@ const std::vector<std::string>& bone_labels(const Skeleton& skeleton) {
   static std::string key;
   static std::vector<std::string> labels;
   std::string k;
-  for (int j = 0; j < skeleton.joint_count(); ++j) {
-    k += skeleton.names[j];
+  const int n = skeleton.joint_count();
+  const bool bind = static_cast<int>(skeleton.bind_local.size()) == n;
+  for (int j = 0; j < n; ++j) {
+    k += j < static_cast<int>(skeleton.names.size()) ? skeleton.names[j] : std::string();
     k += '\0' + std::to_string(skeleton.parents[j]);
+    if (!bind) continue;
     const Eigen::Vector3d& t = skeleton.bind_local[j].translation;
     k += ':' + std::to_string(t.x()) + ',' + std::to_string(t.y()) + ',' + std::to_string(t.z()) + ';';
   }

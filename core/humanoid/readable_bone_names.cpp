@@ -56,7 +56,10 @@ std::vector<std::string> readable_bone_names(const Skeleton& sk) {
   out.resize(n);
   bool any = false;
   for (int j = 0; j < n; ++j) any = any || meaningless_bone_name(out[j]);
-  if (!any) return out;
+  // Without a whole bind pose (a skeleton made by hand) there is no place to tell: the names stay.
+  const bool whole = static_cast<int>(sk.names.size()) == n && static_cast<int>(sk.bind_local.size()) == n &&
+                     static_cast<int>(sk.root_parent_world.size()) == n;
+  if (!any || !whole) return out;
 
   std::vector<std::string> label(n);  // what each bone is called when something refers to it
   const HumanoidMap map = recognize_humanoid(sk);

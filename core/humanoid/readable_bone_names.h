@@ -19,7 +19,8 @@ namespace tangible {
 bool meaningless_bone_name(std::string_view name);
 
 // Input:  skeleton  #J joints; names, parents and the bind pose are read
-// Output: #J labels: names[j] where it means something, else the readable label described above.
+// Output: #J labels: names[j] where it means something, else the readable label described above. A
+//         skeleton without a whole bind pose (bind_local, root_parent_world of #J) keeps its names.
 std::vector<std::string> readable_bone_names(const Skeleton& skeleton);
 
 }  // namespace tangible

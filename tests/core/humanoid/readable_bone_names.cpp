@@ -22,8 +22,12 @@ TEST_CASE("meaningless_bone_name: generic words with a number, digits and empty 
   CHECK_FALSE(meaningless_bone_name("b_Spine01_02"));
 }
 
-TEST_CASE("readable_bone_names: an empty skeleton and meaningful names stay as they are", "[readable_bone_names]") {
+TEST_CASE("readable_bone_names: an empty skeleton, one without a bind pose and meaningful names stay as they are", "[readable_bone_names]") {
   CHECK(readable_bone_names(Skeleton{}).empty());
+  Skeleton by_hand;  // names and parents only, no bind pose: nothing to place, the names stay
+  by_hand.names = {"node0", "node1"};
+  by_hand.parents = {-1, 0};
+  CHECK(readable_bone_names(by_hand) == by_hand.names);
   const Skeleton named = test::make_test_humanoid({test::HumanoidNaming::kBlender});
   CHECK(readable_bone_names(named) == named.names);
 }

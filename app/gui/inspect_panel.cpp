@@ -11,6 +11,7 @@
 #include "app/gui/layout_check.h"
 #include "app/gui/panels.h"
 #include "app/gui/ui_script.h"
+#include "app/import_note_words.h"
 #include "core/humanoid/pose_library.h"
 
 namespace tangible::app {
@@ -39,12 +40,19 @@ void rig_summary(const Rig& rig) {
     row("mesh", std::to_string(rig.mesh.parts.size()) + " parts, " + std::to_string(rig.mesh.vertex_count()) +
                     " vertices, " + std::to_string(rig.mesh.triangle_count()) + " triangles");
     row("clips", std::to_string(rig.clips.size()));
-    row("sample poses", std::to_string(rig.samples.size()) + " (" + std::to_string(r.dropped_duplicate_poses) +
-                            " near-duplicates dropped)");
+    row("sample poses", std::to_string(rig.samples.size()) + " (" +
+                            std::to_string(r.dropped_duplicate_poses) + " near-duplicates dropped)");
     row("fixes", std::to_string(r.renormalised_weights) + " renormalised weights, " +
                      std::to_string(r.computed_normals) + " computed normals");
     if (r.rigid_mesh_vertices) row("rigid", std::to_string(r.rigid_mesh_vertices) + " vertices on joints");
-    for (const auto& note : r.notes) row("note", note);
+    std::string notes;  // as shown, one a line (for scripts)
+    for (const auto& note : r.notes) {
+      const NoteWords words = plain_import_note(note);  // plain words; the file's wording on hover
+      row("note", words.text);
+      if (!words.details.empty() && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", words.details.c_str());
+      notes += (notes.empty() ? "" : "\n") + words.text;
+    }
+    if (ScriptRegistry& reg = script_registry(); reg.active()) reg.publish("inspect.notes", notes);
     layout_check_table("Inspect/summary");
     ImGui::EndTable();
   }
@@ -210,9 +218,10 @@ void draw_timeline(Workspace& ws, UiState& ui) {
   if (ws.live_drives_pose || ws.puppet_drives_pose) {
     // Always clear what controls the character: not the clip player while the device or the puppet does.
     ImGui::AlignTextToFramePadding();
-    ImGui::TextDisabled("%s", ws.live_drives_pose
-                                  ? "The device drives the character (Live tab): the clip player is paused."
-                                  : "The mouse puppet poses the character (Pose tab): the clip player is paused.");
+    ImGui::TextDisabled("%s",
+                        ws.live_drives_pose
+                            ? "The device drives the character (Live tab): the clip player is paused."
+                            : "The mouse puppet poses the character (Pose tab): the clip player is paused.");
     ImGui::End();
     return;
   }

@@ -1,5 +1,6 @@
 // Pose tab (see puppet_panel.h): the puppet built for the character and plan, its script hooks, and the tab
-// itself. The view and handles: puppet_handles.cpp; the drags: puppet_drag.cpp; the keys: puppet_timeline.cpp.
+// itself. The view and handles: puppet_handles.cpp; the drags: puppet_drag.cpp; the keys:
+// puppet_timeline.cpp.
 #include "app/gui/puppet_panel.h"
 
 #include <algorithm>
@@ -241,8 +242,9 @@ void draw_puppet_panel(PuppetPanelState& s, Workspace& ws, float side_panel_widt
   if (!ws.has_character() || !ws.doc()) return;
   Document& doc = *ws.doc();
   if (!s.session && morph_only(ws.rig())) {
-    ImGui::TextWrapped("No puppet: this character has only blend shapes (no skin, no bones to pose). Drive "
-                       "them in the Blend shapes tab.");
+    ImGui::TextWrapped(
+        "No puppet: this character has only blend shapes (no skin, no bones to pose). Drive "
+        "them in the Blend shapes tab.");
     publish_puppet(s, doc, PuppetView{}, ws.hand_poses().size());
     return;
   }
@@ -269,7 +271,11 @@ void draw_puppet_panel(PuppetPanelState& s, Workspace& ws, float side_panel_widt
         "pose you want it to make (a few different ones), then Reduce designs a device from them.");
   ImGui::Text("%zu handles, %zu effectors, %zu pinned", s.bone_end.size(), ps.effectors().size(),
               ps.pins().size());
-  if (!s.by_hand) ImGui::TextWrapped("Bones without a joint: %s", ps.fill_description().c_str());
+  if (!s.by_hand) {
+    const FillWords fill = ps.fill_words();
+    ImGui::TextWrapped("%s", fill.text.c_str());
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Method: %s", fill.method.c_str());
+  }
   if (ImGui::Button("Add as sample pose")) puppet_add_sample_pose(s, ws);
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip(

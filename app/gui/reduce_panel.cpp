@@ -4,6 +4,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <map>
 
@@ -128,7 +129,21 @@ void plan_view(Workspace& ws, UiState& ui) {
       "Root-mean-square distance of the joints from where the animation puts them, as a percentage "
       "of the character's size (its bind-pose bounding-box diagonal). Lower is better.");
   const double seconds = ws.reduction_seconds > 0 ? ws.reduction_seconds : plan.timings.total_seconds;
-  ImGui::TextDisabled("%zu sample poses, reduced in %.1f s", plan.samples.size(), seconds);
+  // The plan keeps the sample poses the reduction used: at most Workspace::max_samples of the ticked ones.
+  const size_t ticked = ws.used_samples().size();
+  char used_text[256];
+  if (plan.samples.size() < ticked)
+    std::snprintf(
+        used_text, sizeof used_text,
+        "Reduced in %.1f s from %zu of the %zu sample poses, spread over all of them (the reduction "
+        "uses at most %d: change it under \"Sample poses used\").",
+        seconds, plan.samples.size(), ticked, ws.max_samples);
+  else
+    std::snprintf(used_text, sizeof used_text, "Reduced in %.1f s from all %zu sample poses.", seconds,
+                  plan.samples.size());
+  ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+  ImGui::TextWrapped("%s", used_text);
+  ImGui::PopStyleColor();
 
   if (ScriptRegistry& r = script_registry(); r.active()) {
     std::string names;
@@ -137,6 +152,7 @@ void plan_view(Workspace& ws, UiState& ui) {
       names += part_display_name(plan, static_cast<int>(i), &rig.skeleton);
     }
     r.publish("reduce.parts", names);
+    r.publish("reduce.used_text", std::string(used_text));
     r.publish("reduce.seconds", seconds);
     r.publish("reduce.curve_points", static_cast<double>(ws.curve.size()));
     r.publish("reduce.error_ratio", ratio);
@@ -218,23 +234,48 @@ void plan_view(Workspace& ws, UiState& ui) {
 void draw_reduce_tab(Workspace& ws, UiState& ui) {
   if (morph_only(ws.rig())) {
     // No skin: no bone to drive, nothing to reduce (issue 18's morph mode).
-    ImGui::TextWrapped("Nothing to reduce: this character has only blend shapes (morph targets, no skin). Map "
-                       "joints or sliders to them in the Blend shapes tab.");
+    ImGui::TextWrapped(
+        "Nothing to reduce: this character has only blend shapes (morph targets, no skin). Map "
+        "joints or sliders to them in the Blend shapes tab.");
     if (ImGui::Button("Open Blend shapes")) ui.select_tab = Tab::kBlendShapes;
     if (ScriptRegistry& r = script_registry(); r.active()) r.publish("reduce.morph_only", true);
     return;
   }
   const auto used = ws.used_samples();
+  // Where the sample poses come from (Inspect's choice, plus the Pose tab's) and how many of them the
+  // reduction takes (Workspace::max_samples), said before it runs, so that the count under its result is no
+  // surprise.
   const size_t by_hand = ws.hand_poses().size();
+  const char* from = ws.sample_poses.kind == SamplePoseKind::kLibrary ? "the built-in humanoid poses"
+                     : ws.sample_poses.kind == SamplePoseKind::kFile  ? "the other file's clips"
+                                                                      : "the ticked clips";
+  char origin[160], samples_text[384];
   if (by_hand > 0)
-    ImGui::TextWrapped(
-        "Kit: %s, %d joints. %zu sample poses: %zu from the ticked clips, %zu posed by hand (Pose "
-        "tab).",
-        ws.kit.name.c_str(), ws.kit.joints, used.size(), used.size() - by_hand, by_hand);
+    std::snprintf(origin, sizeof origin, "%zu sample poses: %zu from %s, %zu posed by hand (Pose tab)",
+                  used.size(), used.size() - by_hand, from, by_hand);
   else
-    ImGui::TextWrapped("Kit: %s, %d joints. %zu sample poses from the ticked clips.", ws.kit.name.c_str(),
-                       ws.kit.joints, used.size());
+    std::snprintf(origin, sizeof origin, "%zu sample poses from %s", used.size(), from);
+  if (ws.max_samples > 0 && used.size() > static_cast<size_t>(ws.max_samples))
+    std::snprintf(samples_text, sizeof samples_text,
+                  "Kit: %s, %d joints. %s; the reduction uses %d of them, spread over all (more follow the "
+                  "animation more closely, and take longer).",
+                  ws.kit.name.c_str(), ws.kit.joints, origin, ws.max_samples);
+  else
+    std::snprintf(samples_text, sizeof samples_text,
+                  "Kit: %s, %d joints. %s; the reduction uses all of them.", ws.kit.name.c_str(),
+                  ws.kit.joints, origin);
+  ImGui::TextWrapped("%s", samples_text);
+  if (!ws.job.running()) {
+    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 7.0f);
+    if (ImGui::InputInt("Sample poses used", &ws.max_samples, 16, 64))
+      ws.max_samples = std::max(ws.max_samples, 0);
+    help_marker(
+        "The reduction fits the device to at most this many of the sample poses, chosen spread over "
+        "all of them (0 = all). More follow the animation more closely and take longer; the command "
+        "line's `tangible reduce --max-samples N` is the same setting.");
+  }
   if (ScriptRegistry& r = script_registry(); r.active()) {
+    r.publish("reduce.samples_text", std::string(samples_text));
     r.publish("reduce.sample_poses", static_cast<double>(used.size()));
     r.publish("reduce.hand_poses", static_cast<double>(by_hand));
   }

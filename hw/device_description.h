@@ -28,6 +28,10 @@ struct DevicePart {
 
 struct DeviceDescription {
   std::vector<DevicePart> parts;  // parents before children
+  // Speed of every link (the host's and those between parts), bits per second, 10 bits a byte (8N1):
+  // describe_device takes the kit's (Kit::link_baud). 0: links without a speed (a byte sent arrives in
+  // the same millisecond whatever the load; tests of the protocol logic alone).
+  int link_baud = 0;
   int index_of(uint32_t id) const;
   int joint_count() const;
 };

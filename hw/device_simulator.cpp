@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <string>
 
@@ -48,10 +49,12 @@ DeviceSimulator::DeviceSimulator(DeviceDescription device, Motion motion, FaultS
     }
     tg_host_board_init(&s->board);
     s->board.on_read = &DeviceSimulator::on_read;
+    s->board.tx_room = &DeviceSimulator::tx_room;
     s->board.user = s.get();
     parts_.push_back(std::move(s));
   }
   angles_.assign(device_.parts.size(), JointAngles{});
+  wires_.assign(device_.parts.size(), Wire{});
   if (spec_.unplug_every > 0 && device_.parts.size() > 1)
     next_unplug_ms_ =
         static_cast<int64_t>(std::exponential_distribution<double>(1.0 / spec_.unplug_every)(rng_) * 1000) +
@@ -75,6 +78,22 @@ void DeviceSimulator::on_read(void* user, const tg_host_board* b) {
   const uint64_t key = (static_cast<uint64_t>(s->config.id) << 16) | s->part.seq;
   self->data_truth_.emplace(key, t);
   self->sample_truth_.emplace((static_cast<uint64_t>(s->config.id) << 16) | s->part.sample, t);
+}
+
+size_t DeviceSimulator::tx_room(void* user, const tg_host_board* b, uint8_t port) {
+  const Sim* s = static_cast<const Sim*>(user);
+  const DeviceSimulator* self = s->owner;
+  if (self->device_.link_baud <= 0) return SIZE_MAX;
+  const size_t slot = port == TG_PORT_UP ? 0u : port + 1u;
+  size_t queued = b->out_len[slot];
+  if (port == TG_PORT_UP) {
+    queued += self->wires_[s->index].up.size();
+  } else {
+    for (size_t c = 0; c < self->device_.parts.size(); ++c)
+      if (self->device_.parts[c].parent == s->index && self->device_.parts[c].port == port)
+        queued += self->wires_[c].down.size();
+  }
+  return queued >= kTxBufferBytes ? 0 : kTxBufferBytes - queued;
 }
 
 bool DeviceSimulator::powered(int part) const {
@@ -123,26 +142,18 @@ void DeviceSimulator::schedule_random_faults() {
   }
 }
 
-std::vector<uint8_t> DeviceSimulator::faulty(const uint8_t* bytes, size_t n, bool apply) {
-  std::vector<uint8_t> out;
-  out.reserve(n);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  for (size_t i = 0; i < n; ++i) {
-    uint8_t b = bytes[i];
-    if (apply && (spec_.drop > 0 || spec_.corrupt > 0)) {
-      const double x = u(rng_);
-      if (x < spec_.drop) {
-        stats_.dropped++;
-        continue;
-      }
-      if (x < spec_.drop + spec_.corrupt) {
-        b ^= static_cast<uint8_t>(std::uniform_int_distribution<int>(1, 255)(rng_));
-        stats_.corrupted++;
-      }
-    }
-    out.push_back(b);
+bool DeviceSimulator::faulty(uint8_t& b, bool apply) {
+  if (!apply || (spec_.drop <= 0 && spec_.corrupt <= 0)) return true;
+  const double x = std::uniform_real_distribution<double>(0.0, 1.0)(rng_);
+  if (x < spec_.drop) {
+    stats_.dropped++;
+    return false;
   }
-  return out;
+  if (x < spec_.drop + spec_.corrupt) {
+    b ^= static_cast<uint8_t>(std::uniform_int_distribution<int>(1, 255)(rng_));
+    stats_.corrupted++;
+  }
+  return true;
 }
 
 void DeviceSimulator::record_own(int part, const uint8_t* bytes, size_t n) {
@@ -188,6 +199,46 @@ std::vector<uint8_t> DeviceSimulator::host_read() {
   return out;
 }
 
+void DeviceSimulator::queue(std::deque<uint8_t>& q, const uint8_t* bytes, size_t n) {
+  for (size_t i = 0; i < n; ++i) {
+    if (device_.link_baud > 0 && q.size() >= kTxBufferBytes) {
+      stats_.overflowed++;
+      continue;
+    }
+    q.push_back(bytes[i]);
+  }
+  stats_.max_backlog = std::max(stats_.max_backlog, q.size());
+}
+
+bool DeviceSimulator::carry(int i, const std::vector<bool>& on, uint32_t ms) {
+  Wire& w = wires_[i];
+  const bool limited = device_.link_baud > 0;
+  const int parent = device_.parts[i].parent;
+  bool moved = false;
+  // Downward first (a poll is short), then upward; one byte costs one unit of the wire's credit.
+  while (!w.down.empty() && (!limited || w.credit >= 1.0)) {
+    uint8_t b = w.down.front();
+    w.down.pop_front();
+    w.credit -= 1.0;
+    moved = true;
+    if (parent < 0) stats_.host_wire_bytes++;
+    if (faulty(b, parent < 0 || spec_.all_links) && on[i]) tg_part_rx(&parts_[i]->part, TG_PORT_UP, b, ms);
+  }
+  while (!w.up.empty() && (!limited || w.credit >= 1.0)) {
+    uint8_t b = w.up.front();
+    w.up.pop_front();
+    w.credit -= 1.0;
+    moved = true;
+    if (parent < 0) {
+      stats_.host_wire_bytes++;
+      if (faulty(b, true)) to_host_.push_back(b);
+    } else if (on[parent] && faulty(b, spec_.all_links)) {
+      tg_part_rx(&parts_[parent]->part, static_cast<uint8_t>(device_.parts[i].port), b, ms);
+    }
+  }
+  return moved;
+}
+
 void DeviceSimulator::advance_to(double t) {
   const int64_t target = static_cast<int64_t>(std::floor(t * 1000.0 + 1e-6));
   while (now_ms_ < target) {
@@ -208,6 +259,7 @@ void DeviceSimulator::step() {
       tg_part_init(&s.part, &s.config, &tg_host_board_ops, &s.board, ms);
       tg_host_board_init(&s.board);
       s.board.on_read = &DeviceSimulator::on_read;
+      s.board.tx_room = &DeviceSimulator::tx_room;
       s.board.user = &s;
       tg_framer_reset(&s.own_framer);
     }
@@ -219,48 +271,55 @@ void DeviceSimulator::step() {
     const auto sensor = uncalibrate(angles_[i], calibration_[i]);
     for (int a = 0; a < 4; ++a) parts_[i]->board.raw_angles[a] = radians_to_raw(sensor[a]);
   }
-  // The host's bytes reach the base part (if it is plugged in and powered).
+  // The wires' speed: each may carry baud / 10 bytes a second (a millisecond's worth, no bursts beyond).
+  // A wire with a powered-off end loses what waits on it.
+  const double per_ms = device_.link_baud / 10000.0;
+  for (int i = 0; i < n; ++i) {
+    Wire& w = wires_[i];
+    const int parent = device_.parts[i].parent;
+    if (!on[i] || (parent >= 0 && !on[parent])) {
+      w.up.clear();
+      w.down.clear();
+    }
+    w.credit = std::min(w.credit + per_ms, std::max(per_ms, 1.0));
+  }
+  // The host's bytes wait for the base part's wire (they reach the base if it is plugged in and powered).
   if (!from_host_.empty()) {
-    const std::vector<uint8_t> in = faulty(from_host_.data(), from_host_.size(), true);
+    if (n > 0) queue(wires_[0].down, from_host_.data(), from_host_.size());
     from_host_.clear();
-    if (n > 0 && on[0])
-      for (uint8_t b : in) tg_part_rx(&parts_[0]->part, TG_PORT_UP, b, ms);
   }
   for (int i = 0; i < n; ++i)
     if (on[i]) tg_part_tick(&parts_[i]->part, ms);
-  // Deliver bytes along the links until nothing moves (answers to polls travel within the same ms).
+  // Move bytes along the wires until nothing moves (answers to polls travel within the same ms when the
+  // wires have room).
   uint8_t buf[TG_HOST_OUT_CAP];
+  bool host_wire_used = false;
   for (int round = 0; round < 16; ++round) {
     bool moved = false;
     for (int i = 0; i < n; ++i) {
       Sim& s = *parts_[i];
       if (!on[i]) continue;
-      const int parent = device_.parts[i].parent;
       if (size_t k = tg_host_board_take(&s.board, TG_PORT_UP, buf, sizeof buf)) {
         moved = true;
         record_own(i, buf, k);
-        if (parent < 0) {
-          const std::vector<uint8_t> out = faulty(buf, k, true);
-          to_host_.insert(to_host_.end(), out.begin(), out.end());
-        } else if (on[parent]) {
-          const std::vector<uint8_t> out = faulty(buf, k, spec_.all_links);
-          for (uint8_t b : out)
-            tg_part_rx(&parts_[parent]->part, static_cast<uint8_t>(device_.parts[i].port), b, ms);
-        }
+        queue(wires_[i].up, buf, k);
       }
       for (uint8_t port = 0; port < s.config.type.outlets; ++port) {
         const size_t k = tg_host_board_take(&s.board, port, buf, sizeof buf);
         if (k == 0) continue;
         moved = true;
-        for (int c = 0; c < n; ++c) {
-          if (device_.parts[c].parent != i || device_.parts[c].port != port || !on[c]) continue;
-          const std::vector<uint8_t> out = faulty(buf, k, spec_.all_links);
-          for (uint8_t b : out) tg_part_rx(&parts_[c]->part, TG_PORT_UP, b, ms);
-        }
+        for (int c = 0; c < n; ++c)
+          if (device_.parts[c].parent == i && device_.parts[c].port == port && on[c]) queue(wires_[c].down, buf, k);
       }
+    }
+    for (int i = 0; i < n; ++i) {
+      const bool used = carry(i, on, ms);
+      moved = moved || used;
+      if (i == 0) host_wire_used = host_wire_used || used;
     }
     if (!moved) break;
   }
+  if (n > 0 && !host_wire_used) stats_.host_wire_idle_ms++;
 }
 
 }  // namespace tangible::hw

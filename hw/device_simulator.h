@@ -1,6 +1,9 @@
 // DeviceSimulator: a device built from host-board firmware instances (the parts' own C code), wired as
 // a DeviceDescription prescribes, moved by a Motion and disturbed by a FaultSpec. Runs on a simulated
 // millisecond clock (advance_to), so it can run faster than real time and deterministically (seeded).
+// Links have the device's speed (DeviceDescription::link_baud, 10 bits a byte): each half-duplex wire
+// carries at most baud / 10 bytes a second in both directions together; what a part sends beyond that
+// waits in its transmit buffer and is lost when the buffer is full, as on a real UART chain.
 // The host side talks to it through bytes: host_write (what the host sends to the base part) and
 // host_read (what the base part sends back). Exposed on a pty by the simulate command or in-process by
 // SimulatedPort.
@@ -10,6 +13,7 @@
 #pragma once
 
 #include <array>
+#include <deque>
 #include <cstdint>
 #include <memory>
 #include <random>
@@ -36,7 +40,21 @@ struct FaultEvent {
 struct LinkStats {
   uint64_t bytes_to_host = 0, bytes_from_host = 0;
   uint64_t corrupted = 0, dropped = 0;  // by the byte faults, on all links they apply to
+  // The link speed (DeviceDescription::link_baud > 0): bytes a sender's full transmit buffer refused
+  // (kTxBufferBytes; a real UART chain loses them: the rest of that frame), on every link, and the
+  // largest backlog a sender had waiting for its wire, bytes.
+  uint64_t overflowed = 0;
+  size_t max_backlog = 0;
+  // Bytes the host's wire (base part <-> host) carried both ways, and the milliseconds it had none to
+  // carry (idle); carried / (elapsed seconds * baud / 10) is its load.
+  uint64_t host_wire_bytes = 0;
+  uint64_t host_wire_idle_ms = 0;
 };
+
+// The transmit buffer of a part's UART, bytes: the smaller of the two boards' rings (the ATmega2560's
+// 256-byte ring holds 255, the STM32F051's 512-byte one 511). Bytes sent while it is full are lost; a part
+// answers a poll with no more than it has room for (tg_board_ops::tx_room).
+inline constexpr size_t kTxBufferBytes = 511;
 
 // What a DATA message carried, for checking the host's decoded angles.
 struct DataTruth {
@@ -85,19 +103,31 @@ class DeviceSimulator {
 
  private:
   struct Sim;
+  // The wire between a part and its parent (the host for the base part): bytes waiting in each
+  // direction's transmit buffer, and the bytes it may still carry this millisecond.
+  struct Wire {
+    std::deque<uint8_t> up, down;
+    double credit = 0.0;
+  };
   static void on_read(void* user, const tg_host_board* b);
+  static size_t tx_room(void* user, const tg_host_board* b, uint8_t port);
   void step();  // one millisecond
   void schedule_random_faults();
   void start_fault(FaultEvent::Kind kind, int part, double seconds);
   bool powered(int part) const;
-  std::vector<uint8_t> faulty(const uint8_t* bytes, size_t n, bool apply);
+  // The byte faults on one byte (when `apply`): false when it is lost, else b (possibly changed).
+  bool faulty(uint8_t& b, bool apply);
   void record_own(int part, const uint8_t* bytes, size_t n);
+  void queue(std::deque<uint8_t>& q, const uint8_t* bytes, size_t n);
+  // Carries what wire i may this millisecond; returns whether a byte moved.
+  bool carry(int i, const std::vector<bool>& on, uint32_t ms);
 
   DeviceDescription device_;
   Motion motion_;
   FaultSpec spec_;
   std::vector<JointCalibration> calibration_;
   std::vector<std::unique_ptr<Sim>> parts_;
+  std::vector<Wire> wires_;  // by part: its inlet's wire
   std::vector<JointAngles> angles_;
   std::vector<uint8_t> from_host_, to_host_;
   int64_t now_ms_ = 0;

@@ -1,5 +1,6 @@
 #include "hw/fec_repair.h"
 
+#include <algorithm>
 #include <array>
 #include <cstring>
 
@@ -36,6 +37,16 @@ const GaloisField& gf() {
 
 constexpr int kParity = static_cast<int>(TG_FEC_SYMBOLS);
 constexpr int kMaxSymbols = static_cast<int>(TG_COBS_MAX_ENCODED(TG_MSG_MAX)) + kParity;
+
+// How a frame's parity is on the wire: version 3 packs the 4 symbols in 5 bytes of 7 bits, version 2
+// sends each as two nibble bytes (tg_fec.h).
+struct ParityLayout {
+  bool packed = true;
+  int wire() const { return packed ? static_cast<int>(TG_FEC_WIRE) : static_cast<int>(TG_FEC_WIRE_V2); }
+  // Symbols (0..3 after the COBS bytes) that parity byte k carries bits of: first..last.
+  int first(int k) const { return packed ? (7 * k) / 8 : k / 2; }
+  int last(int k) const { return packed ? std::min(kParity - 1, (7 * k + 6) / 8) : k / 2; }
+};
 
 // One codeword being repaired: symbols (COBS bytes then parity), their count, the COBS part's length.
 struct Codeword {
@@ -143,12 +154,13 @@ int try_correct(Codeword c, const int* erasures, int nu, uint8_t* msg, int& corr
 
 // The codeword of a frame of `full` wire bytes (cobs COBS bytes + parity) whose received bytes are
 // `wire` with the bytes at wire positions gap[0..lost) missing. Fills the erasures (symbol indices).
-Codeword assemble(const uint8_t* wire, int cobs, const int* gap, int lost, int* erasures, int& nu) {
+Codeword assemble(const uint8_t* wire, int cobs, ParityLayout layout, const int* gap, int lost, int* erasures,
+                  int& nu) {
   Codeword c;
   c.cobs = cobs;
   c.n = cobs + kParity;
-  const int full = cobs + static_cast<int>(TG_FEC_WIRE);
-  uint8_t bytes[kMaxSymbols + TG_FEC_WIRE] = {};
+  const int full = cobs + layout.wire();
+  uint8_t bytes[kMaxSymbols + TG_FEC_WIRE_V2] = {};
   for (int i = 0, r = 0, g = 0; i < full; ++i) {
     if (g < lost && gap[g] == i) {
       bytes[i] = 0;
@@ -158,14 +170,25 @@ Codeword assemble(const uint8_t* wire, int cobs, const int* gap, int lost, int* 
     }
   }
   for (int i = 0; i < cobs; ++i) c.s[i] = bytes[i];
-  for (int k = 0; k < kParity; ++k)
-    c.s[cobs + k] = static_cast<uint8_t>(((bytes[cobs + 2 * k] & 0x0F) << 4) | (bytes[cobs + 2 * k + 1] & 0x0F));
+  if (layout.packed) {
+    tg_fec_unpack(bytes + cobs, c.s.data() + cobs);
+  } else {
+    for (int k = 0; k < kParity; ++k)
+      c.s[cobs + k] =
+          static_cast<uint8_t>(((bytes[cobs + 2 * k] & 0x0F) << 4) | (bytes[cobs + 2 * k + 1] & 0x0F));
+  }
   nu = 0;
+  auto erase = [&](int sym) {
+    for (int e = 0; e < nu; ++e)
+      if (erasures[e] == sym) return;
+    erasures[nu++] = sym;
+  };
   for (int g = 0; g < lost; ++g) {
-    const int sym = gap[g] < cobs ? gap[g] : cobs + (gap[g] - cobs) / 2;
-    bool seen = false;
-    for (int e = 0; e < nu; ++e) seen = seen || erasures[e] == sym;
-    if (!seen) erasures[nu++] = sym;
+    if (gap[g] < cobs) {
+      erase(gap[g]);
+      continue;
+    }
+    for (int j = layout.first(gap[g] - cobs); j <= layout.last(gap[g] - cobs); ++j) erase(cobs + j);
   }
   return c;
 }
@@ -174,16 +197,25 @@ Codeword assemble(const uint8_t* wire, int cobs, const int* gap, int lost, int* 
 
 FecRepairResult fec_repair(const uint8_t* wire, size_t n, uint8_t* msg) {
   FecRepairResult out;
-  static constexpr uint8_t kKinds[] = {TG_KIND_DATA, TG_KIND_TYPE, TG_KIND_CHILD};
-  for (uint8_t kind : kKinds) {
-    const int cobs = static_cast<int>(TG_COBS_MAX_ENCODED(tg_frame_size(kind)));
-    const int full = cobs + static_cast<int>(TG_FEC_WIRE);
+  // The frames that carry parity: version 3 (packed parity) first, then version 2 (nibble parity).
+  struct Candidate {
+    uint8_t version, kind;
+    bool packed;
+  };
+  static constexpr Candidate kCandidates[] = {
+      {TG_PROTOCOL_VERSION, TG_KIND_DATA, true},     {TG_PROTOCOL_VERSION, TG_KIND_TYPE, true},
+      {TG_PROTOCOL_VERSION, TG_KIND_CHILD, true},    {TG_PROTOCOL_VERSION_V2, TG_KIND_DATA, false},
+      {TG_PROTOCOL_VERSION_V2, TG_KIND_TYPE, false}, {TG_PROTOCOL_VERSION_V2, TG_KIND_CHILD, false}};
+  for (const Candidate& cand : kCandidates) {
+    const ParityLayout layout{cand.packed};
+    const int cobs = static_cast<int>(TG_COBS_MAX_ENCODED(tg_frame_size_v(cand.version, cand.kind)));
+    const int full = cobs + layout.wire();
     const int lost = full - static_cast<int>(n);
     if (lost < 0 || lost > 2) continue;
-    int erasures[kParity], nu = 0, corrected = 0;
+    int erasures[2 * kParity], nu = 0, corrected = 0;
     if (lost == 0) {
       // No byte missing: one unknown symbol, or one guessed position and one unknown.
-      const Codeword c = assemble(wire, cobs, nullptr, 0, erasures, nu);
+      const Codeword c = assemble(wire, cobs, layout, nullptr, 0, erasures, nu);
       if (const int len = try_correct(c, erasures, 0, msg, corrected)) return {len, corrected, 0};
       for (int p = 0; p < c.n; ++p) {
         const int e[1] = {p};
@@ -194,12 +226,13 @@ FecRepairResult fec_repair(const uint8_t* wire, size_t n, uint8_t* msg) {
     int gap[2];
     for (gap[0] = 0; gap[0] < full; ++gap[0]) {
       if (lost == 1) {
-        const Codeword c = assemble(wire, cobs, gap, 1, erasures, nu);
+        const Codeword c = assemble(wire, cobs, layout, gap, 1, erasures, nu);
         if (const int len = try_correct(c, erasures, nu, msg, corrected)) return {len, corrected, 1};
         continue;
       }
       for (gap[1] = gap[0] + 1; gap[1] < full; ++gap[1]) {
-        const Codeword c = assemble(wire, cobs, gap, 2, erasures, nu);
+        const Codeword c = assemble(wire, cobs, layout, gap, 2, erasures, nu);
+        if (nu > kParity) continue;
         if (const int len = try_correct(c, erasures, nu, msg, corrected)) return {len, corrected, 2};
       }
     }

@@ -23,7 +23,7 @@ Message parse_message(const uint8_t* m, size_t n, double now) {
   const uint8_t* p = tg_payload_of(m);
   switch (msg.kind) {
     case MessageKind::kData:
-      if (msg.version == TG_PROTOCOL_VERSION) {
+      if (msg.version == TG_PROTOCOL_VERSION || msg.version == TG_PROTOCOL_VERSION_V2) {
         tg_data_info d;
         tg_data_of(m, &d);
         msg.sample = d.sample;
@@ -82,10 +82,19 @@ int decode_wire(const uint8_t* w, size_t n, uint8_t* m, bool& repaired, int& att
   int status = TG_ERR_COBS;
   int len = tg_cobs_decode(w, n, m, TG_MSG_MAX);
   if (len > 0 && (status = tg_check(m, static_cast<size_t>(len))) == TG_OK) return len;
-  if (tg_fec_tagged(w, n)) {
+  if (tg_fec_tagged(w, n)) {  // version 3: packed parity
     len = tg_cobs_decode(w, n - TG_FEC_WIRE, m, TG_MSG_MAX);
     status = len > 0 ? tg_check(m, static_cast<size_t>(len)) : TG_ERR_COBS;
     if (status == TG_OK) return len;
+  }
+  if (tg_fec_tagged_v2(w, n)) {  // version 2: nibble parity
+    const int len2 = tg_cobs_decode(w, n - TG_FEC_WIRE_V2, m, TG_MSG_MAX);
+    const int status2 = len2 > 0 ? tg_check(m, static_cast<size_t>(len2)) : TG_ERR_COBS;
+    if (status2 == TG_OK) return len2;
+    if (len < 0) {
+      len = len2;
+      status = status2;
+    }
   }
   attributed_len = len;
   uint8_t fixed[TG_MSG_MAX];
@@ -97,12 +106,16 @@ int decode_wire(const uint8_t* w, size_t n, uint8_t* m, bool& repaired, int& att
   return status;
 }
 
-// Wire lengths (delimiter excluded) of the frames a part sends upward, longest first: version-2 messages
-// (COBS adds one byte below 254, then the parity), END, and version-1 messages (no parity).
+// Wire lengths (delimiter excluded) of the frames a part sends upward: version-3 messages (COBS adds one
+// byte below 254, then the packed parity), version-2 messages (nibble parity), version-1 messages (no
+// parity), END last (the shortest).
 constexpr size_t kWireLengths[] = {
     TG_COBS_MAX_ENCODED(TG_HEADER_SIZE + TG_DATA_PAYLOAD + TG_TRAILER_SIZE) + TG_FEC_WIRE,
     TG_COBS_MAX_ENCODED(TG_HEADER_SIZE + TG_CHILD_PAYLOAD + TG_TRAILER_SIZE) + TG_FEC_WIRE,
     TG_COBS_MAX_ENCODED(TG_HEADER_SIZE + TG_TYPE_PAYLOAD + TG_TRAILER_SIZE) + TG_FEC_WIRE,
+    TG_COBS_MAX_ENCODED(TG_HEADER_SIZE + TG_DATA_PAYLOAD_V2 + TG_TRAILER_SIZE) + TG_FEC_WIRE_V2,
+    TG_COBS_MAX_ENCODED(TG_HEADER_SIZE + TG_CHILD_PAYLOAD + TG_TRAILER_SIZE) + TG_FEC_WIRE_V2,
+    TG_COBS_MAX_ENCODED(TG_HEADER_SIZE + TG_TYPE_PAYLOAD + TG_TRAILER_SIZE) + TG_FEC_WIRE_V2,
     TG_COBS_MAX_ENCODED(TG_HEADER_SIZE + TG_DATA_PAYLOAD_V1 + TG_TRAILER_SIZE),
     TG_COBS_MAX_ENCODED(TG_END_SIZE)};
 
@@ -233,7 +246,7 @@ void FrameDecoder::count_sample(PartCounters& c, const Message& msg, bool contin
     c.data_gaps += gap > kDataGapSeconds;
     c.last_sample_time = t;
   };
-  const bool numbered = msg.version == TG_PROTOCOL_VERSION;
+  const bool numbered = msg.version != TG_PROTOCOL_VERSION_V1;
   if (!c.has_sample || !continuous) {  // a new stretch: nothing to compare with
     c.has_sample = true;
     c.samples++;

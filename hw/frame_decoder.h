@@ -23,8 +23,8 @@ struct PartCounters {
   uint64_t duplicates = 0;
   double last_seen = -1.0;  // host time of the newest accepted message, seconds; -1 never
   uint16_t last_seq = 0;
-  uint8_t version = 0;  // protocol version of its newest message (TG_PROTOCOL_VERSION or _V1)
-  // DATA samples (version 2 parts: by sample number; version 1: every DATA message is a sample and a lost
+  uint8_t version = 0;  // protocol version of its newest message (TG_PROTOCOL_VERSION, _V2 or _V1)
+  // DATA samples (version 3 and 2 parts: by sample number; version 1: every DATA message is a sample and a lost
   // one cannot be told from another kind). Counted only across a continuous stretch of the part's
   // samples: not across a restart or a silence of more than 2 s.
   uint64_t samples = 0;            // samples whose own DATA message arrived
@@ -46,7 +46,7 @@ struct DecoderTotals {
   uint64_t bytes = 0;
   uint64_t frames = 0;      // delimited non-empty frames
   uint64_t accepted = 0;    // messages (DATA/TYPE/CHILD) that passed every check (repaired ones included)
-  uint64_t repaired = 0;    // of them: frames corrected by the parity (version 2; fec_repair.h)
+  uint64_t repaired = 0;    // of them: frames corrected by the parity (versions 3 and 2; fec_repair.h)
   uint64_t version1 = 0;    // of them: version-1 messages (an older part)
   uint64_t split = 0;       // of them: frames found inside two frames run together (a lost delimiter)
   uint64_t recovered = 0;   // samples recovered from the next DATA message (extra messages in the output)

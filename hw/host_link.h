@@ -18,11 +18,11 @@ namespace tangible::hw {
 
 // Part timing from the firmware's single definition (firmware/part/tg_part.h), in seconds.
 inline constexpr double kDataPeriodSeconds = TG_DATA_PERIOD_MS / 1000.0;  // a joint's DATA messages
-inline constexpr double kPollPeriodSeconds = TG_POLL_PERIOD_MS / 1000.0;  // the host's (and relays') polls
+inline constexpr double kPollPeriodSeconds = TG_HOST_POLL_PERIOD_MS / 1000.0;  // the host's polls of the base
 
 class HostLink {
  public:
-  // The encoded POLL frame the host sends every 5 ms (asks for up to `budget` messages).
+  // The encoded POLL frame the host sends every kPollPeriodSeconds (asks for up to `budget` messages).
   static std::vector<uint8_t> poll_frame(uint8_t budget = 24);
 
   // Decodes bytes received at host time `now` (seconds). Returns the messages accepted from them

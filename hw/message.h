@@ -22,13 +22,13 @@ struct TypeInfo {
 
 struct Message {
   MessageKind kind = MessageKind::kData;
-  uint8_t version = TG_PROTOCOL_VERSION;  // protocol version of the frame (TG_PROTOCOL_VERSION_V1: older part)
+  uint8_t version = TG_PROTOCOL_VERSION;  // protocol version of the frame (_V2, _V1: an older part)
   uint32_t creator = 0;
   uint16_t seq = 0;  // a recovered sample has its carrier's sequence number (its own is not on the wire)
   uint32_t parent = 0;                      // 0: the creator is plugged into the host
   uint8_t port = TG_PORT_EMPTY;             // outlet of the parent
   std::array<uint16_t, 4> raw_angles{};     // kData: twist1, bend a, bend b, twist2; 14-bit steps
-  // kData of version 2: the part's sample number (DATA only, 0 at boot), and the previous sample it
+  // kData of version 3 or 2: the part's sample number (DATA only, 0 at boot), and the previous sample it
   // carries again (prev_age_ms: ms between the two sensor reads, 0 = none).
   uint16_t sample = 0;
   uint8_t prev_age_ms = 0;

@@ -1,5 +1,5 @@
 // SerialReader: the host's reader thread. Opens the port (and re-opens it when it vanishes), polls the
-// device every 5 ms, decodes, tracks the topology and publishes the newest DeviceState for the UI thread
+// device every 10 ms (kPollPeriodSeconds), decodes, tracks the topology and publishes the newest DeviceState for the UI thread
 // (StatePublisher: the reader never waits on the renderer). Topology events are queued for the UI.
 #pragma once
 
@@ -21,7 +21,7 @@ namespace tangible::hw {
 using PortOpener = std::function<Result<std::unique_ptr<SerialPort>>()>;
 
 struct ReaderOptions {
-  double poll_period = 0.005;      // seconds between polls
+  double poll_period = kPollPeriodSeconds;  // seconds between polls
   double reconnect_period = 0.25;  // seconds between attempts to (re)open the port
 };
 

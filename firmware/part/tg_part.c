@@ -87,10 +87,22 @@ void tg_part_tick(tg_part* p, uint32_t now_ms) {
 
 static void answer_poll(tg_part* p, uint8_t budget) {
   uint8_t m[TG_MSG_MAX];
+  const size_t end_wire = TG_COBS_MAX_ENCODED(TG_END_SIZE) + 1u;
+  size_t room = p->ops->tx_room ? p->ops->tx_room(p->ctx, TG_PORT_UP) : (size_t)-1;
+  if (room < end_wire) return; /* still sending the last answer: the parent's turn times out */
+  room -= end_wire;
   p->stats.polls_answered++;
   for (uint8_t i = 0; i < budget; ++i) {
-    const size_t n = tg_queue_pop(&p->queue, m);
-    if (n == 0) break;
+    size_t n = 0;
+    const uint8_t* head = tg_queue_peek(&p->queue, &n);
+    if (head == NULL) break;
+    const size_t w = tg_wire_size(head, n);
+    if (w > room) {
+      p->stats.answers_cut++;
+      break;
+    }
+    room -= w;
+    n = tg_queue_pop(&p->queue, m);
     send_frame(p, TG_PORT_UP, m, n);
   }
   const uint8_t left = tg_queue_count(&p->queue);

@@ -9,10 +9,12 @@
  *   - every TG_POLL_PERIOD_MS a poll cycle: the outlets are polled one after the other (half-duplex
  *     links may share a UART); an outlet's turn ends with its END frame or after TG_POLL_TIMEOUT_MS
  *     without a byte from that outlet.
- * DATA (protocol version 2) carries the previous sample too, with its age (ms between the two reads).
+ * DATA (protocol version 3) carries the previous sample too, as differences, with its age (ms between
+ * the two reads; none when older than TG_PREV_AGE_MAX).
  * Relaying: a frame from an outlet is checked (COBS, length, both CRCs); bad frames are dropped and
  * counted; a message with an empty parent gets this part's id and the outlet; it is queued (tg_queue).
- * A POLL from the inlet is answered with up to `budget` queued messages and an END frame. */
+ * A POLL from the inlet is answered with up to `budget` queued messages and an END frame, no more than
+ * the inlet's transmit buffer has room for (tg_board_ops::tx_room): the rest waits for the next poll. */
 #ifndef TG_PART_H
 #define TG_PART_H
 
@@ -28,10 +30,13 @@ extern "C" {
 
 #define TG_MAX_OUTLETS 5u
 #define TG_PORT_UP 0xFEu /* board port number of the inlet (towards the host) */
-#define TG_FW_MAJOR 2u /* speaks protocol version 2 */
+#define TG_FW_MAJOR 3u /* speaks protocol version 3 */
 #define TG_FW_MINOR 0u
 
 #define TG_POLL_PERIOD_MS 5u
+/* The host polls the base part this often (protocol version 3; 5 ms before): one POLL and one END per
+ * 10 ms instead of per 5 ms leaves 1.6 kB/s more of a 230400-baud host link to the messages. */
+#define TG_HOST_POLL_PERIOD_MS 10u
 #define TG_POLL_TIMEOUT_MS 2u
 #define TG_DATA_PERIOD_MS 20u
 #define TG_INFO_PERIOD_MS 500u
@@ -43,6 +48,9 @@ typedef struct tg_board_ops {
   void (*send)(void* ctx, uint8_t port, const uint8_t* bytes, size_t n);
   /* Reads the four raw 14-bit angles (twist1, bend a, bend b, twist2). Joints only. */
   void (*read_angles)(void* ctx, uint16_t raw[4]);
+  /* Bytes the port's transmit buffer takes now without losing any (a UART sends at its baud rate, what
+   * does not fit is lost). An answer to a poll is cut to fit. NULL: no limit. */
+  size_t (*tx_room)(void* ctx, uint8_t port);
 } tg_board_ops;
 
 typedef struct tg_part_config {
@@ -57,6 +65,7 @@ typedef struct tg_part_stats {
   uint32_t framing;        /* child frames failing COBS or oversize */
   uint32_t polls_answered; /* polls from the parent */
   uint32_t poll_timeouts;  /* outlet turns ended without an END frame */
+  uint32_t answers_cut;    /* answers shortened to what the inlet's transmit buffer had room for */
 } tg_part_stats;
 
 typedef struct tg_part {

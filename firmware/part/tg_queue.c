@@ -18,13 +18,14 @@ void tg_queue_push(tg_queue* q, const uint8_t* m, size_t n) {
   if (n == 0 || n > TG_MSG_MAX) return;
   if (tg_kind_of(m) == TG_KIND_DATA) {
     const uint32_t creator = tg_creator_of(m);
+    uint8_t same = 0, oldest = 0;
     for (uint8_t i = 0; i < q->count; ++i) {
       const uint8_t* old = q->bytes[q->order[i]];
-      if (tg_kind_of(old) == TG_KIND_DATA && tg_creator_of(old) == creator) {
-        remove_at(q, i);
-        q->superseded++;
-        break;
-      }
+      if (tg_kind_of(old) == TG_KIND_DATA && tg_creator_of(old) == creator && same++ == 0) oldest = i;
+    }
+    if (same >= TG_QUEUE_DATA_PER_CREATOR) {
+      remove_at(q, oldest);
+      q->superseded++;
     }
   }
   if (q->count == TG_QUEUE_SLOTS) {

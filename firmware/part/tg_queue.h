@@ -17,6 +17,8 @@ extern "C" {
 #ifndef TG_QUEUE_SLOTS
 #define TG_QUEUE_SLOTS 24u
 #endif
+/* DATA messages of one creator the queue keeps (the newest); a newer one removes the oldest of them. */
+#define TG_QUEUE_DATA_PER_CREATOR 2u
 
 typedef struct tg_queue {
   uint8_t bytes[TG_QUEUE_SLOTS][TG_MSG_MAX];
@@ -32,6 +34,12 @@ void tg_queue_init(tg_queue* q);
 void tg_queue_push(tg_queue* q, const uint8_t* m, size_t n);
 /* Copies the oldest message into m (TG_MSG_MAX bytes) and removes it; returns its length, 0 if empty. */
 size_t tg_queue_pop(tg_queue* q, uint8_t* m);
+/* The oldest message without removing it (its length in *n), or NULL when empty. */
+static inline const uint8_t* tg_queue_peek(const tg_queue* q, size_t* n) {
+  if (q->count == 0) return NULL;
+  *n = q->len[q->order[0]];
+  return q->bytes[q->order[0]];
+}
 static inline uint8_t tg_queue_count(const tg_queue* q) { return q->count; }
 static inline uint8_t tg_queue_free(const tg_queue* q) { return (uint8_t)(TG_QUEUE_SLOTS - q->count); }
 

@@ -32,16 +32,45 @@ void tg_fec_parity(const uint8_t* symbols, size_t n, uint8_t parity[TG_FEC_SYMBO
 size_t tg_fec_append(uint8_t* wire, size_t n) {
   uint8_t p[TG_FEC_SYMBOLS];
   tg_fec_parity(wire, n, p);
+  const uint32_t bits = ((uint32_t)p[0] << 24) | ((uint32_t)p[1] << 16) | ((uint32_t)p[2] << 8) | p[3];
+  for (unsigned k = 0; k < TG_FEC_WIRE; ++k) {
+    const unsigned at = 7u * k; /* bits [at, at + 7) counted from the most significant */
+    const uint32_t seven = at + 7u <= 32u ? bits >> (25u - at) : bits << (at - 25u);
+    wire[n + k] = (uint8_t)(TG_FEC_PACKED_TAG | (seven & 0x7Fu));
+  }
+  return n + TG_FEC_WIRE;
+}
+
+void tg_fec_unpack(const uint8_t bytes[TG_FEC_WIRE], uint8_t parity[TG_FEC_SYMBOLS]) {
+  uint32_t bits = 0;
+  for (unsigned k = 0; k < TG_FEC_WIRE; ++k) {
+    const unsigned at = 7u * k;
+    const uint32_t seven = (uint32_t)(bytes[k] & 0x7Fu);
+    bits |= at + 7u <= 32u ? seven << (25u - at) : seven >> (at - 25u);
+  }
+  for (unsigned j = 0; j < TG_FEC_SYMBOLS; ++j) parity[j] = (uint8_t)(bits >> (24u - 8u * j));
+}
+
+size_t tg_fec_append_v2(uint8_t* wire, size_t n) {
+  uint8_t p[TG_FEC_SYMBOLS];
+  tg_fec_parity(wire, n, p);
   for (unsigned k = 0; k < TG_FEC_SYMBOLS; ++k) {
     wire[n + 2 * k] = (uint8_t)(TG_FEC_NIBBLE_TAG | (p[k] >> 4));
     wire[n + 2 * k + 1] = (uint8_t)(TG_FEC_NIBBLE_TAG | (p[k] & 0x0Fu));
   }
-  return n + TG_FEC_WIRE;
+  return n + TG_FEC_WIRE_V2;
 }
 
 int tg_fec_tagged(const uint8_t* wire, size_t n) {
   if (n <= TG_FEC_WIRE) return 0;
   for (size_t i = n - TG_FEC_WIRE; i < n; ++i)
+    if (!(wire[i] & TG_FEC_PACKED_TAG)) return 0;
+  return 1;
+}
+
+int tg_fec_tagged_v2(const uint8_t* wire, size_t n) {
+  if (n <= TG_FEC_WIRE_V2) return 0;
+  for (size_t i = n - TG_FEC_WIRE_V2; i < n; ++i)
     if ((wire[i] & 0xF0u) != TG_FEC_NIBBLE_TAG) return 0;
   return 1;
 }

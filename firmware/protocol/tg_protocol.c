@@ -13,11 +13,17 @@ static void put_u32(uint8_t* p, uint32_t v) {
   p[3] = (uint8_t)(v >> 24);
 }
 
+static int known_version(uint8_t version) {
+  return version == TG_PROTOCOL_VERSION || version == TG_PROTOCOL_VERSION_V2 || version == TG_PROTOCOL_VERSION_V1;
+}
+
 int tg_payload_size_v(uint8_t version, uint8_t kind) {
-  if (version != TG_PROTOCOL_VERSION && version != TG_PROTOCOL_VERSION_V1) return -1;
+  if (!known_version(version)) return -1;
   switch (kind) {
     case TG_KIND_DATA:
-      return (int)(version == TG_PROTOCOL_VERSION ? TG_DATA_PAYLOAD : TG_DATA_PAYLOAD_V1);
+      return (int)(version == TG_PROTOCOL_VERSION      ? TG_DATA_PAYLOAD
+                   : version == TG_PROTOCOL_VERSION_V2 ? TG_DATA_PAYLOAD_V2
+                                                       : TG_DATA_PAYLOAD_V1);
     case TG_KIND_TYPE:
       return (int)TG_TYPE_PAYLOAD;
     case TG_KIND_CHILD:
@@ -49,33 +55,71 @@ static size_t finish_message(uint8_t* m, uint8_t kind, uint32_t creator, uint16_
   return n;
 }
 
+/* Signed difference a - b of two angles in steps, wrapped to [-8192, 8192). */
+static int16_t angle_diff(uint16_t a, uint16_t b) {
+  int32_t d = ((int32_t)(a % TG_ANGLE_STEPS) - (int32_t)(b % TG_ANGLE_STEPS)) & (int32_t)(TG_ANGLE_STEPS - 1u);
+  if (d >= (int32_t)(TG_ANGLE_STEPS / 2u)) d -= (int32_t)TG_ANGLE_STEPS;
+  return (int16_t)d;
+}
+
+/* Rounded d / 2^s (half away from zero) as a byte difference. */
+static int8_t scaled(int16_t d, uint8_t s) {
+  const int16_t half = (int16_t)(s ? 1 << (s - 1) : 0);
+  return (int8_t)(d >= 0 ? (d + half) >> s : -((-d + half) >> s));
+}
+
 size_t tg_build_data(uint8_t* m, uint32_t creator, uint16_t seq, const tg_data_info* data) {
   uint8_t* p = m + TG_HEADER_SIZE;
   put_u16(p, data->sample);
-  p[10] = data->prev_age_ms;
+  for (int i = 0; i < 4; ++i) put_u16(p + 2 + 2 * i, (uint16_t)(data->raw[i] % TG_ANGLE_STEPS));
+  int16_t d[4];
+  int16_t widest = 0;
   for (int i = 0; i < 4; ++i) {
-    put_u16(p + 2 + 2 * i, (uint16_t)(data->raw[i] % TG_ANGLE_STEPS));
-    put_u16(p + 11 + 2 * i, data->prev_age_ms ? (uint16_t)(data->prev_raw[i] % TG_ANGLE_STEPS) : 0u);
+    d[i] = angle_diff(data->raw[i], data->prev_raw[i]);
+    const int16_t a = d[i] < 0 ? (int16_t)-d[i] : d[i];
+    if (a > widest) widest = a;
   }
+  uint8_t shift = 0;
+  while (shift <= TG_PREV_SHIFT_MAX && ((widest + (shift ? 1 << (shift - 1) : 0)) >> shift) > 127) ++shift;
+  const int has_prev = data->prev_age_ms > 0 && data->prev_age_ms <= TG_PREV_AGE_MAX && shift <= TG_PREV_SHIFT_MAX;
+  p[10] = has_prev ? (uint8_t)(data->prev_age_ms | (shift << 6)) : 0u;
+  for (int i = 0; i < 4; ++i) p[11 + i] = has_prev ? (uint8_t)scaled(d[i], shift) : 0u;
   return finish_message(m, TG_KIND_DATA, creator, seq);
 }
 
 void tg_data_of(const uint8_t* m, tg_data_info* out) {
   const uint8_t* p = m + TG_HEADER_SIZE;
   out->sample = tg_get_u16(p);
-  out->prev_age_ms = p[10];
+  for (int i = 0; i < 4; ++i) out->raw[i] = tg_get_u16(p + 2 + 2 * i);
+  if (tg_version_of(m) == TG_PROTOCOL_VERSION_V2) {
+    out->prev_age_ms = p[10];
+    for (int i = 0; i < 4; ++i) out->prev_raw[i] = tg_get_u16(p + 11 + 2 * i);
+    return;
+  }
+  out->prev_age_ms = (uint8_t)(p[10] & TG_PREV_AGE_MAX);
+  const uint8_t shift = (uint8_t)(p[10] >> 6);
   for (int i = 0; i < 4; ++i) {
-    out->raw[i] = tg_get_u16(p + 2 + 2 * i);
-    out->prev_raw[i] = tg_get_u16(p + 11 + 2 * i);
+    const int32_t back = (int32_t)(int8_t)p[11 + i] * (int32_t)(1 << shift);
+    out->prev_raw[i] =
+        out->prev_age_ms ? (uint16_t)(((int32_t)out->raw[i] - back) & (int32_t)(TG_ANGLE_STEPS - 1u)) : 0u;
   }
 }
 
 size_t tg_wire_frame(const uint8_t* m, size_t n, uint8_t* out) {
   size_t e = tg_cobs_encode(m, n, out) - 1u; /* without the delimiter */
   const uint8_t kind = tg_kind_of(m);
-  if (kind == TG_KIND_DATA || kind == TG_KIND_TYPE || kind == TG_KIND_CHILD) e = tg_fec_append(out, e);
+  if (kind == TG_KIND_DATA || kind == TG_KIND_TYPE || kind == TG_KIND_CHILD)
+    e = tg_version_of(m) == TG_PROTOCOL_VERSION ? tg_fec_append(out, e) : tg_fec_append_v2(out, e);
   out[e] = 0;
   return e + 1u;
+}
+
+size_t tg_wire_size(const uint8_t* m, size_t n) {
+  const uint8_t kind = tg_kind_of(m);
+  const size_t parity = kind == TG_KIND_DATA || kind == TG_KIND_TYPE || kind == TG_KIND_CHILD
+                            ? (tg_version_of(m) == TG_PROTOCOL_VERSION ? TG_FEC_WIRE : TG_FEC_WIRE_V2)
+                            : 0u;
+  return TG_COBS_MAX_ENCODED(n) + parity + 1u;
 }
 
 size_t tg_build_type(uint8_t* m, uint32_t creator, uint16_t seq, const tg_type_info* info) {
@@ -116,10 +160,10 @@ size_t tg_build_end(uint8_t* f, uint32_t responder, uint8_t remaining) {
 int tg_check(const uint8_t* m, size_t n) {
   if (n == 0) return TG_ERR_EMPTY;
   const uint8_t version = tg_version_of(m), kind = tg_kind_of(m);
-  if (version != TG_PROTOCOL_VERSION && version != TG_PROTOCOL_VERSION_V1) return TG_ERR_VERSION;
+  if (!known_version(version)) return TG_ERR_VERSION;
   if (kind < TG_KIND_DATA || kind > TG_KIND_END) return TG_ERR_KIND;
   const size_t want = tg_frame_size_v(version, kind);
-  if (want == 0) return TG_ERR_VERSION; /* POLL/END of version 2: not defined */
+  if (want == 0) return TG_ERR_VERSION; /* POLL/END of version 2 or 3: not defined */
   if (n != want) return TG_ERR_LENGTH;
   if (kind == TG_KIND_POLL || kind == TG_KIND_END)
     return tg_crc16(m, n - 2) == tg_get_u16(m + n - 2) ? TG_OK : TG_ERR_CRC;
@@ -155,6 +199,7 @@ int tg_framer_push(tg_framer* f, uint8_t byte, uint8_t* msg) {
   if (overflow) return TG_ERR_OVERSIZE;
   if (n == 0) return 0;
   int len = tg_cobs_decode(f->buf, n, msg, TG_MSG_MAX);
+  if (len < 0 && tg_fec_tagged_v2(f->buf, n)) len = tg_cobs_decode(f->buf, n - TG_FEC_WIRE_V2, msg, TG_MSG_MAX);
   if (len < 0 && tg_fec_tagged(f->buf, n)) len = tg_cobs_decode(f->buf, n - TG_FEC_WIRE, msg, TG_MSG_MAX);
   if (len < 0) return TG_ERR_COBS;
   return len == 0 ? TG_ERR_EMPTY : len;

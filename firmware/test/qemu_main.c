@@ -127,7 +127,7 @@ int main(void) {
     tg_part_init(&parts[i], &c, &tg_host_board_ops, &boards[i], 0);
   }
   {
-    /* Version 2 layout: the parity of a frame is zero-free, tagged, and makes a codeword. */
+    /* Version 3 layout: the previous sample as differences; the packed parity is zero-free and tagged. */
     uint8_t m[TG_MSG_MAX], wire[TG_FRAME_MAX], back[TG_MSG_MAX];
     tg_data_info d;
     memset(&d, 0, sizeof d);
@@ -139,16 +139,16 @@ int main(void) {
     const size_t w = tg_wire_frame(m, n, wire);
     int zeros = 0;
     for (size_t i = 0; i + 1 < w; ++i) zeros += wire[i] == 0;
-    check(n == 37 && w == 38 + TG_FEC_WIRE + 1 && zeros == 0 && tg_fec_tagged(wire, w - 1), "v2 DATA frame");
+    check(n == 33 && w == 34 + TG_FEC_WIRE + 1 && zeros == 0 && tg_fec_tagged(wire, w - 1), "v3 DATA frame");
     tg_framer f;
     tg_framer_reset(&f);
     int got = 0;
     for (size_t i = 0; i < w; ++i) got = tg_framer_push(&f, wire[i], back);
     tg_data_info e;
     tg_data_of(back, &e);
-    check(got == 37 && tg_check(back, 37) == TG_OK && e.sample == 9 && e.prev_age_ms == 20 &&
+    check(got == 33 && tg_check(back, 33) == TG_OK && e.sample == 9 && e.prev_age_ms == 20 &&
               e.prev_raw[1] == 3990 && e.raw[1] == 4000,
-          "v2 DATA round trip (sample number, previous sample)");
+          "v3 DATA round trip (sample number, previous sample)");
   }
   uint8_t poll[TG_FRAME_MAX], m[TG_POLL_SIZE];
   const size_t poll_len = tg_cobs_encode(m, tg_build_poll(m, 24), poll);

@@ -323,11 +323,11 @@ int main(int argc, char** argv) {
                                                      std::to_string(host.decoder().totals().rejected()) +
                                                      ")");
   check(k_to_s->corrupted == 1, "one byte corrupted on the K -> S wire");
-  // tg_part ends with its tg_part_stats (5 x uint32: relayed, rejected, framing, ...); AVR structs are
-  // packed, so the counters are the last 20 bytes of the firmware's `part`.
+  // tg_part ends with its tg_part_stats (6 x uint32: relayed, rejected, framing, ...); AVR structs are
+  // packed, so the counters are the last 24 bytes of the firmware's `part`.
   const auto [part_addr, part_size] = elf_symbol(argv[1], "part");
-  if (part_size > 20) {
-    const uint32_t stats = part_addr + part_size - 20;
+  if (part_size > 24) {
+    const uint32_t stats = part_addr + part_size - 24;
     const uint32_t relayed = ram_u32(boards[S].avr, stats), rejected = ram_u32(boards[S].avr, stats + 4),
                    framing = ram_u32(boards[S].avr, stats + 8);
     check(rejected + framing == 1 && relayed > 0,

@@ -8,11 +8,12 @@
 #include "hw/topology.h"
 #include "test_support.h"
 #include "tests/hw/v1_frames.h"
+#include "tests/hw/v2_frames.h"
 
 using namespace tangible::hw;
 
 namespace {
-// A version-2 frame on the wire (COBS, parity, delimiter). DATA: sample number = seq, the previous
+// A version-3 frame on the wire (COBS, parity, delimiter). DATA: sample number = seq, the previous
 // sample 20 ms old (none for sample 0), angles that tell the samples apart.
 std::vector<uint8_t> frame(uint8_t kind, uint32_t id, uint16_t seq, uint32_t parent = 0,
                            uint8_t port = TG_PORT_EMPTY) {
@@ -108,14 +109,16 @@ TEST_CASE("decoder: the parity repairs substituted and lost bytes, and nothing e
     uint8_t clean[TG_MSG_MAX];
     const int n = tg_cobs_decode(w.data(), w.size() - TG_FEC_WIRE, clean, TG_MSG_MAX);
     REQUIRE(n > 0);
+    // Substituted bytes among the COBS bytes; a packed parity byte changed touches two symbols (below).
     auto sub = [&](std::vector<uint8_t>& v) {
-      const size_t at = rng() % v.size();
+      const size_t at = rng() % (v.size() - TG_FEC_WIRE);
       uint8_t x = 0;
       while (x == 0 || x == v[at]) x = static_cast<uint8_t>(rng());
       v[at] = x;  // a substituted byte (never the delimiter)
     };
     auto drop = [&](std::vector<uint8_t>& v) { v.erase(v.begin() + static_cast<long>(rng() % v.size())); };
-    const int scenario = trial % 6;
+    const size_t middle = w.size() - TG_FEC_WIRE + 1 + rng() % 3;  // packed parity bytes 1..3
+    const int scenario = trial % 8;
     auto v = w;
     switch (scenario) {
       case 0: sub(v); break;
@@ -124,6 +127,8 @@ TEST_CASE("decoder: the parity repairs substituted and lost bytes, and nothing e
       case 3: drop(v); sub(v); break;
       case 4: drop(v); drop(v); break;
       case 5: sub(v); sub(v); sub(v); sub(v); sub(v); break;  // beyond the code
+      case 6: v[middle] ^= 0x21; break;                        // two parity symbols
+      case 7: v.erase(v.begin() + static_cast<long>(middle)); sub(v); break;  // two erased, one substituted
     }
     const FecRepairResult r = fec_repair(v.data(), v.size(), msg);
     if (scenario == 5) {
@@ -134,7 +139,7 @@ TEST_CASE("decoder: the parity repairs substituted and lost bytes, and nothing e
     INFO("trial " << trial << " scenario " << scenario);
     REQUIRE(r.length == n);
     CHECK(std::memcmp(msg, clean, static_cast<size_t>(n)) == 0);
-    CHECK(r.lost_bytes == (scenario == 2 || scenario == 3 ? 1 : scenario == 4 ? 2 : 0));
+    CHECK(r.lost_bytes == (scenario == 2 || scenario == 3 || scenario == 7 ? 1 : scenario == 4 ? 2 : 0));
   }
   CHECK(beyond_accepted < 5);  // five substitutions: the CRCs reject what the parity cannot fix
 }
@@ -240,6 +245,45 @@ TEST_CASE("decoder: version-1 frames decode, and the part is said to speak versi
   d.feed(w.data(), w.size(), 0.1, out);
   CHECK(out.size() == 3);
   CHECK(d.totals().crc_errors == 1);
+}
+
+TEST_CASE("decoder: version-2 frames decode, repair and recover, and the part is said to speak version 2",
+          "[hw][decoder]") {
+  FrameDecoder d;
+  std::vector<Message> out;
+  auto wire = [](uint16_t s) {
+    const uint16_t raw[4] = {static_cast<uint16_t>(5000 + 700 * s), 6, 7, 8};
+    const uint16_t prev[4] = {static_cast<uint16_t>(5000 + 700 * (s - 1)), 6, 7, 8};  // 700 steps apart
+    return tangible::test::v2_wire(tangible::test::v2_data_message(0x43u, s, s, raw, s ? 20 : 0, prev, 0x10u, 1));
+  };
+  for (uint16_t s = 0; s < 3; ++s) {
+    const auto w = wire(s);
+    d.feed(w.data(), w.size(), 0.02 * s, out);
+  }
+  REQUIRE(out.size() == 3);
+  CHECK(out[0].version == TG_PROTOCOL_VERSION_V2);
+  CHECK(out[2].sample == 2);
+  CHECK(out[2].prev_raw[0] == 5700);
+  CHECK(d.parts().at(0x43u).version == TG_PROTOCOL_VERSION_V2);
+  // A substituted byte and a lost byte: repaired with the nibble parity.
+  auto sub = wire(3);
+  sub[10] ^= 0x21;
+  auto lost = wire(4);
+  lost.erase(lost.begin() + 20);
+  d.feed(sub.data(), sub.size(), 0.06, out);
+  d.feed(lost.data(), lost.size(), 0.08, out);
+  CHECK(d.totals().repaired == 2);
+  REQUIRE(out.size() == 5);
+  // Sample 5 lost, recovered from 6 at its own time with its full angles.
+  const auto six = wire(6);
+  d.feed(six.data(), six.size(), 0.12, out);
+  REQUIRE(out.size() == 7);
+  CHECK(out[5].recovered);
+  CHECK(out[5].sample == 5);
+  CHECK(out[5].raw_angles[0] == 5000 + 700 * 5);
+  CHECK(out[5].time == Approx(0.10).margin(1e-9));
+  CHECK(d.parts().at(0x43u).samples_recovered == 1);
+  CHECK(d.parts().at(0x43u).samples_lost == 0);
 }
 
 TEST_CASE("topology: tree from parent ids, 2 s detach with subtree, re-plug, type change", "[hw][topology]") {

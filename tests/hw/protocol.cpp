@@ -7,6 +7,7 @@
 #include "firmware/protocol/tg_protocol.h"
 #include "test_support.h"
 #include "tests/hw/v1_frames.h"
+#include "tests/hw/v2_frames.h"
 
 namespace {
 std::vector<uint8_t> data_msg(uint32_t id, uint16_t seq) {
@@ -18,7 +19,10 @@ std::vector<uint8_t> data_msg(uint32_t id, uint16_t seq) {
   d.raw[2] = 16383;
   d.raw[3] = 8192;
   d.prev_age_ms = 20;
+  d.prev_raw[0] = 1;
   d.prev_raw[1] = 190;
+  d.prev_raw[2] = 16383;
+  d.prev_raw[3] = 8192;
   m.resize(tg_build_data(m.data(), id, seq, &d));
   return m;
 }
@@ -29,14 +33,18 @@ TEST_CASE("protocol: invalid frames are rejected with a reason", "[hw][protocol]
   CHECK(tg_check(m.data(), 0) == TG_ERR_EMPTY);
   CHECK(tg_check(m.data(), m.size() - 1) == TG_ERR_LENGTH);
   auto v = m;
-  v[0] = static_cast<uint8_t>((3u << 4) | TG_KIND_DATA);
+  v[0] = static_cast<uint8_t>((4u << 4) | TG_KIND_DATA);
   CHECK(tg_check(v.data(), v.size()) == TG_ERR_VERSION);
-  v[0] = static_cast<uint8_t>((TG_PROTOCOL_VERSION_V1 << 4) | TG_KIND_DATA);  // a v2 length under a v1 header
+  v[0] = static_cast<uint8_t>((TG_PROTOCOL_VERSION_V1 << 4) | TG_KIND_DATA);  // a v3 length under a v1 header
+  CHECK(tg_check(v.data(), v.size()) == TG_ERR_LENGTH);
+  v[0] = static_cast<uint8_t>((TG_PROTOCOL_VERSION_V2 << 4) | TG_KIND_DATA);  // ... under a v2 header
   CHECK(tg_check(v.data(), v.size()) == TG_ERR_LENGTH);
   uint8_t poll[TG_POLL_SIZE];
-  tg_build_poll(poll, 3);
-  poll[0] = static_cast<uint8_t>((2u << 4) | TG_KIND_POLL);  // POLL and END stay version 1
-  CHECK(tg_check(poll, sizeof poll) == TG_ERR_VERSION);
+  for (uint8_t version : {2u, 3u}) {
+    tg_build_poll(poll, 3);
+    poll[0] = static_cast<uint8_t>((version << 4) | TG_KIND_POLL);  // POLL and END stay version 1
+    CHECK(tg_check(poll, sizeof poll) == TG_ERR_VERSION);
+  }
   v = m;
   v[0] = static_cast<uint8_t>((TG_PROTOCOL_VERSION << 4) | 9u);
   CHECK(tg_check(v.data(), v.size()) == TG_ERR_KIND);
@@ -73,7 +81,8 @@ TEST_CASE("protocol: CRC check values and COBS round trips", "[hw][protocol]") {
 
 TEST_CASE("protocol: message layout, link fill and the end-to-end CRC", "[hw][protocol]") {
   auto m = data_msg(0xA1B2C3D4u, 300);
-  REQUIRE(m.size() == 37);
+  REQUIRE(m.size() == 33);
+  CHECK(tg_version_of(m.data()) == TG_PROTOCOL_VERSION);
   tg_data_info d{};
   tg_data_of(m.data(), &d);
   CHECK(d.sample == 150);
@@ -122,7 +131,7 @@ TEST_CASE("protocol: the framer resynchronises after a lost byte", "[hw][protoco
     auto m = data_msg(5, s);
     std::vector<uint8_t> enc(TG_FRAME_MAX);
     enc.resize(tg_wire_frame(m.data(), m.size(), enc.data()));
-    REQUIRE(enc.size() == 38 + TG_FEC_WIRE + 1);
+    REQUIRE(enc.size() == 34 + TG_FEC_WIRE + 1);
     wire.insert(wire.end(), enc.begin(), enc.end());
   }
   wire.erase(wire.begin() + 10);  // inside the first frame (a relay does not repair: it drops the frame)
@@ -143,12 +152,12 @@ TEST_CASE("protocol: the framer resynchronises after a lost byte", "[hw][protoco
   CHECK(oversize == 1);
 }
 
-TEST_CASE("queue: keeps the newest DATA per creator, in order, bounded", "[hw][protocol]") {
+TEST_CASE("queue: keeps the newest two DATA per creator, in order, bounded", "[hw][protocol]") {
   tg_queue q;
   tg_queue_init(&q);
   uint8_t out[TG_MSG_MAX];
   CHECK(tg_queue_pop(&q, out) == 0);
-  auto a0 = data_msg(1, 0), b0 = data_msg(2, 0), a1 = data_msg(1, 1);
+  auto a0 = data_msg(1, 0), b0 = data_msg(2, 0), a1 = data_msg(1, 1), a3 = data_msg(1, 3);
   std::vector<uint8_t> t(TG_MSG_MAX);
   tg_type_info info{TG_PART_JOINT, TG_SUBTYPE_NONE, {0, 0, 0}, 1, 0, 1};
   t.resize(tg_build_type(t.data(), 1, 2, &info));
@@ -156,15 +165,20 @@ TEST_CASE("queue: keeps the newest DATA per creator, in order, bounded", "[hw][p
   tg_queue_push(&q, b0.data(), b0.size());
   tg_queue_push(&q, t.data(), t.size());
   tg_queue_push(&q, a1.data(), a1.size());
-  CHECK(tg_queue_count(&q) == 3);
+  CHECK(tg_queue_count(&q) == 4);  // two DATA of creator 1: both kept (the second carries the first again)
+  CHECK(q.superseded == 0);
+  tg_queue_push(&q, a3.data(), a3.size());
+  CHECK(tg_queue_count(&q) == 4);  // a third: the oldest of them goes
   CHECK(q.superseded == 1);
-  // Order: b0, type(1, seq 2)... and a1 at the tail, so creator 1's sequence stays increasing.
+  // Order: b0, type(1, seq 2), a1, a3 at the tail, so creator 1's sequence stays increasing.
   REQUIRE(tg_queue_pop(&q, out) > 0);
   CHECK((tg_creator_of(out) == 2 && tg_seq_of(out) == 0));
   REQUIRE(tg_queue_pop(&q, out) > 0);
   CHECK((tg_kind_of(out) == TG_KIND_TYPE && tg_seq_of(out) == 2));
   REQUIRE(tg_queue_pop(&q, out) > 0);
   CHECK((tg_creator_of(out) == 1 && tg_seq_of(out) == 1));
+  REQUIRE(tg_queue_pop(&q, out) > 0);
+  CHECK((tg_creator_of(out) == 1 && tg_seq_of(out) == 3));
   for (uint32_t id = 1; id <= TG_QUEUE_SLOTS + 5; ++id) {
     auto m = data_msg(id, 0);
     tg_queue_push(&q, m.data(), m.size());
@@ -199,21 +213,27 @@ TEST_CASE("protocol: version-1 frames are still accepted by tg_check and the fra
 }
 
 TEST_CASE("protocol: the parity makes a Reed-Solomon codeword, zero-free and tagged", "[hw][protocol]") {
-  // Invalid first: too short to carry parity, or an untagged byte among the last eight.
-  uint8_t short_frame[TG_FEC_WIRE] = {0xA1, 0xA2, 0xA3, 0xA4, 0xA5, 0xA6, 0xA7, 0xA8};
+  // Invalid first: too short to carry parity, or an untagged byte among the last five.
+  uint8_t short_frame[TG_FEC_WIRE] = {0x81, 0x82, 0x83, 0x84, 0x85};
   CHECK_FALSE(tg_fec_tagged(short_frame, sizeof short_frame));
+  uint8_t short_v2[TG_FEC_WIRE_V2] = {0xA1, 0xA2, 0xA3, 0xA4, 0xA5, 0xA6, 0xA7, 0xA8};
+  CHECK_FALSE(tg_fec_tagged_v2(short_v2, sizeof short_v2));
   auto m = data_msg(0x1234u, 77);
   std::vector<uint8_t> w(TG_FRAME_MAX);
   w.resize(tg_wire_frame(m.data(), m.size(), w.data()));
   REQUIRE(w.back() == 0);
   for (size_t i = 0; i + 1 < w.size(); ++i) REQUIRE(w[i] != 0);
+  // Codeword: the parity of (symbols, parity) is zero (the remainder of a multiple of the generator).
+  std::vector<uint8_t> sym(w.begin(), w.begin() + 34);
+  uint8_t p[TG_FEC_SYMBOLS], unpacked[TG_FEC_SYMBOLS];
+  tg_fec_parity(sym.data(), sym.size(), p);
+  tg_fec_unpack(w.data() + 34, unpacked);  // the 5 packed bytes carry the 4 symbols
+  CHECK(std::memcmp(p, unpacked, TG_FEC_SYMBOLS) == 0);
+  CHECK((w[38] & 0x07) == 0);  // the last byte's 3 spare bits
   CHECK(tg_fec_tagged(w.data(), w.size() - 1));
+  CHECK_FALSE(tg_fec_tagged_v2(w.data(), w.size() - 1));
   w[w.size() - 3] = 0x35;
   CHECK_FALSE(tg_fec_tagged(w.data(), w.size() - 1));
-  // Codeword: the parity of (symbols, parity) is zero (the remainder of a multiple of the generator).
-  std::vector<uint8_t> sym(w.begin(), w.begin() + 38);
-  uint8_t p[TG_FEC_SYMBOLS];
-  tg_fec_parity(sym.data(), sym.size(), p);
   sym.insert(sym.end(), p, p + TG_FEC_SYMBOLS);
   uint8_t zero[TG_FEC_SYMBOLS];
   tg_fec_parity(sym.data(), sym.size(), zero);
@@ -224,4 +244,81 @@ TEST_CASE("protocol: the parity makes a Reed-Solomon codeword, zero-free and tag
   // POLL and END carry no parity.
   uint8_t poll[TG_POLL_SIZE], pw[TG_FRAME_MAX];
   CHECK(tg_wire_frame(poll, tg_build_poll(poll, 4), pw) == TG_COBS_MAX_ENCODED(TG_POLL_SIZE) + 1);
+}
+
+TEST_CASE("protocol: version 3 sends the previous sample as scaled differences", "[hw][protocol]") {
+  auto build = [](const uint16_t raw[4], const uint16_t prev[4], uint8_t age) {
+    tg_data_info d{};
+    d.sample = 5;
+    for (int i = 0; i < 4; ++i) {
+      d.raw[i] = raw[i];
+      d.prev_raw[i] = prev[i];
+    }
+    d.prev_age_ms = age;
+    uint8_t m[TG_MSG_MAX];
+    const size_t n = tg_build_data(m, 3, 1, &d);
+    REQUIRE(n == 33);
+    REQUIRE(tg_check(m, n) == TG_OK);
+    tg_data_info out{};
+    tg_data_of(m, &out);
+    return std::make_pair(out, m[TG_HEADER_SIZE + 10] >> 6);
+  };
+  auto steps_off = [](uint16_t a, uint16_t b) {
+    const int d = (a - b + 16384) % 16384;
+    return std::min(d, 16384 - d);
+  };
+  // Invalid first: too old for the byte's 6 bits, or too far apart for 127 * 8 steps: sent without.
+  const uint16_t raw[4] = {100, 16380, 8000, 4000};
+  const uint16_t far[4] = {100 + 1100, 16380, 8000, 4000};
+  CHECK(build(raw, raw, TG_PREV_AGE_MAX + 1).first.prev_age_ms == 0);
+  CHECK(build(raw, far, 20).first.prev_age_ms == 0);
+  CHECK(build(raw, raw, 0).first.prev_age_ms == 0);
+  // Exact within 127 steps, across the wrap of a turn too (16380 -> 5 is 9 steps).
+  const uint16_t near[4] = {227, 5, 7873, 4000};
+  auto [d, shift] = build(raw, near, 20);
+  CHECK(shift == 0);
+  CHECK(d.prev_age_ms == 20);
+  for (int i = 0; i < 4; ++i) CHECK(d.prev_raw[i] == near[i]);
+  // Wider differences take a shift and come back within half its step.
+  for (int widest : {128, 300, 700, 1016}) {
+    const uint16_t prev[4] = {static_cast<uint16_t>(100 + widest), static_cast<uint16_t>(16380 - widest / 3),
+                              8001, static_cast<uint16_t>(4000 - widest / 2)};
+    auto [e, s] = build(raw, prev, 21);
+    CAPTURE(widest);
+    CHECK(s >= 1);
+    CHECK(e.prev_age_ms == 21);
+    for (int i = 0; i < 4; ++i) CHECK(steps_off(e.prev_raw[i], prev[i]) <= (1 << (s - 1)));
+  }
+}
+
+TEST_CASE("protocol: version-2 frames are still accepted by tg_check and the framer", "[hw][protocol]") {
+  const uint16_t raw[4] = {10, 20, 30, 40}, prev[4] = {9000, 19, 31, 16000};
+  auto m = tangible::test::v2_data_message(0x78u, 9, 4, raw, 20, prev);
+  REQUIRE(m.size() == 37);
+  CHECK(tg_frame_size_v(TG_PROTOCOL_VERSION_V2, TG_KIND_DATA) == 37);
+  CHECK(tg_check(m.data(), m.size()) == TG_OK);
+  m[9] ^= 4;
+  CHECK(tg_check(m.data(), m.size()) == TG_ERR_CRC);
+  m[9] ^= 4;
+  tg_data_info d{};
+  tg_data_of(m.data(), &d);
+  CHECK(d.sample == 4);
+  CHECK(d.prev_age_ms == 20);
+  CHECK(d.prev_raw[0] == 9000);  // in full: no difference limit in version 2
+  CHECK(d.prev_raw[3] == 16000);
+  tg_fill_link(m.data(), m.size(), 0x99u, 2);  // a version-3 relay fills a version-2 message alike
+  CHECK(tg_check(m.data(), m.size()) == TG_OK);
+  // The relay sends it on with version-2 parity, exactly as a version-2 part did.
+  const auto wire = tangible::test::v2_wire(m);
+  uint8_t mine[TG_FRAME_MAX];
+  const size_t w = tg_wire_frame(m.data(), m.size(), mine);
+  REQUIRE(w == wire.size());
+  CHECK(std::memcmp(mine, wire.data(), w) == 0);
+  tg_framer f;
+  tg_framer_reset(&f);
+  uint8_t out[TG_MSG_MAX];
+  int n = 0;
+  for (uint8_t b : wire) n = tg_framer_push(&f, b, out);
+  REQUIRE(n == 37);
+  CHECK(std::memcmp(out, m.data(), 37) == 0);
 }

@@ -2,6 +2,7 @@
 #include <cmath>
 #include <fstream>
 #include <numbers>
+#include <unordered_map>
 
 #include "plan_fixtures.h"
 #include "core/device/joint_limits.h"
@@ -117,7 +118,12 @@ TEST_CASE("simulator: a clean device delivers every part's messages with the rig
   HostLink host;
   const auto poll = HostLink::poll_frame();
   uint64_t accepted = 0;
-  for (int step = 1; step <= 400; ++step) {  // 2 s
+  // 4 s: the boot phase (every part's TYPE and CHILD every 20 ms for 1 s) is more than the kit's
+  // 230400-baud links carry, so DATA messages are superseded in the queues until its backlog is gone;
+  // from 3 s on nothing is lost.
+  REQUIRE(d->link_baud == 230400);
+  std::unordered_map<uint32_t, uint64_t> lost_at_3s;
+  for (int step = 1; step <= 800; ++step) {
     const double t = step * 0.005;
     sim.host_write(poll.data(), poll.size());
     sim.advance_to(t);
@@ -127,9 +133,12 @@ TEST_CASE("simulator: a clean device delivers every part's messages with the rig
       REQUIRE(sim.created(m.bytes.data(), m.length - 7u));
     }
     host.tick(t);
+    if (step == 600)
+      for (const auto& [id, c] : host.decoder().parts()) lost_at_3s[id] = c.lost;
   }
   CHECK(host.decoder().totals().rejected() == 0);
-  const DeviceState s = host.snapshot(2.0);
+  CHECK(sim.link_stats().overflowed == 0);
+  const DeviceState s = host.snapshot(4.0);
   int attached = 0;
   for (const PartState& p : s.parts) {
     attached += p.attached;
@@ -138,7 +147,7 @@ TEST_CASE("simulator: a clean device delivers every part's messages with the rig
     CHECK(p.parent == (d->parts[i].parent < 0 ? 0u : d->parts[d->parts[i].parent].id));
     if (d->parts[i].kind == PartKind::kJoint) {
       CHECK(p.data_rate == Approx(50).margin(2));
-      CHECK(p.counters.lost == 0);  // nothing superseded on a clean link at this load
+      CHECK(p.counters.lost == lost_at_3s.at(p.id));  // nothing superseded on a clean link at this load
     } else {
       CHECK(p.child_rate == Approx(2.0 * p.type.outlets).margin(1));
       REQUIRE(p.outlet_rotations.size() == d->parts[i].outlet_rotations.size());
@@ -151,7 +160,7 @@ TEST_CASE("simulator: a clean device delivers every part's messages with the rig
   // Angles: within one sensor step of the simulator's, no older than a few polls.
   for (const PartState& p : s.parts) {
     if (!p.has_angles) continue;
-    CHECK(2.0 - p.data_time < 0.03);
+    CHECK(4.0 - p.data_time < 0.03);
     const auto truth = sim.data_truth(p.id, p.data_seq);
     REQUIRE(!truth.empty());
     for (int a = 0; a < 4; ++a)
@@ -218,7 +227,9 @@ TEST_CASE("simulator: free joints plug into leaf joints and cycle through the fo
   motion->evaluate(1.0, at);  // the third: bend a -45
   CHECK(at.back().bend_a == Approx(-std::numbers::pi / 4).margin(1e-9));
 
-  // The host sees it below its leaf, and its angles.
+  // The host sees it below its leaf, and its angles. Links without a speed: at the kit's 230400 baud the
+  // boot phase's backlog (tests/hw/link_speed.cpp) would still delay the angles at 0.6 s.
+  d->link_baud = 0;
   DeviceSimulator sim(*d, *motion, FaultSpec{});
   HostLink host;
   const auto poll = HostLink::poll_frame();

@@ -137,12 +137,19 @@ TEST_CASE("soak: 10-part device over a real pty, 1% corrupt + 1% drop, random un
         ++data_checked;
         bool match = false;
         // A recovered sample (its own message lost) has its carrier's seq: its truth is by sample number.
+        // Version 3 sends it as differences scaled by 2^shift: within half that step of what was read.
+        const int shift = m.recovered ? m.bytes[TG_HEADER_SIZE + 10] >> 6 : 0;
+        const int tolerance = shift > 0 ? 1 << (shift - 1) : 0;
         for (const DataTruth& truth :
              m.recovered ? sim.sample_truth(m.creator, m.sample) : sim.data_truth(m.creator, m.seq)) {
-          bool all = truth.raw == m.raw_angles;
+          bool all = true;
+          for (int a = 0; a < 4; ++a) {
+            const int off = (truth.raw[a] - m.raw_angles[a] + 16384) % 16384;
+            all = all && std::min(off, 16384 - off) <= tolerance;
+          }
           for (int a = 0; a < 4; ++a)
             all = all && std::abs(wrap_angle(raw_to_radians(m.raw_angles[a]) - truth.sensor[a])) <=
-                             0.5 * 2 * std::numbers::pi / 16384 + 1e-9;
+                             (0.5 + tolerance) * 2 * std::numbers::pi / 16384 + 1e-9;
           match |= all;
         }
         wrong_angles += !match;

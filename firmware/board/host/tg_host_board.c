@@ -21,7 +21,17 @@ static void host_read_angles(void* ctx, uint16_t raw[4]) {
   if (b->on_read) b->on_read(b->user, b);
 }
 
-const tg_board_ops tg_host_board_ops = {host_send, host_read_angles};
+static size_t host_tx_room(void* ctx, uint8_t port) {
+  const tg_host_board* b = (const tg_host_board*)ctx;
+  const size_t s = slot_of(port);
+  if (s > TG_MAX_OUTLETS) return 0;
+  const size_t left = TG_HOST_OUT_CAP - b->out_len[s];
+  if (!b->tx_room) return left;
+  const size_t r = b->tx_room(b->user, b, port);
+  return r < left ? r : left;
+}
+
+const tg_board_ops tg_host_board_ops = {host_send, host_read_angles, host_tx_room};
 
 void tg_host_board_init(tg_host_board* b) { memset(b, 0, sizeof *b); }
 

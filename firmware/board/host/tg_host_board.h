@@ -24,6 +24,9 @@ typedef struct tg_host_board {
   uint32_t out_overflow; /* bytes lost because the simulator did not drain */
   /* Optional: called each time the firmware reads the sensors (the simulator records ground truth). */
   void (*on_read)(void* user, const struct tg_host_board* b);
+  /* Optional: the room of a port's transmit buffer (the simulator's link model); NULL: what is left of
+   * out[] until the next drain. */
+  size_t (*tx_room)(void* user, const struct tg_host_board* b, uint8_t port);
   void* user;
 } tg_host_board;
 

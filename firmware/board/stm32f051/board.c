@@ -114,7 +114,14 @@ static void board_read_angles(void* ctx, uint16_t raw[4]) {
   raw[3] = spi_word(GPIOB_BASE, 4, 0xFFFFu); /* twist ring 2 */
 }
 
-static const tg_board_ops ops = {board_send, board_read_angles};
+/* Free bytes of a port's transmit ring (outlets share the down UART). */
+static size_t board_tx_room(void* ctx, uint8_t port) {
+  (void)ctx;
+  const uart_t* u = port == TG_PORT_UP ? &up : &down;
+  return (TX_RING - 1u) - (size_t)((uint16_t)(u->tx_head - u->tx_tail) & (TX_RING - 1u));
+}
+
+static const tg_board_ops ops = {board_send, board_read_angles, board_tx_room};
 
 static void uart_init(uart_t* u) {
   USART_BRR(u->base) = (TG_SYSCLK_HZ + TG_BAUD / 2u) / TG_BAUD;

@@ -109,8 +109,9 @@ int main(void) {
     d.raw[0] = 1;
     tg_queue_init(&q);
     for (uint16_t s = 0; s < 3; ++s) tg_queue_push(&q, m, tg_build_data(m, 7, s, &d));
-    check(tg_queue_count(&q) == 1 && q.superseded == 2, "queue keeps the newest DATA per creator");
-    check(tg_queue_pop(&q, m) > 0 && tg_seq_of(m) == 2, "queue keeps the newest");
+    check(tg_queue_count(&q) == TG_QUEUE_DATA_PER_CREATOR && q.superseded == 1, "queue keeps the newest two DATA per creator");
+    check(tg_queue_pop(&q, m) > 0 && tg_seq_of(m) == 1 && tg_queue_pop(&q, m) > 0 && tg_seq_of(m) == 2,
+          "queue keeps the newest, in order");
   }
 
   const uint32_t ids[N] = {0x11111111u, 0x22222222u, 0x33333333u};

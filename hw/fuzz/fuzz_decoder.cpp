@@ -2,7 +2,7 @@
 // topology, snapshots). Build: clang, -DTANGIBLE_FUZZ=ON (target fuzz_decoder). Invariants, besides no
 // crash / no sanitizer report:
 //   * every accepted message passes tg_check again and round-trips through parse_message;
-//   * a recovered sample (version 2) comes just before its carrier: a DATA message of the same creator whose
+//   * a recovered sample (version 3 or 2) comes just before its carrier: a DATA message of the same creator whose
 //     sample number is one more and whose previous sample is the recovered one;
 //   * the accepted messages do not depend on how the bytes were split into reads (byte by byte vs. in
 //     chunks; the recovered samples may, since a read's time decides whether two messages are continuous).

@@ -1,14 +1,18 @@
 // The link speed in the device simulator (DeviceDescription::link_baud): the protocol's load fits the
 // paper's 230400-baud link for the largest device the default kit builds, and a link too slow for the
 // load saturates (the model is not a no-op).
+#include <random>
 #include <string>
+#include <vector>
 
 #include "hw/device_description.h"
 #include "hw/device_simulator.h"
 #include "hw/fault_spec.h"
+#include "hw/frame_decoder.h"
 #include "hw/host_link.h"
 #include "hw/motion.h"
 #include "test_support.h"
+#include "tests/hw/v2_frames.h"
 
 using namespace tangible;
 using namespace tangible::hw;
@@ -170,4 +174,90 @@ TEST_CASE("link speed: the default kit's largest device fits the paper's 230400-
   WARN("230400 baud, corrupt=1%,drop=1%: " << describe(faulty));
   CHECK(faulty.overflowed == 0);
   CHECK(static_cast<double>(faulty.samples_reaching) >= 0.99 * static_cast<double>(faulty.samples_sent));
+}
+
+namespace {
+
+// One joint's DATA stream (sample n every 20 ms, each carrying n - 1 again unless `with_previous` is
+// false) through the byte faults of the fault test (1% of bytes changed, 1% lost) into the host decoder.
+struct StreamFigures {
+  double bytes_per_message = 0;
+  double messages_arriving = 0;  // fraction: arrived intact or repaired
+  double samples_reaching = 0;   // fraction: arrived, or recovered from the next message
+};
+
+StreamFigures stream(int version, bool with_previous, int samples, uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  FrameDecoder d;
+  std::vector<Message> out;
+  uint64_t bytes = 0;
+  for (int s = 0; s < samples; ++s) {
+    const uint16_t sample = static_cast<uint16_t>(s);
+    uint16_t raw[4], prev[4];
+    for (int a = 0; a < 4; ++a) {  // a joint turning at 180 degrees a second: 183 steps per sample
+      raw[a] = static_cast<uint16_t>((1000 * a + 183 * s) % 16384);
+      prev[a] = static_cast<uint16_t>((1000 * a + 183 * (s - 1) + 16384) % 16384);
+    }
+    const uint8_t age = with_previous && s > 0 ? 20 : 0;
+    std::vector<uint8_t> w;
+    if (version == 2) {
+      w = test::v2_wire(test::v2_data_message(0x51u, sample, sample, raw, age, prev));
+    } else {
+      tg_data_info info{};
+      info.sample = sample;
+      for (int a = 0; a < 4; ++a) {
+        info.raw[a] = raw[a];
+        info.prev_raw[a] = prev[a];
+      }
+      info.prev_age_ms = age;
+      uint8_t m[TG_MSG_MAX];
+      const size_t n = tg_build_data(m, 0x51u, sample, &info);
+      w.resize(TG_FRAME_MAX);
+      w.resize(tg_wire_frame(m, n, w.data()));
+    }
+    bytes += w.size();
+    std::vector<uint8_t> hit;
+    for (uint8_t b : w) {
+      const double x = u(rng);
+      if (x < 0.01) continue;
+      if (x < 0.02) b ^= static_cast<uint8_t>(1 + rng() % 255);
+      hit.push_back(b);
+    }
+    d.feed(hit.data(), hit.size(), 0.02 * s, out);
+  }
+  const PartCounters& c = d.parts().at(0x51u);
+  StreamFigures f;
+  f.bytes_per_message = static_cast<double>(bytes) / samples;
+  f.messages_arriving = static_cast<double>(c.data) / samples;
+  f.samples_reaching = static_cast<double>(c.samples + c.samples_recovered) / samples;
+  return f;
+}
+
+}  // namespace
+
+TEST_CASE("link speed: the DATA layouts considered, under the byte-fault model", "[hw][decoder][baud]") {
+  // Version 2 (previous sample in full, 8 nibble parity bytes), version 3 (previous sample as byte
+  // differences, 5 packed parity bytes) and version 3 without the previous sample (what "only when the
+  // link has room" gives on a full link). The faults hit every message alike; the decoder is the host's.
+  constexpr int kSamples = 20000;
+  const StreamFigures v2 = stream(2, true, kSamples, 3), v3 = stream(3, true, kSamples, 3),
+                      bare = stream(3, false, kSamples, 3);
+  auto line = [](const char* what, const StreamFigures& f) {
+    return std::string(what) + ": " + std::to_string(f.bytes_per_message) + " B a DATA message, " +
+           std::to_string(100 * f.messages_arriving) + "% arrive, " + std::to_string(100 * f.samples_reaching) +
+           "% of the samples reach the host";
+  };
+  WARN(line("v2", v2) << "\n" << line("v3", v3) << "\n" << line("v3 without the previous sample", bare));
+  CHECK(v2.bytes_per_message == 47);
+  CHECK(v3.bytes_per_message == 40);
+  CHECK(bare.bytes_per_message == 40);  // the same layout: the difference bytes are sent as zeros
+  // Invalid first: without the previous sample a lost message is a lost sample, under the bar.
+  CHECK(bare.samples_reaching < 0.99);
+  CHECK(bare.samples_reaching == Approx(bare.messages_arriving).margin(1e-9));
+  // The packed parity repairs a little less than the nibble parity (a changed byte in the middle of the
+  // packed bytes touches two symbols), and the message is 7 bytes shorter (fewer bytes to hit).
+  CHECK(v3.messages_arriving > 0.9);
+  CHECK(v3.samples_reaching >= 0.995);
+  CHECK(v2.samples_reaching >= 0.995);
 }

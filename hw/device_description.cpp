@@ -42,6 +42,7 @@ uint32_t simulated_part_id(const Plan& plan, int plan_index) {
 Result<DeviceDescription> describe_device(const Plan& plan) {
   DeviceDescription d;
   d.link_baud = plan.kit.link_baud;
+  d.tx_buffer = plan.kit.link_baud == kPaperLinkBaud ? kPaperTxBuffer : kDiyTxBuffer;
   const int n = static_cast<int>(plan.parts.size());
   std::vector<int> device_index(n, -1);
   // Where a plan part's children plug in: (device parent, port). A phantom forwards its own.

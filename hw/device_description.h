@@ -26,12 +26,21 @@ struct DevicePart {
   std::vector<Eigen::Quaterniond> outlet_rotations;  // splitters: outlet_rotation(type, k) for each outlet
 };
 
+// The parts' UART transmit rings (firmware/board/*/board.c): the STM32F051 paper part's 512-byte ring
+// holds 511 bytes, the ATmega2560 DIY part's 256-byte ring 255.
+inline constexpr int kPaperTxBuffer = 511;
+inline constexpr int kDiyTxBuffer = 255;
+
 struct DeviceDescription {
   std::vector<DevicePart> parts;  // parents before children
   // Speed of every link (the host's and those between parts), bits per second, 10 bits a byte (8N1):
-  // describe_device takes the kit's (Kit::link_baud). 0: links without a speed (a byte sent arrives in
+  // describe_device takes the kit's (Kit::link_baud; its speed names the parts' board, core/device/kit.h,
+  // and so tx_buffer). 0: links without a speed (a byte sent arrives in
   // the same millisecond whatever the load; tests of the protocol logic alone).
   int link_baud = 0;
+  // Bytes a part's UART transmit buffer holds (with link_baud > 0): bytes sent into a full one are lost,
+  // and a part answers a poll with no more than it has room for (tg_board_ops::tx_room).
+  int tx_buffer = kPaperTxBuffer;
   int index_of(uint32_t id) const;
   int joint_count() const;
 };

@@ -93,7 +93,8 @@ size_t DeviceSimulator::tx_room(void* user, const tg_host_board* b, uint8_t port
       if (self->device_.parts[c].parent == s->index && self->device_.parts[c].port == port)
         queued += self->wires_[c].down.size();
   }
-  return queued >= kTxBufferBytes ? 0 : kTxBufferBytes - queued;
+  const size_t cap = static_cast<size_t>(self->device_.tx_buffer);
+  return queued >= cap ? 0 : cap - queued;
 }
 
 bool DeviceSimulator::powered(int part) const {
@@ -201,7 +202,7 @@ std::vector<uint8_t> DeviceSimulator::host_read() {
 
 void DeviceSimulator::queue(std::deque<uint8_t>& q, const uint8_t* bytes, size_t n) {
   for (size_t i = 0; i < n; ++i) {
-    if (device_.link_baud > 0 && q.size() >= kTxBufferBytes) {
+    if (device_.link_baud > 0 && q.size() >= static_cast<size_t>(device_.tx_buffer)) {
       stats_.overflowed++;
       continue;
     }

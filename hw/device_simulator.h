@@ -41,7 +41,7 @@ struct LinkStats {
   uint64_t bytes_to_host = 0, bytes_from_host = 0;
   uint64_t corrupted = 0, dropped = 0;  // by the byte faults, on all links they apply to
   // The link speed (DeviceDescription::link_baud > 0): bytes a sender's full transmit buffer refused
-  // (kTxBufferBytes; a real UART chain loses them: the rest of that frame), on every link, and the
+  // (DeviceDescription::tx_buffer; a real UART chain loses them: the rest of that frame), on every link, and the
   // largest backlog a sender had waiting for its wire, bytes.
   uint64_t overflowed = 0;
   size_t max_backlog = 0;
@@ -50,11 +50,6 @@ struct LinkStats {
   uint64_t host_wire_bytes = 0;
   uint64_t host_wire_idle_ms = 0;
 };
-
-// The transmit buffer of a part's UART, bytes: the smaller of the two boards' rings (the ATmega2560's
-// 256-byte ring holds 255, the STM32F051's 512-byte one 511). Bytes sent while it is full are lost; a part
-// answers a poll with no more than it has room for (tg_board_ops::tx_room).
-inline constexpr size_t kTxBufferBytes = 511;
 
 // What a DATA message carried, for checking the host's decoded angles.
 struct DataTruth {

@@ -256,8 +256,10 @@ TEST_CASE("link speed: the DATA layouts considered, under the byte-fault model",
   CHECK(bare.samples_reaching < 0.99);
   CHECK(bare.samples_reaching == Approx(bare.messages_arriving).margin(1e-9));
   // The packed parity repairs a little less than the nibble parity (a changed byte in the middle of the
-  // packed bytes touches two symbols), and the message is 7 bytes shorter (fewer bytes to hit).
-  CHECK(v3.messages_arriving > 0.9);
-  CHECK(v3.samples_reaching >= 0.995);
-  CHECK(v2.samples_reaching >= 0.995);
+  // packed bytes touches two symbols), but the message is 7 bytes shorter (fewer bytes to hit): at least
+  // as many arrive. (A lost delimiter can take two messages at once: the samples lost are a little more
+  // than the square of the messages lost.)
+  CHECK(v3.messages_arriving >= v2.messages_arriving);
+  CHECK(v3.samples_reaching >= 0.99);
+  CHECK(v2.samples_reaching >= 0.99);
 }

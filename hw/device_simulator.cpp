@@ -188,6 +188,8 @@ std::vector<DataTruth> DeviceSimulator::sample_truth(uint32_t id, uint16_t sampl
 
 const tg_part_stats& DeviceSimulator::part_stats(int part) const { return parts_.at(part)->part.stats; }
 
+const tg_queue& DeviceSimulator::part_queue(int part) const { return parts_.at(part)->part.queue; }
+
 void DeviceSimulator::host_write(const uint8_t* bytes, size_t n) {
   from_host_.insert(from_host_.end(), bytes, bytes + n);
   stats_.bytes_from_host += n;

@@ -95,6 +95,8 @@ class DeviceSimulator {
   std::vector<DataTruth> sample_truth(uint32_t id, uint16_t sample) const;
   // Firmware statistics of a part (relay rejects, poll timeouts, ...).
   const tg_part_stats& part_stats(int part) const;
+  // Its queue (superseded and dropped messages: tg_queue.h).
+  const tg_queue& part_queue(int part) const;
 
  private:
   struct Sim;

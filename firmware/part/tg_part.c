@@ -22,6 +22,7 @@ void tg_part_init(tg_part* p, const tg_part_config* cfg, const tg_board_ops* ops
   p->next_info_ms = now_ms;
   p->next_cycle_ms = now_ms;
   p->polling = -1;
+  p->turn = -1;
   tg_queue_init(&p->queue);
   tg_framer_reset(&p->up_rx);
   for (unsigned i = 0; i < TG_MAX_OUTLETS; ++i) tg_framer_reset(&p->down_rx[i]);
@@ -57,18 +58,28 @@ static void emit_own(tg_part* p, uint32_t now) {
   }
 }
 
-static void start_turn(tg_part* p, int8_t outlet, uint32_t now) {
+/* Turn `turn` (0 .. outlets - 1) of the cycle polls outlet (first_outlet + turn) mod outlets; -1 ends it. */
+static void start_turn(tg_part* p, int8_t turn, uint32_t now) {
+  const uint8_t n = p->cfg.type.outlets;
+  p->turn = turn;
+  if (turn < 0) {
+    p->polling = -1;
+    p->first_outlet = (uint8_t)((p->first_outlet + 1u) % (n ? n : 1u)); /* the next cycle starts one on */
+    return;
+  }
+  const int8_t outlet = (int8_t)((p->first_outlet + (uint8_t)turn) % n);
   p->polling = outlet;
-  if (outlet < 0) return;
   uint8_t f[TG_POLL_SIZE];
-  /* Ask only for what fits: the parent's queue must not overflow because of its own children. */
-  const uint8_t budget = tg_queue_free(&p->queue);
+  /* Ask only for what fits: the parent's queue must not overflow because of its own children; and share
+   * the room among the outlets still to poll this cycle, so that a full queue does not starve the last. */
+  const uint8_t free = tg_queue_free(&p->queue), left = (uint8_t)(n - (uint8_t)turn);
+  const uint8_t budget = (uint8_t)((free + left - 1u) / left);
   p->turn_deadline_ms = now + TG_POLL_TIMEOUT_MS;
   send_frame(p, (uint8_t)outlet, f, tg_build_poll(f, budget));
 }
 
 static void next_turn(tg_part* p, uint32_t now) {
-  const int8_t next = (int8_t)(p->polling + 1);
+  const int8_t next = (int8_t)(p->turn + 1);
   start_turn(p, next < (int8_t)p->cfg.type.outlets ? next : (int8_t)-1, now);
 }
 

@@ -7,8 +7,9 @@
  *     TG_BOOT_INFO_PERIOD_MS during the first TG_BOOT_PHASE_MS after boot, so that a re-plugged part is
  *     recognised quickly even on a lossy link;
  *   - every TG_POLL_PERIOD_MS a poll cycle: the outlets are polled one after the other (half-duplex
- *     links may share a UART); an outlet's turn ends with its END frame or after TG_POLL_TIMEOUT_MS
- *     without a byte from that outlet.
+ *     links may share a UART), starting one outlet further each cycle, each asked for its share of the
+ *     queue's free room; an outlet's turn ends with its END frame or after TG_POLL_TIMEOUT_MS without a
+ *     byte from that outlet.
  * DATA (protocol version 3) carries the previous sample too, as differences, with its age (ms between
  * the two reads; none when older than TG_PREV_AGE_MAX).
  * Relaying: a frame from an outlet is checked (COBS, length, both CRCs); bad frames are dropped and
@@ -40,7 +41,8 @@ extern "C" {
 #define TG_POLL_TIMEOUT_MS 2u
 #define TG_DATA_PERIOD_MS 20u
 #define TG_INFO_PERIOD_MS 500u
-#define TG_BOOT_INFO_PERIOD_MS 20u
+#define TG_BOOT_INFO_PERIOD_MS 100u /* 20 ms before version 3: a whole device booting at once then offered
+                                    * ~50 kB/s for a second, more than twice a 230400-baud link */
 #define TG_BOOT_PHASE_MS 1000u
 
 typedef struct tg_board_ops {
@@ -74,6 +76,8 @@ typedef struct tg_part {
   void* ctx;
   uint32_t boot_ms, next_data_ms, next_info_ms, next_cycle_ms, turn_deadline_ms;
   int8_t polling; /* outlet whose turn it is, -1 between cycles */
+  int8_t turn;    /* turn of the cycle (0 .. outlets - 1), -1 between cycles */
+  uint8_t first_outlet; /* the outlet a cycle polls first: one on each cycle (no outlet always last) */
   uint16_t seq;
   /* DATA: sample number of the next sample and the previous sample (sent again with the next one). */
   uint16_t sample;

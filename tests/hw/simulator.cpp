@@ -118,9 +118,9 @@ TEST_CASE("simulator: a clean device delivers every part's messages with the rig
   HostLink host;
   const auto poll = HostLink::poll_frame();
   uint64_t accepted = 0;
-  // 4 s: the boot phase (every part's TYPE and CHILD every 20 ms for 1 s) is more than the kit's
-  // 230400-baud links carry, so DATA messages are superseded in the queues until its backlog is gone;
-  // from 3 s on nothing is lost.
+  // 4 s: during the boot phase (every part's TYPE and CHILD every 100 ms for 1 s) the kit's 230400-baud
+  // links are nearly full and DATA messages may wait and be superseded in the queues; from 3 s on nothing
+  // is lost.
   REQUIRE(d->link_baud == 230400);
   std::unordered_map<uint32_t, uint64_t> lost_at_3s;
   for (int step = 1; step <= 800; ++step) {

@@ -14,9 +14,11 @@ namespace tangible::hw {
 
 // One DATA sample of a part as the host got it (directly or recovered from the next message).
 struct SampleRecord {
-  double time = -1.0;  // host seconds: arrival, or for a recovered sample its own time (Message::time)
+  double time = -1.0;  // host seconds: arrival, or for a recovered sample its own time (Message::time);
+                       // a sample that arrived in the same read as the next one: that one's arrival minus
+                       // the age it carries (its own time, as a recovered sample's)
   uint16_t seq = 0;    // sequence number of the message that brought it
-  uint16_t sample = 0;  // the part's sample number (version 2; 0 for version-1 parts)
+  uint16_t sample = 0;  // the part's sample number (versions 3 and 2; 0 for version-1 parts)
   bool recovered = false;
   std::array<double, 4> angles{};  // radians in [-pi, pi), before calibration
 };

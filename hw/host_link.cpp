@@ -27,6 +27,14 @@ const std::vector<Message>& HostLink::feed(const uint8_t* bytes, size_t n, doubl
     const int k = static_cast<int>(m.kind) - 1;
     l.recent[k].push_back(now);
     if (m.kind == MessageKind::kData) {
+      // Two samples of a part in one read (an answer holds the two newest DATA of a creator): the older
+      // is put at its own time, this one's minus the age it carries, as a recovered sample is; the
+      // consumers tell samples apart by their times.
+      if (!l.samples.empty() && l.samples.back().time >= now && m.prev_age_ms > 0 &&
+          l.samples.back().sample == static_cast<uint16_t>(m.sample - 1u) && m.version != TG_PROTOCOL_VERSION_V1) {
+        const double before = l.samples.size() > 1 ? l.samples[l.samples.size() - 2].time + 1e-6 : -1e300;
+        l.samples.back().time = std::max(now - m.prev_age_ms / 1000.0, before);
+      }
       SampleRecord r{now, m.seq, m.sample, false, {}};
       for (int i = 0; i < 4; ++i) r.angles[i] = raw_to_radians(m.raw_angles[i]);
       l.samples.push_back(r);

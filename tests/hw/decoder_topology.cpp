@@ -286,6 +286,37 @@ TEST_CASE("decoder: version-2 frames decode, repair and recover, and the part is
   CHECK(d.parts().at(0x43u).samples_lost == 0);
 }
 
+TEST_CASE("host link: two samples of a part in one read keep their own times", "[hw][decoder]") {
+  HostLink link;
+  // Invalid first: a version-1 part says no age, so its two samples keep the read's time.
+  const uint16_t raw[4] = {1, 2, 3, 4};
+  std::vector<uint8_t> both = tangible::test::v1_wire(tangible::test::v1_data_message(0x61u, 0, raw));
+  const auto v1b = tangible::test::v1_wire(tangible::test::v1_data_message(0x61u, 1, raw));
+  both.insert(both.end(), v1b.begin(), v1b.end());
+  link.feed(both.data(), both.size(), 1.0);
+  const PartState* p1 = nullptr;
+  const DeviceState s1 = link.snapshot(1.0);
+  for (const PartState& p : s1.parts)
+    if (p.id == 0x61u) p1 = &p;
+  REQUIRE(p1 != nullptr);
+  REQUIRE(p1->recent_samples.size() == 2);
+  CHECK(p1->recent_samples[0].time == 1.0);
+  // Version 3: samples 1 and 2 in one read (1 after 0 alone): sample 1 at 2's arrival minus its 20 ms.
+  auto f0 = frame(TG_KIND_DATA, 0x62u, 0), f1 = frame(TG_KIND_DATA, 0x62u, 1), f2 = frame(TG_KIND_DATA, 0x62u, 2);
+  link.feed(f0.data(), f0.size(), 2.0);
+  f1.insert(f1.end(), f2.begin(), f2.end());
+  link.feed(f1.data(), f1.size(), 2.05);
+  const DeviceState s2 = link.snapshot(2.05);
+  const PartState* p2 = nullptr;
+  for (const PartState& p : s2.parts)
+    if (p.id == 0x62u) p2 = &p;
+  REQUIRE(p2 != nullptr);
+  REQUIRE(p2->recent_samples.size() == 3);
+  CHECK(p2->recent_samples[0].time == 2.0);
+  CHECK(p2->recent_samples[1].time == Approx(2.03).margin(1e-9));
+  CHECK(p2->recent_samples[2].time == 2.05);
+}
+
 TEST_CASE("topology: tree from parent ids, 2 s detach with subtree, re-plug, type change", "[hw][topology]") {
   HostLink link;
   auto feed = [&](const std::vector<uint8_t>& f, double t) { link.feed(f.data(), f.size(), t); };

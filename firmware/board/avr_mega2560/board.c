@@ -125,16 +125,10 @@ static void board_read_angles(void* ctx, uint16_t raw[4]) {
   raw[3] = 0; /* no second twist ring */
 }
 
-/* Free bytes of a port's transmit ring. */
-static size_t board_tx_room(void* ctx, uint8_t port) {
-  (void)ctx;
-  const uint8_t index = port == TG_PORT_UP ? 0u : (uint8_t)(port + 1u);
-  if (index >= TG_AVR_LINKS) return 0;
-  const avr_link* l = &links[index];
-  return (TX_RING - 1u) - (size_t)((uint8_t)(l->tx_head - l->tx_tail) & (TX_RING - 1u));
-}
-
-static const tg_board_ops avr_ops = {board_send, board_read_angles, board_tx_room};
+/* No tx_room: with answers cut to the 255 free bytes of the ring, the emulated-chip test
+ * (firmware/test/simavr_diy_test.cpp) saw 18 of 25 DATA messages a half second reach the host; the cause
+ * is not found. Without it an answer longer than the ring loses its tail (the CRCs tell). */
+static const tg_board_ops avr_ops = {board_send, board_read_angles, NULL};
 
 static void link_init(avr_link* l, volatile uint8_t* ucsra, volatile uint8_t* ucsrb, volatile uint8_t* ucsrc,
                       volatile uint8_t* ubrrl, volatile uint8_t* ubrrh, volatile uint8_t* udr) {

@@ -35,9 +35,10 @@ extern "C" {
 #define TG_FW_MINOR 0u
 
 #define TG_POLL_PERIOD_MS 5u
-/* The host polls the base part this often (protocol version 3; 5 ms before): one POLL and one END per
- * 10 ms instead of per 5 ms leaves 1.6 kB/s more of a 230400-baud host link to the messages. */
-#define TG_HOST_POLL_PERIOD_MS 10u
+/* The host polls the base part this often. 10 ms would leave 1.6 kB/s more of a 230400-baud host link to
+ * the messages (82.5% instead of 89.4% for the default kit's largest device), but the longer wait raised
+ * the driven-bone error of the lossy record runs to 0.26 degrees (docs/protocol.md, "Bandwidth"). */
+#define TG_HOST_POLL_PERIOD_MS 5u
 #define TG_POLL_TIMEOUT_MS 2u
 #define TG_DATA_PERIOD_MS 20u
 #define TG_INFO_PERIOD_MS 500u

@@ -35,8 +35,7 @@ struct DeviceDescription {
   std::vector<DevicePart> parts;  // parents before children
   // Speed of every link (the host's and those between parts), bits per second, 10 bits a byte (8N1):
   // describe_device takes the kit's (Kit::link_baud; its speed names the parts' board, core/device/kit.h,
-  // and so tx_buffer). 0: links without a speed (a byte sent arrives in
-  // the same millisecond whatever the load; tests of the protocol logic alone).
+  // and so tx_buffer). The simulator models it with FaultSpec::link_speed (0: no speed to model).
   int link_baud = 0;
   // Bytes a part's UART transmit buffer holds (with link_baud > 0): bytes sent into a full one are lost,
   // and a part answers a poll with no more than it has room for (tg_board_ops::tx_room).

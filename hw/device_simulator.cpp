@@ -27,7 +27,8 @@ DeviceSimulator::DeviceSimulator(DeviceDescription device, Motion motion, FaultS
       motion_(std::move(motion)),
       spec_(faults),
       calibration_(std::move(calibration)),
-      rng_(faults.seed) {
+      rng_(faults.seed),
+      baud_(faults.link_speed ? device_.link_baud : 0) {
   calibration_.resize(device_.parts.size());
   for (size_t i = 0; i < device_.parts.size(); ++i) {
     const DevicePart& d = device_.parts[i];
@@ -83,7 +84,7 @@ void DeviceSimulator::on_read(void* user, const tg_host_board* b) {
 size_t DeviceSimulator::tx_room(void* user, const tg_host_board* b, uint8_t port) {
   const Sim* s = static_cast<const Sim*>(user);
   const DeviceSimulator* self = s->owner;
-  if (self->device_.link_baud <= 0) return SIZE_MAX;
+  if (self->baud_ <= 0) return SIZE_MAX;
   const size_t slot = port == TG_PORT_UP ? 0u : port + 1u;
   size_t queued = b->out_len[slot];
   if (port == TG_PORT_UP) {
@@ -204,7 +205,7 @@ std::vector<uint8_t> DeviceSimulator::host_read() {
 
 void DeviceSimulator::queue(std::deque<uint8_t>& q, const uint8_t* bytes, size_t n) {
   for (size_t i = 0; i < n; ++i) {
-    if (device_.link_baud > 0 && q.size() >= static_cast<size_t>(device_.tx_buffer)) {
+    if (baud_ > 0 && q.size() >= static_cast<size_t>(device_.tx_buffer)) {
       stats_.overflowed++;
       continue;
     }
@@ -215,7 +216,7 @@ void DeviceSimulator::queue(std::deque<uint8_t>& q, const uint8_t* bytes, size_t
 
 bool DeviceSimulator::carry(int i, const std::vector<bool>& on, uint32_t ms) {
   Wire& w = wires_[i];
-  const bool limited = device_.link_baud > 0;
+  const bool limited = baud_ > 0;
   const int parent = device_.parts[i].parent;
   bool moved = false;
   // Downward first (a poll is short), then upward; one byte costs one unit of the wire's credit.
@@ -276,7 +277,7 @@ void DeviceSimulator::step() {
   }
   // The wires' speed: each may carry baud / 10 bytes a second (a millisecond's worth, no bursts beyond).
   // A wire with a powered-off end loses what waits on it.
-  const double per_ms = device_.link_baud / 10000.0;
+  const double per_ms = baud_ / 10000.0;
   for (int i = 0; i < n; ++i) {
     Wire& w = wires_[i];
     const int parent = device_.parts[i].parent;

@@ -1,7 +1,8 @@
 // DeviceSimulator: a device built from host-board firmware instances (the parts' own C code), wired as
 // a DeviceDescription prescribes, moved by a Motion and disturbed by a FaultSpec. Runs on a simulated
 // millisecond clock (advance_to), so it can run faster than real time and deterministically (seeded).
-// Links have the device's speed (DeviceDescription::link_baud, 10 bits a byte): each half-duplex wire
+// With FaultSpec::link_speed (--faults ...,speed=kit) links have the device's speed
+// (DeviceDescription::link_baud, 10 bits a byte): each half-duplex wire
 // carries at most baud / 10 bytes a second in both directions together; what a part sends beyond that
 // waits in its transmit buffer and is lost when the buffer is full, as on a real UART chain.
 // The host side talks to it through bytes: host_write (what the host sends to the base part) and
@@ -40,7 +41,7 @@ struct FaultEvent {
 struct LinkStats {
   uint64_t bytes_to_host = 0, bytes_from_host = 0;
   uint64_t corrupted = 0, dropped = 0;  // by the byte faults, on all links they apply to
-  // The link speed (DeviceDescription::link_baud > 0): bytes a sender's full transmit buffer refused
+  // The link speed (FaultSpec::link_speed and DeviceDescription::link_baud > 0): bytes a sender's full transmit buffer refused
   // (DeviceDescription::tx_buffer; a real UART chain loses them: the rest of that frame), on every link, and the
   // largest backlog a sender had waiting for its wire, bytes.
   uint64_t overflowed = 0;
@@ -132,6 +133,7 @@ class DeviceSimulator {
   std::vector<FaultEvent> fault_log_;
   int64_t next_unplug_ms_ = -1, next_power_ms_ = -1;
   LinkStats stats_;
+  int baud_ = 0;  // the links' speed modelled, bits per second; 0: none (any load arrives at once)
   std::unordered_set<std::string> created_;
   std::unordered_multimap<uint64_t, DataTruth> data_truth_, sample_truth_;
 };

@@ -33,6 +33,12 @@ Result<FaultSpec> parse_fault_spec(const std::string& spec) {
       f.all_links = value == "all";
       continue;
     }
+    if (key == "speed") {
+      if (value != "kit" && value != "none")
+        return Error{"--faults: speed must be kit or none, not '" + value + "'"};
+      f.link_speed = value == "kit";
+      continue;
+    }
     double x = 0;
     if (!parse_number(value, x) || x < 0)
       return Error{"--faults: " + key + ": '" + value + "' is not a number >= 0"};
@@ -66,7 +72,7 @@ std::string to_string(const FaultSpec& f) {
   o << "corrupt=" << f.corrupt << ",drop=" << f.drop << ",links=" << (f.all_links ? "all" : "host")
     << ",unplug=" << f.unplug_every << ",unplug-min=" << f.unplug_min << ",unplug-max=" << f.unplug_max
     << ",power=" << f.power_every << ",power-min=" << f.power_min << ",power-max=" << f.power_max
-    << ",seed=" << f.seed;
+    << ",seed=" << f.seed << ",speed=" << (f.link_speed ? "kit" : "none");
   return o.str();
 }
 

@@ -64,7 +64,8 @@ struct Run {
 
 // Runs the device for `seconds` with the host polling every kPollPeriodSeconds; the counts are those after
 // the first `boot` seconds (every part's boot phase, TYPE and CHILD every 20 ms, is over).
-Run run(const DeviceDescription& d, double seconds, const FaultSpec& faults = {}, double boot = 3.0) {
+Run run(const DeviceDescription& d, double seconds, FaultSpec faults = {}, double boot = 3.0) {
+  faults.link_speed = true;  // the device's link_baud (0: none)
   DeviceSimulator sim(d, Motion::random(d, 5), faults);
   HostLink host;
   const auto poll = HostLink::poll_frame();

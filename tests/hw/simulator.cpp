@@ -62,6 +62,10 @@ TEST_CASE("fault spec and motion parsing", "[hw][simulator]") {
   CHECK(!parse_fault_spec("corrupt=x").ok());
   CHECK(!parse_fault_spec("drop=2").ok());
   CHECK(!parse_fault_spec("links=some").ok());
+  CHECK(!parse_fault_spec("speed=fast").ok());
+  CHECK_FALSE(parse_fault_spec("corrupt=1%")->link_speed);  // any load arrives at once unless asked
+  CHECK(parse_fault_spec("speed=kit")->link_speed);
+  CHECK(parse_fault_spec(to_string(*parse_fault_spec("drop=1%,speed=kit")))->link_speed);
   CHECK(!parse_fault_spec("colour=1").ok());
   CHECK(!parse_fault_spec("unplug-min=5,unplug-max=1").ok());
   auto f = parse_fault_spec("corrupt=1%,drop=0.02,unplug=3,links=all,seed=9");
@@ -114,13 +118,15 @@ TEST_CASE("simulator: a clean device delivers every part's messages with the rig
   const Plan plan = test::ten_part_plan();
   auto d = describe_device(plan);
   REQUIRE(d.ok());
-  DeviceSimulator sim(*d, Motion::random(*d, 1), FaultSpec{});
+  FaultSpec speed;
+  speed.link_speed = true;
+  DeviceSimulator sim(*d, Motion::random(*d, 1), speed);
   HostLink host;
   const auto poll = HostLink::poll_frame();
   uint64_t accepted = 0;
-  // 4 s: during the boot phase (every part's TYPE and CHILD every 100 ms for 1 s) the kit's 230400-baud
-  // links are nearly full and DATA messages may wait and be superseded in the queues; from 3 s on nothing
-  // is lost.
+  // 4 s, the links at the kit's 230400 baud (speed=kit): during the boot phase (every part's TYPE and CHILD
+  // every 100 ms for 1 s) the links are over-full and DATA messages may wait and be superseded in the
+  // queues; from 3 s on nothing is lost.
   REQUIRE(d->link_baud == 230400);
   std::unordered_map<uint32_t, uint64_t> lost_at_3s;
   for (int step = 1; step <= 800; ++step) {
@@ -227,9 +233,7 @@ TEST_CASE("simulator: free joints plug into leaf joints and cycle through the fo
   motion->evaluate(1.0, at);  // the third: bend a -45
   CHECK(at.back().bend_a == Approx(-std::numbers::pi / 4).margin(1e-9));
 
-  // The host sees it below its leaf, and its angles. Links without a speed: at the kit's 230400 baud the
-  // boot phase's backlog (tests/hw/link_speed.cpp) would still delay the angles at 0.6 s.
-  d->link_baud = 0;
+  // The host sees it below its leaf, and its angles.
   DeviceSimulator sim(*d, *motion, FaultSpec{});
   HostLink host;
   const auto poll = HostLink::poll_frame();

@@ -7,12 +7,15 @@
  *     TG_BOOT_INFO_PERIOD_MS during the first TG_BOOT_PHASE_MS after boot, so that a re-plugged part is
  *     recognised quickly even on a lossy link;
  *   - every TG_POLL_PERIOD_MS a poll cycle: the outlets are polled one after the other (half-duplex
- *     links may share a UART); an outlet's turn ends with its END frame or after TG_POLL_TIMEOUT_MS
- *     without a byte from that outlet.
- * DATA (protocol version 2) carries the previous sample too, with its age (ms between the two reads).
+ *     links may share a UART), starting one outlet further each cycle, each asked for its share of the
+ *     queue's free room; an outlet's turn ends with its END frame or after TG_POLL_TIMEOUT_MS without a
+ *     byte from that outlet.
+ * DATA (protocol version 3) carries the previous sample too, as differences, with its age (ms between
+ * the two reads; none when older than TG_PREV_AGE_MAX).
  * Relaying: a frame from an outlet is checked (COBS, length, both CRCs); bad frames are dropped and
  * counted; a message with an empty parent gets this part's id and the outlet; it is queued (tg_queue).
- * A POLL from the inlet is answered with up to `budget` queued messages and an END frame. */
+ * A POLL from the inlet is answered with up to `budget` queued messages and an END frame, no more than
+ * the inlet's transmit buffer has room for (tg_board_ops::tx_room): the rest waits for the next poll. */
 #ifndef TG_PART_H
 #define TG_PART_H
 
@@ -28,14 +31,19 @@ extern "C" {
 
 #define TG_MAX_OUTLETS 5u
 #define TG_PORT_UP 0xFEu /* board port number of the inlet (towards the host) */
-#define TG_FW_MAJOR 2u /* speaks protocol version 2 */
+#define TG_FW_MAJOR 3u /* speaks protocol version 3 */
 #define TG_FW_MINOR 0u
 
 #define TG_POLL_PERIOD_MS 5u
+/* The host polls the base part this often. 10 ms would leave 1.6 kB/s more of a 230400-baud host link to
+ * the messages (82.5% instead of 89.4% for the default kit's largest device), but the longer wait raised
+ * the driven-bone error of the lossy record runs to 0.26 degrees (docs/protocol.md, "Bandwidth"). */
+#define TG_HOST_POLL_PERIOD_MS 5u
 #define TG_POLL_TIMEOUT_MS 2u
 #define TG_DATA_PERIOD_MS 20u
 #define TG_INFO_PERIOD_MS 500u
-#define TG_BOOT_INFO_PERIOD_MS 20u
+#define TG_BOOT_INFO_PERIOD_MS 100u /* 20 ms before version 3: a whole device booting at once then offered
+                                    * ~50 kB/s for a second, more than twice a 230400-baud link */
 #define TG_BOOT_PHASE_MS 1000u
 
 typedef struct tg_board_ops {
@@ -43,6 +51,9 @@ typedef struct tg_board_ops {
   void (*send)(void* ctx, uint8_t port, const uint8_t* bytes, size_t n);
   /* Reads the four raw 14-bit angles (twist1, bend a, bend b, twist2). Joints only. */
   void (*read_angles)(void* ctx, uint16_t raw[4]);
+  /* Bytes the port's transmit buffer takes now without losing any (a UART sends at its baud rate, what
+   * does not fit is lost). An answer to a poll is cut to fit. NULL: no limit. */
+  size_t (*tx_room)(void* ctx, uint8_t port);
 } tg_board_ops;
 
 typedef struct tg_part_config {
@@ -57,6 +68,7 @@ typedef struct tg_part_stats {
   uint32_t framing;        /* child frames failing COBS or oversize */
   uint32_t polls_answered; /* polls from the parent */
   uint32_t poll_timeouts;  /* outlet turns ended without an END frame */
+  uint32_t answers_cut;    /* answers shortened to what the inlet's transmit buffer had room for */
 } tg_part_stats;
 
 typedef struct tg_part {
@@ -65,6 +77,8 @@ typedef struct tg_part {
   void* ctx;
   uint32_t boot_ms, next_data_ms, next_info_ms, next_cycle_ms, turn_deadline_ms;
   int8_t polling; /* outlet whose turn it is, -1 between cycles */
+  int8_t turn;    /* turn of the cycle (0 .. outlets - 1), -1 between cycles */
+  uint8_t first_outlet; /* the outlet a cycle polls first: one on each cycle (no outlet always last) */
   uint16_t seq;
   /* DATA: sample number of the next sample and the previous sample (sent again with the next one). */
   uint16_t sample;

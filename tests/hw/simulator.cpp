@@ -2,6 +2,7 @@
 #include <cmath>
 #include <fstream>
 #include <numbers>
+#include <unordered_map>
 
 #include "plan_fixtures.h"
 #include "core/device/joint_limits.h"
@@ -61,6 +62,10 @@ TEST_CASE("fault spec and motion parsing", "[hw][simulator]") {
   CHECK(!parse_fault_spec("corrupt=x").ok());
   CHECK(!parse_fault_spec("drop=2").ok());
   CHECK(!parse_fault_spec("links=some").ok());
+  CHECK(!parse_fault_spec("speed=fast").ok());
+  CHECK_FALSE(parse_fault_spec("corrupt=1%")->link_speed);  // any load arrives at once unless asked
+  CHECK(parse_fault_spec("speed=kit")->link_speed);
+  CHECK(parse_fault_spec(to_string(*parse_fault_spec("drop=1%,speed=kit")))->link_speed);
   CHECK(!parse_fault_spec("colour=1").ok());
   CHECK(!parse_fault_spec("unplug-min=5,unplug-max=1").ok());
   auto f = parse_fault_spec("corrupt=1%,drop=0.02,unplug=3,links=all,seed=9");
@@ -113,11 +118,18 @@ TEST_CASE("simulator: a clean device delivers every part's messages with the rig
   const Plan plan = test::ten_part_plan();
   auto d = describe_device(plan);
   REQUIRE(d.ok());
-  DeviceSimulator sim(*d, Motion::random(*d, 1), FaultSpec{});
+  FaultSpec speed;
+  speed.link_speed = true;
+  DeviceSimulator sim(*d, Motion::random(*d, 1), speed);
   HostLink host;
   const auto poll = HostLink::poll_frame();
   uint64_t accepted = 0;
-  for (int step = 1; step <= 400; ++step) {  // 2 s
+  // 4 s, the links at the kit's 230400 baud (speed=kit): during the boot phase (every part's TYPE and CHILD
+  // every 100 ms for 1 s) the links are over-full and DATA messages may wait and be superseded in the
+  // queues; from 3 s on nothing is lost.
+  REQUIRE(d->link_baud == 230400);
+  std::unordered_map<uint32_t, uint64_t> lost_at_3s;
+  for (int step = 1; step <= 800; ++step) {
     const double t = step * 0.005;
     sim.host_write(poll.data(), poll.size());
     sim.advance_to(t);
@@ -127,9 +139,12 @@ TEST_CASE("simulator: a clean device delivers every part's messages with the rig
       REQUIRE(sim.created(m.bytes.data(), m.length - 7u));
     }
     host.tick(t);
+    if (step == 600)
+      for (const auto& [id, c] : host.decoder().parts()) lost_at_3s[id] = c.lost;
   }
   CHECK(host.decoder().totals().rejected() == 0);
-  const DeviceState s = host.snapshot(2.0);
+  CHECK(sim.link_stats().overflowed == 0);
+  const DeviceState s = host.snapshot(4.0);
   int attached = 0;
   for (const PartState& p : s.parts) {
     attached += p.attached;
@@ -138,7 +153,7 @@ TEST_CASE("simulator: a clean device delivers every part's messages with the rig
     CHECK(p.parent == (d->parts[i].parent < 0 ? 0u : d->parts[d->parts[i].parent].id));
     if (d->parts[i].kind == PartKind::kJoint) {
       CHECK(p.data_rate == Approx(50).margin(2));
-      CHECK(p.counters.lost == 0);  // nothing superseded on a clean link at this load
+      CHECK(p.counters.lost == lost_at_3s.at(p.id));  // nothing superseded on a clean link at this load
     } else {
       CHECK(p.child_rate == Approx(2.0 * p.type.outlets).margin(1));
       REQUIRE(p.outlet_rotations.size() == d->parts[i].outlet_rotations.size());
@@ -151,7 +166,7 @@ TEST_CASE("simulator: a clean device delivers every part's messages with the rig
   // Angles: within one sensor step of the simulator's, no older than a few polls.
   for (const PartState& p : s.parts) {
     if (!p.has_angles) continue;
-    CHECK(2.0 - p.data_time < 0.03);
+    CHECK(4.0 - p.data_time < 0.03);
     const auto truth = sim.data_truth(p.id, p.data_seq);
     REQUIRE(!truth.empty());
     for (int a = 0; a < 4; ++a)

@@ -125,7 +125,10 @@ static void board_read_angles(void* ctx, uint16_t raw[4]) {
   raw[3] = 0; /* no second twist ring */
 }
 
-static const tg_board_ops avr_ops = {board_send, board_read_angles};
+/* No tx_room: with answers cut to the 255 free bytes of the ring, the emulated-chip test
+ * (firmware/test/simavr_diy_test.cpp) saw 18 of 25 DATA messages a half second reach the host; the cause
+ * is not found. Without it an answer longer than the ring loses its tail (the CRCs tell). */
+static const tg_board_ops avr_ops = {board_send, board_read_angles, NULL};
 
 static void link_init(avr_link* l, volatile uint8_t* ucsra, volatile uint8_t* ucsrb, volatile uint8_t* ucsrc,
                       volatile uint8_t* ubrrl, volatile uint8_t* ubrrh, volatile uint8_t* udr) {

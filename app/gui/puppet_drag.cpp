@@ -15,6 +15,7 @@
 #include <glm/gtc/matrix_inverse.hpp>
 
 #include "app/gui/puppet_panel_parts.h"
+#include "app/gui/shortcuts.h"
 #include "app/model/key_edits.h"
 #include "core/rig/transform.h"
 
@@ -62,7 +63,7 @@ void viewport_puppet_input(PuppetPanelState& s, Document& doc, const PuppetView&
     if (s.hovered_kind == 0) return;
     io.WantCaptureMouse = true;  // the 3D view's orbit/pan (gui_app.cpp) leaves the mouse to the puppet
     puppet_limit_tooltip(s, s.hovered_kind, s.hovered_index);
-    if (ImGui::IsMouseClicked(1) && s.hovered_kind == 2) {
+    if (shortcut_clicked(Shortcut::kPin) && s.hovered_kind == 2) {
       ps.begin_edit();
       ps.set_pinned(s.hovered_index, !ps.pinned(s.hovered_index));
       if (ps.end_edit()) record_pose_edit(doc, ps);
@@ -75,7 +76,7 @@ void viewport_puppet_input(PuppetPanelState& s, Document& doc, const PuppetView&
     s.drag_start_y = m.y;
     ImVec2 sp;
     if (s.hovered_kind == 1) {
-      s.drag = io.KeyShift ? Drag::kTwist : Drag::kRotate;
+      s.drag = shortcut_down(Shortcut::kTwistDrag) ? Drag::kTwist : Drag::kRotate;
       s.drag_start_world = puppet_rotate_handle(s, v, s.drag_index);
       s.rotate_start = ps.pose().local[ps.retarget().bones[s.drag_index]].rotation;
       if (s.drag == Drag::kRotate) s.rotate_trace.clear();
@@ -84,7 +85,7 @@ void viewport_puppet_input(PuppetPanelState& s, Document& doc, const PuppetView&
       s.drag_start_world = s.reach_target = ps.effector_position(s.drag_index);
       s.last_reach_unreachable = false;
     } else {
-      s.drag = io.KeyShift ? Drag::kTurnRoot : Drag::kMoveRoot;
+      s.drag = shortcut_down(Shortcut::kTurnRootDrag) ? Drag::kTurnRoot : Drag::kMoveRoot;
       s.drag_start_world = puppet_root_handle(s);
       s.placement_at_start = ps.placement();
     }

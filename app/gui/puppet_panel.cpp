@@ -18,6 +18,7 @@
 
 #include "app/gui/document_actions.h"
 #include "app/gui/puppet_panel_parts.h"
+#include "app/gui/shortcuts.h"
 #include "app/gui/ui_script.h"
 #include "app/model/key_edits.h"
 #include "core/puppet/puppet_limits.h"
@@ -259,10 +260,12 @@ void draw_puppet_panel(PuppetPanelState& s, Workspace& ws, float side_panel_widt
 
   ImGuiIO& io = ImGui::GetIO();
   if (!io.WantTextInput) {
-    if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_Z, false))
-      doc.message = io.KeyShift ? doc.undo.redo() : doc.undo.undo();
-    if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_Y, false)) doc.message = doc.undo.redo();
-    if (!io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_K, false)) puppet_set_key_now(s, doc, ws);
+    // The keys of the one shortcut table (shortcuts.cpp), which Help > Keyboard shortcuts lists.
+    if (shortcut_pressed(Shortcut::kRedo, false))
+      doc.message = doc.undo.redo();
+    else if (shortcut_pressed(Shortcut::kUndo, false))
+      doc.message = doc.undo.undo();
+    if (shortcut_pressed(Shortcut::kPoseKey, false)) puppet_set_key_now(s, doc, ws);
   }
 
   if (s.by_hand)

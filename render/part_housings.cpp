@@ -21,7 +21,7 @@ struct Shape {
   enum Kind { kBox, kCylinderX, kSphere } kind = kBox;
   Isometry3d to_local = Isometry3d::Identity();
   Vector3d lo = Vector3d::Zero(), hi = Vector3d::Zero();  // box corners
-  double x0 = 0, x1 = 0, radius = 0;                        // cylinder along local x / sphere radius
+  double x0 = 0, x1 = 0, radius = 0;                      // cylinder along local x / sphere radius
 
   // Signed distance, mm (exact for each primitive; < 0 inside).
   double distance(const Vector3d& piece_point) const {
@@ -36,18 +36,23 @@ struct Shape {
         const double dr = std::hypot(p.y(), p.z()) - radius;
         return std::hypot(std::max(dx, 0.0), std::max(dr, 0.0)) + std::min(std::max(dx, dr), 0.0);
       }
-      case kSphere: return p.norm() - radius;
+      case kSphere:
+        return p.norm() - radius;
     }
     return 0;
   }
   Eigen::AlignedBox3d bounds() const {
     Eigen::AlignedBox3d local;
-    if (kind == kBox) local = Eigen::AlignedBox3d(lo, hi);
-    else if (kind == kCylinderX) local = Eigen::AlignedBox3d(Vector3d(x0, -radius, -radius), Vector3d(x1, radius, radius));
-    else local = Eigen::AlignedBox3d(Vector3d::Constant(-radius), Vector3d::Constant(radius));
+    if (kind == kBox)
+      local = Eigen::AlignedBox3d(lo, hi);
+    else if (kind == kCylinderX)
+      local = Eigen::AlignedBox3d(Vector3d(x0, -radius, -radius), Vector3d(x1, radius, radius));
+    else
+      local = Eigen::AlignedBox3d(Vector3d::Constant(-radius), Vector3d::Constant(radius));
     const Isometry3d to_piece = to_local.inverse();
     Eigen::AlignedBox3d out;
-    for (int c = 0; c < 8; ++c) out.extend(to_piece * local.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
+    for (int c = 0; c < 8; ++c)
+      out.extend(to_piece * local.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
     return out;
   }
 };
@@ -92,6 +97,7 @@ Isometry3d frame_of(const Vector3d& origin, const Vector3d& x, const Vector3d& y
 struct Solid {
   std::vector<Shape> adds, cuts;
   std::vector<HousingPocket> pockets;
+  std::vector<HousingBore> bores;
 
   double value(const Vector3d& p) const {
     double inside = std::numeric_limits<double>::infinity();
@@ -105,6 +111,13 @@ struct Solid {
   void box_pocket(const std::string& name, const Isometry3d& frame, double w, double h, double depth) {
     cuts.push_back(box(Vector3d(-w / 2, -h / 2, 0), Vector3d(w / 2, h / 2, depth + 2.0), frame));
     pockets.push_back({name, false, frame, Vector3d(w, h, depth)});
+  }
+  // A round hole from `frame` (on the axis at the opening, +z in) `length` deep; the cut overshoots by 1 mm
+  // outwards (and inwards when `through`).
+  void bore(const std::string& name, const Isometry3d& frame, double diameter, double length, bool through) {
+    const Isometry3d along = frame * Eigen::AngleAxisd(-std::numbers::pi / 2, Vector3d::UnitY());
+    cuts.push_back(cylinder(-1.0, length + (through ? 1.0 : 0.0), diameter / 2, along));
+    bores.push_back({name, frame, diameter, length});
   }
   void round_pocket(const std::string& name, const Isometry3d& frame, double diameter, double depth) {
     // cylinder() runs along local x: turn the pocket's +z onto it.
@@ -144,7 +157,8 @@ PartMesh surface_of(const Solid& solid, double cell) {
   std::vector<Vector3d> positions;
   auto vertex_on = [&](int64_t a, int64_t b) {
     if (a > b) std::swap(a, b);
-    const uint64_t key = static_cast<uint64_t>(a) * static_cast<uint64_t>(f.size()) + static_cast<uint64_t>(b);
+    const uint64_t key =
+        static_cast<uint64_t>(a) * static_cast<uint64_t>(f.size()) + static_cast<uint64_t>(b);
     auto [it, fresh] = edge_vertex.try_emplace(key, static_cast<uint32_t>(positions.size()));
     if (fresh) {
       // Bisection on the solid itself (not the linear blend of the two samples: max/min of distances is
@@ -166,8 +180,10 @@ PartMesh surface_of(const Solid& solid, double cell) {
   // Adds triangle (a, b, c), flipped if needed so that its normal points from `in` to `out`.
   auto emit = [&](uint32_t a, uint32_t b, uint32_t c, const Vector3d& in, const Vector3d& out) {
     const Vector3d normal = (positions[b] - positions[a]).cross(positions[c] - positions[a]);
-    if (normal.dot(out - in) >= 0) tri.insert(tri.end(), {a, b, c});
-    else tri.insert(tri.end(), {a, c, b});
+    if (normal.dot(out - in) >= 0)
+      tri.insert(tri.end(), {a, b, c});
+    else
+      tri.insert(tri.end(), {a, c, b});
   };
   constexpr int kPerm[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
   const int64_t step[3] = {1, n.x(), static_cast<int64_t>(n.x()) * n.y()};
@@ -210,21 +226,23 @@ PartMesh surface_of(const Solid& solid, double cell) {
   // Area-weighted vertex normals (for drawing; the STL writer uses face normals).
   std::vector<Vector3d> normals(positions.size(), Vector3d::Zero());
   for (size_t t = 0; t < tri.size(); t += 3) {
-    const Vector3d nrm = (positions[tri[t + 1]] - positions[tri[t]]).cross(positions[tri[t + 2]] - positions[tri[t]]);
+    const Vector3d nrm =
+        (positions[tri[t + 1]] - positions[tri[t]]).cross(positions[tri[t + 2]] - positions[tri[t]]);
     for (int v = 0; v < 3; ++v) normals[tri[t + v]] += nrm;
   }
   mesh.positions.reserve(positions.size());
   for (size_t v = 0; v < positions.size(); ++v) {
     mesh.positions.push_back(positions[v].cast<float>());
     const double len = normals[v].norm();
-    mesh.normals.push_back(len > 0 ? Eigen::Vector3f((normals[v] / len).cast<float>()) : Eigen::Vector3f::UnitX());
+    mesh.normals.push_back(len > 0 ? Eigen::Vector3f((normals[v] / len).cast<float>())
+                                   : Eigen::Vector3f::UnitX());
     mesh.tones.push_back(PartTone::kBody);
   }
   return mesh;
 }
 
 HousingPiece piece(const std::string& name, const Solid& solid, double cell) {
-  return HousingPiece{name, surface_of(solid, cell), solid.pockets};
+  return HousingPiece{name, surface_of(solid, cell), solid.pockets, solid.bores};
 }
 
 std::string file_stem(const std::string& name) {
@@ -237,59 +255,90 @@ using F = HousingFits;
 
 }  // namespace
 
-std::vector<HousingPiece> joint_housings(const PartDimensions& dims, double cell) {
+std::vector<HousingPiece> joint_housings(const PartDimensions& dims, double cell,
+                                         const JointHousingLayout& L) {
   const double P = dims.joint_inlet_to_pivot, O = dims.joint_pivot_to_outlet;
   const Vector3d X = Vector3d::UnitX(), Y = Vector3d::UnitY(), Z = Vector3d::UnitZ();
-  const double half_sensor = F::kSensorSide / 2, plate = half_sensor + 1.2;  // sensor plates: 1.2 mm rim
+  const Isometry3d along_z(Eigen::AngleAxisd(-std::numbers::pi / 2, Y)),
+      along_y(Eigen::AngleAxisd(std::numbers::pi / 2, Z));
+  const Isometry3d pivot(Eigen::Translation3d(P, 0, 0));  // inlet frame -> pivot frame
   std::vector<HousingPiece> out;
 
   // Cap: the inlet socket; the twist magnet in its +x face, 1.5 mm from the sensor chip of the inlet half.
   Solid cap;
   cap.adds.push_back(cylinder(0.0, 4.0, 8.5));
-  cap.round_pocket("magnet twist1", frame_of(Vector3d(4.0 - F::kMagnetDepth, 0, 0), Y, Z, X), F::kMagnetDiameter,
-                   F::kMagnetDepth);
+  cap.round_pocket("magnet twist1", frame_of(Vector3d(4.0 - F::kMagnetDepth, 0, 0), Y, Z, X),
+                   F::kMagnetDiameter, F::kMagnetDepth);
   out.push_back(piece("joint_inlet_cap", cap, cell));
 
-  // Inlet half: the board bay across the axis (x in [6, 22.4]), then the fork of hinge A.
+  // Inlet half: the board bay across the axis, then the fork of hinge A (pins along z). The bay is as deep
+  // as its contents (twist sensor, wall, board, wall) and no deeper: with the kit's 34.6 mm it ends 12.0 mm
+  // before the pivot.
   Solid in;
-  const double bay_x0 = 6.0, bay_x1 = P - half_sensor - 0.3;  // 0.3 mm short of the +z sensor pocket
+  const double bay_x0 = 6.0, bay_x1 = bay_x0 + F::kSensorDepth + 1.2 + F::kBoardThickness + 1.0;
   const double bay_y = F::kBoardLength / 2 + 2.0, bay_z = F::kBoardWidth / 2 + 2.0;
   in.adds.push_back(box(Vector3d(bay_x0, -bay_y, -bay_z), Vector3d(bay_x1, bay_y, bay_z)));
   // Twist sensor in the -x face, chip towards the cap (2 mm away: the chip stands 1.5 mm proud).
-  in.box_pocket("sensor twist1", frame_of(Vector3d(bay_x0 + F::kSensorDepth, 0, 0), Z, Y, -X), F::kSensorSide,
-                F::kSensorSide, F::kSensorDepth);
+  in.box_pocket("sensor twist1", frame_of(Vector3d(bay_x0 + F::kSensorDepth, 0, 0), Z, Y, -X), L.sensor_side,
+                L.sensor_side, F::kSensorDepth);
   // Board: slides in from +y; 1.2 mm wall to the twist sensor, 1.0 mm behind it.
   const double board_x0 = bay_x0 + F::kSensorDepth + 1.2;
-  in.box_pocket("board", frame_of(Vector3d(board_x0 + F::kBoardThickness / 2, bay_y - F::kBoardLength, 0), X, -Z, Y),
+  in.box_pocket("board",
+                frame_of(Vector3d(board_x0 + F::kBoardThickness / 2, bay_y - F::kBoardLength, 0), X, -Z, Y),
                 F::kBoardThickness, F::kBoardWidth, F::kBoardLength);
-  // Hinge A cheeks (inner faces at z = +-8.5); the +z one is the sensor plate, chip towards the cross's magnet.
-  in.adds.push_back(box(Vector3d(bay_x1, -4.5, -12.5), Vector3d(P + 4.5, 4.5, -8.5)));
-  in.adds.push_back(box(Vector3d(bay_x1, -plate, 8.5), Vector3d(P + plate, plate, 12.5)));
-  in.box_pocket("sensor bend_a", frame_of(Vector3d(P, 0, 8.5 + F::kSensorDepth), X, -Y, -Z), F::kSensorSide,
-                F::kSensorSide, F::kSensorDepth);
+  // Hinge A cheeks, pivot frame: a disc of L.cheek_radius round the z axis on a narrow arm back into the
+  // bay. +z: the sensor plate (inner face 2.0 mm past the cross's arm end); -z: the pin's cheek (0.5 mm
+  // past it: the friction washer's gap).
+  const double a_in = L.cross_arm_z + L.sensor_gap, a_out = a_in + F::kSensorDepth + L.sensor_back_wall;
+  const double p_in = L.cross_arm_z + L.washer_gap, p_out = p_in + L.pin_cheek;
+  const double arm_x0 = bay_x1 - P - 0.3;
+  for (const auto& [z0, z1] : {std::pair{a_in, a_out}, std::pair{-p_out, -p_in}}) {
+    in.adds.push_back(cylinder(z0, z1, L.cheek_radius, pivot * along_z));
+    // The arm stands inlet_arm_offset further out than its disc: at both bend stops together the outlet's
+    // neck passes under it.
+    const double out_z = z0 > 0 ? L.inlet_arm_offset : -L.inlet_arm_offset;
+    in.adds.push_back(box(Vector3d(arm_x0, -L.inlet_arm_half_width, z0 + out_z),
+                          Vector3d(-L.cheek_radius / 2, L.inlet_arm_half_width, z1 + out_z), pivot));
+  }
+  in.bore("pin bend_a", pivot * frame_of(Vector3d(0, 0, -p_out), X, Y, Z), L.pin_bore, L.pin_cheek, true);
+  in.box_pocket("sensor bend_a", pivot * frame_of(Vector3d(0, 0, a_in + F::kSensorDepth), X, -Y, -Z),
+                L.sensor_side, L.sensor_side, F::kSensorDepth);
   out.push_back(piece("joint_inlet_half", in, cell));
 
-  // Cross: hinge A arm along z (to +-6.5), hinge B arm along y (to +-11.5); magnets in the +z and +y ends.
+  // Cross: hinge A arm along z (to +-cross_arm_z), hinge B arm along y (to +-cross_arm_y); magnets in the +z
+  // and +y ends.
   Solid cross;
-  const Isometry3d along_z(Eigen::AngleAxisd(-std::numbers::pi / 2, Y)), along_y(Eigen::AngleAxisd(std::numbers::pi / 2, Z));
-  cross.adds.push_back(box(Vector3d::Constant(-4.0), Vector3d::Constant(4.0)));
-  cross.adds.push_back(cylinder(-6.5, 6.5, 4.5, along_z));
-  cross.adds.push_back(cylinder(-11.5, 11.5, 4.5, along_y));
-  cross.round_pocket("magnet bend_a", frame_of(Vector3d(0, 0, 6.5 - F::kMagnetDepth), X, Y, Z), F::kMagnetDiameter,
-                     F::kMagnetDepth);
-  cross.round_pocket("magnet bend_b", frame_of(Vector3d(0, 11.5 - F::kMagnetDepth, 0), Z, X, Y), F::kMagnetDiameter,
-                     F::kMagnetDepth);
+  cross.adds.push_back(sphere(Vector3d::Zero(), L.cross_arm_radius));
+  cross.adds.push_back(cylinder(-L.cross_arm_z, L.cross_arm_z, L.cross_arm_radius, along_z));
+  cross.adds.push_back(cylinder(-L.cross_arm_y, L.cross_arm_y, L.cross_arm_radius, along_y));
+  cross.round_pocket("magnet bend_a", frame_of(Vector3d(0, 0, L.cross_arm_z - F::kMagnetDepth), X, Y, Z),
+                     F::kMagnetDiameter, F::kMagnetDepth);
+  cross.round_pocket("magnet bend_b", frame_of(Vector3d(0, L.cross_arm_y - F::kMagnetDepth, 0), Z, X, Y),
+                     F::kMagnetDiameter, F::kMagnetDepth);
+  cross.bore("insert bend_a", frame_of(Vector3d(0, 0, -L.cross_arm_z), X, Y, Z), L.insert_hole,
+             L.insert_depth, false);
+  cross.bore("insert bend_b", frame_of(Vector3d(0, -L.cross_arm_y, 0), Z, X, Y), L.insert_hole,
+             L.insert_depth, false);
   out.push_back(piece("joint_cross", cross, cell));
 
-  // Outlet half: hinge B cheeks (inner faces at y = +-13.5, clear of the inlet half's plates), the +y one the
-  // sensor plate; then the plate, tube and outlet plug.
+  // Outlet half, pivot frame: hinge B cheeks (discs round the y axis), +y the sensor plate, -y the pin's
+  // cheek; from each a neck runs forward, outside the inlet half's cheek discs (|y| > cheek_radius), to the
+  // bridge, which lies beyond every point of the inlet half's fork at any bend; then the tube and the plug.
   Solid o;
-  o.adds.push_back(box(Vector3d(-4.5, -17.5, -4.5), Vector3d(plate + 0.5, -13.5, 4.5)));
-  o.adds.push_back(box(Vector3d(-plate, 13.5, -plate), Vector3d(plate, 17.5, plate)));
-  o.box_pocket("sensor bend_b", frame_of(Vector3d(0, 13.5 + F::kSensorDepth, 0), X, Z, -Y), F::kSensorSide,
-               F::kSensorSide, F::kSensorDepth);
-  o.adds.push_back(box(Vector3d(plate, -17.5, -6.0), Vector3d(plate + 3.0, 17.5, 6.0)));
-  o.adds.push_back(cylinder(plate + 3.0, O - 4.6, 7.5));
+  const double b_in = L.cross_arm_y + L.sensor_gap, b_out = b_in + F::kSensorDepth + L.sensor_back_wall;
+  const double q_in = L.cross_arm_y + L.washer_gap, q_out = q_in + L.pin_cheek;
+  const double neck0 = std::max(L.cheek_radius + L.neck_clear, b_in), neck1 = b_out;  // the necks, |y|
+  o.adds.push_back(cylinder(b_in, b_out, L.cheek_radius, along_y));
+  o.adds.push_back(cylinder(-q_out, -q_in, L.cheek_radius, along_y));
+  for (double side : {1.0, -1.0})
+    o.adds.push_back(box(Vector3d(0, side > 0 ? neck0 : -neck1, -L.neck_half_height),
+                         Vector3d(L.bridge_x + 1, side > 0 ? neck1 : -neck0, L.neck_half_height)));
+  o.bore("pin bend_b", frame_of(Vector3d(0, -q_out, 0), Z, X, Y), L.pin_bore, L.pin_cheek, true);
+  o.box_pocket("sensor bend_b", frame_of(Vector3d(0, b_in + F::kSensorDepth, 0), X, Z, -Y), L.sensor_side,
+               L.sensor_side, F::kSensorDepth);
+  o.adds.push_back(box(Vector3d(L.bridge_x, -neck1, -L.bridge_half_height),
+                       Vector3d(L.bridge_x + L.bridge_thickness, neck1, L.bridge_half_height)));
+  o.adds.push_back(cylinder(L.bridge_x + L.bridge_thickness - 0.5, O - 4.6, 6.5));
   o.adds.push_back(cylinder(O - 4.6, O, 6.0));
   out.push_back(piece("joint_outlet_half", o, cell));
   return out;
@@ -318,8 +367,9 @@ Result<HousingPiece> splitter_housing(const SplitterType& type, const PartDimens
     if (free) side = n;
   }
   if (side.isZero())
-    return Error{what + ": its outlets leave no side of the hub free for the board bay (a DIY splitter has at most "
-                        "three outlets, all on one side of a plane through the axis)"};
+    return Error{what +
+                 ": its outlets leave no side of the hub free for the board bay (a DIY splitter has at most "
+                 "three outlets, all on one side of a plane through the axis)"};
 
   const double hub = dims.splitter_inlet_to_centre, arm = dims.splitter_centre_to_outlet;
   Solid s;
@@ -337,11 +387,13 @@ Result<HousingPiece> splitter_housing(const SplitterType& type, const PartDimens
   const Isometry3d bay = frame_of(Vector3d(hub, 0, 0), Vector3d::UnitX(), m, side);
   const double wall = 1.2, top = 8.7, half_m = F::kBoardLength / 2 + 1.0;
   const double a0 = -hub, a1 = a0 + F::kBoardWidth + 2 * wall;
-  s.adds.push_back(box(Vector3d(a0, -half_m - 1.4, top), Vector3d(a1, half_m, top + F::kBoardThickness + 2 * wall), bay));
-  s.box_pocket("board",
-               bay * frame_of(Vector3d((a0 + a1) / 2, half_m - F::kBoardLength, top + wall + F::kBoardThickness / 2),
-                              Vector3d::UnitX(), -Vector3d::UnitZ(), Vector3d::UnitY()),
-               F::kBoardWidth, F::kBoardThickness, F::kBoardLength);
+  s.adds.push_back(
+      box(Vector3d(a0, -half_m - 1.4, top), Vector3d(a1, half_m, top + F::kBoardThickness + 2 * wall), bay));
+  s.box_pocket(
+      "board",
+      bay * frame_of(Vector3d((a0 + a1) / 2, half_m - F::kBoardLength, top + wall + F::kBoardThickness / 2),
+                     Vector3d::UnitX(), -Vector3d::UnitZ(), Vector3d::UnitY()),
+      F::kBoardWidth, F::kBoardThickness, F::kBoardLength);
   return piece("splitter_" + file_stem(type.name), s, cell);
 }
 

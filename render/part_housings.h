@@ -4,13 +4,14 @@
 //                      (twist 1); the twist magnet sits in its +x face, on the axis.
 //   joint_inlet_half  (inlet frame): the board bay (board slid in from +y, standing across the axis), the
 //                      twist sensor in its -x face (facing the cap's magnet), and the fork of bend hinge A
-//                      (pins along z through the pivot at x = joint_inlet_to_pivot), its sensor in the +z cheek.
+//                      (pins along z through the pivot at x = joint_inlet_to_pivot), its sensor in the +z
+//                      cheek.
 //   joint_cross       (pivot frame): the Cardan cross; the magnets of hinge A (+z arm) and hinge B (+y arm).
 //   joint_outlet_half (pivot frame): the fork of hinge B (pins along y), its sensor in the +y cheek, and the
 //                      outlet plug ending at x = joint_pivot_to_outlet.
 //   splitter_<name>   (inlet frame): socket at x = 0, hub at x = splitter_inlet_to_centre, one arm per kit
-//                      outlet ending splitter_centre_to_outlet past the hub along the kit's direction, and the
-//                      board bay under the hub on a side that no outlet points to.
+//                      outlet ending splitter_centre_to_outlet past the hub along the kit's direction, and
+//                      the board bay under the hub on a side that no outlet points to.
 // So the parts keep the kit geometry (pivot, outlet and hub distances, outlet axes) a plan was made with;
 // their bodies are wider than the paper's (the board is 54 x 38 mm).
 //
@@ -20,11 +21,10 @@
 // the part's axes are exact (pocket sizes to float precision); curved faces are within about cell^2 / (8 r).
 #pragma once
 
-#include <string>
-#include <vector>
-
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <string>
+#include <vector>
 
 #include "core/common/result.h"
 #include "core/device/device_layout.h"
@@ -39,9 +39,12 @@ struct HousingFits {
   // Mega 2560 Pro (Embed): 38 x 54 mm board, 12 mm tall with the USB socket; +0.4 mm. Depth is the
   // 54 mm length (the board slides in), the other two its thickness and width.
   static constexpr double kBoardThickness = 12.4, kBoardWidth = 38.4, kBoardLength = 54.4;
-  // AS5600 module: 23 x 23 mm PCB, 1.6 mm thick; +0.4 mm. The chip side faces out of the pocket, to the
-  // magnet; the chip (SOIC-8, 1.35 to 1.75 mm tall) stands kSensorChipHeight proud of the PCB, in its middle.
-  static constexpr double kSensorSide = 23.4, kSensorDepth = 2.0;
+  // Angle sensor: a bare AS5600 (ams OSRAM AS5600-ASOM, SOIC-8) with its two capacitors on a 9.0 x 9.0 mm,
+  // 1.6 mm thick board of our own (docs/hardware-diy.md, "The sensor board"); +0.4 mm. The chip side faces
+  // out of the pocket, to the magnet; the chip (1.35 to 1.75 mm tall) stands kSensorChipHeight proud of the
+  // PCB, in its middle. (The common 23 x 23 mm modules do not fit: the fork of a bend would reach ~20 mm
+  // from its hinge, into the board bay, at the stops.)
+  static constexpr double kSensorSide = 9.4, kSensorDepth = 2.0;
   static constexpr double kSensorPcb = 1.6, kSensorChipHeight = 1.5;
   // Diametric magnet 6 mm x 2.5 mm; +0.2 mm diameter. The pocket is 0.6 mm deeper than the magnet (glued on
   // its floor), so that the magnet's face sits 1.5 mm from the chip's: the middle of the 1.0 to 2.0 mm the
@@ -49,22 +52,58 @@ struct HousingFits {
   static constexpr double kMagnetDiameter = 6.2, kMagnetThickness = 2.5, kMagnetDepth = 3.1;
 };
 
+// The joint's Cardan fork, mm, in the pivot frame (x along the joint's axis, hinge A along z, hinge B along
+// y). Why these sizes: docs/hardware-diy.md, "How the joint's pieces clear each other". In short, the board
+// bay ends 12.0 mm before the pivot, so everything that turns about a hinge must stay within about 11.8 mm
+// of the pivot where it can swing behind it; the outlet's fork is a pair of small discs (the sensor plate
+// within 11.5 mm), joined by necks that run forward outside the inlet fork's discs to a bridge beyond them.
+struct JointHousingLayout {
+  double sensor_side = HousingFits::kSensorSide;  // the three sensor pockets, square
+  double cross_arm_radius = 4.3;                  // both arms of the cross
+  double cross_arm_z = 8.5, cross_arm_y = 5.0;    // arm ends (hinge A, hinge B), from the pivot
+  double sensor_gap = 2.0;  // arm end to the sensor cheek's face (the chip stands 1.1 into it)
+  double washer_gap = 0.5;  // arm end to the pin cheek's face: the friction washer
+  double sensor_back_wall = 1.0, pin_cheek = 3.0;  // cheek thicknesses past their pockets
+  double cheek_radius = 5.7;  // every cheek is a disc round its hinge: sensor_side / 2 + a 1 mm rim
+  // The hinge pins (on the -z and -y cheeks; the sensors face the +z and +y arm ends): an M3 brass screw
+  // through a bore in the cheek (the bushing: PLA turning on the brass shank) into an M3 brass heat-set
+  // insert in the cross's arm, the brass washer in washer_gap and the spring washer under the head.
+  double pin_bore = 3.4;                         // diameter, through the pin cheek
+  double insert_hole = 4.0, insert_depth = 6.0;  // in the arm end (ruthex RX-M3x5.7: hole 4.0, 5.7 long)
+  double inlet_arm_half_width = 2.0;             // the inlet fork's arms, from the cheek discs to the bay
+  double inlet_arm_offset = 1.0;                 // the arms' faces, |z|, past their discs' faces
+  double neck_clear = 0.4;                       // outlet necks, |y|, past the inlet cheek discs
+  double neck_half_height = 2.0;                 // outlet necks, |z|
+  double bridge_x = 17.5, bridge_thickness = 3.0, bridge_half_height = 4.0;  // outlet bridge
+};
+
 struct HousingPocket {
   std::string name;       // "board", "sensor twist1", "magnet bend_a", ...
   bool cylinder = false;  // a round pocket (the magnets), else a box
   // Piece frame, mm: origin at the centre of the pocket's floor, +z out through the opening.
   Eigen::Isometry3d frame = Eigen::Isometry3d::Identity();
-  Eigen::Vector3d size = Eigen::Vector3d::Zero();  // box: along x, y, z (depth); cylinder: diameter, diameter, depth
+  Eigen::Vector3d size =
+      Eigen::Vector3d::Zero();  // box: along x, y, z (depth); cylinder: diameter, diameter, depth
+};
+
+// A round hole for a hinge pin: the bore a pin turns in, or the hole of the heat-set insert it screws into.
+struct HousingBore {
+  std::string name;  // "pin bend_a", "insert bend_b", ...
+  // Piece frame, mm: origin on the hinge axis where the hole opens, +z along the axis into the hole.
+  Eigen::Isometry3d frame = Eigen::Isometry3d::Identity();
+  double diameter = 0, length = 0;  // mm
 };
 
 struct HousingPiece {
   std::string name;  // file stem, [A-Za-z0-9_-] only: "joint_cross", "splitter_Y"
   PartMesh mesh;     // closed surface, piece frame (above), mm
   std::vector<HousingPocket> pockets;
+  std::vector<HousingBore> bores;
 };
 
 // The four pieces of a DIY joint (cap, inlet half, cross, outlet half).
-std::vector<HousingPiece> joint_housings(const PartDimensions& dims = {}, double cell_mm = 0.5);
+std::vector<HousingPiece> joint_housings(const PartDimensions& dims = {}, double cell_mm = 0.5,
+                                         const JointHousingLayout& layout = {});
 
 // One splitter type's body. Errors, naming the type: no outlets, a direction not of unit length or pointing
 // back into the inlet, sizes of directions and twists differing, or no side of the hub left for the board

@@ -10,6 +10,7 @@
 #include <limits>
 #include <map>
 #include <numbers>
+#include <sstream>
 #include <tuple>
 #include <unordered_map>
 
@@ -51,9 +52,9 @@ std::vector<Triangle> read_stl(const std::filesystem::path& path) {
 
 struct Closure {
   int triangles = 0, edges = 0;
-  int bad_edges = 0;       // an undirected edge not used exactly once each way
-  int degenerate = 0;      // repeated vertex or area below 1e-8 mm^2
-  double volume_mm3 = 0;   // signed: > 0 when wound counter-clockwise seen from outside
+  int bad_edges = 0;      // an undirected edge not used exactly once each way
+  int degenerate = 0;     // repeated vertex or area below 1e-8 mm^2
+  double volume_mm3 = 0;  // signed: > 0 when wound counter-clockwise seen from outside
 };
 
 // Welds vertices by exact position (the file's floats) and counts each directed edge.
@@ -146,7 +147,8 @@ std::filesystem::path write(const HousingPiece& p, const std::filesystem::path& 
 
 void check_closed(const std::vector<Triangle>& tris, const std::string& name) {
   const Closure c = closure(tris);
-  INFO(name << ": " << c.triangles << " triangles, " << c.edges << " edges, volume " << c.volume_mm3 << " mm3");
+  INFO(name << ": " << c.triangles << " triangles, " << c.edges << " edges, volume " << c.volume_mm3
+            << " mm3");
   CHECK(c.triangles > 100);
   CHECK(c.bad_edges == 0);
   CHECK(c.degenerate == 0);
@@ -263,7 +265,10 @@ TEST_CASE("part_housings: each splitter's outlet faces lie on the kit's outlet a
     const std::vector<Triangle> tris = read_stl(write(*p, dir));
     // Flat faces whose plane lies splitter_centre_to_outlet from the hub: the outlets' end faces. Their
     // normal is the outlet's axis, recovered from the geometry alone.
-    struct Face { Eigen::Vector3d normal_sum = Eigen::Vector3d::Zero(), centroid_sum = Eigen::Vector3d::Zero(); double area = 0; };
+    struct Face {
+      Eigen::Vector3d normal_sum = Eigen::Vector3d::Zero(), centroid_sum = Eigen::Vector3d::Zero();
+      double area = 0;
+    };
     std::vector<Face> faces;
     for (const Triangle& t : tris) {
       const Eigen::Vector3d a = t[0].cast<double>(), b = t[1].cast<double>(), c = t[2].cast<double>();
@@ -288,7 +293,8 @@ TEST_CASE("part_housings: each splitter's outlet faces lie on the kit's outlet a
     for (const Eigen::Vector3d& d : type.outlet_directions) {
       double best = 180;
       for (const Eigen::Vector3d& axis : axes)
-        best = std::min(best, std::acos(std::clamp(axis.dot(d.normalized()), -1.0, 1.0)) * 180 / std::numbers::pi);
+        best = std::min(best,
+                        std::acos(std::clamp(axis.dot(d.normalized()), -1.0, 1.0)) * 180 / std::numbers::pi);
       INFO("outlet direction " << d.transpose() << ": nearest end-face normal " << best << " degrees");
       CHECK(best < 1.0);
     }
@@ -298,11 +304,14 @@ TEST_CASE("part_housings: each splitter's outlet faces lie on the kit's outlet a
 TEST_CASE("part_housings: pocket sizes in the mesh match the table of docs/hardware-diy.md",
           "[part_housings][release]") {
   // The table "Pockets" of docs/hardware-diy.md: width x height x depth, mm.
-  struct Expected { double a, b, depth; int count; };
+  struct Expected {
+    double a, b, depth;
+    int count;
+  };
   const std::map<std::string, Expected> table = {
-      {"board", {12.4, 38.4, 54.4, 4}},    // one per joint (inlet half) and per splitter (3 types)
-      {"sensor", {23.4, 23.4, 2.0, 3}},    // AS5600 module, one per joint angle
-      {"magnet", {6.2, 6.2, 3.1, 3}},      // diametric magnet 6 x 2.5, face 0.6 mm below the rim
+      {"board", {12.4, 38.4, 54.4, 4}},  // one per joint (inlet half) and per splitter (3 types)
+      {"sensor", {9.4, 9.4, 2.0, 3}},    // AS5600 board (9 x 9 mm), one per joint angle
+      {"magnet", {6.2, 6.2, 3.1, 3}},    // diametric magnet 6 x 2.5, face 0.6 mm below the rim
   };
   const std::filesystem::path dir = test::scratch_dir("part_housings_pockets");
   const std::vector<HousingPiece>& pieces = diy_pieces();
@@ -500,22 +509,32 @@ struct ClearanceBody {
   }
 };
 
-// Signed clearance between bodies a (placed by `at_a`) and b (by `at_b`), both directions.
-double signed_clearance(const ClearanceBody& a, const Eigen::Isometry3d& at_a, const ClearanceBody& b,
-                        const Eigen::Isometry3d& at_b) {
-  double out = kClearanceReach;
+// Signed clearance between bodies a (placed by `at_a`) and b (by `at_b`), both directions, and where (the
+// worst vertex, in the frame both placements map to).
+struct Clearance {
+  double mm = kClearanceReach;
+  Eigen::Vector3d where = Eigen::Vector3d::Zero();
+};
+Clearance signed_clearance_at(const ClearanceBody& a, const Eigen::Isometry3d& at_a, const ClearanceBody& b,
+                              const Eigen::Isometry3d& at_b) {
+  Clearance out;
   auto one_way = [&](const ClearanceBody& from, const Eigen::Isometry3d& from_at, const ClearanceBody& to,
                      const Eigen::Isometry3d& to_at) {
     const Eigen::Isometry3d into = to_at.inverse() * from_at;
     for (const Eigen::Vector3d& v : from.verts) {
       const Eigen::Vector3d p = into * v;
       const double d = to.distance(p);
-      out = std::min(out, to.inside(p) ? -d : d);
+      const double c = to.inside(p) ? -d : d;
+      if (c < out.mm) out = {c, from_at * v};
     }
   };
   one_way(a, at_a, b, at_b);
   one_way(b, at_b, a, at_a);
   return out;
+}
+double signed_clearance(const ClearanceBody& a, const Eigen::Isometry3d& at_a, const ClearanceBody& b,
+                        const Eigen::Isometry3d& at_b) {
+  return signed_clearance_at(a, at_a, b, at_b).mm;
 }
 
 }  // namespace
@@ -540,19 +559,12 @@ TEST_CASE("part_housings: the clearance measure finds a known gap and a known ov
         Approx(0.6).margin(0.05));
 }
 
-// The test issue 31 asks for. It FAILS on today's pieces (docs/hardware-diy.md, "Why the joint's pieces do
-// not clear each other yet": the outlet half enters the inlet half's board bay, 0.9 mm already when
-// straight), so it is tagged [!shouldfail]: Catch2 counts it passed while it fails. When the pieces are
-// redesigned and it passes, Catch2 reports it failed: remove the tag then.
-TEST_CASE(
-    "part_housings: the joint's pieces that move against each other keep 0.2 mm, straight and at the "
-    "stops (fails today)",
-    "[part_housings][!shouldfail]") {
-  const Kit kit = diy_kit();
-  const PartDimensions dims;
-  const std::vector<HousingPiece> pieces = joint_housings(dims, 1.0);
-  std::map<std::string, ClearanceBody> body;
-  for (const HousingPiece& p : pieces) body.emplace(p.name, ClearanceBody(p.mesh));
+namespace {
+
+// The poses the clearance is checked at: straight, both kit stops of each angle, the four corners of the two
+// bends, and every 15 degrees of bend a x bend b between the stops (the stops in between too: a piece
+// could pass through another between two stops).
+std::vector<std::pair<std::string, JointAngles>> clearance_poses(const Kit& kit) {
   std::vector<std::pair<std::string, JointAngles>> poses = {{"straight", {}}};
   const double a_lo = kit.joint.min_angle[1], a_hi = kit.joint.max_angle[1];
   const double b_lo = kit.joint.min_angle[2], b_hi = kit.joint.max_angle[2];
@@ -562,18 +574,76 @@ TEST_CASE(
   for (double b : {b_lo, b_hi}) poses.push_back({"bend_b stop", {0, 0, b, 0}});
   for (double a : {a_lo, a_hi})
     for (double b : {b_lo, b_hi}) poses.push_back({"both bends at stops", {0, a, b, 0}});
-  const std::pair<const char*, const char*> moving[] = {{"joint_inlet_cap", "joint_inlet_half"},
-                                                        {"joint_inlet_half", "joint_cross"},
-                                                        {"joint_cross", "joint_outlet_half"},
-                                                        {"joint_inlet_half", "joint_outlet_half"}};
-  for (const auto& [pose, angles] : poses) {
+  const double step = 15 * std::numbers::pi / 180;
+  for (double a = a_lo; a <= a_hi + 1e-9; a += step)
+    for (double b = b_lo; b <= b_hi + 1e-9; b += step) poses.push_back({"between the stops", {0, a, b, 0}});
+  return poses;
+}
+
+// The joint's pairs of pieces that move against each other.
+constexpr std::pair<const char*, const char*> kMovingPairs[] = {{"joint_inlet_cap", "joint_inlet_half"},
+                                                                {"joint_inlet_half", "joint_cross"},
+                                                                {"joint_cross", "joint_outlet_half"},
+                                                                {"joint_inlet_half", "joint_outlet_half"}};
+
+struct WorstClearance {
+  Clearance clearance;
+  std::string where;  // pose and pair
+  int below = 0;      // checks under 0.2 mm
+  int checks = 0;
+};
+
+WorstClearance joint_clearance(const std::vector<HousingPiece>& pieces, const Kit& kit,
+                               const PartDimensions& dims) {
+  std::map<std::string, ClearanceBody> body;
+  for (const HousingPiece& p : pieces) body.emplace(p.name, ClearanceBody(p.mesh));
+  WorstClearance worst;
+  for (const auto& [pose, angles] : clearance_poses(kit)) {
     const std::map<std::string, Eigen::Isometry3d> at = joint_piece_placements(angles, dims);
-    for (const auto& [a, b] : moving) {
-      const double c = signed_clearance(body.at(a), at.at(a), body.at(b), at.at(b));
-      INFO(pose << " (" << angles.twist1 * 180 / std::numbers::pi << ", "
-                << angles.bend_a * 180 / std::numbers::pi << ", " << angles.bend_b * 180 / std::numbers::pi
-                << " degrees): " << a << " / " << b << ": " << c << " mm");
-      CHECK(c >= 0.2);
+    for (const auto& [a, b] : kMovingPairs) {
+      const Clearance c = signed_clearance_at(body.at(a), at.at(a), body.at(b), at.at(b));
+      ++worst.checks;
+      if (c.mm < 0.2) ++worst.below;
+      if (c.mm < worst.clearance.mm || worst.where.empty()) {
+        std::ostringstream text;
+        text << pose << " (" << angles.twist1 * 180 / std::numbers::pi << ", "
+             << angles.bend_a * 180 / std::numbers::pi << ", " << angles.bend_b * 180 / std::numbers::pi
+             << " degrees): " << a << " / " << b << " at (" << c.where.transpose() << ") in the inlet frame";
+        worst.clearance = c;
+        worst.where = text.str();
+      }
     }
   }
+  return worst;
+}
+
+}  // namespace
+
+// The test issue 31 asks for (docs/hardware-diy.md, "How the joint's pieces clear each other").
+TEST_CASE(
+    "part_housings: the joint's pieces that move against each other keep 0.2 mm, straight, at the stops and "
+    "between them; with the 23 mm sensor modules they do not",
+    "[part_housings]") {
+  const Kit kit = diy_kit();
+  const PartDimensions dims;
+  // Invalid first: the same fork sized for the 23 x 23 mm modules (the first layout's sensor plates) enters
+  // the board bay, as that layout did.
+  JointHousingLayout modules;
+  modules.sensor_side = 23.4;
+  modules.cheek_radius = 23.4 / 2 + 1.2;
+  const WorstClearance big = joint_clearance(joint_housings(dims, 1.0, modules), kit, dims);
+  INFO("23 mm modules: worst " << big.clearance.mm << " mm, " << big.where << "; " << big.below << " of "
+                               << big.checks << " checks under 0.2 mm");
+  WARN("23 mm modules: worst " << big.clearance.mm << " mm, " << big.where << "; " << big.below << " of "
+                               << big.checks << " checks under 0.2 mm");
+  CHECK(big.clearance.mm < 0.0);
+  CHECK(big.below > 10);
+
+  const WorstClearance w = joint_clearance(joint_housings(dims, 1.0), kit, dims);
+  INFO("worst " << w.clearance.mm << " mm, " << w.where << "; " << w.below << " of " << w.checks
+                << " checks under 0.2 mm");
+  CHECK(w.checks == 4 * (1 + 6 + 4 + 11 * 11));
+  CHECK(w.below == 0);
+  CHECK(w.clearance.mm >= 0.2);
+  WARN("joint clearance: worst " << w.clearance.mm << " mm, " << w.where);
 }

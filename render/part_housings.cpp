@@ -253,6 +253,27 @@ std::string file_stem(const std::string& name) {
 
 using F = HousingFits;
 
+// The printed end stops of one hinge. A hinge frame is given in each piece's frame (`lug_hinge`,
+// `block_hinge`): its local z the axis the lug's piece turns about, by the bend's angle, against the
+// blocks' piece; the two agree at angle 0. The lug, a box round local +x, goes to `lug`; two blocks, whose
+// faces the lug's faces meet at the angles `stops_deg`, to `blocks`. z0..z1 (local) is the lug's axial
+// extent; the blocks reach `block_z0` to stand on their cheek.
+void add_stops(Solid& lug, const Isometry3d& lug_hinge, Solid& blocks, const Isometry3d& block_hinge,
+               const double stops_deg[2], double z0, double z1, double block_z0,
+               const JointHousingLayout& L) {
+  const double h = L.stop_lug_half_width;
+  lug.adds.push_back(box(Vector3d(L.stop_lug_inner, -h, z0), Vector3d(L.stop_ring_outer, h, z1), lug_hinge));
+  const double lo = std::min(z0, block_z0), hi = std::max(z1, block_z0);
+  for (int k = 0; k < 2; ++k) {
+    const double t = stops_deg[k] * std::numbers::pi / 180;
+    const Isometry3d at = block_hinge * Eigen::AngleAxisd(t, Vector3d::UnitZ());
+    // At the stop the lug's face y = +-h (turned by t) is the block's face.
+    const double y0 = k == 1 ? h : -h - L.stop_block_width, y1 = k == 1 ? h + L.stop_block_width : -h;
+    blocks.adds.push_back(
+        box(Vector3d(L.stop_ring_inner, y0, lo - 0.3), Vector3d(L.cheek_radius, y1, hi + 0.3), at));
+  }
+}
+
 }  // namespace
 
 std::vector<HousingPiece> joint_housings(const PartDimensions& dims, double cell,
@@ -303,30 +324,28 @@ std::vector<HousingPiece> joint_housings(const PartDimensions& dims, double cell
   in.bore("pin bend_a", pivot * frame_of(Vector3d(0, 0, -p_out), X, Y, Z), L.pin_bore, L.pin_cheek, true);
   in.box_pocket("sensor bend_a", pivot * frame_of(Vector3d(0, 0, a_in + F::kSensorDepth), X, -Y, -Z),
                 L.sensor_side, L.sensor_side, F::kSensorDepth);
-  out.push_back(piece("joint_inlet_half", in, cell));
 
   // Cross: hinge A arm along z (to +-cross_arm_z), hinge B arm along y (to +-cross_arm_y); magnets in the +z
   // and +y ends.
   Solid cross;
   cross.adds.push_back(sphere(Vector3d::Zero(), L.cross_arm_radius));
   cross.adds.push_back(cylinder(-L.cross_arm_z, L.cross_arm_z, L.cross_arm_radius, along_z));
-  cross.adds.push_back(cylinder(-L.cross_arm_y, L.cross_arm_y, L.cross_arm_radius, along_y));
+  cross.adds.push_back(cylinder(-L.cross_arm_y_pin, L.cross_arm_y, L.cross_arm_radius, along_y));
   cross.round_pocket("magnet bend_a", frame_of(Vector3d(0, 0, L.cross_arm_z - F::kMagnetDepth), X, Y, Z),
                      F::kMagnetDiameter, F::kMagnetDepth);
   cross.round_pocket("magnet bend_b", frame_of(Vector3d(0, L.cross_arm_y - F::kMagnetDepth, 0), Z, X, Y),
                      F::kMagnetDiameter, F::kMagnetDepth);
   cross.bore("insert bend_a", frame_of(Vector3d(0, 0, -L.cross_arm_z), X, Y, Z), L.insert_hole,
              L.insert_depth, false);
-  cross.bore("insert bend_b", frame_of(Vector3d(0, -L.cross_arm_y, 0), Z, X, Y), L.insert_hole,
+  cross.bore("insert bend_b", frame_of(Vector3d(0, -L.cross_arm_y_pin, 0), Z, X, Y), L.insert_hole,
              L.insert_depth, false);
-  out.push_back(piece("joint_cross", cross, cell));
 
   // Outlet half, pivot frame: hinge B cheeks (discs round the y axis), +y the sensor plate, -y the pin's
   // cheek; from each a neck runs forward, outside the inlet half's cheek discs (|y| > cheek_radius), to the
   // bridge, which lies beyond every point of the inlet half's fork at any bend; then the tube and the plug.
   Solid o;
   const double b_in = L.cross_arm_y + L.sensor_gap, b_out = b_in + F::kSensorDepth + L.sensor_back_wall;
-  const double q_in = L.cross_arm_y + L.washer_gap, q_out = q_in + L.pin_cheek;
+  const double q_in = L.cross_arm_y_pin + L.washer_gap, q_out = q_in + L.pin_cheek;
   const double neck0 = std::max(L.cheek_radius + L.neck_clear, b_in), neck1 = b_out;  // the necks, |y|
   o.adds.push_back(cylinder(b_in, b_out, L.cheek_radius, along_y));
   o.adds.push_back(cylinder(-q_out, -q_in, L.cheek_radius, along_y));
@@ -340,6 +359,20 @@ std::vector<HousingPiece> joint_housings(const PartDimensions& dims, double cell
                        Vector3d(L.bridge_x + L.bridge_thickness, neck1, L.bridge_half_height)));
   o.adds.push_back(cylinder(L.bridge_x + L.bridge_thickness - 0.5, O - 4.6, 6.5));
   o.adds.push_back(cylinder(O - 4.6, O, 6.0));
+
+  // End stops on the pin side of each hinge. Hinge A: the cross turns by bend_a about +z against the inlet
+  // half; its lug on the -z arm, the blocks on the -z cheek's face. Hinge B: the cross turns by -bend_b
+  // about +y (by bend_b about -y) against the outlet half; lug on the -y arm, blocks on the -y cheek.
+  if (L.stops) {
+    const double pin_a = L.cross_arm_z + L.washer_gap, pin_b = L.cross_arm_y_pin + L.washer_gap;
+    add_stops(cross, Isometry3d::Identity(), in, pivot, L.bend_a_stops_deg, -L.cross_arm_z,
+              -L.cross_arm_z + 1.5, -pin_a, L);
+    const Isometry3d hinge_b = frame_of(Vector3d::Zero(), X, Z, -Y);
+    add_stops(cross, hinge_b, o, hinge_b, L.bend_b_stops_deg, L.cross_arm_y_pin - 1.5, L.cross_arm_y_pin,
+              pin_b, L);
+  }
+  out.push_back(piece("joint_inlet_half", in, cell));
+  out.push_back(piece("joint_cross", cross, cell));
   out.push_back(piece("joint_outlet_half", o, cell));
   return out;
 }

@@ -619,16 +619,19 @@ WorstClearance joint_clearance(const std::vector<HousingPiece>& pieces, const Ki
 
 }  // namespace
 
-// The test issue 31 asks for (docs/hardware-diy.md, "How the joint's pieces clear each other").
+// The test issue 31 asks for (docs/hardware-diy.md, "How the joint's pieces clear each other"), on the
+// bodies without their printed stops (which touch at the stops by design: the next case).
 TEST_CASE(
     "part_housings: the joint's pieces that move against each other keep 0.2 mm, straight, at the stops and "
     "between them; with the 23 mm sensor modules they do not",
     "[part_housings]") {
   const Kit kit = diy_kit();
   const PartDimensions dims;
+  JointHousingLayout no_stops;
+  no_stops.stops = false;
   // Invalid first: the same fork sized for the 23 x 23 mm modules (the first layout's sensor plates) enters
   // the board bay, as that layout did.
-  JointHousingLayout modules;
+  JointHousingLayout modules = no_stops;
   modules.sensor_side = 23.4;
   modules.cheek_radius = 23.4 / 2 + 1.2;
   const WorstClearance big = joint_clearance(joint_housings(dims, 1.0, modules), kit, dims);
@@ -639,11 +642,71 @@ TEST_CASE(
   CHECK(big.clearance.mm < 0.0);
   CHECK(big.below > 10);
 
-  const WorstClearance w = joint_clearance(joint_housings(dims, 1.0), kit, dims);
+  const WorstClearance w = joint_clearance(joint_housings(dims, 1.0, no_stops), kit, dims);
   INFO("worst " << w.clearance.mm << " mm, " << w.where << "; " << w.below << " of " << w.checks
                 << " checks under 0.2 mm");
   CHECK(w.checks == 4 * (1 + 6 + 4 + 11 * 11));
   CHECK(w.below == 0);
   CHECK(w.clearance.mm >= 0.2);
   WARN("joint clearance: worst " << w.clearance.mm << " mm, " << w.where);
+}
+
+TEST_CASE(
+    "part_housings: the printed stops meet face to face at the kit's limits of both bends, and nothing else "
+    "comes within 0.2 mm",
+    "[part_housings]") {
+  const Kit kit = diy_kit();
+  const PartDimensions dims;
+  const std::vector<HousingPiece> pieces = joint_housings(dims, 1.0);  // with stops
+  std::map<std::string, ClearanceBody> body;
+  for (const HousingPiece& p : pieces) body.emplace(p.name, ClearanceBody(p.mesh));
+  const double deg = std::numbers::pi / 180;
+  struct Hinge {
+    const char* angle;
+    int index;  // in JointAngles / the kit's limits
+    const char* a;
+    const char* b;
+    Eigen::Vector3d axis;  // in the pivot frame
+  };
+  const Hinge hinges[2] = {{"bend_a", 1, "joint_inlet_half", "joint_cross", Eigen::Vector3d::UnitZ()},
+                           {"bend_b", 2, "joint_cross", "joint_outlet_half", Eigen::Vector3d::UnitY()}};
+  auto clearance = [&](const Hinge& h, double angle) {
+    JointAngles a;
+    (h.index == 1 ? a.bend_a : a.bend_b) = angle;
+    const std::map<std::string, Eigen::Isometry3d> at = joint_piece_placements(a, dims);
+    return signed_clearance_at(body.at(h.a), at.at(h.a), body.at(h.b), at.at(h.b));
+  };
+  for (const Hinge& h : hinges) {
+    for (int side = 0; side < 2; ++side) {
+      const double stop = side == 0 ? kit.joint.min_angle[h.index] : kit.joint.max_angle[h.index];
+      const double inward = side == 0 ? 1.0 : -1.0;
+      const Clearance at_stop = clearance(h, stop), before = clearance(h, stop + 3 * inward * deg),
+                      beyond = clearance(h, stop - 2 * inward * deg);
+      // Where they touch, in the pivot frame: the stops' radius round the hinge (4.6 to 6.3 mm).
+      const Eigen::Vector3d p = at_stop.where - Eigen::Vector3d(dims.joint_inlet_to_pivot, 0, 0);
+      const double radius =
+          (p - p.dot(h.axis) * h.axis).norm();  // a = 0 or b = 0: the cross frame is the pivot's
+      INFO(h.angle << " stop " << stop / deg << " degrees: " << at_stop.mm << " mm at radius " << radius
+                   << " (pivot frame " << p.transpose() << "); 3 degrees before " << before.mm
+                   << " mm, 2 beyond " << beyond.mm << " mm");
+      WARN(h.angle << " stop " << stop / deg << ": " << at_stop.mm << " mm at radius " << radius
+                   << ", 3 degrees before " << before.mm << ", 2 beyond " << beyond.mm);
+      CHECK(std::abs(at_stop.mm) < 0.05);  // face to face
+      CHECK(radius > 4.5);
+      CHECK(radius < 6.5);
+      CHECK(before.mm >= 0.2);
+      CHECK(beyond.mm < -0.05);  // the lug would be in the block
+    }
+  }
+  // Everything else keeps its 0.2 mm: all pairs at every pose of the clearance case, the bends' stops taken
+  // 3 degrees in.
+  Kit inside = kit;
+  for (int i : {1, 2}) {
+    inside.joint.min_angle[i] += 3 * deg;
+    inside.joint.max_angle[i] -= 3 * deg;
+  }
+  const WorstClearance w = joint_clearance(pieces, inside, dims);
+  INFO("worst " << w.clearance.mm << " mm, " << w.where);
+  WARN("with stops, 3 degrees inside them: worst " << w.clearance.mm << " mm, " << w.where);
+  CHECK(w.below == 0);
 }

@@ -112,8 +112,8 @@ bool closed_surface(const PartMesh& m) {
 double volume(const PartMesh& m) {
   double v = 0;
   for (size_t t = 0; t < m.indices.size(); t += 3)
-    v += m.positions[m.indices[t]].cast<double>().dot(
-             m.positions[m.indices[t + 1]].cast<double>().cross(m.positions[m.indices[t + 2]].cast<double>())) /
+    v += m.positions[m.indices[t]].cast<double>().dot(m.positions[m.indices[t + 1]].cast<double>().cross(
+             m.positions[m.indices[t + 2]].cast<double>())) /
          6.0;
   return v;
 }
@@ -135,8 +135,8 @@ TEST_CASE("planar_simplified: planes and closure are kept, triangles go", "[draw
     // of a mm) on a round face.
     const float moved = std::max((s.bounds().min() - p.mesh.bounds().min()).cwiseAbs().maxCoeff(),
                                  (s.bounds().max() - p.mesh.bounds().max()).cwiseAbs().maxCoeff());
-    WARN(p.name << ": " << p.mesh.triangle_count() << " -> " << s.triangle_count() << " triangles, bounds moved "
-                << moved << " mm");
+    WARN(p.name << ": " << p.mesh.triangle_count() << " -> " << s.triangle_count()
+                << " triangles, bounds moved " << moved << " mm");
     CHECK(moved < 0.05f);
     CHECK(s.triangle_count() < p.mesh.triangle_count());
     before += p.mesh.triangle_count();
@@ -168,8 +168,8 @@ TEST_CASE("drawn_joint_pieces: a printed kit draws the printed pieces, coarse", 
   const std::vector<HousingPiece> printed = joint_housings(dims);  // the STL bodies, 0.5 mm
   REQUIRE(pieces.size() == 4);
   REQUIRE(printed.size() == 4);
-  const JointPieceFrame frames[4] = {JointPieceFrame::kInlet, JointPieceFrame::kInletHalf, JointPieceFrame::kCross,
-                                     JointPieceFrame::kOutletHalf};
+  const JointPieceFrame frames[4] = {JointPieceFrame::kInlet, JointPieceFrame::kInletHalf,
+                                     JointPieceFrame::kCross, JointPieceFrame::kOutletHalf};
   int triangles = 0;
   for (int k = 0; k < 4; ++k) {
     INFO(printed[k].name);
@@ -180,7 +180,8 @@ TEST_CASE("drawn_joint_pieces: a printed kit draws the printed pieces, coarse", 
     CHECK((drawn.max() - stl.max()).cwiseAbs().maxCoeff() < 0.5f);
     CHECK(pieces[k].mesh.triangle_count() * 8 < printed[k].mesh.triangle_count());
     triangles += pieces[k].mesh.triangle_count();
-    for (int v = 0; v < pieces[k].mesh.vertex_count(); ++v) CHECK(pieces[k].mesh.normals[v].norm() == Approx(1.0f));
+    for (int v = 0; v < pieces[k].mesh.vertex_count(); ++v)
+      CHECK(pieces[k].mesh.normals[v].norm() == Approx(1.0f));
   }
   const JointMeshes paper = joint_meshes(dims);
   WARN("drawn DIY joint: " << triangles << " triangles; the paper's: "
@@ -204,7 +205,8 @@ TEST_CASE("drawn_joint_pieces: the printed pieces move as the DIY joint does", "
   const Plan plan = one_joint(kit);
   const std::vector<JointPiece> pieces = drawn_joint_pieces(kit);
   const Eigen::Vector3f tip_local(static_cast<float>(PartDimensions{}.joint_pivot_to_outlet), 0, 0);
-  for (const JointAngles& a : {JointAngles{}, JointAngles{0.9, 0.3, -0.5, 0.0}, JointAngles{-2.5, -1.1, 1.2, 0.0}}) {
+  for (const JointAngles& a :
+       {JointAngles{}, JointAngles{0.9, 0.3, -0.5, 0.0}, JointAngles{-2.5, -1.1, 1.2, 0.0}}) {
     auto layout = device_layout(plan, {joint_rotation(a)});
     REQUIRE(layout.ok());
     const PartPlacement& p = layout->parts[0];
@@ -217,7 +219,8 @@ TEST_CASE("drawn_joint_pieces: the printed pieces move as the DIY joint does", "
   }
 }
 
-TEST_CASE("device renderer: a printed kit's joints are the printed pieces on screen", "[drawn_joint_pieces][gl]") {
+TEST_CASE("device renderer: a printed kit's joints are the printed pieces on screen",
+          "[drawn_joint_pieces][gl]") {
   auto context = OffscreenContext::create();
   if (!context) {
     TANGIBLE_SKIP("no EGL context: " << context.error());
@@ -268,4 +271,48 @@ TEST_CASE("device renderer: a printed kit's joints are the printed pieces on scr
   CHECK(write_png((dir / "paper.png").string(), *paper).ok());
   CHECK(write_png((dir / "diy.png").string(), *diy).ok());
   CHECK(write_png((dir / "diy-twisted.png").string(), *twisted).ok());
+}
+
+// The picture of docs/hardware-diy.md ("How the joint's pieces clear each other"): one DIY joint, as the
+// program draws it (the printed pieces on the 2 mm grid), straight and with both bends 60 degrees in. Also a
+// check that the bent joint is drawn bent: the two pictures differ.
+TEST_CASE("device renderer: the assembled DIY joint, straight and bent, for the doc",
+          "[drawn_joint_pieces][gl]") {
+  auto context = OffscreenContext::create();
+  if (!context) {
+    TANGIBLE_SKIP("no EGL context: " << context.error());
+  }
+  const Kit kit = printed_kit();
+  const Plan plan = one_joint(kit);
+  auto picture = [&](const JointAngles& a, float yaw, float pitch) -> Result<Image> {
+    auto layout = device_layout(plan, {joint_rotation(a)});
+    if (!layout) return Error{layout.error()};
+    auto renderer = DeviceRenderer::create(plan);
+    if (!renderer) return Error{renderer.error()};
+    SceneRenderer scene;
+    auto pass = std::make_shared<DevicePass>(std::shared_ptr<DeviceRenderer>(std::move(*renderer)));
+    scene.add_pass(pass);
+    pass->view.layout = &*layout;
+    pass->view.labels = false;
+    OrbitCamera cam;
+    cam.yaw = yaw;
+    cam.pitch = pitch;
+    cam.frame(glm::vec3(16.0f, -18.0f, -18.0f), glm::vec3(66.0f, 18.0f, 18.0f), 4.0f / 3.0f);
+    return render_instruction_image(scene, cam, 800, 600, {});
+  };
+  const double d = std::numbers::pi / 180;
+  auto straight = picture({}, 0.9f, 0.35f);
+  auto bent = picture(JointAngles{0.0, 60 * d, 60 * d, 0.0}, 0.9f, 0.35f);
+  auto below = picture(JointAngles{0.0, -60 * d, -45 * d, 0.0}, -0.6f, -0.5f);
+  REQUIRE(straight.ok());
+  REQUIRE(bent.ok());
+  REQUIRE(below.ok());
+  CHECK(image_stats(*straight).non_background > 0.05);
+  int changed = 0;
+  for (size_t i = 0; i < straight->rgba.size(); i += 4) changed += straight->rgba[i] != bent->rgba[i];
+  CHECK(changed > 0.01 * straight->rgba.size() / 4);
+  const auto dir = test::scratch_dir("diy_joint_pictures");
+  CHECK(write_png((dir / "diy-joint-straight.png").string(), *straight).ok());
+  CHECK(write_png((dir / "diy-joint-bent.png").string(), *bent).ok());
+  CHECK(write_png((dir / "diy-joint-below.png").string(), *below).ok());
 }

@@ -311,7 +311,7 @@ std::vector<HousingPiece> joint_housings(const PartDimensions& dims, double cell
   // bay. +z: the sensor plate (inner face 2.0 mm past the cross's arm end); -z: the pin's cheek (0.5 mm
   // past it: the friction washer's gap).
   const double a_in = L.cross_arm_z + L.sensor_gap, a_out = a_in + F::kSensorDepth + L.sensor_back_wall;
-  const double p_in = L.cross_arm_z + L.washer_gap, p_out = p_in + L.pin_cheek;
+  const double p_in = L.cross_arm_z_pin + L.washer_gap, p_out = p_in + L.pin_cheek;
   const double arm_x0 = bay_x1 - P - 0.3;
   for (const auto& [z0, z1] : {std::pair{a_in, a_out}, std::pair{-p_out, -p_in}}) {
     in.adds.push_back(cylinder(z0, z1, L.cheek_radius, pivot * along_z));
@@ -325,17 +325,17 @@ std::vector<HousingPiece> joint_housings(const PartDimensions& dims, double cell
   in.box_pocket("sensor bend_a", pivot * frame_of(Vector3d(0, 0, a_in + F::kSensorDepth), X, -Y, -Z),
                 L.sensor_side, L.sensor_side, F::kSensorDepth);
 
-  // Cross: hinge A arm along z (to +-cross_arm_z), hinge B arm along y (to +-cross_arm_y); magnets in the +z
-  // and +y ends.
+  // Cross: hinge A arm along z (to +cross_arm_z, -cross_arm_z_pin), hinge B arm along y (to +-cross_arm_y);
+  // magnets in the +z and +y ends.
   Solid cross;
   cross.adds.push_back(sphere(Vector3d::Zero(), L.cross_arm_radius));
-  cross.adds.push_back(cylinder(-L.cross_arm_z, L.cross_arm_z, L.cross_arm_radius, along_z));
+  cross.adds.push_back(cylinder(-L.cross_arm_z_pin, L.cross_arm_z, L.cross_arm_radius, along_z));
   cross.adds.push_back(cylinder(-L.cross_arm_y_pin, L.cross_arm_y, L.cross_arm_radius, along_y));
   cross.round_pocket("magnet bend_a", frame_of(Vector3d(0, 0, L.cross_arm_z - F::kMagnetDepth), X, Y, Z),
                      F::kMagnetDiameter, F::kMagnetDepth);
   cross.round_pocket("magnet bend_b", frame_of(Vector3d(0, L.cross_arm_y - F::kMagnetDepth, 0), Z, X, Y),
                      F::kMagnetDiameter, F::kMagnetDepth);
-  cross.bore("insert bend_a", frame_of(Vector3d(0, 0, -L.cross_arm_z), X, Y, Z), L.insert_hole,
+  cross.bore("insert bend_a", frame_of(Vector3d(0, 0, -L.cross_arm_z_pin), X, Y, Z), L.insert_hole,
              L.insert_depth, false);
   cross.bore("insert bend_b", frame_of(Vector3d(0, -L.cross_arm_y_pin, 0), Z, X, Y), L.insert_hole,
              L.insert_depth, false);
@@ -364,9 +364,9 @@ std::vector<HousingPiece> joint_housings(const PartDimensions& dims, double cell
   // half; its lug on the -z arm, the blocks on the -z cheek's face. Hinge B: the cross turns by -bend_b
   // about +y (by bend_b about -y) against the outlet half; lug on the -y arm, blocks on the -y cheek.
   if (L.stops) {
-    const double pin_a = L.cross_arm_z + L.washer_gap, pin_b = L.cross_arm_y_pin + L.washer_gap;
-    add_stops(cross, Isometry3d::Identity(), in, pivot, L.bend_a_stops_deg, -L.cross_arm_z,
-              -L.cross_arm_z + 1.5, -pin_a, L);
+    const double pin_a = L.cross_arm_z_pin + L.washer_gap, pin_b = L.cross_arm_y_pin + L.washer_gap;
+    add_stops(cross, Isometry3d::Identity(), in, pivot, L.bend_a_stops_deg, -L.cross_arm_z_pin,
+              -L.cross_arm_z_pin + 1.5, -pin_a, L);
     const Isometry3d hinge_b = frame_of(Vector3d::Zero(), X, Z, -Y);
     add_stops(cross, hinge_b, o, hinge_b, L.bend_b_stops_deg, L.cross_arm_y_pin - 1.5, L.cross_arm_y_pin,
               pin_b, L);

@@ -61,6 +61,9 @@ struct JointHousingLayout {
   double sensor_side = HousingFits::kSensorSide;  // the three sensor pockets, square
   double cross_arm_radius = 4.3;                  // both arms of the cross
   double cross_arm_z = 8.5, cross_arm_y = 5.0;    // arm ends (hinge A, hinge B), from the pivot
+  // The pin arms (-z, -y) are longer: room for the insert 1 mm or more from the other hinge's magnet, and
+  // for the stop lug.
+  double cross_arm_z_pin = 10.5;
   double cross_arm_y_pin = 6.5;  // the -y (pin) arm's end: longer, for the insert and the stop lug
   double sensor_gap = 2.0;       // arm end to the sensor cheek's face (the chip stands 1.1 into it)
   double washer_gap = 0.5;       // arm end to the pin cheek's face: the friction washer

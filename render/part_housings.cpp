@@ -310,18 +310,26 @@ std::vector<HousingPiece> joint_housings(const PartDimensions& dims, double cell
   // Hinge A cheeks, pivot frame: a disc of L.cheek_radius round the z axis on a narrow arm back into the
   // bay. +z: the sensor plate (inner face 2.0 mm past the cross's arm end); -z: the pin's cheek (0.5 mm
   // past it: the friction washer's gap).
-  const double a_in = L.cross_arm_z + L.sensor_gap, a_out = a_in + F::kSensorDepth + L.sensor_back_wall;
+  const double a_in = L.cross_arm_z + L.sensor_gap, a_out = a_in + F::kSensorDepth + L.inlet_sensor_back_wall;
   const double p_in = L.cross_arm_z_pin + L.washer_gap, p_out = p_in + L.pin_cheek;
   const double arm_x0 = bay_x1 - P - 0.3;
   for (const auto& [z0, z1] : {std::pair{a_in, a_out}, std::pair{-p_out, -p_in}}) {
     in.adds.push_back(cylinder(z0, z1, L.cheek_radius, pivot * along_z));
-    // The arm stands inlet_arm_offset further out than its disc: at both bend stops together the outlet's
+    // The -z arm stands inlet_arm_offset further out than its disc (the +z disc is 1.5 mm further out
+    // already): at both bend stops together the outlet's
     // neck passes under it.
-    const double out_z = z0 > 0 ? L.inlet_arm_offset : -L.inlet_arm_offset;
+    const double out_z = z0 > 0 ? 0.0 : -L.inlet_arm_offset;
     in.adds.push_back(box(Vector3d(arm_x0, -L.inlet_arm_half_width, z0 + out_z),
                           Vector3d(-L.cheek_radius / 2, L.inlet_arm_half_width, z1 + out_z), pivot));
   }
   in.bore("pin bend_a", pivot * frame_of(Vector3d(0, 0, -p_out), X, Y, Z), L.pin_bore, L.pin_cheek, true);
+  // Wire channels, from each sensor pocket to the board's pocket, for the sensor's three leads (28 AWG
+  // silicone, 0.9 mm each): twist 1 straight through the wall between them; bend a along the +z arm, under
+  // its top face, from the sensor pocket into the bay.
+  in.bore("wire twist1", frame_of(Vector3d(bay_x0 + 1.0, 2.5, 2.5), Y, Z, X), L.wire_channel,
+          board_x0 - bay_x0, false);
+  in.bore("wire bend_a", pivot * frame_of(Vector3d(-4.0, 0, a_in + 2.2), Z, Y, -X), L.wire_channel,
+          -4.0 - (board_x0 + F::kBoardThickness - 1.0 - P), false);
   in.box_pocket("sensor bend_a", pivot * frame_of(Vector3d(0, 0, a_in + F::kSensorDepth), X, -Y, -Z),
                 L.sensor_side, L.sensor_side, F::kSensorDepth);
 

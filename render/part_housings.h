@@ -68,12 +68,15 @@ struct JointHousingLayout {
   double sensor_gap = 2.0;       // arm end to the sensor cheek's face (the chip stands 1.1 into it)
   double washer_gap = 0.5;       // arm end to the pin cheek's face: the friction washer
   double sensor_back_wall = 1.0, pin_cheek = 3.0;  // cheek thicknesses past their pockets
+  // The inlet's +z sensor cheek: room for the wire channel over the pocket (0.9 mm of wall above it).
+  double inlet_sensor_back_wall = 2.0;
   double cheek_radius = 5.7;  // every cheek is a disc round its hinge: sensor_side / 2 + a 1 mm rim
   // The hinge pins (on the -z and -y cheeks; the sensors face the +z and +y arm ends): an M3 brass screw
   // through a bore in the cheek (the bushing: PLA turning on the brass shank) into an M3 brass heat-set
   // insert in the cross's arm, the brass washer in washer_gap and the spring washer under the head.
   double pin_bore = 3.4;                         // diameter, through the pin cheek
   double insert_hole = 4.0, insert_depth = 6.0;  // in the arm end (ruthex RX-M3x5.7: hole 4.0, 5.7 long)
+  double wire_channel = 1.8;  // diameter of the sensor leads' channels in the inlet half (three 0.9 mm leads)
   // Printed end stops, on the pin side of each hinge: a lug on the cross's arm (radially from
   // stop_lug_inner to stop_ring_outer, stop_lug_half_width either side of the arm's +x) meets a block on the
   // cheek (radially from stop_ring_inner to cheek_radius) face to face at the kit's limit of that bend
@@ -83,7 +86,7 @@ struct JointHousingLayout {
   double stop_lug_inner = 3.5, stop_ring_inner = 4.6, stop_ring_outer = 5.3;
   double stop_lug_half_width = 1.0, stop_block_width = 1.5;
   double inlet_arm_half_width = 2.0;  // the inlet fork's arms, from the cheek discs to the bay
-  double inlet_arm_offset = 1.0;      // the arms' faces, |z|, past their discs' faces
+  double inlet_arm_offset = 1.0;      // the -z arm's faces past its disc's faces (the +z arm: flush)
   double neck_clear = 0.4;            // outlet necks, |y|, past the inlet cheek discs
   double neck_half_height = 2.0;      // outlet necks, |z|
   double bridge_x = 17.5, bridge_thickness = 3.0, bridge_half_height = 4.0;  // outlet bridge

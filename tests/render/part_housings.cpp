@@ -429,7 +429,8 @@ TEST_CASE(
   std::map<std::string, std::pair<const HousingPiece*, HousingBore>> bores;
   std::map<std::string, std::pair<const HousingPiece*, HousingPocket>> magnets;
   for (const HousingPiece& p : pieces) {
-    for (const HousingBore& b : p.bores) bores[b.name] = {&p, b};
+    for (const HousingBore& b : p.bores)
+      if (b.name.rfind("wire", 0) != 0) bores[b.name] = {&p, b};
     for (const HousingPocket& k : p.pockets)
       if (k.name.rfind("magnet", 0) == 0) magnets[k.name] = {&p, k};
   }
@@ -798,4 +799,57 @@ TEST_CASE(
   INFO("worst " << w.clearance.mm << " mm, " << w.where);
   WARN("with stops, 3 degrees inside them: worst " << w.clearance.mm << " mm, " << w.where);
   CHECK(w.below == 0);
+}
+
+TEST_CASE(
+    "part_housings: each wire channel of the inlet half runs from its sensor's pocket into the board's, "
+    "walled all the way",
+    "[part_housings]") {
+  const std::vector<HousingPiece> pieces = joint_housings({}, 0.5);
+  const HousingPiece& in = pieces.at(1);
+  REQUIRE(in.name == "joint_inlet_half");
+  std::map<std::string, HousingPocket> pocket;
+  for (const HousingPocket& k : in.pockets) pocket[k.name] = k;
+  // Inside a box pocket (its frame: floor centre, +z out), grown by `margin` mm.
+  auto in_pocket = [](const HousingPocket& k, const Eigen::Vector3d& p, double margin = 0.0) {
+    const Eigen::Vector3d q = k.frame.inverse() * p;
+    return std::abs(q.x()) < k.size.x() / 2 + margin && std::abs(q.y()) < k.size.y() / 2 + margin &&
+           q.z() > -margin && q.z() < k.size.z() + margin;
+  };
+  const ClearanceBody solid(in.mesh);
+  int channels = 0;
+  for (const HousingBore& b : in.bores) {
+    if (b.name.rfind("wire ", 0) != 0) continue;
+    ++channels;
+    const std::string angle = b.name.substr(5);
+    INFO(b.name);
+    REQUIRE(pocket.count("sensor " + angle) == 1);
+    CHECK(b.diameter >= 3 * 0.6);  // three 28 AWG silicone leads (about 0.9 mm each) side by side... at least
+    const Eigen::Vector3d start = b.frame.translation(), end = b.frame * Eigen::Vector3d(0, 0, b.length);
+    // The channel opens into the sensor's pocket: its axis, or its side nearest the pocket's floor.
+    const HousingPocket& sensor = pocket.at("sensor " + angle);
+    CHECK((in_pocket(sensor, start) ||
+           in_pocket(sensor, start + b.diameter / 2 * sensor.frame.linear().col(2))));
+    CHECK(in_pocket(pocket.at("board"), end));
+    // Walled: a ring 0.3 mm outside the channel lies in plastic or in one of the two pockets, along its
+    // whole length (no break-out through an outer face). Tried once with the +z cheek's back wall 1.5 mm
+    // instead of 2.0 (0.4 mm of wall over the channel, under a 0.5 mm cell): 33 of 656 points outside.
+    int open = 0, samples = 0;
+    for (int i = 0; i <= 40; ++i)
+      for (int k = 0; k < 16; ++k) {
+        const double t = 2 * std::numbers::pi * k / 16, r = b.diameter / 2 + 0.3;
+        const Eigen::Vector3d p =
+            b.frame * Eigen::Vector3d(r * std::cos(t), r * std::sin(t), b.length * i / 40.0);
+        ++samples;
+        // Within a cell (0.5 mm) of a pocket's face the mesh bevels the channel's mouth: not counted.
+        if (!solid.inside(p) && !in_pocket(pocket.at("sensor " + angle), p, 0.5) &&
+            !in_pocket(pocket.at("board"), p, 0.5)) {
+          ++open;
+          UNSCOPED_INFO("outside: " << p.transpose());
+        }
+      }
+    INFO(open << " of " << samples << " points round the channel are outside the piece");
+    CHECK(open == 0);
+  }
+  CHECK(channels == 2);  // twist 1 and bend a; bend b's leads cross both hinges (docs/hardware-diy.md)
 }

@@ -713,7 +713,7 @@ WorstClearance joint_clearance(const std::vector<HousingPiece>& pieces, const Ki
 // bodies without their printed stops (which touch at the stops by design: the next case).
 TEST_CASE(
     "part_housings: the joint's pieces that move against each other keep 0.2 mm, straight, at the stops and "
-    "between them; with the 23 mm sensor modules they do not",
+    "between them, and with the 23 mm sensor modules they do not",
     "[part_housings]") {
   const Kit kit = diy_kit();
   const PartDimensions dims;

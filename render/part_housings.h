@@ -5,10 +5,12 @@
 //   joint_inlet_half  (inlet frame): the board bay (board slid in from +y, standing across the axis), the
 //                      twist sensor in its -x face (facing the cap's magnet), and the fork of bend hinge A
 //                      (pins along z through the pivot at x = joint_inlet_to_pivot), its sensor in the +z
-//                      cheek.
-//   joint_cross       (pivot frame): the Cardan cross; the magnets of hinge A (+z arm) and hinge B (+y arm).
-//   joint_outlet_half (pivot frame): the fork of hinge B (pins along y), its sensor in the +y cheek, and the
-//                      outlet plug ending at x = joint_pivot_to_outlet.
+//                      cheek, the pin bore and stop blocks in the -z cheek, wire channels into the bay.
+//   joint_cross       (pivot frame): the Cardan cross; the magnets of hinge A (+z arm) and hinge B (+y arm),
+//                      the pins' insert holes and the stop lugs in the -z and -y arms.
+//   joint_outlet_half (pivot frame): the fork of hinge B (pins along y), its sensor in the +y cheek, pin bore
+//                      and stop blocks in the -y cheek, and the outlet plug ending at x =
+//                      joint_pivot_to_outlet.
 //   splitter_<name>   (inlet frame): socket at x = 0, hub at x = splitter_inlet_to_centre, one arm per kit
 //                      outlet ending splitter_centre_to_outlet past the hub along the kit's direction, and
 //                      the board bay under the hub on a side that no outlet points to.
@@ -61,12 +63,11 @@ struct JointHousingLayout {
   double sensor_side = HousingFits::kSensorSide;  // the three sensor pockets, square
   double cross_arm_radius = 4.3;                  // both arms of the cross
   double cross_arm_z = 8.5, cross_arm_y = 5.0;    // arm ends (hinge A, hinge B), from the pivot
-  // The pin arms (-z, -y) are longer: room for the insert 1 mm or more from the other hinge's magnet, and
-  // for the stop lug.
-  double cross_arm_z_pin = 10.5;
-  double cross_arm_y_pin = 6.5;  // the -y (pin) arm's end: longer, for the insert and the stop lug
-  double sensor_gap = 2.0;       // arm end to the sensor cheek's face (the chip stands 1.1 into it)
-  double washer_gap = 0.5;       // arm end to the pin cheek's face: the friction washer
+  // The pin arms' ends (-z, -y): longer, for the insert 1 mm or more from the other hinge's magnet, and for
+  // the stop lug.
+  double cross_arm_z_pin = 10.5, cross_arm_y_pin = 6.5;
+  double sensor_gap = 2.0;  // arm end to the sensor cheek's face (the chip stands 1.1 into it)
+  double washer_gap = 0.5;  // arm end to the pin cheek's face: the friction washer
   double sensor_back_wall = 1.0, pin_cheek = 3.0;  // cheek thicknesses past their pockets
   // The inlet's +z sensor cheek: room for the wire channel over the pocket (0.9 mm of wall above it).
   double inlet_sensor_back_wall = 2.0;
@@ -116,7 +117,8 @@ struct HousingPiece {
   std::vector<HousingBore> bores;
 };
 
-// The four pieces of a DIY joint (cap, inlet half, cross, outlet half).
+// The four pieces of a DIY joint (cap, inlet half, cross, outlet half); `layout` sizes the fork, the pins'
+// holes and the stops.
 std::vector<HousingPiece> joint_housings(const PartDimensions& dims = {}, double cell_mm = 0.5,
                                          const JointHousingLayout& layout = {});
 

@@ -10,6 +10,7 @@
 #include <limits>
 #include <map>
 #include <numbers>
+#include <sstream>
 #include <tuple>
 #include <unordered_map>
 
@@ -51,9 +52,9 @@ std::vector<Triangle> read_stl(const std::filesystem::path& path) {
 
 struct Closure {
   int triangles = 0, edges = 0;
-  int bad_edges = 0;       // an undirected edge not used exactly once each way
-  int degenerate = 0;      // repeated vertex or area below 1e-8 mm^2
-  double volume_mm3 = 0;   // signed: > 0 when wound counter-clockwise seen from outside
+  int bad_edges = 0;      // an undirected edge not used exactly once each way
+  int degenerate = 0;     // repeated vertex or area below 1e-8 mm^2
+  double volume_mm3 = 0;  // signed: > 0 when wound counter-clockwise seen from outside
 };
 
 // Welds vertices by exact position (the file's floats) and counts each directed edge.
@@ -146,7 +147,8 @@ std::filesystem::path write(const HousingPiece& p, const std::filesystem::path& 
 
 void check_closed(const std::vector<Triangle>& tris, const std::string& name) {
   const Closure c = closure(tris);
-  INFO(name << ": " << c.triangles << " triangles, " << c.edges << " edges, volume " << c.volume_mm3 << " mm3");
+  INFO(name << ": " << c.triangles << " triangles, " << c.edges << " edges, volume " << c.volume_mm3
+            << " mm3");
   CHECK(c.triangles > 100);
   CHECK(c.bad_edges == 0);
   CHECK(c.degenerate == 0);
@@ -263,7 +265,10 @@ TEST_CASE("part_housings: each splitter's outlet faces lie on the kit's outlet a
     const std::vector<Triangle> tris = read_stl(write(*p, dir));
     // Flat faces whose plane lies splitter_centre_to_outlet from the hub: the outlets' end faces. Their
     // normal is the outlet's axis, recovered from the geometry alone.
-    struct Face { Eigen::Vector3d normal_sum = Eigen::Vector3d::Zero(), centroid_sum = Eigen::Vector3d::Zero(); double area = 0; };
+    struct Face {
+      Eigen::Vector3d normal_sum = Eigen::Vector3d::Zero(), centroid_sum = Eigen::Vector3d::Zero();
+      double area = 0;
+    };
     std::vector<Face> faces;
     for (const Triangle& t : tris) {
       const Eigen::Vector3d a = t[0].cast<double>(), b = t[1].cast<double>(), c = t[2].cast<double>();
@@ -288,7 +293,8 @@ TEST_CASE("part_housings: each splitter's outlet faces lie on the kit's outlet a
     for (const Eigen::Vector3d& d : type.outlet_directions) {
       double best = 180;
       for (const Eigen::Vector3d& axis : axes)
-        best = std::min(best, std::acos(std::clamp(axis.dot(d.normalized()), -1.0, 1.0)) * 180 / std::numbers::pi);
+        best = std::min(best,
+                        std::acos(std::clamp(axis.dot(d.normalized()), -1.0, 1.0)) * 180 / std::numbers::pi);
       INFO("outlet direction " << d.transpose() << ": nearest end-face normal " << best << " degrees");
       CHECK(best < 1.0);
     }
@@ -298,11 +304,14 @@ TEST_CASE("part_housings: each splitter's outlet faces lie on the kit's outlet a
 TEST_CASE("part_housings: pocket sizes in the mesh match the table of docs/hardware-diy.md",
           "[part_housings][release]") {
   // The table "Pockets" of docs/hardware-diy.md: width x height x depth, mm.
-  struct Expected { double a, b, depth; int count; };
+  struct Expected {
+    double a, b, depth;
+    int count;
+  };
   const std::map<std::string, Expected> table = {
-      {"board", {12.4, 38.4, 54.4, 4}},    // one per joint (inlet half) and per splitter (3 types)
-      {"sensor", {23.4, 23.4, 2.0, 3}},    // AS5600 module, one per joint angle
-      {"magnet", {6.2, 6.2, 3.1, 3}},      // diametric magnet 6 x 2.5, face 0.6 mm below the rim
+      {"board", {12.4, 38.4, 54.4, 4}},  // one per joint (inlet half) and per splitter (3 types)
+      {"sensor", {9.4, 9.4, 2.0, 3}},    // AS5600 board (9 x 9 mm), one per joint angle
+      {"magnet", {6.2, 6.2, 3.1, 3}},    // diametric magnet 6 x 2.5, face 0.6 mm below the rim
   };
   const std::filesystem::path dir = test::scratch_dir("part_housings_pockets");
   const std::vector<HousingPiece>& pieces = diy_pieces();
@@ -409,6 +418,96 @@ TEST_CASE(
   CHECK(pairs == 3 * 7);
 }
 
+TEST_CASE(
+    "part_housings: each bend's pin bore and insert hole lie on its hinge axis at every stop, measure their "
+    "diameters in the mesh, and sit at the arm end opposite the magnet",
+    "[part_housings]") {
+  const Kit kit = diy_kit();
+  const PartDimensions dims;
+  const JointHousingLayout L;
+  const std::vector<HousingPiece> pieces = joint_housings(dims, 0.5);
+  std::map<std::string, std::pair<const HousingPiece*, HousingBore>> bores;
+  std::map<std::string, std::pair<const HousingPiece*, HousingPocket>> magnets;
+  for (const HousingPiece& p : pieces) {
+    for (const HousingBore& b : p.bores)
+      if (b.name.rfind("wire", 0) != 0) bores[b.name] = {&p, b};
+    for (const HousingPocket& k : p.pockets)
+      if (k.name.rfind("magnet", 0) == 0) magnets[k.name] = {&p, k};
+  }
+  REQUIRE(bores.size() == 4);
+  const std::filesystem::path dir = test::scratch_dir("part_housings_bores");
+  for (const char* angle : {"bend_a", "bend_b"}) {
+    INFO(angle);
+    const std::string pin_name = std::string("pin ") + angle, insert_name = std::string("insert ") + angle;
+    REQUIRE(bores.count(pin_name) == 1);
+    REQUIRE(bores.count(insert_name) == 1);
+    const auto& [pin_piece, pin] = bores.at(pin_name);
+    const auto& [insert_piece, insert] = bores.at(insert_name);
+    CHECK(pin_piece->name == (std::string(angle) == "bend_a" ? "joint_inlet_half" : "joint_outlet_half"));
+    CHECK(insert_piece->name == "joint_cross");
+    CHECK(pin.diameter == L.pin_bore);
+    CHECK(insert.diameter == L.insert_hole);
+    // Diameters in the written meshes: rays from the axis, half-way down each hole.
+    for (const auto& [piece, bore] : {std::pair{pin_piece, pin}, std::pair{insert_piece, insert}}) {
+      const std::vector<Triangle> tris = read_stl(write(*piece, dir));
+      const Eigen::Vector3d mid = bore.frame * Eigen::Vector3d(0, 0, bore.length / 2);
+      double sum = 0;
+      for (int i = 0; i < 12; ++i) {
+        const double t = 2 * std::numbers::pi * (i + 0.37) / 12;
+        sum += ray_hit(tris, mid, bore.frame.linear() * Eigen::Vector3d(std::cos(t), std::sin(t), 0));
+      }
+      INFO(bore.name << ": measured diameter " << 2 * sum / 12);
+      CHECK(std::abs(2 * sum / 12 - bore.diameter) < 0.1);
+    }
+    // The pin's bore, the washer gap and the insert's hole line up at the straight pose and both stops of
+    // both bends (the pin stays on the hinge axis, which both pieces turn about).
+    for (double a : {0.0, kit.joint.min_angle[1], kit.joint.max_angle[1]})
+      for (double b : {0.0, kit.joint.min_angle[2], kit.joint.max_angle[2]}) {
+        const std::map<std::string, Eigen::Isometry3d> at = joint_piece_placements({0, a, b, 0}, dims);
+        const Eigen::Isometry3d p = at.at(pin_piece->name) * pin.frame,
+                                q = at.at("joint_cross") * insert.frame;
+        const Eigen::Vector3d axis = p.linear().col(2), d = q.translation() - p.translation();
+        CHECK(axis.dot(q.linear().col(2)) > 1 - 1e-9);  // same direction, into the cross
+        CHECK((d - d.dot(axis) * axis).norm() < 1e-6);  // on one line
+        // Along it: cheek (pin_cheek), washer gap, then the insert's hole.
+        CHECK(d.dot(axis) == Approx(L.pin_cheek + L.washer_gap).margin(1e-9));
+      }
+    // No magnet where the pin goes: the magnet of this bend sits in the other end of the same arm, and
+    // every magnet pocket keeps 1 mm or more of plastic from the insert's hole.
+    const auto& [magnet_piece, magnet] = magnets.at(std::string("magnet ") + angle);
+    CHECK(magnet_piece->name == "joint_cross");
+    const Eigen::Vector3d in_axis = insert.frame.linear().col(2);
+    CHECK(magnet.frame.linear().col(2).dot(in_axis) > 0.9999);  // the pocket opens away from the pin
+    for (const auto& [name, m] : magnets) {
+      if (m.first->name != "joint_cross") continue;
+      // Samples of the hole's surface (side and end) against the pocket, a solid cylinder: signed
+      // distance, < 0 inside it.
+      const Eigen::Vector3d o = m.second.frame.translation(), mz_axis = m.second.frame.linear().col(2);
+      auto to_pocket = [&](const Eigen::Vector3d& p) {
+        const Eigen::Vector3d r = p - o;
+        const double axial = r.dot(mz_axis), radial = (r - axial * mz_axis).norm();
+        const double da = std::max(-axial, axial - m.second.size.z()), dr = radial - m.second.size.x() / 2;
+        return std::hypot(std::max(da, 0.0), std::max(dr, 0.0)) + std::min(std::max(da, dr), 0.0);
+      };
+      double nearest = 1e9;
+      const double R = insert.diameter / 2;
+      for (int k = 0; k < 48; ++k) {
+        const double t = 2 * std::numbers::pi * k / 48;
+        for (int i = 0; i <= 60; ++i)  // side
+          nearest =
+              std::min(nearest, to_pocket(insert.frame * Eigen::Vector3d(R * std::cos(t), R * std::sin(t),
+                                                                         insert.length * i / 60.0)));
+        for (int i = 0; i <= 10; ++i)  // end
+          nearest = std::min(
+              nearest, to_pocket(insert.frame * Eigen::Vector3d(R * i / 10 * std::cos(t),
+                                                                R * i / 10 * std::sin(t), insert.length)));
+      }
+      INFO(insert.name << " to " << name << ": " << nearest << " mm of plastic (at least)");
+      CHECK(nearest >= 1.0);
+    }
+  }
+}
+
 namespace {
 
 // Signed clearance between two closed meshes, sampled at the vertices of each against the other: > 0 the
@@ -500,22 +599,32 @@ struct ClearanceBody {
   }
 };
 
-// Signed clearance between bodies a (placed by `at_a`) and b (by `at_b`), both directions.
-double signed_clearance(const ClearanceBody& a, const Eigen::Isometry3d& at_a, const ClearanceBody& b,
-                        const Eigen::Isometry3d& at_b) {
-  double out = kClearanceReach;
+// Signed clearance between bodies a (placed by `at_a`) and b (by `at_b`), both directions, and where (the
+// worst vertex, in the frame both placements map to).
+struct Clearance {
+  double mm = kClearanceReach;
+  Eigen::Vector3d where = Eigen::Vector3d::Zero();
+};
+Clearance signed_clearance_at(const ClearanceBody& a, const Eigen::Isometry3d& at_a, const ClearanceBody& b,
+                              const Eigen::Isometry3d& at_b) {
+  Clearance out;
   auto one_way = [&](const ClearanceBody& from, const Eigen::Isometry3d& from_at, const ClearanceBody& to,
                      const Eigen::Isometry3d& to_at) {
     const Eigen::Isometry3d into = to_at.inverse() * from_at;
     for (const Eigen::Vector3d& v : from.verts) {
       const Eigen::Vector3d p = into * v;
       const double d = to.distance(p);
-      out = std::min(out, to.inside(p) ? -d : d);
+      const double c = to.inside(p) ? -d : d;
+      if (c < out.mm) out = {c, from_at * v};
     }
   };
   one_way(a, at_a, b, at_b);
   one_way(b, at_b, a, at_a);
   return out;
+}
+double signed_clearance(const ClearanceBody& a, const Eigen::Isometry3d& at_a, const ClearanceBody& b,
+                        const Eigen::Isometry3d& at_b) {
+  return signed_clearance_at(a, at_a, b, at_b).mm;
 }
 
 }  // namespace
@@ -540,19 +649,12 @@ TEST_CASE("part_housings: the clearance measure finds a known gap and a known ov
         Approx(0.6).margin(0.05));
 }
 
-// The test issue 31 asks for. It FAILS on today's pieces (docs/hardware-diy.md, "Why the joint's pieces do
-// not clear each other yet": the outlet half enters the inlet half's board bay, 0.9 mm already when
-// straight), so it is tagged [!shouldfail]: Catch2 counts it passed while it fails. When the pieces are
-// redesigned and it passes, Catch2 reports it failed: remove the tag then.
-TEST_CASE(
-    "part_housings: the joint's pieces that move against each other keep 0.2 mm, straight and at the "
-    "stops (fails today)",
-    "[part_housings][!shouldfail]") {
-  const Kit kit = diy_kit();
-  const PartDimensions dims;
-  const std::vector<HousingPiece> pieces = joint_housings(dims, 1.0);
-  std::map<std::string, ClearanceBody> body;
-  for (const HousingPiece& p : pieces) body.emplace(p.name, ClearanceBody(p.mesh));
+namespace {
+
+// The poses the clearance is checked at: straight, both kit stops of each angle, the four corners of the two
+// bends, and every 15 degrees of bend a x bend b between the stops (the stops in between too: a piece
+// could pass through another between two stops).
+std::vector<std::pair<std::string, JointAngles>> clearance_poses(const Kit& kit) {
   std::vector<std::pair<std::string, JointAngles>> poses = {{"straight", {}}};
   const double a_lo = kit.joint.min_angle[1], a_hi = kit.joint.max_angle[1];
   const double b_lo = kit.joint.min_angle[2], b_hi = kit.joint.max_angle[2];
@@ -562,18 +664,192 @@ TEST_CASE(
   for (double b : {b_lo, b_hi}) poses.push_back({"bend_b stop", {0, 0, b, 0}});
   for (double a : {a_lo, a_hi})
     for (double b : {b_lo, b_hi}) poses.push_back({"both bends at stops", {0, a, b, 0}});
-  const std::pair<const char*, const char*> moving[] = {{"joint_inlet_cap", "joint_inlet_half"},
-                                                        {"joint_inlet_half", "joint_cross"},
-                                                        {"joint_cross", "joint_outlet_half"},
-                                                        {"joint_inlet_half", "joint_outlet_half"}};
-  for (const auto& [pose, angles] : poses) {
+  const double step = 15 * std::numbers::pi / 180;
+  for (double a = a_lo; a <= a_hi + 1e-9; a += step)
+    for (double b = b_lo; b <= b_hi + 1e-9; b += step) poses.push_back({"between the stops", {0, a, b, 0}});
+  return poses;
+}
+
+// The joint's pairs of pieces that move against each other.
+constexpr std::pair<const char*, const char*> kMovingPairs[] = {{"joint_inlet_cap", "joint_inlet_half"},
+                                                                {"joint_inlet_half", "joint_cross"},
+                                                                {"joint_cross", "joint_outlet_half"},
+                                                                {"joint_inlet_half", "joint_outlet_half"}};
+
+struct WorstClearance {
+  Clearance clearance;
+  std::string where;  // pose and pair
+  int below = 0;      // checks under 0.2 mm
+  int checks = 0;
+};
+
+WorstClearance joint_clearance(const std::vector<HousingPiece>& pieces, const Kit& kit,
+                               const PartDimensions& dims) {
+  std::map<std::string, ClearanceBody> body;
+  for (const HousingPiece& p : pieces) body.emplace(p.name, ClearanceBody(p.mesh));
+  WorstClearance worst;
+  for (const auto& [pose, angles] : clearance_poses(kit)) {
     const std::map<std::string, Eigen::Isometry3d> at = joint_piece_placements(angles, dims);
-    for (const auto& [a, b] : moving) {
-      const double c = signed_clearance(body.at(a), at.at(a), body.at(b), at.at(b));
-      INFO(pose << " (" << angles.twist1 * 180 / std::numbers::pi << ", "
-                << angles.bend_a * 180 / std::numbers::pi << ", " << angles.bend_b * 180 / std::numbers::pi
-                << " degrees): " << a << " / " << b << ": " << c << " mm");
-      CHECK(c >= 0.2);
+    for (const auto& [a, b] : kMovingPairs) {
+      const Clearance c = signed_clearance_at(body.at(a), at.at(a), body.at(b), at.at(b));
+      ++worst.checks;
+      if (c.mm < 0.2) ++worst.below;
+      if (c.mm < worst.clearance.mm || worst.where.empty()) {
+        std::ostringstream text;
+        text << pose << " (" << angles.twist1 * 180 / std::numbers::pi << ", "
+             << angles.bend_a * 180 / std::numbers::pi << ", " << angles.bend_b * 180 / std::numbers::pi
+             << " degrees): " << a << " / " << b << " at (" << c.where.transpose() << ") in the inlet frame";
+        worst.clearance = c;
+        worst.where = text.str();
+      }
     }
   }
+  return worst;
+}
+
+}  // namespace
+
+// The test issue 31 asks for (docs/hardware-diy.md, "How the joint's pieces clear each other"), on the
+// bodies without their printed stops (which touch at the stops by design: the next case).
+TEST_CASE(
+    "part_housings: the joint's pieces that move against each other keep 0.2 mm, straight, at the stops and "
+    "between them, and with the 23 mm sensor modules they do not",
+    "[part_housings]") {
+  const Kit kit = diy_kit();
+  const PartDimensions dims;
+  JointHousingLayout no_stops;
+  no_stops.stops = false;
+  // Invalid first: the same fork sized for the 23 x 23 mm modules (the first layout's sensor plates) enters
+  // the board bay, as that layout did.
+  JointHousingLayout modules = no_stops;
+  modules.sensor_side = 23.4;
+  modules.cheek_radius = 23.4 / 2 + 1.2;
+  const WorstClearance big = joint_clearance(joint_housings(dims, 1.0, modules), kit, dims);
+  INFO("23 mm modules: worst " << big.clearance.mm << " mm, " << big.where << "; " << big.below << " of "
+                               << big.checks << " checks under 0.2 mm");
+  WARN("23 mm modules: worst " << big.clearance.mm << " mm, " << big.where << "; " << big.below << " of "
+                               << big.checks << " checks under 0.2 mm");
+  CHECK(big.clearance.mm < 0.0);
+  CHECK(big.below > 10);
+
+  const WorstClearance w = joint_clearance(joint_housings(dims, 1.0, no_stops), kit, dims);
+  INFO("worst " << w.clearance.mm << " mm, " << w.where << "; " << w.below << " of " << w.checks
+                << " checks under 0.2 mm");
+  CHECK(w.checks == 4 * (1 + 6 + 4 + 11 * 11));
+  CHECK(w.below == 0);
+  CHECK(w.clearance.mm >= 0.2);
+  WARN("joint clearance: worst " << w.clearance.mm << " mm, " << w.where);
+}
+
+TEST_CASE(
+    "part_housings: the printed stops meet face to face at the kit's limits of both bends, and nothing else "
+    "comes within 0.2 mm",
+    "[part_housings]") {
+  const Kit kit = diy_kit();
+  const PartDimensions dims;
+  const std::vector<HousingPiece> pieces = joint_housings(dims, 1.0);  // with stops
+  std::map<std::string, ClearanceBody> body;
+  for (const HousingPiece& p : pieces) body.emplace(p.name, ClearanceBody(p.mesh));
+  const double deg = std::numbers::pi / 180;
+  struct Hinge {
+    const char* angle;
+    int index;  // in JointAngles / the kit's limits
+    const char* a;
+    const char* b;
+    Eigen::Vector3d axis;  // in the pivot frame
+  };
+  const Hinge hinges[2] = {{"bend_a", 1, "joint_inlet_half", "joint_cross", Eigen::Vector3d::UnitZ()},
+                           {"bend_b", 2, "joint_cross", "joint_outlet_half", Eigen::Vector3d::UnitY()}};
+  auto clearance = [&](const Hinge& h, double angle) {
+    JointAngles a;
+    (h.index == 1 ? a.bend_a : a.bend_b) = angle;
+    const std::map<std::string, Eigen::Isometry3d> at = joint_piece_placements(a, dims);
+    return signed_clearance_at(body.at(h.a), at.at(h.a), body.at(h.b), at.at(h.b));
+  };
+  for (const Hinge& h : hinges) {
+    for (int side = 0; side < 2; ++side) {
+      const double stop = side == 0 ? kit.joint.min_angle[h.index] : kit.joint.max_angle[h.index];
+      const double inward = side == 0 ? 1.0 : -1.0;
+      const Clearance at_stop = clearance(h, stop), before = clearance(h, stop + 3 * inward * deg),
+                      beyond = clearance(h, stop - 2 * inward * deg);
+      // Where they touch, in the pivot frame: the stops' radius round the hinge (4.6 to 6.3 mm).
+      const Eigen::Vector3d p = at_stop.where - Eigen::Vector3d(dims.joint_inlet_to_pivot, 0, 0);
+      const double radius =
+          (p - p.dot(h.axis) * h.axis).norm();  // a = 0 or b = 0: the cross frame is the pivot's
+      INFO(h.angle << " stop " << stop / deg << " degrees: " << at_stop.mm << " mm at radius " << radius
+                   << " (pivot frame " << p.transpose() << "); 3 degrees before " << before.mm
+                   << " mm, 2 beyond " << beyond.mm << " mm");
+      WARN(h.angle << " stop " << stop / deg << ": " << at_stop.mm << " mm at radius " << radius
+                   << ", 3 degrees before " << before.mm << ", 2 beyond " << beyond.mm);
+      CHECK(std::abs(at_stop.mm) < 0.05);  // face to face
+      CHECK(radius > 4.5);
+      CHECK(radius < 6.5);
+      CHECK(before.mm >= 0.2);
+      CHECK(beyond.mm < -0.05);  // the lug would be in the block
+    }
+  }
+  // Everything else keeps its 0.2 mm: all pairs at every pose of the clearance case, the bends' stops taken
+  // 3 degrees in.
+  Kit inside = kit;
+  for (int i : {1, 2}) {
+    inside.joint.min_angle[i] += 3 * deg;
+    inside.joint.max_angle[i] -= 3 * deg;
+  }
+  const WorstClearance w = joint_clearance(pieces, inside, dims);
+  INFO("worst " << w.clearance.mm << " mm, " << w.where);
+  WARN("with stops, 3 degrees inside them: worst " << w.clearance.mm << " mm, " << w.where);
+  CHECK(w.below == 0);
+}
+
+TEST_CASE(
+    "part_housings: each wire channel of the inlet half runs from its sensor's pocket into the board's, "
+    "walled all the way",
+    "[part_housings]") {
+  const std::vector<HousingPiece> pieces = joint_housings({}, 0.5);
+  const HousingPiece& in = pieces.at(1);
+  REQUIRE(in.name == "joint_inlet_half");
+  std::map<std::string, HousingPocket> pocket;
+  for (const HousingPocket& k : in.pockets) pocket[k.name] = k;
+  // Inside a box pocket (its frame: floor centre, +z out), grown by `margin` mm.
+  auto in_pocket = [](const HousingPocket& k, const Eigen::Vector3d& p, double margin = 0.0) {
+    const Eigen::Vector3d q = k.frame.inverse() * p;
+    return std::abs(q.x()) < k.size.x() / 2 + margin && std::abs(q.y()) < k.size.y() / 2 + margin &&
+           q.z() > -margin && q.z() < k.size.z() + margin;
+  };
+  const ClearanceBody solid(in.mesh);
+  int channels = 0;
+  for (const HousingBore& b : in.bores) {
+    if (b.name.rfind("wire ", 0) != 0) continue;
+    ++channels;
+    const std::string angle = b.name.substr(5);
+    INFO(b.name);
+    REQUIRE(pocket.count("sensor " + angle) == 1);
+    CHECK(b.diameter >= 3 * 0.6);  // three 28 AWG silicone leads (about 0.9 mm each) side by side... at least
+    const Eigen::Vector3d start = b.frame.translation(), end = b.frame * Eigen::Vector3d(0, 0, b.length);
+    // The channel opens into the sensor's pocket: its axis, or its side nearest the pocket's floor.
+    const HousingPocket& sensor = pocket.at("sensor " + angle);
+    CHECK((in_pocket(sensor, start) ||
+           in_pocket(sensor, start + b.diameter / 2 * sensor.frame.linear().col(2))));
+    CHECK(in_pocket(pocket.at("board"), end));
+    // Walled: a ring 0.3 mm outside the channel lies in plastic or in one of the two pockets, along its
+    // whole length (no break-out through an outer face). Tried once with the +z cheek's back wall 1.5 mm
+    // instead of 2.0 (0.4 mm of wall over the channel, under a 0.5 mm cell): 33 of 656 points outside.
+    int open = 0, samples = 0;
+    for (int i = 0; i <= 40; ++i)
+      for (int k = 0; k < 16; ++k) {
+        const double t = 2 * std::numbers::pi * k / 16, r = b.diameter / 2 + 0.3;
+        const Eigen::Vector3d p =
+            b.frame * Eigen::Vector3d(r * std::cos(t), r * std::sin(t), b.length * i / 40.0);
+        ++samples;
+        // Within a cell (0.5 mm) of a pocket's face the mesh bevels the channel's mouth: not counted.
+        if (!solid.inside(p) && !in_pocket(pocket.at("sensor " + angle), p, 0.5) &&
+            !in_pocket(pocket.at("board"), p, 0.5)) {
+          ++open;
+          UNSCOPED_INFO("outside: " << p.transpose());
+        }
+      }
+    INFO(open << " of " << samples << " points round the channel are outside the piece");
+    CHECK(open == 0);
+  }
+  CHECK(channels == 2);  // twist 1 and bend a; bend b's leads cross both hinges (docs/hardware-diy.md)
 }

@@ -130,7 +130,7 @@ const RegisterCommand register_parts{
        cmd.footer(
            "One binary STL per part type, in millimetres, in the part's frame (inlet along +x): joint_inlet_cap,\n"
            "joint_inlet_half, joint_cross, joint_outlet_half and splitter_<name> for each splitter type of the kit,\n"
-           "with pockets for the board, the AS5600 modules and their magnets. Print settings and assembly:\n"
+           "with pockets for the board, the sensor boards and their magnets. Print settings and assembly:\n"
            "docs/hardware-diy.md, \"Printing the parts\".");
        cmd.add_option("--kit", opts->kit, "Kit file (docs/kit-format.md); default: the bundled DIY kit (kits/diy.json)");
        cmd.add_option("-o,--out", opts->out, "Folder to write the STL files into (created if missing)");

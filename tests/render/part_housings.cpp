@@ -714,7 +714,7 @@ WorstClearance joint_clearance(const std::vector<HousingPiece>& pieces, const Ki
 TEST_CASE(
     "part_housings: the joint's pieces that move against each other keep 0.2 mm, straight, at the stops and "
     "between them, and with the 23 mm sensor modules they do not",
-    "[part_housings]") {
+    "[part_housings][release]") {
   const Kit kit = diy_kit();
   const PartDimensions dims;
   JointHousingLayout no_stops;
@@ -744,7 +744,7 @@ TEST_CASE(
 TEST_CASE(
     "part_housings: the printed stops meet face to face at the kit's limits of both bends, and nothing else "
     "comes within 0.2 mm",
-    "[part_housings]") {
+    "[part_housings][release]") {
   const Kit kit = diy_kit();
   const PartDimensions dims;
   const std::vector<HousingPiece> pieces = joint_housings(dims, 1.0);  // with stops

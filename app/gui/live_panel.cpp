@@ -10,6 +10,7 @@
 
 #include "app/gui/layout_check.h"
 #include "app/gui/live_calibration.h"
+#include "app/gui/live_link_line.h"
 #include "app/gui/live_takes.h"
 #include "app/gui/live_widgets.h"
 #include "app/gui/ui_script.h"
@@ -44,11 +45,6 @@ constexpr const char* kLostCrcTip =
     "crc: damaged frames that named this part, rejected by their checksum.\n"
     "Good: both stay near 0. A few per minute are harmless; counts that keep rising mean a loose plug or\n"
     "a bad cable.";
-constexpr const char* kLinkTip =
-    "Messages of the bound joint parts that arrived, out of those they sent (a gap in a part's sequence\n"
-    "numbers is a lost message; the same count as the 'lost' column).\n"
-    "Good: above 99%. Short losses (up to 100 ms) are bridged by interpolation between genuine\n"
-    "samples; longer silences are marked as gaps in the take (red on its timeline).";
 constexpr const char* kFillTip =
     "The bones no joint part drives are filled from the sample poses by pose-space\n"
     "interpolation. 'auto' chose this configuration for this character by leave-one-out\n"
@@ -137,7 +133,6 @@ void rebuild_live(LivePanelState& s, Workspace& ws) {
       s.virtual_angles[i] = joint_angles_from_rotation(plan->parts[i].rest_rotation);
 }
 
-
 void draw_connect(LivePanelState& s, Workspace& ws) {
   ImGui::TextUnformatted("Device");
   if (s.source == LiveSource::kNone) {
@@ -164,7 +159,8 @@ void draw_connect(LivePanelState& s, Workspace& ws) {
       if (ImGui::Button("Connect")) {
         const std::string path = s.ports[std::clamp(s.port_index, 0, (int)s.ports.size() - 1)];
         const int baud = serial_link_baud(live_plan(s, ws));  // the plan's kit's link
-        s.reader = std::make_unique<hw::SerialReader>([path, baud] { return hw::open_serial_port(path, baud); });
+        s.reader =
+            std::make_unique<hw::SerialReader>([path, baud] { return hw::open_serial_port(path, baud); });
         s.reader->start();
         s.source = LiveSource::kSerial;
         s.connect_error.clear();
@@ -221,32 +217,6 @@ std::string bound_part_name(const LivePanelState& s, const Workspace& ws, uint32
   for (size_t f = 0; f < free.size(); ++f)
     if (free[f] == id && id != 0) return "free joint " + std::to_string(f + 1) + " (blend shapes)";
   return std::string();
-}
-
-void draw_link_quality(const LivePanelState& s) {
-  if (!s.session || !s.session->bound()) return;
-  const LinkQuality& q = s.session->link_quality();
-  const double received = 100.0 * q.received_fraction();
-  const ImVec4 colour = received >= 99.0   ? ImVec4(0.4f, 1, 0.4f, 1)
-                        : received >= 95.0 ? ImVec4(1, 0.8f, 0.3f, 1)
-                                           : ImVec4(1, 0.4f, 0.3f, 1);
-  ImGui::PushStyleColor(ImGuiCol_Text, colour);
-  // The decoder's figures (device gaps, not the window's own frame stalls): messages that arrived, samples
-  // recovered from the next message, samples lost for good, and the longest interval between two samples of
-  // one part.
-  ImGui::TextWrapped("Link: %.1f%% of messages received; %llu samples recovered, %llu lost; longest device gap "
-                     "%.0f ms",
-                     received, static_cast<unsigned long long>(q.samples_recovered),
-                     static_cast<unsigned long long>(q.samples_lost), 1000.0 * q.longest_device_gap);
-  ImGui::PopStyleColor();
-  item_tooltip(kLinkTip);
-  publish_item_point("live.link");
-  if (ScriptRegistry& r = script_registry(); r.active()) {
-    r.publish("live.link_received", received);  // percent
-    r.publish("live.link_lost", static_cast<double>(q.lost));
-    r.publish("live.samples_lost", static_cast<double>(q.samples_lost));
-    r.publish("live.device_gaps", static_cast<double>(q.device_gaps));
-  }
 }
 
 void draw_parts(LivePanelState& s, Workspace& ws) {
@@ -307,8 +277,9 @@ void draw_parts(LivePanelState& s, Workspace& ws) {
   if (!plan || !s.session) return;
   const DeviceBinding& b = s.session->binding();
   if (b.bound) {
-    ImGui::TextColored(ImVec4(0.4f, 1, 0.4f, 1), plan->parts.empty() ? "Bound: every joint part is a free joint"
-                                                                     : "Bound: the device matches the plan");
+    ImGui::TextColored(ImVec4(0.4f, 1, 0.4f, 1), plan->parts.empty()
+                                                     ? "Bound: every joint part is a free joint"
+                                                     : "Bound: the device matches the plan");
     if (ImGui::TreeNode("Binding")) {
       for (size_t i = 0; i < b.part_ids.size(); ++i)
         if (b.part_ids[i] != 0)
@@ -406,8 +377,9 @@ void draw_live_panel(LivePanelState& s, Workspace& ws) {
     ImGui::TextDisabled("No recorder for this character.");
   } else {
     if (morph_only(ws.rig()))
-      text_wrapped_disabled("This character has only blend shapes: there is no plan, every joint part you "
-                            "plug in (or the simulator's) is a free joint for the Blend shapes tab's mapping.");
+      text_wrapped_disabled(
+          "This character has only blend shapes: there is no plan, every joint part you "
+          "plug in (or the simulator's) is a free joint for the Blend shapes tab's mapping.");
     draw_connect(s, ws);
     draw_parts(s, ws);
     draw_virtual_device(s, ws);

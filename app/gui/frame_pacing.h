@@ -23,6 +23,14 @@ struct UiState;
 // device / the simulator streaming, the Pose tab's playback, the reduction job, a mouse button or key held.
 bool window_moving(const Workspace& ws, const UiState& ui);
 
+// Frames per second the motion needs when the clip player is the only thing moving: the clip's own key
+// rate (1 / the median interval between its key times), at least kMinClipRate (sparse keys are
+// interpolated, so they still need a smooth rate), and 0 (no limit: the refresh rate) when anything else
+// moves, input is queued, or no clip plays. A clip baked at 24 or 30 keys a second draws at 30 Hz, one baked
+// at 60 at 60: the frames in between would only repeat what the keys say.
+constexpr double kMinClipRate = 30.0;
+double clip_only_rate(const Workspace& ws, const UiState& ui);
+
 class FramePacer {
  public:
   using Clock = std::chrono::steady_clock;
@@ -35,7 +43,8 @@ class FramePacer {
   // Waits before the next frame's events and polls them. `moving`: something moves or input is queued;
   // `events`: the input queue's event counter (InputQueue::events), so that a frame follows every event;
   // `uncapped`: poll and draw at once.
-  void wait_and_poll(bool moving, uint64_t events, bool uncapped);
+  // `rate_hz` > 0: draw at most that often while moving (clip_only_rate), never faster than the refresh.
+  void wait_and_poll(bool moving, uint64_t events, bool uncapped, double rate_hz = 0.0);
   bool idle() const { return idle_; }  // the last wait was an idle one (waiting for events)
   double period() const { return period_; }
 

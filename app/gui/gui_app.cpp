@@ -283,8 +283,9 @@ int run_frames(GLFWwindow* window, Workspace& ws, UiState& ui, TestHooks& hooks,
   while (!ui.quit) {
     const bool uncapped = counted || (hooks.script() && !hooks.script()->idling());
     bench.begin_frame(Clock::now());  // benchmarks are uncapped: the frame time includes polling the events
-    pacer.wait_and_poll(window_moving(ws, ui) || input.pending() || !g_dropped.empty(), input.events(),
-                        uncapped);
+    const bool queued = input.pending() || !g_dropped.empty();
+    pacer.wait_and_poll(window_moving(ws, ui) || queued, input.events(), uncapped,
+                        queued ? 0.0 : clip_only_rate(ws, ui));
     const auto t0 = Clock::now();
     const double dt = std::min(std::chrono::duration<double>(t0 - last).count(), 0.1);
     last = t0;

@@ -29,7 +29,7 @@ TEST_CASE("puppet_hand_plan: a skeleton with no bone to pose is refused", "[pupp
   CHECK(made.error().find("nothing to pose") != std::string::npos);
 }
 
-TEST_CASE("puppet_hand_plan: every deforming bone with a child is a part; chains end at branchings",
+TEST_CASE("puppet_hand_plan: every deforming bone with a child is a part, and chains end at branchings",
           "[puppet][hand]") {
   Rig rig = test::make_puppet_fixture().rig;
   rig.samples.clear();  // a character without sample poses

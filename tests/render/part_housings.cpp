@@ -483,10 +483,11 @@ TEST_CASE(
       // Samples of the hole's surface (side and end) against the pocket, a solid cylinder: signed
       // distance, < 0 inside it.
       const Eigen::Vector3d o = m.second.frame.translation(), mz_axis = m.second.frame.linear().col(2);
+      const double pocket_depth = m.second.size.z(), pocket_radius = m.second.size.x() / 2;
       auto to_pocket = [&](const Eigen::Vector3d& p) {
         const Eigen::Vector3d r = p - o;
         const double axial = r.dot(mz_axis), radial = (r - axial * mz_axis).norm();
-        const double da = std::max(-axial, axial - m.second.size.z()), dr = radial - m.second.size.x() / 2;
+        const double da = std::max(-axial, axial - pocket_depth), dr = radial - pocket_radius;
         return std::hypot(std::max(da, 0.0), std::max(dr, 0.0)) + std::min(std::max(da, dr), 0.0);
       };
       double nearest = 1e9;

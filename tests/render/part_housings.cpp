@@ -421,7 +421,7 @@ TEST_CASE(
 TEST_CASE(
     "part_housings: each bend's pin bore and insert hole lie on its hinge axis at every stop, measure their "
     "diameters in the mesh, and sit at the arm end opposite the magnet",
-    "[part_housings]") {
+    "[part_housings][release]") {
   const Kit kit = diy_kit();
   const PartDimensions dims;
   const JointHousingLayout L;
@@ -805,7 +805,7 @@ TEST_CASE(
 TEST_CASE(
     "part_housings: each wire channel of the inlet half runs from its sensor's pocket into the board's, "
     "walled all the way",
-    "[part_housings]") {
+    "[part_housings][release]") {
   const std::vector<HousingPiece> pieces = joint_housings({}, 0.5);
   const HousingPiece& in = pieces.at(1);
   REQUIRE(in.name == "joint_inlet_half");
